@@ -1,0 +1,102 @@
+#include "obscal/core/trajectory.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "obscal/core/errors.h"
+
+namespace obscal {
+namespace {
+
+Eigen::Vector3d relativeRate(const SO3& from, const SO3& to, double h) { return (from.inverse() * to).Log() / h; }
+
+}  // namespace
+
+Trajectory::Trajectory(std::vector<StampedPose> poses) : poses_(std::move(poses)) {
+  if (poses_.size() < 2) {
+    throw InvalidArgument("Trajectory: needs at least 2 poses, got " + std::to_string(poses_.size()));
+  }
+  for (std::size_t k = 1; k < poses_.size(); ++k) {
+    if (poses_[k].t_ns <= poses_[k - 1].t_ns) {
+      std::ostringstream msg;
+      msg << "Trajectory: stamps must strictly increase, but pose " << k << " (t = " << poses_[k].t_ns
+          << " ns) does not follow pose " << k - 1 << " (t = " << poses_[k - 1].t_ns << " ns)";
+      throw InvalidArgument(msg.str());
+    }
+  }
+
+  const std::size_t n = poses_.size();
+  knot_velocity_world_.resize(n);
+  knot_rate_body_.resize(n);
+  auto h = [this](std::size_t k) { return toSeconds(poses_[k + 1].t_ns - poses_[k].t_ns); };
+  auto segmentVelocity = [this, &h](std::size_t k) {
+    return Eigen::Vector3d((poses_[k + 1].T_ab.translation() - poses_[k].T_ab.translation()) / h(k));
+  };
+  auto segmentRate = [this, &h](std::size_t k) {
+    return relativeRate(poses_[k].T_ab.rotation(), poses_[k + 1].T_ab.rotation(), h(k));
+  };
+  knot_velocity_world_[0] = segmentVelocity(0);
+  knot_rate_body_[0] = segmentRate(0);
+  knot_velocity_world_[n - 1] = segmentVelocity(n - 2);
+  knot_rate_body_[n - 1] = segmentRate(n - 2);
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    const double h_minus = h(k - 1);
+    const double h_plus = h(k);
+    const double w_plus = h_minus / (h_plus + h_minus);
+    const double w_minus = h_plus / (h_plus + h_minus);
+    knot_velocity_world_[k] = w_plus * segmentVelocity(k) + w_minus * segmentVelocity(k - 1);
+    knot_rate_body_[k] = w_plus * segmentRate(k) + w_minus * segmentRate(k - 1);
+  }
+}
+
+Trajectory::Segment Trajectory::locate(Timestamp t_ns) const {
+  if (!contains(t_ns)) {
+    std::ostringstream msg;
+    msg << "Trajectory: time " << t_ns << " ns is outside the span [" << startTime() << ", " << endTime() << "] ns";
+    throw OutOfRange(msg.str());
+  }
+  // First knot strictly after t, clamped so that t == endTime() falls in the last segment.
+  auto it = std::upper_bound(poses_.begin(), poses_.end(), t_ns,
+                             [](Timestamp t, const StampedPose& p) { return t < p.t_ns; });
+  std::size_t right = std::min<std::size_t>(static_cast<std::size_t>(it - poses_.begin()), poses_.size() - 1);
+  const std::size_t i = right - 1;
+  const Timestamp dt = poses_[i + 1].t_ns - poses_[i].t_ns;
+  return {i, static_cast<double>(t_ns - poses_[i].t_ns) / static_cast<double>(dt), toSeconds(dt)};
+}
+
+Eigen::Vector3d Trajectory::hermitePosition(const Segment& s) const {
+  const double a = s.alpha;
+  const double a2 = a * a;
+  const double a3 = a2 * a;
+  return (2 * a3 - 3 * a2 + 1) * poses_[s.i].T_ab.translation() + (a3 - 2 * a2 + a) * s.h * knot_velocity_world_[s.i] +
+         (-2 * a3 + 3 * a2) * poses_[s.i + 1].T_ab.translation() + (a3 - a2) * s.h * knot_velocity_world_[s.i + 1];
+}
+
+SE3 Trajectory::poseAt(Timestamp t_ns) const {
+  const Segment s = locate(t_ns);
+  const SO3& C0 = poses_[s.i].T_ab.rotation();
+  const SO3& C1 = poses_[s.i + 1].T_ab.rotation();
+  const SO3 C = C0 * SO3::Exp(s.alpha * (C0.inverse() * C1).Log());
+  return SE3(C, hermitePosition(s));
+}
+
+Eigen::Vector3d Trajectory::angularVelocityBody(Timestamp t_ns) const {
+  const Segment s = locate(t_ns);
+  return (1.0 - s.alpha) * knot_rate_body_[s.i] + s.alpha * knot_rate_body_[s.i + 1];
+}
+
+Eigen::Vector3d Trajectory::linearVelocityWorld(Timestamp t_ns) const {
+  const Segment s = locate(t_ns);
+  const double a = s.alpha;
+  const double a2 = a * a;
+  // d/dt of the Hermite basis: (d/dalpha) / h.
+  return ((6 * a2 - 6 * a) * poses_[s.i].T_ab.translation() + (3 * a2 - 4 * a + 1) * s.h * knot_velocity_world_[s.i] +
+          (-6 * a2 + 6 * a) * poses_[s.i + 1].T_ab.translation() + (3 * a2 - 2 * a) * s.h * knot_velocity_world_[s.i + 1]) /
+         s.h;
+}
+
+Eigen::Vector3d Trajectory::linearVelocityBody(Timestamp t_ns) const {
+  return poseAt(t_ns).rotation().matrix().transpose() * linearVelocityWorld(t_ns);
+}
+
+}  // namespace obscal

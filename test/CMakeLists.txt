@@ -1,0 +1,16 @@
+include(GoogleTest)
+
+# obscal_add_test(name SOURCES... LIBS...): one GoogleTest executable, registered with ctest.
+function(obscal_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
+  obscal_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+obscal_add_test(core_test
+  SOURCES core/lie_group_properties_test.cpp core/group_construction_test.cpp core/ceres_manifolds_test.cpp
+          core/trajectory_test.cpp
+  LIBS obscal::core)
