@@ -18,14 +18,21 @@ option(OBSCAL_BUILD_BENCHMARKS "Build the benchmark executables" ON)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
-include(ObscalWarnings)
+include(ObscalTargets)
 include(ObscalDependencies)
 
 add_subdirectory(core)
+add_subdirectory(models)
+add_subdirectory(calib)
+add_subdirectory(tools)
 
 if(OBSCAL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+
+if(OBSCAL_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
 endif()
 
 include(ObscalInstall)

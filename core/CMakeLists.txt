@@ -12,4 +12,4 @@ target_include_directories(obscal_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(obscal_core PUBLIC Eigen3::Eigen Ceres::ceres)
 obscal_set_warnings(obscal_core)
-set_property(GLOBAL APPEND PROPERTY OBSCAL_EXPORTED_TARGETS obscal_core)
+obscal_export_library(obscal_core ${CMAKE_CURRENT_SOURCE_DIR}/include)

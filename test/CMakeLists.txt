@@ -14,3 +14,8 @@ obscal_add_test(core_test
   SOURCES core/lie_group_properties_test.cpp core/group_construction_test.cpp core/ceres_manifolds_test.cpp
           core/trajectory_test.cpp
   LIBS obscal::core)
+
+add_subdirectory(stm)
+add_subdirectory(models)
+add_subdirectory(observability)
+add_subdirectory(simulation)

@@ -1,0 +1,4 @@
+# Benchmark executables (Release build), one per library; each prints its numbers.
+add_subdirectory(stm)
+add_subdirectory(models)
+add_subdirectory(observability)
