@@ -1,10 +1,11 @@
 include(GoogleTest)
+set(OBSCAL_TEST_SUPPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 # obscal_add_test(name SOURCES... LIBS...): one GoogleTest executable, registered with ctest.
 function(obscal_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_include_directories(${name} PRIVATE ${OBSCAL_TEST_SUPPORT_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
   obscal_set_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

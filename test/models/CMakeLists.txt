@@ -1,1 +1,3 @@
-# Filled in by the work on this target.
+obscal_add_test(models_test
+  SOURCES global_pose_test.cpp
+  LIBS obscal::models)
