@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libceres-dev libopencv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libyaml-cpp-dev libcli11-dev libgeographiclib-dev
+  libyaml-cpp-dev libcli11-dev libgeographiclib-dev nlohmann-json3-dev
   liblcm-dev liblcm-bin libglib2.0-dev
   ros-core-dev librosbag-dev libtf2-ros-dev libtf2-eigen-dev
   libnav-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libtf2-msgs-dev libdiagnostic-msgs-dev
