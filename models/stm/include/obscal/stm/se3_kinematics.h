@@ -1,0 +1,38 @@
+// SE(3) kinematics driven by body velocity (seed 1.2), and the STM of constant extrinsics.
+//
+// Contract
+//   Model: C_ab_dot = C_ab (omega_ba_b + w1)^x,  r_ba_a_dot = C_ab (v_ba_b + w2)  (seed eq. 78-79),
+//   i.e. T_dot = T varpi^ (seed eq. 100) with the body twist varpi = (omega_ba_b, v_ba_b).
+//   Propagation with the twist held constant over dt is exact: T(dt) = T Exp((omega dt, v dt)).
+//   Error: the project's split left perturbation (SE3::plus), tangent (phi, r).
+//   Linearised error dynamics (seed eq. 99): F_c = 0,  L_c = [[Cbar, 0], [rbar^x Cbar, Cbar]].
+//   Because T = dT Tbar and both sides are right-multiplied by the same increment, dT is constant
+//   exactly (seed eq. 108): the STM is the identity, for any perturbation size.
+//   Constant extrinsics T_bc (and any constant parameter) also have the identity STM.
+//
+// Errors: InvalidArgument for dt < 0 or a non-finite twist.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "obscal/core/se3.h"
+
+namespace obscal {
+
+struct BodyTwist {
+  Eigen::Vector3d omega_ba_b = Eigen::Vector3d::Zero();  // rad/s
+  Eigen::Vector3d v_ba_b = Eigen::Vector3d::Zero();      // m/s, resolved in b
+};
+
+SE3 propagateSe3(const SE3& T_ab, const BodyTwist& twist, double dt_s);
+
+// F_c (6x6, zero) and L_c (6x6; noise ordering (w1, w2)) at the nominal pose. Both optional.
+void se3ErrorDynamics(const SE3& T_ab, SE3::Jacobian* d_xidot_d_xi, SE3::Jacobian* d_xidot_d_w);
+
+// Phi(t, t_0) of the left-perturbed SE(3) error: identity (seed 1.2, eq. 108).
+SE3::Jacobian se3StateTransition();
+
+// Phi of a constant extrinsic T_bc under its left perturbation: identity (seed 1.2, last paragraph).
+SE3::Jacobian extrinsicStateTransition();
+
+}  // namespace obscal
