@@ -3,6 +3,10 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
 
+# Debian ships GeographicLib's CMake find-module outside CMake's default module path.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+
 if(OBSCAL_WITH_ROS)
   # ROS 1's CMake configs run catkin's Python helpers; they need the system interpreter, which has
   # catkin_pkg (a pyenv python3 on PATH does not).

@@ -1,1 +1,2 @@
+add_subdirectory(io)          # obscal::io (file readers) and obscal::io_ros (bag reader)
 add_subdirectory(simulation)  # obscal::simulation and obscal_simulate

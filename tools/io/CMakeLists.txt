@@ -1,0 +1,23 @@
+# obscal::io -- trajectory, position and IMU file readers (ROS-free), and obscal::io_ros, the
+# rosbag reader (ROS adapter).
+add_library(obscal_io
+  src/decimal.cpp
+  src/text_table.cpp
+  src/pose_files.cpp
+  src/imu_files.cpp)
+add_library(obscal::io ALIAS obscal_io)
+set_target_properties(obscal_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
+target_include_directories(obscal_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(obscal_io PUBLIC obscal::core)
+obscal_set_warnings(obscal_io)
+
+if(OBSCAL_WITH_ROS)
+  add_library(obscal_io_ros src/bag_reader.cpp)
+  add_library(obscal::io_ros ALIAS obscal_io_ros)
+  target_include_directories(obscal_io_ros SYSTEM PRIVATE
+    ${rosbag_INCLUDE_DIRS} ${tf2_INCLUDE_DIRS} ${tf2_msgs_INCLUDE_DIRS} ${nav_msgs_INCLUDE_DIRS}
+    ${geometry_msgs_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS})
+  target_link_libraries(obscal_io_ros PUBLIC obscal::io obscal::models
+    PRIVATE ${rosbag_LIBRARIES} ${tf2_LIBRARIES} ${GeographicLib_LIBRARIES})
+  obscal_set_warnings(obscal_io_ros)
+endif()

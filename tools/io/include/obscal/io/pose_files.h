@@ -1,0 +1,84 @@
+// Readers for trajectory files: TUM, EuRoC CSV and hand-eye CSV poses; EuRoC/TUM-like positions.
+//
+// Formats (one sample per line; lines starting with '#' and blank lines are skipped):
+//   TUM         `t x y z qx qy qz qw`, whitespace separated, t in seconds.
+//   EuRoC CSV   `t[ns], px, py, pz, qw, qx, qy, qz, ...` (further columns ignored), t in integer
+//               nanoseconds (E-notation accepted and converted exactly).
+//   hand-eye    `t,x,y,z,qx,qy,qz,qw`, t in seconds.
+//   positions   EuRoC-style `t[ns], x, y, z` or whitespace `t x y z` (t in seconds).
+// Detection (format kAuto) looks at the first data line and the header: comma separated with an
+// integer-nanosecond stamp (or a header naming "[ns]" / q_..._w columns) -> EuRoC; comma separated
+// with 8 fields and a stamp in seconds -> hand-eye; whitespace with 8 fields -> TUM.
+//
+// Contract
+//   Timestamps are converted exactly to int64 nanoseconds (obscal/io/decimal.h). Quaternions are
+//   Hamilton; a quaternion whose norm is within kQuaternionNormTolerance of 1 is normalised (files
+//   often carry 4-6 digits), beyond that the line is invalid.
+//   An invalid line (wrong field count, unparsable or non-finite number, non-unit quaternion) throws
+//   InputError naming the file and line, unless ReadOptions::skip_invalid_lines, in which case it is
+//   counted and skipped (the first few are kept in ReadReport::issues); if no valid sample remains,
+//   or more than ReadOptions::max_invalid_fraction of the lines are invalid, it throws anyway.
+//   Samples are returned sorted by stamp; out-of-order samples are sorted and samples with a
+//   duplicated stamp dropped (keeping the first), both counted in the report. If more than
+//   ReadOptions::max_disorder_fraction of the samples are out of order it throws: such a file is
+//   more likely the wrong column than a few late samples.
+//   A missing or unreadable file, or an empty one, throws InputError naming it.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "obscal/core/trajectory.h"
+#include "obscal/io/input_error.h"
+
+namespace obscal::io {
+
+enum class PoseFileFormat { kAuto, kTum, kEurocCsv, kHandEyeCsv };
+enum class PositionFileFormat { kAuto, kEurocCsv, kWhitespace };
+
+constexpr double kQuaternionNormTolerance = 1e-3;
+
+struct ReadOptions {
+  bool skip_invalid_lines = false;
+  double max_invalid_fraction = 0.05;
+  double max_disorder_fraction = 0.05;
+};
+
+struct ReadIssue {
+  std::size_t line = 0;
+  std::string message;
+};
+
+struct ReadReport {
+  std::string source;
+  std::string format;               // the format read ("tum", "euroc", "hand-eye", ...)
+  std::size_t data_lines = 0;       // non-comment, non-blank lines
+  std::size_t accepted = 0;         // samples returned
+  std::size_t invalid_lines = 0;    // skipped (only with skip_invalid_lines)
+  std::size_t out_of_order = 0;     // samples that arrived after a later stamp (then sorted)
+  std::size_t duplicate_stamps = 0; // dropped
+  std::vector<ReadIssue> issues;    // the first kMaxIssues invalid lines
+  static constexpr std::size_t kMaxIssues = 10;
+};
+
+struct StampedPosition {
+  Timestamp t_ns = 0;
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+};
+
+PoseFileFormat detectPoseFileFormat(const std::string& path);
+const char* toString(PoseFileFormat format);
+// "auto", "tum", "euroc", "hand-eye"; throws InvalidArgument for anything else.
+PoseFileFormat parsePoseFileFormat(const std::string& name);
+
+std::vector<StampedPose> readPoseFile(const std::string& path, PoseFileFormat format = PoseFileFormat::kAuto,
+                                      const ReadOptions& options = {}, ReadReport* report = nullptr);
+
+std::vector<StampedPosition> readPositionFile(const std::string& path,
+                                              PositionFileFormat format = PositionFileFormat::kAuto,
+                                              const ReadOptions& options = {}, ReadReport* report = nullptr);
+
+}  // namespace obscal::io

@@ -1,0 +1,30 @@
+// Line-by-line access to a delimited text file, shared by the file readers.
+//
+// Splits each data line (not blank, not starting with '#') into fields on commas or, for
+// whitespace tables, on runs of blanks, and remembers the header comment lines for format
+// detection. Throws InputError if the file cannot be opened.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace obscal::io {
+
+enum class Separator { kComma, kWhitespace };
+
+struct TextLine {
+  std::size_t number = 0;  // from 1
+  std::vector<std::string> fields;
+};
+
+struct TextTable {
+  std::vector<std::string> header_comments;  // '#' lines before the first data line
+  std::vector<TextLine> lines;
+  Separator separator = Separator::kWhitespace;
+};
+
+// Separator detected from the first data line: comma if it contains one, whitespace otherwise.
+TextTable readTextTable(const std::string& path);
+
+}  // namespace obscal::io
