@@ -1,5 +1,7 @@
 include(GoogleTest)
 set(OBSCAL_TEST_SUPPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support)
+# Real recorded data shipped beside the project (never copied into it): ../shared/data.
+get_filename_component(OBSCAL_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
 
 # obscal_add_test(name SOURCES... LIBS...): one GoogleTest executable, registered with ctest.
 function(obscal_add_test name)
@@ -16,6 +18,7 @@ obscal_add_test(core_test
           core/trajectory_test.cpp
   LIBS obscal::core)
 
+add_subdirectory(io)
 add_subdirectory(stm)
 add_subdirectory(models)
 add_subdirectory(observability)

@@ -189,7 +189,9 @@ std::vector<BagPose> readTfPoses(const std::string& path, rosbag::Bag& bag, cons
       const geometry_msgs::TransformStamped t = buffer.lookupTransform(options.parent_frame, options.child_frame, stamp);
       std::string why;
       if (auto T = poseFromTransform(t.transform, why)) {
-        poses.push_back({StampedPose{t_ns, *T}, false, {}, false, {}});
+        BagPose out;
+        out.pose = {t_ns, *T};
+        poses.push_back(out);
       } else {
         detail::rejectLine(source, 0, why, options.read, report);
       }

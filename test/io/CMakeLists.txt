@@ -1,0 +1,11 @@
+obscal_add_test(io_test
+  SOURCES decimal_test.cpp pose_files_test.cpp
+  LIBS obscal::io)
+target_compile_definitions(io_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
+
+if(OBSCAL_WITH_ROS)
+  obscal_add_test(io_ros_test
+    SOURCES bag_reader_test.cpp
+    LIBS obscal::io_ros)
+  target_compile_definitions(io_ros_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
+endif()
