@@ -2,7 +2,11 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
 add_library(obscal_models
   src/global_pose.cpp
-  src/global_position.cpp)
+  src/global_position.cpp
+  src/landmark_in_camera.cpp
+  src/pinhole_camera.cpp
+  src/camera_projection.cpp
+  src/relative_pose.cpp)
 add_library(obscal::models ALIAS obscal_models)
 set_target_properties(obscal_models PROPERTIES EXPORT_NAME models POSITION_INDEPENDENT_CODE ON)
 target_include_directories(obscal_models PUBLIC
