@@ -1,1 +1,45 @@
-# Filled in by the work on this target.
+# obscal::simulation (ROS-free: analytic motions, sensor streams, TUM and ground-truth YAML writers),
+# obscal::simulation_ros (the ROS 1 bag writer) and the obscal_simulate executable.
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+# Debian ships GeographicLib's find module outside CMake's default module path.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+
+add_library(obscal_simulation
+  src/motion_type.cpp
+  src/motion_model.cpp
+  src/motion.cpp
+  src/sensor_streams.cpp
+  src/scenario.cpp
+  src/atomic_file.cpp
+  src/tum_writer.cpp
+  src/truth_yaml_writer.cpp)
+add_library(obscal::simulation ALIAS obscal_simulation)
+set_target_properties(obscal_simulation PROPERTIES EXPORT_NAME simulation POSITION_INDEPENDENT_CODE ON)
+target_include_directories(obscal_simulation PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(obscal_simulation PUBLIC obscal::core PRIVATE yaml-cpp)
+obscal_set_warnings(obscal_simulation)
+
+if(OBSCAL_WITH_ROS)
+  add_library(obscal_simulation_ros src/bag_writer.cpp)
+  add_library(obscal::simulation_ros ALIAS obscal_simulation_ros)
+  set_target_properties(obscal_simulation_ros PROPERTIES EXPORT_NAME simulation_ros POSITION_INDEPENDENT_CODE ON)
+  # ROS and GeographicLib headers are third-party: SYSTEM keeps their warnings out of ours.
+  target_include_directories(obscal_simulation_ros SYSTEM PRIVATE
+    ${rosbag_INCLUDE_DIRS} ${nav_msgs_INCLUDE_DIRS} ${geometry_msgs_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS}
+    ${GeographicLib_INCLUDE_DIRS})
+  target_link_libraries(obscal_simulation_ros PUBLIC obscal::simulation
+    PRIVATE ${rosbag_LIBRARIES} ${GeographicLib_LIBRARIES})
+  obscal_set_warnings(obscal_simulation_ros)
+endif()
+
+add_executable(obscal_simulate app/simulate_main.cpp app/simulate_cli.cpp)
+target_link_libraries(obscal_simulate PRIVATE obscal::simulation CLI11::CLI11)
+if(OBSCAL_WITH_ROS)
+  target_link_libraries(obscal_simulate PRIVATE obscal::simulation_ros)
+  target_compile_definitions(obscal_simulate PRIVATE OBSCAL_SIMULATE_WITH_BAG=1)
+endif()
+obscal_set_warnings(obscal_simulate)

@@ -1,0 +1,191 @@
+#include "simulate_cli.h"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "obscal/core/errors.h"
+
+namespace obscal {
+namespace simulation {
+namespace {
+
+// Whitespace-separated numbers; throws naming the option when the text is not `count` numbers.
+std::vector<double> parseNumbers(const std::string& option, const std::string& text, std::size_t count,
+                                 const std::string& layout) {
+  std::istringstream in(text);
+  std::vector<double> values;
+  double value = 0.0;
+  while (in >> value) values.push_back(value);
+  if (!in.eof() || values.size() != count) {
+    throw InvalidArgument(option + ": expected " + std::to_string(count) + " numbers '" + layout + "', got '" + text +
+                          "'");
+  }
+  for (const double v : values) {
+    if (!std::isfinite(v)) throw InvalidArgument(option + ": values must be finite, got '" + text + "'");
+  }
+  return values;
+}
+
+Eigen::Vector3d parseVector(const std::string& option, const std::string& text) {
+  const std::vector<double> v = parseNumbers(option, text, 3, "x y z");
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+// One number (the same on every axis) or three (per axis), each >= 0.
+Eigen::Vector3d parseSigma(const std::string& option, const std::string& text) {
+  std::istringstream in(text);
+  std::size_t count = 0;
+  for (double ignored = 0.0; in >> ignored;) ++count;
+  const std::vector<double> v = parseNumbers(option, text, count == 1 ? 1 : 3, "s' or 'sx sy sz");
+  const Eigen::Vector3d sigma = v.size() == 1 ? Eigen::Vector3d::Constant(v[0]) : Eigen::Vector3d(v[0], v[1], v[2]);
+  if ((sigma.array() < 0.0).any()) throw InvalidArgument(option + ": standard deviations must be >= 0, got '" + text + "'");
+  return sigma;
+}
+
+Eigen::Vector3d parseAxis(const std::string& option, const std::string& text) {
+  const Eigen::Vector3d axis = parseVector(option, text);
+  if (axis.norm() < 1e-9) throw InvalidArgument(option + ": the axis must be non-zero, got '" + text + "'");
+  return axis;
+}
+
+// The quaternion is normalised, so that values typed with a few decimals are accepted.
+SE3 parseExtrinsic(const std::string& text) {
+  const std::vector<double> v = parseNumbers("--extrinsic", text, 7, "x y z qx qy qz qw");
+  const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
+  if (q.norm() < 1e-6) throw InvalidArgument("--extrinsic: the quaternion must be non-zero, got '" + text + "'");
+  return SE3(SO3::fromQuaternion(q.normalized()), Eigen::Vector3d(v[0], v[1], v[2]));
+}
+
+GeodeticOrigin parseOrigin(const std::string& text) {
+  const std::vector<double> v = parseNumbers("--gps-origin", text, 3, "latitude_deg longitude_deg altitude_m");
+  if (std::abs(v[0]) > 90.0 || std::abs(v[1]) > 180.0) {
+    throw InvalidArgument("--gps-origin: latitude must be in [-90, 90] and longitude in [-180, 180], got '" + text +
+                          "'");
+  }
+  return GeodeticOrigin{v[0], v[1], v[2]};
+}
+
+std::string motionTypeList() {
+  std::string list;
+  for (const MotionType type : allMotionTypes()) list += "\n  " + motionTypeName(type) + ": " + motionTypeDescription(type);
+  return list;
+}
+
+}  // namespace
+
+void defineOptions(CLI::App& app, SimulateArguments& a) {
+  app.add_option("--motion,-m", a.motion, "motion type:" + motionTypeList())->capture_default_str();
+  app.add_option("--duration", a.duration_s, "duration in seconds")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--seed", a.seed, "seed of the motion shape and of all noise")->capture_default_str();
+  app.add_option("--start-time", a.start_time_s, "body time of the first sample, seconds (Unix epoch)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--rotation-axis", a.rotation_axis, "rotation axis k_rot 'x y z' (world frame)")->capture_default_str();
+  app.add_option("--translation-axis", a.translation_axis, "translation axis k_trans 'x y z' (world frame)")
+      ->capture_default_str();
+  app.add_option("--angle-amplitude", a.angle_amplitude_rad, "amplitude of oscillating angles, rad")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--angular-rate", a.angular_rate_rad_s, "mean/constant rotation rate, rad/s")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--translation-amplitude", a.translation_amplitude_m, "amplitude of oscillating positions, m")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--speed", a.speed_m_s, "speed of the constant-velocity motions, m/s")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--acceleration", a.acceleration_m_s2, "acceleration of constant-acceleration, m/s^2")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--local-rate", a.local_rate_hz, "local odometry rate, Hz")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--global-rate", a.global_rate_hz, "global pose rate, Hz")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--gps-rate", a.gps_rate_hz, "global position (GPS) rate, Hz")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--imu-rate", a.imu_rate_hz, "IMU rate, Hz")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--extrinsic", a.extrinsic,
+                 "T_bc, the pose of sensor c in the body frame: 'x y z qx qy qz qw' (Hamilton, normalised); its "
+                 "translation is also the GPS lever arm")
+      ->capture_default_str();
+  app.add_option("--time-offset", a.time_offset_s, "tau_bc in seconds: t_body = t_sensor + tau_bc")->capture_default_str();
+  app.add_option("--local-rot-noise", a.local_rotation_noise, "local pose rotation noise, rad: 's' or 'sx sy sz'")
+      ->capture_default_str();
+  app.add_option("--local-pos-noise", a.local_position_noise, "local pose position noise, m: 's' or 'sx sy sz'")
+      ->capture_default_str();
+  app.add_option("--global-rot-noise", a.global_rotation_noise, "global pose rotation noise, rad: 's' or 'sx sy sz'")
+      ->capture_default_str();
+  app.add_option("--global-pos-noise", a.global_position_noise, "global pose position noise, m: 's' or 'sx sy sz'")
+      ->capture_default_str();
+  app.add_option("--gps-noise", a.gps_noise, "GPS position noise (ENU), m: 's' or 'sx sy sz'")->capture_default_str();
+  app.add_option("--imu-gyro-noise-density", a.gyro_noise_density, "rad/s/sqrt(Hz)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--imu-gyro-random-walk", a.gyro_random_walk, "rad/s^2/sqrt(Hz)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--imu-accel-noise-density", a.accel_noise_density, "m/s^2/sqrt(Hz)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--imu-accel-random-walk", a.accel_random_walk, "m/s^3/sqrt(Hz)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--imu-gyro-bias", a.gyro_bias, "initial gyro bias 'x y z', rad/s")->capture_default_str();
+  app.add_option("--imu-accel-bias", a.accel_bias, "initial accelerometer bias 'x y z', m/s^2")->capture_default_str();
+  app.add_option("--gps-origin", a.gps_origin, "WGS84 origin of the ENU world frame: 'lat_deg lon_deg alt_m'")
+      ->capture_default_str();
+  app.add_option("--output,-o", a.output_directory, "output directory (created if missing)")->capture_default_str();
+  app.add_flag("--tum", a.tum, "write local_poses.tum (T_ab, body time) and global_poses.tum (T_ac, sensor time)");
+  app.add_flag("--bag", a.bag, "write simulation.bag (ROS 1: odometry, global pose, NavSatFix, IMU)");
+  app.add_flag("--truth", a.truth, "write truth.yaml (extrinsic, time offset, motion, rates, noise, seed)");
+  app.footer(
+      "With none of --tum, --bag, --truth, every output is written.\n"
+      "Exit codes: 0 success, 1 an output could not be written, 2 bad usage or input.");
+}
+
+SimulateCommand toCommand(const SimulateArguments& a, bool bag_available) {
+  SimulateCommand command;
+  Scenario& s = command.scenario;
+  s.motion_type = parseMotionType(a.motion);
+  s.seed = a.seed;
+  s.motion.duration_s = a.duration_s;
+  s.motion.start_time_ns = fromSeconds(a.start_time_s);
+  s.motion.rotation_axis_a = parseAxis("--rotation-axis", a.rotation_axis);
+  s.motion.translation_axis_a = parseAxis("--translation-axis", a.translation_axis);
+  s.motion.angle_amplitude_rad = a.angle_amplitude_rad;
+  s.motion.angular_rate_rad_s = a.angular_rate_rad_s;
+  s.motion.translation_amplitude_m = a.translation_amplitude_m;
+  s.motion.speed_m_s = a.speed_m_s;
+  s.motion.acceleration_m_s2 = a.acceleration_m_s2;
+  s.extrinsic.T_bc = parseExtrinsic(a.extrinsic);
+  if (!std::isfinite(a.time_offset_s) || std::abs(a.time_offset_s) >= a.duration_s) {
+    throw InvalidArgument("--time-offset: must be finite and shorter than --duration in magnitude");
+  }
+  s.extrinsic.tau_bc_s = a.time_offset_s;
+  s.local_pose.rate_hz = a.local_rate_hz;
+  s.local_pose.noise = {parseSigma("--local-rot-noise", a.local_rotation_noise),
+                        parseSigma("--local-pos-noise", a.local_position_noise)};
+  s.global_pose.rate_hz = a.global_rate_hz;
+  s.global_pose.noise = {parseSigma("--global-rot-noise", a.global_rotation_noise),
+                         parseSigma("--global-pos-noise", a.global_position_noise)};
+  s.global_position.rate_hz = a.gps_rate_hz;
+  s.global_position.noise_m = parseSigma("--gps-noise", a.gps_noise);
+  s.imu.rate_hz = a.imu_rate_hz;
+  s.imu.noise = {a.gyro_noise_density,
+                 a.gyro_random_walk,
+                 a.accel_noise_density,
+                 a.accel_random_walk,
+                 parseVector("--imu-gyro-bias", a.gyro_bias),
+                 parseVector("--imu-accel-bias", a.accel_bias)};
+  s.origin = parseOrigin(a.gps_origin);
+
+  if (a.bag && !bag_available) throw InvalidArgument("--bag: this obscal_simulate was built without ROS");
+  const bool all = !a.tum && !a.bag && !a.truth;
+  command.output_directory = a.output_directory;
+  command.write_tum = all || a.tum;
+  command.write_bag = a.bag || (all && bag_available);
+  command.write_truth = all || a.truth;
+  return command;
+}
+
+}  // namespace simulation
+}  // namespace obscal

@@ -1,0 +1,145 @@
+#include "obscal/simulation/bag_writer.h"
+
+#include <GeographicLib/LocalCartesian.hpp>
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <rosbag/bag.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/NavSatFix.h>
+
+#include <cmath>
+
+#include "obscal/core/errors.h"
+#include "obscal/simulation/atomic_file.h"
+
+namespace obscal {
+namespace simulation {
+namespace {
+
+ros::Time rosTime(Timestamp t_ns) {
+  if (t_ns <= 0) {
+    throw InvalidArgument("bag stamp " + std::to_string(t_ns) +
+                          " ns is not representable in ROS 1 (must be > 0; raise MotionOptions.start_time_ns)");
+  }
+  ros::Time t;
+  t.fromNSec(static_cast<std::uint64_t>(t_ns));
+  return t;
+}
+
+geometry_msgs::Pose poseMessage(const SE3& T) {
+  geometry_msgs::Pose pose;
+  const Eigen::Quaterniond q = T.rotation().quaternion();
+  pose.position.x = T.translation().x();
+  pose.position.y = T.translation().y();
+  pose.position.z = T.translation().z();
+  pose.orientation.x = q.x();
+  pose.orientation.y = q.y();
+  pose.orientation.z = q.z();
+  pose.orientation.w = q.w();
+  return pose;
+}
+
+geometry_msgs::Vector3 vectorMessage(const Eigen::Vector3d& v) {
+  geometry_msgs::Vector3 m;
+  m.x = v.x();
+  m.y = v.y();
+  m.z = v.z();
+  return m;
+}
+
+template <std::size_t N>
+void setDiagonal3(boost::array<double, N>& covariance, const Eigen::Vector3d& sigma) {
+  for (int i = 0; i < 3; ++i) covariance[static_cast<std::size_t>(4 * i)] = sigma[i] * sigma[i];
+}
+
+void writeLocalPoses(rosbag::Bag& bag, const Scenario& scenario, const SimulatedData& data, const BagTopics& topics) {
+  const PoseNoise& noise = scenario.local_pose.noise;
+  for (const StampedPose& sample : data.local_poses) {
+    const KinematicState truth = data.motion.stateAt(sample.t_ns);
+    nav_msgs::Odometry msg;
+    msg.header.stamp = rosTime(sample.t_ns);
+    msg.header.frame_id = topics.world_frame;
+    msg.child_frame_id = topics.body_frame;
+    msg.pose.pose = poseMessage(sample.T_ab);
+    // ROS orders the 6x6 covariance (x, y, z, rot x, rot y, rot z).
+    for (int i = 0; i < 3; ++i) {
+      msg.pose.covariance[static_cast<std::size_t>(7 * i)] = noise.position_m[i] * noise.position_m[i];
+      msg.pose.covariance[static_cast<std::size_t>(7 * (i + 3))] = noise.rotation_rad[i] * noise.rotation_rad[i];
+    }
+    msg.twist.twist.linear = vectorMessage(truth.v_ba_b());
+    msg.twist.twist.angular = vectorMessage(truth.omega_ba_b);
+    bag.write(topics.local_pose_topic, msg.header.stamp, msg);
+  }
+}
+
+void writeGlobalPoses(rosbag::Bag& bag, const SimulatedData& data, const BagTopics& topics) {
+  for (const GlobalPoseSample& sample : data.global_poses) {
+    geometry_msgs::PoseStamped msg;
+    msg.header.stamp = rosTime(sample.t_c_ns);
+    msg.header.frame_id = topics.world_frame;
+    msg.pose = poseMessage(sample.T_ac);
+    bag.write(topics.global_pose_topic, msg.header.stamp, msg);
+  }
+}
+
+void writeGlobalPositions(rosbag::Bag& bag, const Scenario& scenario, const SimulatedData& data,
+                          const BagTopics& topics) {
+  const GeodeticOrigin& origin = scenario.origin;
+  if (!std::isfinite(origin.latitude_deg) || std::abs(origin.latitude_deg) > 90.0 ||
+      !std::isfinite(origin.longitude_deg) || std::abs(origin.longitude_deg) > 180.0 ||
+      !std::isfinite(origin.altitude_m)) {
+    throw InvalidArgument("GeodeticOrigin must have latitude in [-90, 90], longitude in [-180, 180], finite altitude");
+  }
+  // Frame a is the local ENU frame at the origin, as GeographicLib's LocalCartesian defines it.
+  const GeographicLib::LocalCartesian enu(origin.latitude_deg, origin.longitude_deg, origin.altitude_m);
+  for (const GlobalPositionSample& sample : data.global_positions) {
+    sensor_msgs::NavSatFix msg;
+    msg.header.stamp = rosTime(sample.t_c_ns);
+    msg.header.frame_id = topics.sensor_frame;
+    msg.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+    msg.status.service = sensor_msgs::NavSatStatus::SERVICE_GPS;
+    enu.Reverse(sample.r_ca_a.x(), sample.r_ca_a.y(), sample.r_ca_a.z(), msg.latitude, msg.longitude, msg.altitude);
+    setDiagonal3(msg.position_covariance, scenario.global_position.noise_m);
+    msg.position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_DIAGONAL_KNOWN;
+    bag.write(topics.global_position_topic, msg.header.stamp, msg);
+  }
+}
+
+void writeImu(rosbag::Bag& bag, const Scenario& scenario, const SimulatedData& data, const BagTopics& topics) {
+  const double dt = 1.0 / scenario.imu.rate_hz;
+  const double sigma_gyro = scenario.imu.noise.gyroscope_noise_density / std::sqrt(dt);
+  const double sigma_accel = scenario.imu.noise.accelerometer_noise_density / std::sqrt(dt);
+  for (const ImuSample& sample : data.imu) {
+    sensor_msgs::Imu msg;
+    msg.header.stamp = rosTime(sample.t_ns);
+    msg.header.frame_id = topics.body_frame;
+    msg.orientation.w = 1.0;
+    msg.orientation_covariance[0] = -1.0;  // ROS convention: no orientation estimate
+    msg.angular_velocity = vectorMessage(sample.gyro_b);
+    msg.linear_acceleration = vectorMessage(sample.accel_b);
+    setDiagonal3(msg.angular_velocity_covariance, Eigen::Vector3d::Constant(sigma_gyro));
+    setDiagonal3(msg.linear_acceleration_covariance, Eigen::Vector3d::Constant(sigma_accel));
+    bag.write(topics.imu_topic, msg.header.stamp, msg);
+  }
+}
+
+}  // namespace
+
+void writeBag(const std::string& path, const Scenario& scenario, const SimulatedData& data, const BagTopics& topics) {
+  writeFileAtomically(path, [&](const std::string& temporary) {
+    rosbag::Bag bag;
+    try {
+      bag.open(temporary, rosbag::bagmode::Write);
+      if (!topics.local_pose_topic.empty()) writeLocalPoses(bag, scenario, data, topics);
+      if (!topics.global_pose_topic.empty()) writeGlobalPoses(bag, data, topics);
+      if (!topics.global_position_topic.empty()) writeGlobalPositions(bag, scenario, data, topics);
+      if (!topics.imu_topic.empty()) writeImu(bag, scenario, data, topics);
+      bag.close();
+    } catch (const rosbag::BagException& e) {
+      throw Error("cannot write bag '" + path + "': " + e.what());
+    }
+  });
+}
+
+}  // namespace simulation
+}  // namespace obscal
