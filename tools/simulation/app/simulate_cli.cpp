@@ -66,6 +66,25 @@ GeodeticOrigin parseOrigin(const std::string& text) {
   return GeodeticOrigin{v[0], v[1], v[2]};
 }
 
+// CLI11's PositiveNumber prints the whole double range in its message; this one says what is wanted.
+const CLI::Validator kPositive(
+    [](std::string& text) {
+      double value = 0.0;
+      return CLI::detail::lexical_cast(text, value) && value > 0.0 && std::isfinite(value)
+                 ? std::string()
+                 : "must be a number > 0, got '" + text + "'";
+    },
+    "POSITIVE");
+
+const CLI::Validator kNonNegative(
+    [](std::string& text) {
+      double value = 0.0;
+      return CLI::detail::lexical_cast(text, value) && value >= 0.0 && std::isfinite(value)
+                 ? std::string()
+                 : "must be a number >= 0, got '" + text + "'";
+    },
+    "NON-NEGATIVE");
+
 std::string motionTypeList() {
   std::string list;
   for (const MotionType type : allMotionTypes()) list += "\n  " + motionTypeName(type) + ": " + motionTypeDescription(type);
@@ -76,33 +95,33 @@ std::string motionTypeList() {
 
 void defineOptions(CLI::App& app, SimulateArguments& a) {
   app.add_option("--motion,-m", a.motion, "motion type:" + motionTypeList())->capture_default_str();
-  app.add_option("--duration", a.duration_s, "duration in seconds")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--duration", a.duration_s, "duration in seconds")->capture_default_str()->check(kPositive);
   app.add_option("--seed", a.seed, "seed of the motion shape and of all noise")->capture_default_str();
   app.add_option("--start-time", a.start_time_s, "body time of the first sample, seconds (Unix epoch)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   app.add_option("--rotation-axis", a.rotation_axis, "rotation axis k_rot 'x y z' (world frame)")->capture_default_str();
   app.add_option("--translation-axis", a.translation_axis, "translation axis k_trans 'x y z' (world frame)")
       ->capture_default_str();
   app.add_option("--angle-amplitude", a.angle_amplitude_rad, "amplitude of oscillating angles, rad")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   app.add_option("--angular-rate", a.angular_rate_rad_s, "mean/constant rotation rate, rad/s")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   app.add_option("--translation-amplitude", a.translation_amplitude_m, "amplitude of oscillating positions, m")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   app.add_option("--speed", a.speed_m_s, "speed of the constant-velocity motions, m/s")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   app.add_option("--acceleration", a.acceleration_m_s2, "acceleration of constant-acceleration, m/s^2")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  app.add_option("--local-rate", a.local_rate_hz, "local odometry rate, Hz")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--global-rate", a.global_rate_hz, "global pose rate, Hz")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--gps-rate", a.gps_rate_hz, "global position (GPS) rate, Hz")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--imu-rate", a.imu_rate_hz, "IMU rate, Hz")->capture_default_str()->check(CLI::PositiveNumber);
+      ->check(kPositive);
+  app.add_option("--local-rate", a.local_rate_hz, "local odometry rate, Hz")->capture_default_str()->check(kPositive);
+  app.add_option("--global-rate", a.global_rate_hz, "global pose rate, Hz")->capture_default_str()->check(kPositive);
+  app.add_option("--gps-rate", a.gps_rate_hz, "global position (GPS) rate, Hz")->capture_default_str()->check(kPositive);
+  app.add_option("--imu-rate", a.imu_rate_hz, "IMU rate, Hz")->capture_default_str()->check(kPositive);
   app.add_option("--extrinsic", a.extrinsic,
                  "T_bc, the pose of sensor c in the body frame: 'x y z qx qy qz qw' (Hamilton, normalised); its "
                  "translation is also the GPS lever arm")
@@ -119,16 +138,16 @@ void defineOptions(CLI::App& app, SimulateArguments& a) {
   app.add_option("--gps-noise", a.gps_noise, "GPS position noise (ENU), m: 's' or 'sx sy sz'")->capture_default_str();
   app.add_option("--imu-gyro-noise-density", a.gyro_noise_density, "rad/s/sqrt(Hz)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   app.add_option("--imu-gyro-random-walk", a.gyro_random_walk, "rad/s^2/sqrt(Hz)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   app.add_option("--imu-accel-noise-density", a.accel_noise_density, "m/s^2/sqrt(Hz)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   app.add_option("--imu-accel-random-walk", a.accel_random_walk, "m/s^3/sqrt(Hz)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   app.add_option("--imu-gyro-bias", a.gyro_bias, "initial gyro bias 'x y z', rad/s")->capture_default_str();
   app.add_option("--imu-accel-bias", a.accel_bias, "initial accelerometer bias 'x y z', m/s^2")->capture_default_str();
   app.add_option("--gps-origin", a.gps_origin, "WGS84 origin of the ENU world frame: 'lat_deg lon_deg alt_m'")
@@ -145,7 +164,11 @@ void defineOptions(CLI::App& app, SimulateArguments& a) {
 SimulateCommand toCommand(const SimulateArguments& a, bool bag_available) {
   SimulateCommand command;
   Scenario& s = command.scenario;
-  s.motion_type = parseMotionType(a.motion);
+  try {
+    s.motion_type = parseMotionType(a.motion);
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(std::string("--motion: ") + e.what());
+  }
   s.seed = a.seed;
   s.motion.duration_s = a.duration_s;
   s.motion.start_time_ns = fromSeconds(a.start_time_s);

@@ -3,6 +3,7 @@
 #include <cinttypes>
 #include <cstdio>
 
+#include "number_format.h"
 #include "obscal/simulation/atomic_file.h"
 
 namespace obscal {
@@ -35,10 +36,9 @@ void writeSamples(const std::string& path, const std::vector<Sample>& samples, T
 std::string formatTumLine(Timestamp t_ns, const SE3& T) {
   const Eigen::Vector3d& r = T.translation();
   const Eigen::Quaterniond q = T.rotation().quaternion();
-  char buffer[256];
-  std::snprintf(buffer, sizeof(buffer), " %.17g %.17g %.17g %.17g %.17g %.17g %.17g", r.x(), r.y(), r.z(), q.x(),
-                q.y(), q.z(), q.w());
-  return formatSeconds(t_ns) + buffer;
+  std::string line = formatSeconds(t_ns);
+  for (const double value : {r.x(), r.y(), r.z(), q.x(), q.y(), q.z(), q.w()}) line += " " + detail::formatDouble(value);
+  return line;
 }
 
 void writeTum(const std::string& path, const std::vector<StampedPose>& poses) {

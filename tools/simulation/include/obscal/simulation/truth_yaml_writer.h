@@ -14,7 +14,7 @@
 //   geodetic_origin: {latitude_deg, longitude_deg, altitude_m}
 //   motion_options: {rotation_axis, translation_axis, angle_amplitude_rad, angular_rate_rad_s,
 //                    translation_amplitude_m, speed_m_s, acceleration_m_s2}
-// Doubles are written with 17 significant digits. Written atomically; throws obscal::Error on I/O failure.
+// Doubles are the shortest text that reads back exactly. Written atomically; throws obscal::Error on I/O failure.
 #pragma once
 
 #include <string>

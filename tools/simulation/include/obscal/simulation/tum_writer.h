@@ -2,8 +2,8 @@
 //
 // Format: t in seconds with exactly 9 decimals (printed from the integer nanoseconds, so it is
 // exact), position in metres and a Hamilton unit quaternion stored x y z w, the pose of the moving
-// frame in the fixed one (T_ab for local poses, T_ac for global poses); numbers with 17 significant
-// digits so a reader recovers the doubles exactly. No header line. Written atomically
+// frame in the fixed one (T_ab for local poses, T_ac for global poses); numbers as the shortest
+// text that reads back as the same double. No header line. Written atomically
 // (atomic_file.h); throws obscal::Error if the file cannot be written.
 #pragma once
 
