@@ -38,6 +38,7 @@ struct ImuIndex {
 };
 
 using ImuErrorVector = Eigen::Matrix<double, 15, 1>;
+using ImuNoiseVector = Eigen::Matrix<double, 12, 1>;
 using ImuErrorMatrix = Eigen::Matrix<double, 15, 15>;      // F_c, Phi, Q_d
 using ImuNoiseJacobian = Eigen::Matrix<double, 15, 12>;    // L_c
 using ImuNoiseMatrix = Eigen::Matrix<double, 12, 12>;      // Q_c
