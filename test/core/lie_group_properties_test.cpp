@@ -92,13 +92,13 @@ TYPED_TEST(LieGroupTest, AdjointIdentity) {
 }
 
 TYPED_TEST(LieGroupTest, JacobiansTimesInversesAreIdentity) {
-  using Jacobian = typename TypeParam::Jacobian;
+  using Identity = typename TestFixture::Jacobian;
   this->forEachSample([](const test::Regime&, const auto& xi, const TypeParam&) {
-    EXPECT_LT((TypeParam::leftJacobian(xi) * TypeParam::leftJacobianInverse(xi) - Jacobian::Identity())
+    EXPECT_LT((TypeParam::leftJacobian(xi) * TypeParam::leftJacobianInverse(xi) - Identity::Identity())
                   .cwiseAbs()
                   .maxCoeff(),
               1e-9);
-    EXPECT_LT((TypeParam::rightJacobian(xi) * TypeParam::rightJacobianInverse(xi) - Jacobian::Identity())
+    EXPECT_LT((TypeParam::rightJacobian(xi) * TypeParam::rightJacobianInverse(xi) - Identity::Identity())
                   .cwiseAbs()
                   .maxCoeff(),
               1e-9);
@@ -115,8 +115,8 @@ TYPED_TEST(LieGroupTest, LeftAndRightJacobiansAreRelatedByAdjoint) {
 TYPED_TEST(LieGroupTest, LeftJacobianIsDerivativeOfExpInExponentialCoordinates) {
   // Exp(xi + d) = Exp(J_l(xi) d) Exp(xi) to first order: differentiate Log(Exp(xi + d) Exp(xi)^-1).
   this->forEachSample([](const test::Regime&, const auto& xi, const TypeParam& X) {
-    using Tangent = typename TypeParam::Tangent;
-    const auto f = [&](const Tangent& v) -> Tangent { return (TypeParam::Exp(v) * X.inverse()).Log(); };
+    using V = typename TestFixture::Tangent;
+    const auto f = [&](const V& v) -> V { return (TypeParam::Exp(v) * X.inverse()).Log(); };
     EXPECT_JACOBIAN_NEAR(TypeParam::leftJacobian(xi), centralDifferenceJacobian(f, xi), 1e-6);
   });
 }
@@ -124,8 +124,8 @@ TYPED_TEST(LieGroupTest, LeftJacobianIsDerivativeOfExpInExponentialCoordinates) 
 TYPED_TEST(LieGroupTest, RightJacobianIsDerivativeOfExpInExponentialCoordinates) {
   // Exp(xi + d) = Exp(xi) Exp(J_r(xi) d) to first order.
   this->forEachSample([](const test::Regime&, const auto& xi, const TypeParam& X) {
-    using Tangent = typename TypeParam::Tangent;
-    const auto f = [&](const Tangent& v) -> Tangent { return (X.inverse() * TypeParam::Exp(v)).Log(); };
+    using V = typename TestFixture::Tangent;
+    const auto f = [&](const V& v) -> V { return (X.inverse() * TypeParam::Exp(v)).Log(); };
     EXPECT_JACOBIAN_NEAR(TypeParam::rightJacobian(xi), centralDifferenceJacobian(f, xi), 1e-6);
   });
 }

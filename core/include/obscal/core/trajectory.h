@@ -33,6 +33,12 @@ struct StampedPose {
   SE3 T_ab;
 };
 
+// A stamped position sample, e.g. of a GPS antenna: r_ca_a at t_ns.
+struct StampedPosition {
+  Timestamp t_ns = 0;
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+};
+
 class Trajectory {
  public:
   explicit Trajectory(std::vector<StampedPose> poses);

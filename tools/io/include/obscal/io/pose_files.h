@@ -64,11 +64,7 @@ struct ReadReport {
   static constexpr std::size_t kMaxIssues = 10;
 };
 
-struct StampedPosition {
-  Timestamp t_ns = 0;
-  Eigen::Vector3d r = Eigen::Vector3d::Zero();
-};
-
+// StampedPosition is obscal::StampedPosition (core/trajectory.h).
 PoseFileFormat detectPoseFileFormat(const std::string& path);
 const char* toString(PoseFileFormat format);
 // "auto", "tum", "euroc", "hand-eye"; throws InvalidArgument for anything else.
