@@ -118,7 +118,8 @@ std::optional<Eigen::Vector2d> PinholeCamera::project(const Eigen::Vector3d& p_c
     return Eigen::Vector2d(fu * s.x() + pu, fv * s.y() + pv);
   }
 
-  // Wrap stack buffers so that OpenCV writes in place and allocates no outputs.
+  // Wrap stack buffers so that OpenCV writes in place and allocates no outputs. Results are read
+  // back through the Mat headers, so they stay right even if OpenCV chose to reallocate.
   const cv::Matx33d K(fu, 0.0, pu, 0.0, fv, pv, 0.0, 0.0, 1.0);
   const cv::Vec3d zero(0.0, 0.0, 0.0);
   double point[3] = {p_c.x(), p_c.y(), p_c.z()};
@@ -135,8 +136,9 @@ std::optional<Eigen::Vector2d> PinholeCamera::project(const Eigen::Vector3d& p_c
     cv::Mat jacobian(2, columns, CV_64F, jacobian_data);
     if (J_pixel_p_c) {
       cv::projectPoints(object, zero, zero, K, D, image, jacobian);
-      *J_pixel_p_c = Eigen::Map<const Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::RowMajor>>(jacobian_data, 2, columns)
-                         .middleCols<3>(kRadTanTvecColumn);
+      for (int row = 0; row < 2; ++row) {
+        for (int col = 0; col < 3; ++col) (*J_pixel_p_c)(row, col) = jacobian.at<double>(row, kRadTanTvecColumn + col);
+      }
     } else {
       cv::projectPoints(object, zero, zero, K, D, image);
     }
@@ -144,13 +146,15 @@ std::optional<Eigen::Vector2d> PinholeCamera::project(const Eigen::Vector3d& p_c
     cv::Mat jacobian(2, kFisheyeJacobianColumns, CV_64F, jacobian_data);
     if (J_pixel_p_c) {
       cv::fisheye::projectPoints(object, image, zero, zero, K, D, 0.0, jacobian);
-      *J_pixel_p_c = Eigen::Map<const Eigen::Matrix<double, 2, kFisheyeJacobianColumns, Eigen::RowMajor>>(jacobian_data)
-                         .middleCols<3>(kFisheyeTvecColumn);
+      for (int row = 0; row < 2; ++row) {
+        for (int col = 0; col < 3; ++col) (*J_pixel_p_c)(row, col) = jacobian.at<double>(row, kFisheyeTvecColumn + col);
+      }
     } else {
       cv::fisheye::projectPoints(object, image, zero, zero, K, D, 0.0);
     }
   }
-  return Eigen::Vector2d(pixel[0], pixel[1]);
+  const cv::Vec2d& uv = image.at<cv::Vec2d>(0);
+  return Eigen::Vector2d(uv[0], uv[1]);
 }
 
 }  // namespace obscal
