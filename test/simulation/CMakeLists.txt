@@ -1,1 +1,21 @@
-# Filled in by the work on this target.
+# Tests of obscal::simulation, its bag writer and obscal_simulate.
+# Imported targets are directory-scoped: find what the tests use themselves.
+find_package(yaml-cpp REQUIRED)
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+
+obscal_add_test(simulation_test
+  SOURCES motion_constraints_test.cpp motion_derivatives_test.cpp sensor_streams_test.cpp writers_test.cpp
+          simulate_cli_test.cpp
+  LIBS obscal::simulation yaml-cpp)
+target_compile_definitions(simulation_test PRIVATE OBSCAL_SIMULATE_EXECUTABLE="$<TARGET_FILE:obscal_simulate>")
+add_dependencies(simulation_test obscal_simulate)
+
+if(OBSCAL_WITH_ROS)
+  obscal_add_test(simulation_ros_test
+    SOURCES bag_writer_test.cpp
+    LIBS obscal::simulation_ros ${rosbag_LIBRARIES} ${GeographicLib_LIBRARIES})
+  target_include_directories(simulation_ros_test SYSTEM PRIVATE
+    ${rosbag_INCLUDE_DIRS} ${nav_msgs_INCLUDE_DIRS} ${geometry_msgs_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS}
+    ${GeographicLib_INCLUDE_DIRS})
+endif()
