@@ -1,1 +1,3 @@
-# Filled in by the work on this target.
+obscal_add_test(observability_test
+  SOURCES table1_test.cpp
+  LIBS obscal::observability)
