@@ -50,7 +50,9 @@
 //                            norm speed_m_s in a direction drawn from seed.
 //                                                     kConstantRotation, kFixedRotationAxis,
 //                                                     kConstantAngularVelocity, kConstantBodyAcceleration,
-//                                                     kConstantWorldAcceleration.
+//                                                     kConstantWorldAcceleration (plus kOneAxisTranslation /
+//                                                     kPlanarTranslation should v0 happen to be parallel to a /
+//                                                     a and v0 normal to k_rot).
 //   planar                   C = Exp(theta(s) k_rot) (yaw only), r = x(s) e1 + y(s) e2 with e1, e2 a
 //                            basis of the plane normal to k_rot (height along k_rot stays 0). No
 //                            non-holonomic constraint: the body may slip sideways.
