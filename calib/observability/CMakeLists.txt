@@ -6,7 +6,9 @@ add_library(obscal_observability
   src/observability_system.cpp
   src/motion_sample.cpp
   src/pose_sensor_systems.cpp
-  src/observability_analysis.cpp)
+  src/observability_analysis.cpp
+  src/motion_classes.cpp
+  src/null_directions.cpp)
 add_library(obscal::observability ALIAS obscal_observability)
 set_target_properties(obscal_observability PROPERTIES EXPORT_NAME observability POSITION_INDEPENDENT_CODE ON)
 target_include_directories(obscal_observability PUBLIC

@@ -1,3 +1,3 @@
 obscal_add_test(observability_test
-  SOURCES table1_test.cpp
+  SOURCES table1_test.cpp motion_classes_test.cpp
   LIBS obscal::observability)

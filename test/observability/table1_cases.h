@@ -10,12 +10,14 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "analytic_motions.h"
 #include "obscal/core/skew.h"
+#include "obscal/observability/motion_classes.h"
 
 namespace obscal::test {
 
@@ -42,9 +44,12 @@ struct NullVector {
 };
 
 struct Table1Case {
+  Table1Case(std::string n, AnalyticMotion m, std::vector<NullVector> e)
+      : name(std::move(n)), motion(std::move(m)), expected(std::move(e)) {}
   std::string name;
   AnalyticMotion motion;
   std::vector<NullVector> expected;  // spans the whole nullspace
+  std::vector<MotionClass> classes;  // every class the trajectory is in (classifyMotion, enum order)
 };
 
 struct Table1Nominal {
@@ -157,6 +162,21 @@ inline std::vector<Table1Case> table1Cases(const Table1Nominal& nom) {
     }
     cases.push_back(c);
   }
+  using M = MotionClass;
+  const std::vector<std::vector<MotionClass>> classes{
+      {M::kGeneral},
+      {M::kOneAxisRotation},
+      {M::kOneAxisRotation, M::kConstantAngularAndLinearVelocity, M::kConstantBodyAcceleration},
+      {M::kOneAxisRotation, M::kConstantAngularAndLinearVelocity, M::kConstantBodyAcceleration},
+      {M::kConstantRotation},
+      {M::kConstantRotation, M::kOneAxisTranslationWithoutRotation},
+      {M::kConstantRotation, M::kOneAxisTranslationWithoutRotation, M::kConstantVelocityWithoutRotation,
+       M::kConstantBodyAcceleration},
+      {M::kOneAxisRotation, M::kOneAxisRotationWithoutTranslation, M::kConstantBodyAcceleration},
+      {M::kOneAxisRotation, M::kConstantAngularAndLinearVelocity, M::kOneAxisRotationWithoutTranslation,
+       M::kConstantAngularVelocityWithoutTranslation, M::kConstantBodyAcceleration},
+      {M::kConstantRotation, M::kNoMotion, M::kConstantBodyAcceleration}};
+  for (std::size_t i = 0; i < cases.size(); ++i) cases[i].classes = classes.at(i);
   return cases;
 }
 

@@ -1,0 +1,59 @@
+// The analytic null directions of each motion class, their physical meaning and the motion that
+// removes them (seed 3.3 for configuration A, its images for B; docs/observability.md lists every
+// vector with the test that verifies it, including the corrections of the seed).
+//
+// Contract
+//   For a window, its classification and the nominal extrinsic, globalPoseNullDirections returns one
+//   NullDirection per analytic null vector of every class the window is in, in the columns of
+//   buildGlobalPoseSystem (physical units, world origin at the window start):
+//     one-axis rotation            (0, -k_a, 0, k_b, 0)                              seed eq. 66
+//     constant twist (omega, v_b)  (0, 0, -omega, -v_b, 1)                           corrects seed eq. 71
+//                                  (k_a, p_a x k_a, -k_b, -p_b x k_b, 0), p_b = omega x v_b/|omega|^2
+//                                                                                    not in the seed
+//     constant rate, world velocity (0, -v_a, -omega, 0, 1)                          seed eq. 71
+//     constant rotation            (0, C_0 e_i, 0, -e_i, 0), i = 1..3                 seed eq. 75
+//     one-axis translation         (k, 0, -C_0^T k, 0, 0)                            seed eq. 82
+//     constant velocity            (0, -v_a, 0, 0, 1)                                seed eq. 85
+//     rotation without translation (-k_a, 0, k_b, 0, 0)                              seed eq. 89
+//     constant rate, no translation (-C_0 omega, 0, 0, 0, 1)                         seed eq. 95
+//     no motion                    (0, 0, 0, 0, 1), (C_0 e_i, 0, -e_i, 0, 0)          seed eq. 98-99
+//   (time components for tau_bc; the seed's tau_cb has the opposite sign). globalPositionNullDirections
+//   maps each to the columns of buildGlobalPositionSystem: (dphi_b, dr_b, dr_c + dphi_c x r_cb_b, dtau).
+//   A direction is exact when the class's constraint holds exactly and approximate when it holds only
+//   within the motion tolerances; matchNullDirections tells which lie in a computed nullspace.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "obscal/core/se3.h"
+#include "obscal/observability/motion_classes.h"
+#include "obscal/observability/motion_sample.h"
+#include "obscal/observability/observability_analysis.h"
+
+namespace obscal {
+
+struct NullDirection {
+  MotionClass cause = MotionClass::kGeneral;
+  std::string meaning;     // e.g. "robot position and extrinsic translation shift together along ..."
+  std::string advice;      // e.g. "rotate about a second axis"
+  Eigen::VectorXd vector;  // in the system's columns, physical units
+  bool in_nullspace = false;  // set by matchNullDirections
+};
+
+std::vector<NullDirection> globalPoseNullDirections(const std::vector<MotionSample>& window,
+                                                    const MotionClassification& classification);
+std::vector<NullDirection> globalPositionNullDirections(const std::vector<MotionSample>& window,
+                                                        const MotionClassification& classification,
+                                                        const Eigen::Vector3d& r_cb_b);
+
+// Marks each direction that lies in the analysis' structural nullspace (distance below 1e-6 in
+// unit-scaled coordinates) and returns the nullity those marked directions do not explain.
+int matchNullDirections(const ObservabilityAnalysis& analysis, std::vector<NullDirection>* directions);
+
+// True when `direction` moves calibration block `columns` (offset, size) by more than rounding.
+bool touchesColumns(const NullDirection& direction, int offset, int size, const Eigen::VectorXd& column_scale);
+
+}  // namespace obscal
