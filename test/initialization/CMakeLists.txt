@@ -1,1 +1,3 @@
-# Filled in by the work on this target.
+obscal_add_test(initialization_test
+  SOURCES time_offset_test.cpp
+  LIBS obscal::initialization)

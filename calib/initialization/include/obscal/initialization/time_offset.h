@@ -25,8 +25,10 @@
 //      average over flatness_window_s, so sensor noise alone does not count as excitation.
 //   "overlap too short: ...": no tau in [min_s, max_s] makes the streams overlap long enough.
 //   "peak at the edge of the search range ...": the true offset is probably outside [min_s, max_s].
-//   "peak ambiguous: ...": a second, separate correlation peak is within min_peak_margin of the best
-//      (periodic motion, e.g. a pure sinusoid or a repeated figure, fixes tau only modulo the period).
+//   "peak ambiguous: ...": at the coarse level, a lag outside the best peak's region (the lags around
+//      it whose NCC stays above best - min_peak_margin) also comes above best - min_peak_margin, so a
+//      separate peak rivals the best (periodic motion, e.g. a pure sinusoid or a repeated figure,
+//      fixes tau only modulo the period).
 //   "correlation too low: ...": the best NCC is below min_correlation (unrelated streams, wrong data).
 // Weak cases (ok = true but the estimate is less precise): slowly varying signals (the correlation
 //   peak is broad), speeds when the lever arm is long and the rotation fast (|v_c| = |v_b + C_ob
