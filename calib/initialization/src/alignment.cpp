@@ -130,7 +130,10 @@ AlignmentEstimate estimateAlignmentAndLeverArm(const Trajectory& local_T_ob,
   // r_cb_b) given C_ao. Both steps minimise the same cost, so it never increases.
   detail::LeverArmSolution s;
   SO3 C_ao;
-  for (std::size_t iteration = 0; iteration < options.max_iterations; ++iteration) {
+  std::size_t iterations = 0;
+  bool converged = false;
+  while (!converged && iterations < options.max_iterations) {
+    ++iterations;
     std::vector<Eigen::Vector3d> pts;
     Eigen::Vector3d pts_mean = Eigen::Vector3d::Zero(), q_mean = Eigen::Vector3d::Zero();
     for (std::size_t k = 0; k < out.samples; ++k) {
@@ -150,9 +153,10 @@ AlignmentEstimate estimateAlignmentAndLeverArm(const Trajectory& local_T_ob,
     }
     const Eigen::Vector3d previous = s.r_cb_b;
     s = detail::solveLeverArm(R, y, options.min_lever_arm_excitation);
-    if ((s.r_cb_b - previous).norm() < 1e-9) break;
+    converged = (s.r_cb_b - previous).norm() < 1e-9;
   }
   finish(C_ao, SO3::Identity(), s, &out);
+  out.reason += "; " + std::to_string(iterations) + " alternations" + (converged ? "" : " (iteration limit reached)");
   return out;
 }
 
