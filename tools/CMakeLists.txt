@@ -1,2 +1,3 @@
 add_subdirectory(io)          # obscal::io (file readers) and obscal::io_ros (bag reader)
 add_subdirectory(simulation)  # obscal::simulation and obscal_simulate
+add_subdirectory(degeneracy)  # obscal_degeneracy

@@ -10,7 +10,8 @@ add_library(obscal_observability
   src/motion_classes.cpp
   src/null_directions.cpp
   src/vins_system.cpp
-  src/vins_null_directions.cpp)
+  src/vins_null_directions.cpp
+  src/degeneracy_check.cpp)
 add_library(obscal::observability ALIAS obscal_observability)
 set_target_properties(obscal_observability PROPERTIES EXPORT_NAME observability POSITION_INDEPENDENT_CODE ON)
 target_include_directories(obscal_observability PUBLIC

@@ -1,0 +1,16 @@
+# obscal_degeneracy -- the command-line degeneracy checker (docs/degeneracy.md).
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(obscal_degeneracy
+  src/main.cpp
+  src/pose_input.cpp
+  src/report_json.cpp
+  src/report_text.cpp)
+target_link_libraries(obscal_degeneracy PRIVATE obscal::observability obscal::io CLI11::CLI11
+                                                nlohmann_json::nlohmann_json)
+if(OBSCAL_WITH_ROS)
+  target_link_libraries(obscal_degeneracy PRIVATE obscal::io_ros)
+  target_compile_definitions(obscal_degeneracy PRIVATE OBSCAL_DEGENERACY_WITH_ROS)
+endif()
+obscal_set_warnings(obscal_degeneracy)
+install(TARGETS obscal_degeneracy RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,86 @@
+#include "report_text.h"
+
+#include <cmath>
+#include <iomanip>
+
+namespace obscal::degeneracy {
+namespace {
+
+// Display units: deg, cm, ms.
+double displayScale(CalibrationBlock block) {
+  switch (block) {
+    case CalibrationBlock::kExtrinsicRotation: return 180.0 / 3.14159265358979323846;
+    case CalibrationBlock::kExtrinsicTranslation: return 100.0;
+    case CalibrationBlock::kTimeOffset: return 1000.0;
+  }
+  return 1.0;
+}
+
+const char* displayUnit(CalibrationBlock block) {
+  switch (block) {
+    case CalibrationBlock::kExtrinsicRotation: return "deg";
+    case CalibrationBlock::kExtrinsicTranslation: return "cm";
+    case CalibrationBlock::kTimeOffset: return "ms";
+  }
+  return "";
+}
+
+void printVector(std::ostream& out, const Eigen::VectorXd& v) {
+  out << "(";
+  for (Eigen::Index i = 0; i < v.size(); ++i) out << (i ? ", " : "") << std::setprecision(3) << std::fixed << v(i);
+  out << ")";
+}
+
+}  // namespace
+
+void printWindow(std::ostream& out, const std::string& title, const WindowReport& report,
+                 const DegeneracyOptions& options) {
+  out << "== " << title << ": t = [" << std::fixed << std::setprecision(3) << toSeconds(report.start_ns) << ", "
+      << toSeconds(report.end_ns) << "] s, " << report.samples << " poses\n";
+  out << "   motion: ";
+  for (std::size_t i = 0; i < report.motion.classes.size(); ++i) {
+    out << (i ? ", " : "") << motionClassDescription(report.motion.classes[i]);
+  }
+  out << "\n   nullity " << report.analysis.nullity << " of " << report.analysis.column_scale.size()
+      << " parameters (structural level " << std::scientific << std::setprecision(1)
+      << report.analysis.structural_level << ")\n";
+  for (CalibrationBlock block : allCalibrationBlocks()) {
+    const CalibrationBlockReport* b = report.analysis.findBlock(block);
+    out << "   " << std::left << std::setw(22) << calibrationBlockName(block) << std::right;
+    if (b == nullptr) {
+      out << "not applicable to " << sensorConfigurationDescription(options.configuration) << "\n";
+      continue;
+    }
+    out << verdictName(b->verdict) << ", std per axis [" << displayUnit(block) << "]:";
+    for (Eigen::Index i = 0; i < b->standard_deviation.size(); ++i) {
+      const double sd = b->standard_deviation(i);
+      if (std::isfinite(sd)) {
+        out << " " << std::setprecision(3) << std::fixed << sd * displayScale(block);
+      } else {
+        out << " inf";
+      }
+    }
+    out << "\n";
+    for (const Eigen::VectorXd& d : b->unobservable_directions) {
+      out << "      unobservable along ";
+      printVector(out, d);
+      out << (block == CalibrationBlock::kTimeOffset ? "\n" : " (body frame)\n");
+    }
+    for (const WeakDirection& d : b->weak_directions) {
+      out << "      weak along ";
+      printVector(out, d.direction);
+      out << ": std " << std::setprecision(3) << d.standard_deviation * displayScale(block) << " " << displayUnit(block)
+          << " > tolerance " << b->tolerance * displayScale(block) << "\n";
+    }
+    if (b->verdict == Verdict::kObservable) continue;
+    for (const NullDirection* d : report.causesOf(block)) {
+      out << "      because (" << motionClassDescription(d->cause) << (d->in_nullspace ? "" : ", nearly") << "): "
+          << d->meaning << "\n         -> " << d->advice << "\n";
+    }
+  }
+  if (report.unexplained_nullity > 0) {
+    out << "   " << report.unexplained_nullity << " null direction(s) not explained by the motion classes\n";
+  }
+}
+
+}  // namespace obscal::degeneracy
