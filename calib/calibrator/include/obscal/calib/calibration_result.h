@@ -1,0 +1,63 @@
+// What the calibrator reports: the estimate, its covariance, and a verdict per parameter block.
+//
+// Blocks: extrinsic rotation (3, rad, in the perturbation C_bc = Exp(dphi) Cbar_bc), extrinsic
+// translation (3, m, r_cb_b; for a global position sensor this is the lever arm), time offset
+// (1, s, tau_bc with t_b = t_c + tau_bc). A global position sensor has no extrinsic rotation block.
+//
+// Verdicts (DESIGN.md section 5):
+//   kObservable        the data determine every axis of the block to within its tolerance;
+//   kWeaklyObservable  determined, but some axis' posterior standard deviation exceeds the tolerance;
+//   kUnobservable      the motion leaves a direction of the block undetermined (structurally null,
+//                      independent of noise); that direction is held at its prior value.
+// Only kObservable blocks are `trusted`. `reason` says what limits the block and `advice` what motion
+// would remove the limitation.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "obscal/core/se3.h"
+#include "obscal/observability/observability_analysis.h"  // Verdict, verdictName
+
+namespace obscal {
+
+struct ParameterReport {
+  std::string name;  // "extrinsic_rotation", "extrinsic_translation", "time_offset"
+  Verdict verdict = Verdict::kUnobservable;
+  bool trusted = false;
+  Eigen::VectorXd stddev;                         // per axis, in the block's units; +inf where unobservable
+  std::vector<Eigen::VectorXd> unobservable_directions;  // unit vectors within the block (body frame)
+  double tolerance = 0.0;                         // the trust tolerance used (block units)
+  std::string reason;
+  std::string advice;
+};
+
+struct MeasurementCounts {
+  std::size_t local_accepted = 0;
+  std::size_t global_accepted = 0;
+  std::size_t rejected_non_finite = 0;
+  std::size_t rejected_out_of_order = 0;
+  std::size_t rejected_bad_covariance = 0;
+  std::size_t rejected_outside_local_span = 0;  // global samples with no local data at their body time
+  std::size_t keyframes = 0;
+  std::size_t marginalized = 0;
+};
+
+struct CalibrationEstimate {
+  bool valid = false;   // false until the calibrator has been initialised; see `status`
+  std::string status;   // e.g. "initialised", "waiting for data: ...", "initialisation refused: ..."
+  SE3 T_bc;             // for a position sensor: rotation identity, translation = lever arm
+  double tau_bc_s = 0.0;
+  // Covariance of (dphi_bc, dr_cb_b, dtau) (7x7), or of (dr_cb_b, dtau) (4x4) for a position sensor,
+  // restricted to the observable directions (unobservable directions carry +inf on the diagonal).
+  Eigen::MatrixXd covariance;
+  std::vector<ParameterReport> parameters;
+  MeasurementCounts counts;
+  bool allTrusted() const;
+};
+
+}  // namespace obscal

@@ -1,0 +1,72 @@
+// The sliding-window calibrator: extrinsic T_bc and time offset tau_bc between a local odometry
+// sensor (body b, poses T_ob in its odometry frame o) and a global pose sensor (T_ac) or a global
+// position sensor (r_ca_a, e.g. GPS), gated by observability. DESIGN.md sections 5 and 6.
+//
+// Streaming contract
+//   Measurements are fed one at a time, each stream in time order (the two streams may interleave
+//   arbitrarily); estimate() may be called at any time. Every add* call returns whether the
+//   measurement was accepted and, if not, why; rejected measurements are counted by reason and
+//   never reach the estimate (non-finite values, non-unit rotations, a stamp not after the
+//   previous one of its stream, a covariance that is not symmetric positive definite).
+//   Invalid options throw InvalidArgument from the constructor.
+//
+// Method
+//   Until initialised, measurements are buffered. Initialisation (after
+//   options.initialisation_duration_s of overlapping data, or at the first estimate()) takes the
+//   time offset by cross-correlating rotation rates (speeds for a position sensor), the rotation by
+//   hand-eye alignment, the translation and the odometry-to-world alignment by linear least
+//   squares (calib/initialization); an estimate that the data cannot support falls back to the
+//   prior, and the gate then says so. Afterwards each global measurement stamped t_c becomes a
+//   keyframe at body time t_k = t_c + tau_init, whose body pose T_ab_k is a state; consecutive
+//   keyframes are tied by the odometry increment (RelativePoseCost, random-walk noise), and the
+//   global measurement enters through GlobalPoseCost / GlobalPositionCost with the first-order time
+//   shift and a Huber loss. When the window exceeds window_keyframes plus half of it, the window is
+//   solved and its oldest half marginalised into a linear prior (Schur complement), so information
+//   about T_bc and tau accumulates over all data at a bounded cost per measurement.
+//   estimate() solves the window, computes the calibration's marginal information and applies the
+//   observability gate (calibration_gate.h): structurally unobservable directions are then held at
+//   the prior by a stiff constraint and the window re-solved; the estimate carries the covariance
+//   and the per-block verdicts.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "obscal/calib/calibration_result.h"
+#include "obscal/calib/calibrator_options.h"
+#include "obscal/core/se3.h"
+#include "obscal/core/time.h"
+#include "obscal/models/global_pose.h"
+
+namespace obscal {
+
+struct MeasurementStatus {
+  bool accepted = false;
+  std::string reason;  // empty when accepted
+};
+
+class Calibrator {
+ public:
+  explicit Calibrator(const CalibratorOptions& options);
+  ~Calibrator();
+  Calibrator(const Calibrator&) = delete;
+  Calibrator& operator=(const Calibrator&) = delete;
+
+  MeasurementStatus addLocalPose(Timestamp t_ns, const SE3& T_ob);
+  // Covariance in the order of globalPoseError (rotation, position); nullptr: options' default.
+  MeasurementStatus addGlobalPose(Timestamp t_c_ns, const SE3& T_ac, const Matrix6d* covariance = nullptr);
+  MeasurementStatus addGlobalPosition(Timestamp t_c_ns, const Eigen::Vector3d& r_ca_a,
+                                      const Eigen::Matrix3d* covariance = nullptr);
+
+  CalibrationEstimate estimate();
+  const MeasurementCounts& counts() const;
+  const CalibratorOptions& options() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace obscal

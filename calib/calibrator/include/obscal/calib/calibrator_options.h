@@ -1,0 +1,45 @@
+// Options of the sliding-window calibrator, with the defaults a user gets without configuring.
+#pragma once
+
+#include <cstddef>
+
+#include "obscal/core/se3.h"
+#include "obscal/observability/parameters.h"  // ParameterTolerances: 0.5 deg, 2 cm, 2 ms
+
+namespace obscal {
+
+enum class GlobalSensorKind { kPose, kPosition };
+
+struct CalibratorOptions {
+  GlobalSensorKind global_kind = GlobalSensorKind::kPose;
+
+  // Prior (and the value unobservable directions are held at): the nominal extrinsic and offset.
+  SE3 prior_T_bc;
+  double prior_tau_bc_s = 0.0;
+  // Use the data-driven initialisation (cross-correlation, hand-eye, least squares); when false the
+  // prior is the initial value.
+  bool initialise_from_data = true;
+  double time_offset_search_min_s = -5.0;
+  double time_offset_search_max_s = 5.0;
+  // Seconds of overlapping data gathered before initialising.
+  double initialisation_duration_s = 10.0;
+
+  // Local odometry noise as a random walk: sigma of the increment grows with sqrt(dt).
+  double local_rotation_noise_rad_per_sqrt_s = 1e-3;
+  double local_translation_noise_m_per_sqrt_s = 2e-3;
+  // Default global noise, used when a measurement comes without a covariance.
+  double global_rotation_noise_rad = 2e-3;
+  double global_translation_noise_m = 5e-3;
+
+  // Huber loss on the whitened global residuals (in standard deviations).
+  double robust_loss_scale = 3.0;
+
+  // Sliding window length in keyframes (one keyframe per global measurement).
+  std::size_t window_keyframes = 100;
+  int max_iterations = 20;
+
+  // Trust tolerances of the gate; they also set the motion-classification tolerances.
+  ParameterTolerances tolerances;
+};
+
+}  // namespace obscal

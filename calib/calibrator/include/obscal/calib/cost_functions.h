@@ -1,0 +1,71 @@
+// Ceres cost functions of the calibrator, with analytic Jacobians.
+//
+// Parameter blocks (memory layout as core/ceres_manifolds.h):
+//   body pose T_ab_k and extrinsic T_bc: 7 doubles (q_xyzw, r), manifold Se3Manifold;
+//   lever arm r_cb_b: 3 doubles (Euclidean); time offset tau_bc: 1 double (seconds).
+// Each cost computes its Jacobian with respect to the project's tangent perturbations (from the
+// measurement models) and hands Ceres the ambient Jacobian J_tangent * MinusJacobian(x), which
+// Ceres multiplies by PlusJacobian(x); MinusJacobian * PlusJacobian = I makes the product exactly
+// J_tangent. test/calib/cost_functions_test.cpp checks every cost against central differences.
+// Residuals are whitened: r = L^T e with L L^T = R^-1 (R the measurement covariance).
+#pragma once
+
+#include <ceres/sized_cost_function.h>
+
+#include <Eigen/Core>
+
+#include "obscal/core/se3.h"
+#include "obscal/core/time.h"
+#include "obscal/models/body_twist.h"
+#include "obscal/models/global_pose.h"
+
+namespace obscal {
+
+// Upper-triangular square root W of an information matrix, W^T W = covariance^-1. Throws
+// InvalidArgument (naming `what`) unless the covariance is symmetric positive definite.
+Eigen::MatrixXd sqrtInformation(const Eigen::MatrixXd& covariance, const char* what);
+
+// Odometry increment between two keyframes: e = y_meas [-] (T_i^-1 T_j) in the split SE(3)
+// perturbation. Blocks: T_ab_i (7), T_ab_j (7).
+class RelativePoseCost final : public ceres::SizedCostFunction<6, 7, 7> {
+ public:
+  RelativePoseCost(const SE3& T_ij_measured, const Matrix6d& covariance);
+  bool Evaluate(const double* const* parameters, double* residuals, double** jacobians) const override;
+
+ private:
+  SE3 measured_;
+  Matrix6d sqrt_information_;
+};
+
+// Global pose at stamp t_c against keyframe k (body time t_k): e = globalPoseError(y_meas,
+// predictGlobalPose(T_ab_k, twist_k, dt, T_bc)) with dt = (t_c - t_k) + tau_bc.
+// Blocks: T_ab_k (7), T_bc (7), tau_bc (1).
+class GlobalPoseCost final : public ceres::SizedCostFunction<6, 7, 7, 1> {
+ public:
+  GlobalPoseCost(const SE3& T_ac_measured, const Matrix6d& covariance, const BodyTwist& twist_k, Timestamp t_c_ns,
+                 Timestamp t_k_ns);
+  bool Evaluate(const double* const* parameters, double* residuals, double** jacobians) const override;
+
+ private:
+  SE3 measured_;
+  Matrix6d sqrt_information_;
+  BodyTwist twist_;
+  double stamp_gap_s_;  // t_c - t_k
+};
+
+// Global position at stamp t_c: e = r_meas - predictGlobalPosition(T_ab_k, twist_k, dt, r_cb_b).
+// Blocks: T_ab_k (7), r_cb_b (3), tau_bc (1).
+class GlobalPositionCost final : public ceres::SizedCostFunction<3, 7, 3, 1> {
+ public:
+  GlobalPositionCost(const Eigen::Vector3d& r_ca_a_measured, const Eigen::Matrix3d& covariance,
+                     const BodyTwist& twist_k, Timestamp t_c_ns, Timestamp t_k_ns);
+  bool Evaluate(const double* const* parameters, double* residuals, double** jacobians) const override;
+
+ private:
+  Eigen::Vector3d measured_;
+  Eigen::Matrix3d sqrt_information_;
+  BodyTwist twist_;
+  double stamp_gap_s_;
+};
+
+}  // namespace obscal

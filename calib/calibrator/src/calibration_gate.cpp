@@ -1,0 +1,167 @@
+#include "obscal/calib/calibration_gate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+
+#include "obscal/core/errors.h"
+
+namespace obscal {
+namespace {
+
+// Offset of the calibration columns in the observability systems of configurations A and B.
+constexpr int kSystemCalibrationOffset = 6;
+
+struct BlockLayout {
+  const char* name;
+  int offset;
+  int size;
+  double tolerance;
+  const char* unit;
+  double display_factor;  // to the unit shown in messages
+};
+
+std::vector<BlockLayout> layoutFor(GlobalSensorKind kind, const ParameterTolerances& t) {
+  if (kind == GlobalSensorKind::kPose) {
+    return {{"extrinsic_rotation", 0, 3, t.rotation_rad, "deg", 180.0 / M_PI},
+            {"extrinsic_translation", 3, 3, t.translation_m, "m", 1.0},
+            {"time_offset", 6, 1, t.time_s, "s", 1.0}};
+  }
+  return {{"extrinsic_translation", 0, 3, t.translation_m, "m", 1.0}, {"time_offset", 3, 1, t.time_s, "s", 1.0}};
+}
+
+// Orthonormal basis of the span of `vectors` (columns with singular value above 1e-6).
+std::vector<Eigen::VectorXd> orthonormalBasis(const std::vector<Eigen::VectorXd>& vectors, int n) {
+  if (vectors.empty()) return {};
+  Eigen::MatrixXd M(n, static_cast<Eigen::Index>(vectors.size()));
+  for (std::size_t k = 0; k < vectors.size(); ++k) M.col(static_cast<Eigen::Index>(k)) = vectors[k];
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeThinU);
+  std::vector<Eigen::VectorXd> basis;
+  const double top = svd.singularValues()(0);
+  for (int k = 0; k < svd.singularValues().size(); ++k) {
+    if (svd.singularValues()(k) > 1e-6 * std::max(1.0, top)) basis.push_back(svd.matrixU().col(k));
+  }
+  return basis;
+}
+
+}  // namespace
+
+bool CalibrationEstimate::allTrusted() const {
+  if (!valid) return false;
+  return std::all_of(parameters.begin(), parameters.end(), [](const ParameterReport& p) { return p.trusted; });
+}
+
+GateResult applyObservabilityGate(const Eigen::MatrixXd& information, const std::vector<NullDirection>& analytic,
+                                  GlobalSensorKind kind, const ParameterTolerances& tolerances) {
+  const std::vector<BlockLayout> layout = layoutFor(kind, tolerances);
+  const int n = layout.back().offset + layout.back().size;
+  if (information.rows() != n || information.cols() != n || !information.allFinite()) {
+    throw InvalidArgument("applyObservabilityGate: information must be a finite " + std::to_string(n) + "x" +
+                          std::to_string(n) + " matrix");
+  }
+  GateResult out;
+  out.scale.resize(n);
+  for (const BlockLayout& b : layout) out.scale.segment(b.offset, b.size).setConstant(b.tolerance);
+
+  // Unobservable subspace: analytic directions of the motion classes, then numerical nullity.
+  std::vector<Eigen::VectorXd> candidates;
+  std::vector<const NullDirection*> sources;
+  for (const NullDirection& d : analytic) {
+    if (d.vector.size() < kSystemCalibrationOffset + n) continue;
+    const Eigen::VectorXd part = d.vector.segment(kSystemCalibrationOffset, n).cwiseQuotient(out.scale);
+    if (part.norm() < 1e-9) continue;  // a direction of the nuisance states only
+    candidates.push_back(part.normalized());
+    sources.push_back(&d);
+  }
+  const Eigen::MatrixXd scaled = out.scale.asDiagonal() * information * out.scale.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (scaled + scaled.transpose()));
+  const double lambda_max = std::max(eig.eigenvalues().maxCoeff(), 0.0);
+  for (int i = 0; i < n; ++i) {
+    if (lambda_max <= 0.0 || eig.eigenvalues()(i) <= kNullRelativeLevel * lambda_max) {
+      candidates.push_back(eig.eigenvectors().col(i));
+      sources.push_back(nullptr);
+    }
+  }
+  out.held_directions = orthonormalBasis(candidates, n);
+
+  // Covariance on the complement: pseudo-inverse of P I_s P with P the projector off the held span.
+  Eigen::MatrixXd P = Eigen::MatrixXd::Identity(n, n);
+  for (const Eigen::VectorXd& v : out.held_directions) P -= v * v.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> projected(P * scaled * P);
+  const double projected_max = std::max(projected.eigenvalues().maxCoeff(), 0.0);
+  Eigen::MatrixXd scaled_cov = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    const double lambda = projected.eigenvalues()(i);
+    const Eigen::VectorXd u = projected.eigenvectors().col(i);
+    const bool in_held = (P * u).norm() < 0.5;
+    if (in_held || lambda <= kNullRelativeLevel * projected_max) continue;
+    scaled_cov += u * u.transpose() / lambda;
+  }
+  out.covariance = out.scale.asDiagonal() * scaled_cov * out.scale.asDiagonal();
+
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const BlockLayout& b : layout) {
+    ParameterReport report;
+    report.name = b.name;
+    report.tolerance = b.tolerance;
+    report.stddev = out.covariance.diagonal().segment(b.offset, b.size).cwiseMax(0.0).cwiseSqrt();
+
+    std::vector<Eigen::VectorXd> parts;
+    for (const Eigen::VectorXd& v : out.held_directions) {
+      const Eigen::VectorXd part = v.segment(b.offset, b.size);
+      if (part.norm() >= kBlockShare) parts.push_back(part.normalized());
+    }
+    report.unobservable_directions = orthonormalBasis(parts, b.size);
+    if (!report.unobservable_directions.empty()) {
+      report.verdict = Verdict::kUnobservable;
+      for (const Eigen::VectorXd& d : report.unobservable_directions) {
+        for (int a = 0; a < b.size; ++a) {
+          if (std::abs(d(a)) > 1e-3) report.stddev(a) = inf;
+        }
+      }
+      // The causes: every analytic direction that moves this block.
+      std::vector<std::string> meanings, advice;
+      for (std::size_t k = 0; k < candidates.size(); ++k) {
+        if (!sources[k] || candidates[k].segment(b.offset, b.size).norm() < kBlockShare) continue;
+        if (std::find(meanings.begin(), meanings.end(), sources[k]->meaning) == meanings.end()) {
+          meanings.push_back(sources[k]->meaning);
+        }
+        if (std::find(advice.begin(), advice.end(), sources[k]->advice) == advice.end()) advice.push_back(sources[k]->advice);
+      }
+      auto join = [](const std::vector<std::string>& items) {
+        std::string s;
+        for (const std::string& i : items) s += (s.empty() ? "" : "; ") + i;
+        return s;
+      };
+      report.reason = meanings.empty() ? "the data carry no information along this direction" : join(meanings);
+      report.advice = advice.empty() ? "move the body with rotation about several axes and varying speed" : join(advice);
+    } else {
+      int worst = 0;
+      report.stddev.maxCoeff(&worst);
+      if (report.stddev(worst) > b.tolerance) {
+        report.verdict = Verdict::kWeaklyObservable;
+        std::ostringstream msg;
+        msg << "posterior standard deviation " << report.stddev(worst) * b.display_factor << " " << b.unit
+            << " exceeds the tolerance " << b.tolerance * b.display_factor << " " << b.unit
+            << (b.size > 1 ? " along axis " + std::string(1, "xyz"[worst]) : std::string());
+        report.reason = msg.str();
+        report.advice = "record longer, or with more varied motion (faster turns about several axes, speed changes)";
+      } else {
+        report.verdict = Verdict::kObservable;
+        report.reason = "determined by the motion to within tolerance";
+      }
+    }
+    report.trusted = report.verdict == Verdict::kObservable;
+    for (int a = 0; a < b.size; ++a) {
+      if (std::isinf(report.stddev(a))) out.covariance(b.offset + a, b.offset + a) = inf;
+    }
+    out.parameters.push_back(report);
+  }
+  return out;
+}
+
+}  // namespace obscal

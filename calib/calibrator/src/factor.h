@@ -1,0 +1,47 @@
+// A residual block of the calibrator's window: a cost function, its parameter blocks and whether
+// the robust loss applies; plus its linearisation for marginalisation and the gate.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <ceres/cost_function.h>
+#include <ceres/manifold.h>
+
+#include <Eigen/Core>
+
+namespace obscal::detail {
+
+// A parameter block: its storage and, for poses, its manifold (nullptr: Euclidean).
+struct Block {
+  double* data = nullptr;
+  int ambient_size = 0;
+  int tangent_size = 0;
+  const ceres::Manifold* manifold = nullptr;
+};
+
+struct Factor {
+  std::shared_ptr<ceres::CostFunction> cost;
+  std::vector<Block> blocks;
+  bool robust = false;
+};
+
+// A factor evaluated at the current values: whitened residual and tangent-space Jacobians, both
+// multiplied by sqrt(rho'(|r|^2)) of the Huber loss when the factor is robust (iteratively
+// reweighted linearisation, as Ceres' own loss correction does to first order).
+struct Linearization {
+  Eigen::VectorXd residual;
+  std::vector<Eigen::MatrixXd> jacobians;  // one per block, residual rows x tangent columns
+};
+
+Linearization linearize(const Factor& factor, double huber_scale);
+
+// x [-] x0 for a block: the manifold's Minus, or the difference for a Euclidean block.
+Eigen::VectorXd blockDelta(const Block& block, const double* x, const double* x0);
+
+// Writes d r / d x (ambient, row-major rows x ambient_size) of a residual that is linear in
+// x [-] x0 with tangent Jacobian J_tangent: J_tangent * MinusJacobian(x) (exact at x = x0, first
+// order nearby), or J_tangent itself for a Euclidean block.
+void writeLinearJacobian(const Block& block, const Eigen::MatrixXd& J_tangent, const double* x, double* out);
+
+}  // namespace obscal::detail

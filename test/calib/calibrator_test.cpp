@@ -1,0 +1,257 @@
+// The calibrator on simulated data with a known truth (obscal::simulation).
+#include "obscal/calib/calibrator.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "calibration_data.h"
+#include "obscal/core/errors.h"
+
+namespace obscal {
+namespace {
+
+using simulation::MotionType;
+using test::CalibrationCase;
+
+CalibrationEstimate run(const CalibrationCase& c, const CalibratorOptions& options) {
+  Calibrator calibrator(options);
+  test::feed(calibrator, c, test::simulateCase(c));
+  return calibrator.estimate();
+}
+
+Eigen::Vector3d rotationError(const CalibrationEstimate& e, const CalibrationCase& c) {
+  return (e.T_bc.rotation() * c.T_bc.rotation().inverse()).Log();
+}
+Eigen::Vector3d translationError(const CalibrationEstimate& e, const CalibrationCase& c) {
+  return e.T_bc.translation() - c.T_bc.translation();
+}
+
+// Every observable block within `sigmas` of its reported standard deviation, and trusted.
+void expectRecoveredWithinReportedUncertainty(const CalibrationEstimate& e, const CalibrationCase& c, double sigmas) {
+  ASSERT_TRUE(e.valid) << e.status;
+  for (const ParameterReport& p : e.parameters) {
+    Eigen::VectorXd error;
+    if (p.name == "extrinsic_rotation") error = rotationError(e, c);
+    if (p.name == "extrinsic_translation") error = translationError(e, c);
+    if (p.name == "time_offset") error = Eigen::VectorXd::Constant(1, e.tau_bc_s - c.tau_bc_s);
+    EXPECT_TRUE(p.trusted) << p.name << ": " << p.reason;
+    for (int a = 0; a < error.size(); ++a) {
+      EXPECT_LT(std::abs(error(a)), sigmas * p.stddev(a)) << p.name << " axis " << a;
+      EXPECT_LT(p.stddev(a), p.tolerance) << p.name << " axis " << a;
+    }
+  }
+}
+
+TEST(CalibratorTest, RecoversGeneralMotionWithinItsReportedUncertainty) {
+  // Noise: global 2 mrad / 5 mm at 20 Hz, odometry 0.2 mrad / 0.5 mm at 100 Hz, 40 s: the reported
+  // standard deviations come out near 0.4 mrad, 1.5-3.5 mm and 0.4 ms; errors must be within 4 of them.
+  const CalibrationCase c;
+  const CalibrationEstimate e = run(c, test::optionsFor(c));
+  expectRecoveredWithinReportedUncertainty(e, c, 4.0);
+  EXPECT_GT(e.counts.marginalized, 0u) << "the window must have slid";
+  EXPECT_EQ(e.counts.keyframes, e.counts.global_accepted);
+}
+
+TEST(CalibratorTest, MarginalisationKeepsTheBatchSolution) {
+  // A 20-keyframe window (marginalising 10 at a time) against one window holding all 800
+  // keyframes: the Schur-complement prior must carry the old data's information.
+  const CalibrationCase c;
+  const simulation::SimulatedData data = test::simulateCase(c);
+  CalibratorOptions batch_options = test::optionsFor(c);
+  batch_options.window_keyframes = 10000;
+  CalibratorOptions sliding_options = test::optionsFor(c);
+  sliding_options.window_keyframes = 20;
+  Calibrator batch(batch_options), sliding(sliding_options);
+  test::feed(batch, c, data);
+  test::feed(sliding, c, data);
+  const CalibrationEstimate b = batch.estimate();
+  const CalibrationEstimate s = sliding.estimate();
+  ASSERT_EQ(b.counts.marginalized, 0u);
+  ASSERT_GT(s.counts.marginalized, 700u);
+  for (int k = 0; k < 7; ++k) {
+    const double sigma_batch = std::sqrt(b.covariance(k, k));
+    EXPECT_NEAR(std::sqrt(s.covariance(k, k)) / sigma_batch, 1.0, 0.1) << "axis " << k;
+  }
+  // The estimates agree to a fraction of their standard deviation.
+  Eigen::VectorXd difference(7);
+  difference << s.T_bc.rotation().minus(b.T_bc.rotation()), s.T_bc.translation() - b.T_bc.translation(),
+      s.tau_bc_s - b.tau_bc_s;
+  for (int k = 0; k < 7; ++k) {
+    EXPECT_LT(std::abs(difference(k)), 0.3 * std::sqrt(b.covariance(k, k))) << "axis " << k;
+  }
+}
+
+TEST(CalibratorTest, SurvivesFivePercentGrossOutliers) {
+  const CalibrationCase c;
+  simulation::SimulatedData data = test::simulateCase(c);
+  std::mt19937 rng(7);
+  std::bernoulli_distribution outlier(0.05);
+  std::size_t corrupted = 0;
+  for (simulation::GlobalPoseSample& s : data.global_poses) {
+    if (!outlier(rng)) continue;
+    SE3::Tangent kick;
+    kick << 0.3, -0.2, 0.25, 1.0, -0.8, 0.6;  // 24 deg and 1.4 m: far beyond any noise
+    s.T_ac = s.T_ac.plus(kick);
+    ++corrupted;
+  }
+  ASSERT_GT(corrupted, data.global_poses.size() / 40);
+  Calibrator calibrator(test::optionsFor(c));
+  test::feed(calibrator, c, data);
+  const CalibrationEstimate e = calibrator.estimate();
+  ASSERT_TRUE(e.valid) << e.status;
+  // The Huber loss bounds the outliers' pull: within tolerance of the truth.
+  EXPECT_LT(rotationError(e, c).norm(), 0.5 * M_PI / 180.0);
+  EXPECT_LT(translationError(e, c).norm(), 0.02);
+  EXPECT_LT(std::abs(e.tau_bc_s - c.tau_bc_s), 0.002);
+}
+
+TEST(CalibratorTest, FindsHalfSecondOffsetWithoutUserInput) {
+  CalibrationCase c;
+  c.tau_bc_s = 0.5;
+  const CalibrationEstimate e = run(c, test::optionsFor(c));
+  expectRecoveredWithinReportedUncertainty(e, c, 4.0);
+  EXPECT_NE(e.status.find("rotation-rate correlation"), std::string::npos) << e.status;
+}
+
+TEST(CalibratorTest, FindsClocksTwoMinutesApartWithAWideSearch) {
+  CalibrationCase c;
+  c.tau_bc_s = -120.0;
+  c.duration_s = 60.0;
+  c.seed = 2;
+  CalibratorOptions options = test::optionsFor(c);
+  options.time_offset_search_min_s = -300.0;
+  options.time_offset_search_max_s = 300.0;
+  const CalibrationEstimate e = run(c, options);
+  expectRecoveredWithinReportedUncertainty(e, c, 4.0);
+}
+
+TEST(CalibratorTest, RefusesToInitialiseAWideSearchOnPeriodicMotionAndSaysWhy) {
+  // Seed 1's general motion repeats every ~12.8 s: over 40 s a +-300 s search has two peaks.
+  CalibrationCase c;
+  c.tau_bc_s = -120.0;
+  CalibratorOptions options = test::optionsFor(c);
+  options.time_offset_search_min_s = -300.0;
+  options.time_offset_search_max_s = 300.0;
+  const CalibrationEstimate e = run(c, options);
+  EXPECT_FALSE(e.valid);
+  EXPECT_NE(e.status.find("peak ambiguous"), std::string::npos) << e.status;
+}
+
+TEST(CalibratorTest, RecoversLeverArmAndOffsetFromGlobalPositions) {
+  CalibrationCase c;
+  c.position_sensor = true;
+  const CalibrationEstimate e = run(c, test::optionsFor(c));
+  expectRecoveredWithinReportedUncertainty(e, c, 4.0);
+  ASSERT_EQ(e.parameters.size(), 2u);  // a position sensor has no extrinsic rotation
+}
+
+// Degenerate motions: exactly the blocks that the motion cannot determine are untrusted and held at
+// the prior along their unobservable directions; the rest is recovered.
+struct DegenerateCase {
+  MotionType motion;
+  bool position_sensor;
+  std::vector<std::string> unobservable;
+};
+
+class CalibratorDegenerateTest : public ::testing::TestWithParam<DegenerateCase> {};
+
+TEST_P(CalibratorDegenerateTest, HoldsExactlyTheUnobservableBlocksAtThePrior) {
+  const DegenerateCase& d = GetParam();
+  CalibrationCase c;
+  c.motion = d.motion;
+  c.position_sensor = d.position_sensor;
+  const CalibratorOptions options = test::optionsFor(c);  // prior: identity extrinsic, zero offset
+  const CalibrationEstimate e = run(c, options);
+  ASSERT_TRUE(e.valid) << e.status;
+  for (const ParameterReport& p : e.parameters) {
+    const bool expected_unobservable = std::count(d.unobservable.begin(), d.unobservable.end(), p.name) > 0;
+    SCOPED_TRACE(p.name + ": " + verdictName(p.verdict) + ", " + p.reason);
+    if (!expected_unobservable) {
+      EXPECT_EQ(p.verdict, Verdict::kObservable);
+      Eigen::VectorXd error = p.name == "extrinsic_rotation"      ? Eigen::VectorXd(rotationError(e, c))
+                              : p.name == "extrinsic_translation" ? Eigen::VectorXd(translationError(e, c))
+                                                                  : Eigen::VectorXd::Constant(1, e.tau_bc_s - c.tau_bc_s);
+      EXPECT_LT(error.cwiseAbs().maxCoeff(), p.tolerance);
+      continue;
+    }
+    EXPECT_EQ(p.verdict, Verdict::kUnobservable);
+    EXPECT_FALSE(p.trusted);
+    EXPECT_FALSE(p.reason.empty());
+    EXPECT_FALSE(p.advice.empty());
+    ASSERT_FALSE(p.unobservable_directions.empty());
+    // Held at the prior: the estimate's component along each unobservable direction is the prior's.
+    for (const Eigen::VectorXd& n : p.unobservable_directions) {
+      double held = 0.0;
+      if (p.name == "extrinsic_rotation") held = n.dot(e.T_bc.rotation().minus(options.prior_T_bc.rotation()));
+      if (p.name == "extrinsic_translation") held = n.dot(e.T_bc.translation() - options.prior_T_bc.translation());
+      if (p.name == "time_offset") held = e.tau_bc_s - options.prior_tau_bc_s;
+      EXPECT_LT(std::abs(held), 0.01 * p.tolerance);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    TableOne, CalibratorDegenerateTest,
+    ::testing::Values(DegenerateCase{MotionType::kPlanar, false, {"extrinsic_translation"}},
+                      DegenerateCase{MotionType::kOneAxisRotation, false, {"extrinsic_translation"}},
+                      DegenerateCase{MotionType::kConstantRotation, false, {"extrinsic_translation"}},
+                      DegenerateCase{MotionType::kOneAxisRotationWithoutTranslation, false,
+                                     {"extrinsic_rotation", "extrinsic_translation"}},
+                      DegenerateCase{MotionType::kNoMotion, false,
+                                     {"extrinsic_rotation", "extrinsic_translation", "time_offset"}},
+                      DegenerateCase{MotionType::kPlanar, true, {"extrinsic_translation"}}));
+
+TEST(CalibratorInputTest, RejectsAndCountsBadMeasurementsWithoutCorruptingTheEstimate) {
+  const CalibrationCase c;
+  const simulation::SimulatedData data = test::simulateCase(c);
+  Calibrator clean(test::optionsFor(c));
+  test::feed(clean, c, data);
+  const CalibrationEstimate reference = clean.estimate();
+
+  Calibrator calibrator(test::optionsFor(c));
+  test::feed(calibrator, c, data);
+  const Timestamp late = data.local_poses.back().t_ns;
+  EXPECT_FALSE(calibrator.addLocalPose(late - 1'000'000, SE3()).accepted);  // out of order
+  const Timestamp t_next = data.global_poses.back().t_c_ns + 1'000'000'000;
+  const Matrix6d zero = Matrix6d::Zero();
+  EXPECT_FALSE(calibrator.addGlobalPose(t_next, SE3(), &zero).accepted);
+  Matrix6d indefinite = Matrix6d::Identity();
+  indefinite(0, 0) = -1.0;
+  EXPECT_FALSE(calibrator.addGlobalPose(t_next, SE3(), &indefinite).accepted);
+  EXPECT_FALSE(calibrator.addGlobalPose(data.global_poses.front().t_c_ns, SE3()).accepted);  // out of order
+  const MeasurementCounts& counts = calibrator.counts();
+  EXPECT_EQ(counts.rejected_out_of_order, 2u);
+  EXPECT_EQ(counts.rejected_bad_covariance, 2u);
+
+  const CalibrationEstimate e = calibrator.estimate();
+  EXPECT_TRUE(e.T_bc.isApprox(reference.T_bc, 1e-9));
+  EXPECT_NEAR(e.tau_bc_s, reference.tau_bc_s, 1e-12);
+
+  // NaN and non-unit rotations cannot even be formed into a measurement: the group types throw.
+  EXPECT_THROW(SE3(SO3(), Eigen::Vector3d(std::nan(""), 0, 0)), InvalidArgument);
+  EXPECT_THROW(SO3::fromQuaternion(Eigen::Quaterniond(0.9, 0.1, 0.0, 0.0)), InvalidGroupElement);
+}
+
+TEST(CalibratorInputTest, RejectsInvalidOptions) {
+  CalibratorOptions o;
+  o.window_keyframes = 2;
+  EXPECT_THROW(Calibrator{o}, InvalidArgument);
+  o = CalibratorOptions();
+  o.time_offset_search_min_s = 1.0;
+  o.time_offset_search_max_s = -1.0;
+  EXPECT_THROW(Calibrator{o}, InvalidArgument);
+  o = CalibratorOptions();
+  o.global_translation_noise_m = 0.0;
+  EXPECT_THROW(Calibrator{o}, InvalidArgument);
+}
+
+TEST(CalibratorInputTest, SaysWhatItWaitsFor) {
+  Calibrator calibrator{CalibratorOptions()};
+  const CalibrationEstimate e = calibrator.estimate();
+  EXPECT_FALSE(e.valid);
+  EXPECT_NE(e.status.find("waiting for data"), std::string::npos) << e.status;
+}
+
+}  // namespace
+}  // namespace obscal

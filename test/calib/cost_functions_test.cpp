@@ -1,0 +1,153 @@
+// The calibrator's Ceres cost functions: the Jacobians Ceres sees (ambient Jacobian times the
+// manifold's PlusJacobian) against central differences through the project's own perturbations.
+#include "obscal/calib/cost_functions.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "numerical_jacobian.h"
+#include "obscal/core/ceres_manifolds.h"
+#include "random_elements.h"
+
+namespace obscal {
+namespace {
+
+using test::centralDifferenceJacobian;
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+std::array<double, 7> parametersOf(const SE3& T) {
+  std::array<double, 7> x{};
+  toParameters(T, x.data());
+  return x;
+}
+
+// Residual of `cost` with one block replaced by `x_block`.
+Eigen::VectorXd residualWith(const ceres::CostFunction& cost, std::vector<const double*> blocks, std::size_t k,
+                             const double* x_block) {
+  blocks[k] = x_block;
+  Eigen::VectorXd r(cost.num_residuals());
+  cost.Evaluate(blocks.data(), r.data(), nullptr);
+  return r;
+}
+
+// Tangent Jacobian that Ceres computes for block k: J_ambient * PlusJacobian (pose blocks).
+Eigen::MatrixXd ceresTangentJacobian(const ceres::CostFunction& cost, const std::vector<const double*>& blocks,
+                                     std::size_t k, bool pose_block) {
+  const int rows = cost.num_residuals();
+  std::vector<RowMajor> ambient;
+  std::vector<double*> pointers;
+  for (int size : cost.parameter_block_sizes()) ambient.emplace_back(rows, size);
+  for (RowMajor& a : ambient) pointers.push_back(a.data());
+  Eigen::VectorXd r(rows);
+  cost.Evaluate(blocks.data(), r.data(), pointers.data());
+  if (!pose_block) return ambient[k];
+  RowMajor plus(7, 6);
+  Se3Manifold().PlusJacobian(blocks[k], plus.data());
+  return ambient[k] * plus;
+}
+
+// Numerical Jacobian of the residual with respect to a pose block, through SE3::plus.
+Eigen::MatrixXd numericPoseJacobian(const ceres::CostFunction& cost, const std::vector<const double*>& blocks,
+                                    std::size_t k) {
+  const SE3 X = se3FromParameters(blocks[k]);
+  return centralDifferenceJacobian([&](const SE3& Y) {
+    const auto y = parametersOf(Y);
+    return residualWith(cost, blocks, k, y.data());
+  }, X);
+}
+
+Eigen::MatrixXd numericLeverJacobian(const ceres::CostFunction& cost, const std::vector<const double*>& blocks,
+                                     std::size_t k) {
+  const Eigen::Vector3d x = Eigen::Map<const Eigen::Vector3d>(blocks[k]);
+  return centralDifferenceJacobian([&](const Eigen::Vector3d& y) { return residualWith(cost, blocks, k, y.data()); }, x);
+}
+
+Eigen::MatrixXd numericScalarJacobian(const ceres::CostFunction& cost, const std::vector<const double*>& blocks,
+                                      std::size_t k) {
+  return centralDifferenceJacobian([&](double y) { return residualWith(cost, blocks, k, &y); }, *blocks[k]);
+}
+
+struct Poses {
+  SE3 T_i, T_j, T_bc;
+  BodyTwist twist;
+  double tau;
+};
+
+std::vector<Poses> cases() {
+  std::mt19937 rng(211);
+  std::vector<Poses> out;
+  out.push_back({SE3(), SE3(), SE3(), BodyTwist{}, 0.0});
+  for (int k = 0; k < 3; ++k) {
+    out.push_back({SE3::Exp(test::tangentWithAngle<SE3>(rng, 1.0)), SE3::Exp(test::tangentWithAngle<SE3>(rng, 2.0)),
+                   SE3::Exp(test::tangentWithAngle<SE3>(rng, 0.7)),
+                   BodyTwist{test::randomVector(rng, 3, 1.0), test::randomVector(rng, 3, 2.0)}, 0.04 * (k + 1)});
+  }
+  out.push_back({SE3::Exp(test::tangentWithAngle<SE3>(rng, M_PI - 1e-6)), SE3::Exp(test::tangentWithAngle<SE3>(rng, 0.3)),
+                 SE3::Exp(test::tangentWithAngle<SE3>(rng, M_PI - 1e-6)),
+                 BodyTwist{Eigen::Vector3d(0, 0, 4), Eigen::Vector3d(2, 0, 0)}, -0.3});
+  return out;
+}
+
+Matrix6d someCovariance() {
+  Vector6d d;
+  d << 1e-4, 2e-4, 1.5e-4, 4e-4, 3e-4, 5e-4;
+  Matrix6d P = d.asDiagonal();
+  P(0, 1) = P(1, 0) = 2e-5;
+  P(3, 5) = P(5, 3) = -1e-4;
+  return P;
+}
+
+TEST(CostFunctionsTest, RelativePoseCostJacobiansMatchCentralDifferences) {
+  for (const Poses& p : cases()) {
+    const SE3 measured = (p.T_i.inverse() * p.T_j).plus(Vector6d::Constant(0.01));
+    const RelativePoseCost cost(measured, someCovariance());
+    const auto x_i = parametersOf(p.T_i), x_j = parametersOf(p.T_j);
+    const std::vector<const double*> blocks = {x_i.data(), x_j.data()};
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 0, true), numericPoseJacobian(cost, blocks, 0), 1e-6);
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 1, true), numericPoseJacobian(cost, blocks, 1), 1e-6);
+  }
+}
+
+TEST(CostFunctionsTest, GlobalPoseCostJacobiansMatchCentralDifferences) {
+  for (const Poses& p : cases()) {
+    const SE3 measured = (p.T_i * p.T_bc).plus(Vector6d::Constant(-0.02));
+    const GlobalPoseCost cost(measured, someCovariance(), p.twist, 1'000'000'000, 1'000'000'000 + 5'000'000);
+    const auto x = parametersOf(p.T_i), x_bc = parametersOf(p.T_bc);
+    const double tau = p.tau;
+    const std::vector<const double*> blocks = {x.data(), x_bc.data(), &tau};
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 0, true), numericPoseJacobian(cost, blocks, 0), 1e-6);
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 1, true), numericPoseJacobian(cost, blocks, 1), 1e-6);
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 2, false), numericScalarJacobian(cost, blocks, 2), 1e-6);
+  }
+}
+
+TEST(CostFunctionsTest, GlobalPositionCostJacobiansMatchCentralDifferences) {
+  for (const Poses& p : cases()) {
+    const Eigen::Vector3d measured = (p.T_i * p.T_bc).translation() + Eigen::Vector3d(0.01, -0.02, 0.03);
+    const GlobalPositionCost cost(measured, someCovariance().bottomRightCorner<3, 3>(), p.twist, 2'000'000'000,
+                                  2'000'000'000 - 3'000'000);
+    const auto x = parametersOf(p.T_i);
+    const Eigen::Vector3d lever = p.T_bc.translation();
+    const double tau = p.tau;
+    const std::vector<const double*> blocks = {x.data(), lever.data(), &tau};
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 0, true), numericPoseJacobian(cost, blocks, 0), 1e-6);
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 1, false), numericLeverJacobian(cost, blocks, 1), 1e-6);
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 2, false), numericScalarJacobian(cost, blocks, 2), 1e-6);
+  }
+}
+
+TEST(CostFunctionsTest, ResidualsAreWhitened) {
+  // With covariance sigma^2 I, the residual is the error divided by sigma.
+  const SE3 T(SO3::Exp(Eigen::Vector3d(0.1, 0.2, 0.3)), Eigen::Vector3d(1, 2, 3));
+  const Eigen::Vector3d measured = T.translation() + Eigen::Vector3d(0.03, 0.0, 0.0);
+  const GlobalPositionCost cost(measured, 0.01 * 0.01 * Eigen::Matrix3d::Identity(), BodyTwist{}, 0, 0);
+  const auto x = parametersOf(T);
+  const Eigen::Vector3d lever = Eigen::Vector3d::Zero();
+  const double tau = 0.0;
+  const std::vector<const double*> blocks = {x.data(), lever.data(), &tau};
+  EXPECT_NEAR(residualWith(cost, blocks, 0, x.data())(0), 3.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace obscal
