@@ -1,3 +1,15 @@
 obscal_add_test(observability_test
-  SOURCES table1_test.cpp motion_classes_test.cpp vins_test.cpp
+  SOURCES table1_test.cpp motion_classes_test.cpp vins_test.cpp weak_observability_test.cpp
   LIBS obscal::observability obscal::stm)
+
+# End-to-end tests of the checker executable (needs the ROS build for the bag test).
+if(OBSCAL_WITH_ROS)
+  find_package(nlohmann_json 3 REQUIRED)
+  obscal_add_test(degeneracy_cli_test
+    SOURCES degeneracy_cli_test.cpp
+    LIBS obscal::observability nlohmann_json::nlohmann_json)
+  add_dependencies(degeneracy_cli_test obscal_degeneracy)
+  target_compile_definitions(degeneracy_cli_test PRIVATE
+    OBSCAL_DEGENERACY_EXE="$<TARGET_FILE:obscal_degeneracy>"
+    OBSCAL_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+endif()

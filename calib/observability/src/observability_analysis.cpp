@@ -18,6 +18,14 @@ namespace {
 // (~1e-15) of an exactly orthogonal null direction must not count.
 constexpr double kBlockComponentThreshold = 1e-6;
 
+// A direction and its negative are the same direction; report the one whose largest component is
+// positive, so that outputs are reproducible.
+Eigen::VectorXd canonicalSign(const Eigen::VectorXd& d) {
+  Eigen::Index i = 0;
+  d.cwiseAbs().maxCoeff(&i);
+  return d(i) < 0.0 ? Eigen::VectorXd(-d) : d;
+}
+
 // Right singular vectors with sigma <= level, together with the directions the rows cannot reach
 // (cols > rows): an orthonormal nullspace basis.
 Eigen::MatrixXd nullBasis(const Eigen::JacobiSVD<Eigen::MatrixXd>& svd, double absolute_level, int* rank) {
@@ -86,7 +94,9 @@ CalibrationBlockReport reportBlock(const ParameterBlock& block, int calibration_
     while (count < svd.singularValues().size() && svd.singularValues()(count) > kBlockComponentThreshold) ++count;
     unobservable = svd.matrixU().leftCols(count);
   }
-  for (Eigen::Index j = 0; j < unobservable.cols(); ++j) report.unobservable_directions.push_back(unobservable.col(j));
+  for (Eigen::Index j = 0; j < unobservable.cols(); ++j) {
+    report.unobservable_directions.push_back(canonicalSign(unobservable.col(j)));
+  }
 
   const Eigen::MatrixXd cov = marginal.covariance.block(calibration_offset, calibration_offset, n, n);
   report.standard_deviation.resize(n);
@@ -110,7 +120,7 @@ CalibrationBlockReport reportBlock(const ParameterBlock& block, int calibration_
       const double sd = std::sqrt(std::max(eig.eigenvalues()(j), 0.0));
       if (sd <= 1.0) continue;
       WeakDirection weak;
-      weak.direction = (complement * eig.eigenvectors().col(j)).normalized();
+      weak.direction = canonicalSign((complement * eig.eigenvectors().col(j)).normalized());
       weak.standard_deviation = sd * scale;
       report.weak_directions.push_back(weak);
     }

@@ -27,7 +27,10 @@ const char* displayUnit(CalibrationBlock block) {
 
 void printVector(std::ostream& out, const Eigen::VectorXd& v) {
   out << "(";
-  for (Eigen::Index i = 0; i < v.size(); ++i) out << (i ? ", " : "") << std::setprecision(3) << std::fixed << v(i);
+  // Components that round to zero print as 0.000, not -0.000.
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    out << (i ? ", " : "") << std::setprecision(3) << std::fixed << (std::abs(v(i)) < 5e-4 ? 0.0 : v(i));
+  }
   out << ")";
 }
 

@@ -59,7 +59,8 @@ struct CalibrationBlockReport {
   Verdict verdict = Verdict::kObservable;
   double tolerance = 0.0;                               // physical unit
   Eigen::VectorXd standard_deviation;                   // per axis; +inf on unobservable axes
-  std::vector<Eigen::VectorXd> unobservable_directions;  // orthonormal unit vectors in the block
+  // Orthonormal unit vectors in the block, each signed so that its largest component is positive.
+  std::vector<Eigen::VectorXd> unobservable_directions;
   std::vector<WeakDirection> weak_directions;           // orthogonal to the unobservable ones
 };
 

@@ -1,0 +1,186 @@
+// End-to-end tests of the obscal_degeneracy executable: exit codes, the named unobservable
+// direction, the JSON schema of docs/degeneracy.md, and runs on real data (EuRoC, TUM, a ROS bag).
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <Eigen/Core>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "analytic_motions.h"
+
+namespace obscal::test {
+namespace {
+
+struct ToolRun {
+  int exit_code = -1;
+  std::string out;
+};
+
+ToolRun runTool(const std::string& arguments) {
+  const std::string command = std::string(OBSCAL_DEGENERACY_EXE) + " " + arguments + " 2>&1";
+  ToolRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  while (pipe != nullptr && std::fgets(buffer, sizeof(buffer), pipe) != nullptr) run.out += buffer;
+  const int status = pipe != nullptr ? pclose(pipe) : -1;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+nlohmann::json runJson(const std::string& arguments, int expected_exit) {
+  const ToolRun run = runTool(arguments + " --json");
+  EXPECT_EQ(run.exit_code, expected_exit) << run.out;
+  return nlohmann::json::parse(run.out);
+}
+
+// A TUM file of an analytic motion, written with full precision.
+std::string writeTum(const std::string& name, const AnalyticMotion& motion) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream out(path);
+  for (const MotionSample& s : motion.sample(20.0, 401)) {
+    const Eigen::Quaterniond q = s.T_ab.rotation().quaternion();
+    const Eigen::Vector3d& r = s.T_ab.translation();
+    char line[512];
+    std::snprintf(line, sizeof(line), "%.9f %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", 100.0 + toSeconds(s.t_ns),
+                  r.x(), r.y(), r.z(), q.x(), q.y(), q.z(), q.w());
+    out << line;
+  }
+  return path;
+}
+
+const std::string kData = OBSCAL_SHARED_DATA_DIR;
+
+// Planar driving: rotation about the vertical only, translation in the ground plane.
+TEST(DegeneracyCliTest, PlanarTrajectoryNamesVerticalTranslation) {
+  const std::string path =
+      writeTum("planar.tum", {oneAxisRotation(SO3::Identity(), Eigen::Vector3d::UnitZ(), 0.3, 0.4),
+                              wavyTranslation(Eigen::Vector3d(1.0, 2.0, 0.5), Eigen::Vector3d(1.0, 1.0, 0.0))});
+  const nlohmann::json j = runJson("--config A --trajectory " + path, 3);
+  const nlohmann::json& t = j["overall"]["calibration"]["extrinsic_translation"];
+  EXPECT_EQ(t["verdict"], "unobservable");
+  ASSERT_EQ(t["unobservable_directions"].size(), 1u);
+  EXPECT_NEAR(std::abs(t["unobservable_directions"][0][2].get<double>()), 1.0, 1e-9);
+  EXPECT_TRUE(t["standard_deviation"][2].is_null());
+  EXPECT_EQ(j["overall"]["calibration"]["extrinsic_rotation"]["verdict"], "observable");
+  EXPECT_EQ(j["overall"]["motion_classes"][0], "one_axis_rotation");
+  EXPECT_EQ(t["causes"][0]["advice"], "rotate about a second axis");
+  // The text report names it too.
+  const ToolRun text = runTool("--config A --trajectory " + path);
+  EXPECT_EQ(text.exit_code, 3);
+  EXPECT_NE(text.out.find("unobservable along (0.000, 0.000, 1.000)"), std::string::npos) << text.out;
+}
+
+TEST(DegeneracyCliTest, GeneralMotionIsObservableInEveryWindow) {
+  const std::string path = writeTum("general.tum", {generalRotation(), wavyTranslation(Eigen::Vector3d(1.0, 2.0, 0.5))});
+  for (const char* config : {"A", "B"}) {
+    const nlohmann::json j = runJson(std::string("--config ") + config + " --trajectory " + path + " --window 10", 0);
+    EXPECT_EQ(j["overall"]["nullity"], 0);
+    EXPECT_EQ(j["windows"].size(), 2u);
+    for (const nlohmann::json& w : j["windows"]) EXPECT_TRUE(w["all_observable"]) << w.dump();
+  }
+  const nlohmann::json b = runJson("--config B --trajectory " + path, 0);
+  EXPECT_EQ(b["overall"]["calibration"]["extrinsic_rotation"]["verdict"], "not_applicable");
+}
+
+TEST(DegeneracyCliTest, BadInputExitsTwoWithTheReason) {
+  const ToolRun missing = runTool("--config A --trajectory /nonexistent/traj.tum");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.out.find("/nonexistent/traj.tum"), std::string::npos) << missing.out;
+
+  const std::string garbage = ::testing::TempDir() + "garbage.tum";
+  std::ofstream(garbage) << "0 1 2 3 0 0 0 1\n1 not a number here 0 0 1\n";
+  const ToolRun bad_line = runTool("--config A --trajectory " + garbage);
+  EXPECT_EQ(bad_line.exit_code, 2);
+  EXPECT_NE(bad_line.out.find(garbage + ":2"), std::string::npos) << bad_line.out;
+
+  EXPECT_EQ(runTool("--config Z --trajectory " + garbage).exit_code, 2);
+  EXPECT_EQ(runTool("--config A").exit_code, 2);
+  EXPECT_EQ(runTool("--config A --no-such-flag").exit_code, 2);
+}
+
+TEST(DegeneracyCliTest, EurocGroundTruthIsObservable) {
+  const nlohmann::json j = runJson("--config A --trajectory " + kData + "/evo/V102_groundtruth.csv --window 30", 0);
+  EXPECT_EQ(j["input"]["format"], "euroc");
+  EXPECT_EQ(j["overall"]["nullity"], 0);
+  EXPECT_EQ(j["overall"]["motion_classes"][0], "general");
+}
+
+// freiburg1_xyz: mostly translation with little rotation. The lever arm is seen only through the
+// rotation, so its marginal standard deviation can be no smaller than the bound from the position
+// rows with everything but the body position known: sqrt([sum_k (C_k - Cbar)^T (C_k - Cbar)]^-1_ii)
+// sigma. The tool must never call an axis observable that this bound already puts above tolerance,
+// and its stated std must respect the bound.
+TEST(DegeneracyCliTest, TumTranslationIsNotOverclaimed) {
+  const std::string path = kData + "/evo/freiburg1_xyz-groundtruth.txt";
+  for (const std::string& noise : {std::string("--sigma-position-m 0.01"), std::string("--sigma-position-m 0.05 --stride 10")}) {
+    const std::string args = "--config A --trajectory " + path + " " + noise;
+    const ToolRun run = runTool(args + " --json");
+    ASSERT_TRUE(run.exit_code == 0 || run.exit_code == 3) << run.out;
+    const nlohmann::json j = nlohmann::json::parse(run.out);
+    const double sigma = noise.find("0.05") != std::string::npos ? 0.05 : 0.01;
+    const int stride = noise.find("--stride 10") != std::string::npos ? 10 : 1;
+
+    std::ifstream in(path);
+    std::string line;
+    std::vector<Eigen::Matrix3d> C;
+    int index = 0;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      double t, x, y, z, qx, qy, qz, qw;
+      if (std::sscanf(line.c_str(), "%lf %lf %lf %lf %lf %lf %lf %lf", &t, &x, &y, &z, &qx, &qy, &qz, &qw) != 8) continue;
+      if (index++ % stride == 0) C.push_back(Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix());
+    }
+    Eigen::Matrix3d mean = Eigen::Matrix3d::Zero();
+    for (const Eigen::Matrix3d& c : C) mean += c / static_cast<double>(C.size());
+    Eigen::Matrix3d info = Eigen::Matrix3d::Zero();
+    for (const Eigen::Matrix3d& c : C) info += (c - mean).transpose() * (c - mean) / (sigma * sigma);
+    const Eigen::Matrix3d bound = info.inverse();
+
+    const nlohmann::json& t = j["overall"]["calibration"]["extrinsic_translation"];
+    const double tolerance = t["tolerance"];
+    bool bound_exceeds = false;
+    for (int i = 0; i < 3; ++i) {
+      const double lower = std::sqrt(bound(i, i));
+      bound_exceeds = bound_exceeds || lower > tolerance;
+      if (!t["standard_deviation"][i].is_null()) {
+        EXPECT_GE(t["standard_deviation"][i].get<double>(), lower * (1.0 - 1e-6)) << noise << " axis " << i;
+      }
+    }
+    if (bound_exceeds) {
+      EXPECT_NE(t["verdict"], "observable") << noise;
+      EXPECT_EQ(run.exit_code, 3) << noise;
+    }
+  }
+}
+
+// A real ROS bag: Jackal wheel odometry (nav_msgs/Odometry) is planar, so the vertical lever arm
+// is structurally unobservable.
+TEST(DegeneracyCliTest, BagOdometryTopicIsPlanar) {
+  const nlohmann::json j =
+      runJson("--config A --bag " + kData + "/robot_localization/test2.bag --topic /jackal_velocity_controller/odom", 3);
+  const nlohmann::json& t = j["overall"]["calibration"]["extrinsic_translation"];
+  EXPECT_EQ(t["verdict"], "unobservable");
+  ASSERT_EQ(t["unobservable_directions"].size(), 1u);
+  EXPECT_NEAR(std::abs(t["unobservable_directions"][0][2].get<double>()), 1.0, 1e-6);
+  const ToolRun bad_topic = runTool("--config A --bag " + kData + "/robot_localization/test2.bag --topic /nope");
+  EXPECT_EQ(bad_topic.exit_code, 2);
+  EXPECT_NE(bad_topic.out.find("/nope"), std::string::npos) << bad_topic.out;
+}
+
+TEST(DegeneracyCliTest, ImuCameraStatesItsAssumptions) {
+  const std::string path = writeTum("general_c.tum", {generalRotation(), wavyTranslation(Eigen::Vector3d(1.0, 2.0, 0.5))});
+  const nlohmann::json j = runJson("--config C --trajectory " + path, 0);
+  EXPECT_EQ(j["overall"]["nullity"], 4);  // position and yaw
+  EXPECT_EQ(j["overall"]["vins_cases"][0], "general");
+  bool states_imu = false;
+  for (const nlohmann::json& a : j["assumptions"]) states_imu = states_imu || a.get<std::string>().find("IMU") != std::string::npos;
+  EXPECT_TRUE(states_imu);
+}
+
+}  // namespace
+}  // namespace obscal::test
