@@ -8,7 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "obscal/core/errors.h"
-#include "obscal/simulation/atomic_file.h"
+#include "obscal/io/atomic_file.h"
 #include "obscal/simulation/truth_yaml_writer.h"
 #include "obscal/simulation/tum_writer.h"
 #include "test_directory.h"
@@ -96,8 +96,8 @@ TEST(TruthYamlWriterTest, RecordsExtrinsicTimeOffsetAndSetup) {
 TEST(AtomicFileTest, FailedWriteLeavesTheOldFileAndNoTemporary) {
   const TestDirectory directory;
   const std::string path = directory.file("out.txt");
-  writeTextFileAtomically(path, "old\n");
-  EXPECT_THROW(writeFileAtomically(path,
+  io::writeTextFileAtomically(path, "old\n");
+  EXPECT_THROW(io::writeFileAtomically(path,
                                    [](const std::string& temporary) {
                                      std::ofstream(temporary) << "half";
                                      throw std::runtime_error("simulated failure mid-write");
@@ -114,7 +114,7 @@ TEST(AtomicFileTest, FailedWriteLeavesTheOldFileAndNoTemporary) {
 
 TEST(AtomicFileTest, UnwritableDirectoryThrowsObscalError) {
   const TestDirectory directory;
-  EXPECT_THROW(writeTextFileAtomically(directory.file("missing/out.txt"), "x"), Error);
+  EXPECT_THROW(io::writeTextFileAtomically(directory.file("missing/out.txt"), "x"), Error);
 }
 
 }  // namespace

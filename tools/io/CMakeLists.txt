@@ -1,6 +1,7 @@
 # obscal::io -- trajectory, position and IMU file readers (ROS-free), and obscal::io_ros, the
 # rosbag reader (ROS adapter).
 add_library(obscal_io
+  src/atomic_file.cpp
   src/decimal.cpp
   src/text_table.cpp
   src/pose_files.cpp

@@ -2,9 +2,7 @@
 # obscal::simulation_ros (the ROS 1 bag writer) and the obscal_simulate executable.
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-# Debian ships GeographicLib's find module outside CMake's default module path.
-list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
-find_package(GeographicLib REQUIRED)
+# GeographicLib is found by cmake/ObscalDependencies.cmake.
 
 add_library(obscal_simulation
   src/motion_type.cpp
@@ -12,7 +10,6 @@ add_library(obscal_simulation
   src/motion.cpp
   src/sensor_streams.cpp
   src/scenario.cpp
-  src/atomic_file.cpp
   src/tum_writer.cpp
   src/truth_yaml_writer.cpp)
 add_library(obscal::simulation ALIAS obscal_simulation)
@@ -20,7 +17,7 @@ set_target_properties(obscal_simulation PROPERTIES EXPORT_NAME simulation POSITI
 target_include_directories(obscal_simulation PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(obscal_simulation PUBLIC obscal::core PRIVATE yaml-cpp)
+target_link_libraries(obscal_simulation PUBLIC obscal::core obscal::io PRIVATE yaml-cpp)
 obscal_set_warnings(obscal_simulation)
 
 if(OBSCAL_WITH_ROS)

@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "obscal/core/errors.h"
-#include "obscal/simulation/atomic_file.h"
+#include "obscal/io/atomic_file.h"
 
 namespace obscal {
 namespace simulation {
@@ -126,7 +126,7 @@ void writeImu(rosbag::Bag& bag, const Scenario& scenario, const SimulatedData& d
 }  // namespace
 
 void writeBag(const std::string& path, const Scenario& scenario, const SimulatedData& data, const BagTopics& topics) {
-  writeFileAtomically(path, [&](const std::string& temporary) {
+  io::writeFileAtomically(path, [&](const std::string& temporary) {
     rosbag::Bag bag;
     try {
       bag.open(temporary, rosbag::bagmode::Write);

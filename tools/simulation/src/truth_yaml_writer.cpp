@@ -4,7 +4,7 @@
 
 #include "number_format.h"
 #include "obscal/core/errors.h"
-#include "obscal/simulation/atomic_file.h"
+#include "obscal/io/atomic_file.h"
 
 namespace obscal {
 namespace simulation {
@@ -100,7 +100,7 @@ std::string truthYaml(const Scenario& scenario, const Motion& motion) {
 }
 
 void writeTruthYaml(const std::string& path, const Scenario& scenario, const Motion& motion) {
-  writeTextFileAtomically(path, truthYaml(scenario, motion));
+  io::writeTextFileAtomically(path, truthYaml(scenario, motion));
 }
 
 }  // namespace simulation

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "number_format.h"
-#include "obscal/simulation/atomic_file.h"
+#include "obscal/io/atomic_file.h"
 
 namespace obscal {
 namespace simulation {
@@ -28,7 +28,7 @@ template <typename Sample, typename Time, typename Pose>
 void writeSamples(const std::string& path, const std::vector<Sample>& samples, Time time, Pose pose) {
   std::string text;
   for (const Sample& sample : samples) text += formatTumLine(time(sample), pose(sample)) + "\n";
-  writeTextFileAtomically(path, text);
+  io::writeTextFileAtomically(path, text);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "obscal/simulation/atomic_file.h"
+#include "obscal/io/atomic_file.h"
 
 #include <unistd.h>
 
@@ -11,7 +11,7 @@
 #include "obscal/core/errors.h"
 
 namespace obscal {
-namespace simulation {
+namespace io {
 namespace {
 
 // Unique within the machine: process id plus a per-process counter (threads may write concurrently).
@@ -45,5 +45,5 @@ void writeTextFileAtomically(const std::string& path, const std::string& text) {
   });
 }
 
-}  // namespace simulation
+}  // namespace io
 }  // namespace obscal

@@ -12,12 +12,12 @@
 #include <string>
 
 namespace obscal {
-namespace simulation {
+namespace io {
 
 void writeFileAtomically(const std::string& path, const std::function<void(const std::string& temporary_path)>& write);
 
 // Writes text to path atomically. Throws obscal::Error if the file cannot be written.
 void writeTextFileAtomically(const std::string& path, const std::string& text);
 
-}  // namespace simulation
+}  // namespace io
 }  // namespace obscal
