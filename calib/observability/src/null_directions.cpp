@@ -1,5 +1,6 @@
 #include "obscal/observability/null_directions.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include <Eigen/SVD>
@@ -19,8 +20,10 @@ Vector13d stack(const Eigen::Vector3d& phi_b, const Eigen::Vector3d& r_b, const 
 }
 
 std::string vec(const Eigen::Vector3d& v) {
+  // Components that round to zero print as 0.000, not -0.000.
+  const auto clean = [](double x) { return std::abs(x) < 5e-4 ? 0.0 : x; };
   char buf[96];
-  std::snprintf(buf, sizeof(buf), "(%.3f, %.3f, %.3f)", v.x(), v.y(), v.z());
+  std::snprintf(buf, sizeof(buf), "(%.3f, %.3f, %.3f)", clean(v.x()), clean(v.y()), clean(v.z()));
   return buf;
 }
 
