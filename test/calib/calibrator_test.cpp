@@ -82,6 +82,19 @@ TEST(CalibratorTest, MarginalisationKeepsTheBatchSolution) {
   }
 }
 
+TEST(CalibratorTest, TreatsALocalGapAsSeparateSegments) {
+  const CalibrationCase c;
+  simulation::SimulatedData data = test::simulateCase(c);
+  const Timestamp t0 = data.local_poses.front().t_ns;
+  const auto in_gap = [&](const StampedPose& p) { return p.t_ns > t0 + fromSeconds(15.0) && p.t_ns < t0 + fromSeconds(17.0); };
+  data.local_poses.erase(std::remove_if(data.local_poses.begin(), data.local_poses.end(), in_gap), data.local_poses.end());
+  Calibrator calibrator(test::optionsFor(c));
+  test::feed(calibrator, c, data);
+  const CalibrationEstimate e = calibrator.estimate();
+  EXPECT_GE(e.counts.rejected_in_local_gap, 35u);  // ~2 s of 20 Hz global poses
+  expectRecoveredWithinReportedUncertainty(e, c, 4.0);
+}
+
 TEST(CalibratorTest, SurvivesFivePercentGrossOutliers) {
   const CalibrationCase c;
   simulation::SimulatedData data = test::simulateCase(c);

@@ -59,6 +59,7 @@ void validateOptions(const CalibratorOptions& o) {
   positive(o.tolerances.translation_m, "tolerances.translation_m");
   positive(o.tolerances.time_s, "tolerances.time_s");
   positive(o.initialisation_duration_s, "initialisation_duration_s");
+  positive(o.max_local_gap_s, "max_local_gap_s");
   if (!(o.time_offset_search_min_s < o.time_offset_search_max_s)) {
     throw InvalidArgument("CalibratorOptions: time_offset_search_min_s must be below time_offset_search_max_s");
   }
@@ -107,6 +108,14 @@ struct Calibrator::Impl {
     const Trajectory neighbourhood(std::vector<StampedPose>(local.begin() + static_cast<std::ptrdiff_t>(first),
                                                             local.begin() + static_cast<std::ptrdiff_t>(last)));
     return neighbourhood.poseAt(t);
+  }
+
+  // True when t falls between two local samples further apart than max_local_gap_s.
+  bool inLocalGap(Timestamp t) const {
+    const auto after = std::lower_bound(local.begin(), local.end(), t,
+                                        [](const StampedPose& p, Timestamp v) { return p.t_ns < v; });
+    if (after == local.begin() || after == local.end()) return false;
+    return toSeconds(after->t_ns - std::prev(after)->t_ns) > options.max_local_gap_s;
   }
 
   std::optional<std::pair<SE3, BodyTwist>> localAt(Timestamp t) const {
@@ -241,6 +250,10 @@ struct Calibrator::Impl {
   }
 
   void addKeyframe(const GlobalSample& s, Timestamp t_k) {
+    if (inLocalGap(t_k)) {
+      ++counts.rejected_in_local_gap;
+      return;
+    }
     const auto here = localAt(t_k);
     if (!here) {
       ++counts.rejected_outside_local_span;

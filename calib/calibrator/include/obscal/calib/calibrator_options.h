@@ -34,6 +34,10 @@ struct CalibratorOptions {
   // Huber loss on the whitened global residuals (in standard deviations).
   double robust_loss_scale = 3.0;
 
+  // A global measurement whose body time falls in a gap of the local stream longer than this is
+  // rejected (counted): the local data are handled as separate segments, never interpolated across.
+  double max_local_gap_s = 0.5;
+
   // Sliding window length in keyframes (one keyframe per global measurement).
   std::size_t window_keyframes = 100;
   int max_iterations = 20;
