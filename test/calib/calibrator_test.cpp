@@ -211,6 +211,12 @@ INSTANTIATE_TEST_SUITE_P(
                       DegenerateCase{MotionType::kConstantRotation, false, {"extrinsic_translation"}},
                       DegenerateCase{MotionType::kOneAxisRotationWithoutTranslation, false,
                                      {"extrinsic_rotation", "extrinsic_translation"}},
+                      DegenerateCase{MotionType::kOneAxisTranslationWithoutRotation, false,
+                                     {"extrinsic_rotation", "extrinsic_translation"}},
+                      DegenerateCase{MotionType::kConstantVelocityWithoutRotation, false,
+                                     {"extrinsic_rotation", "extrinsic_translation", "time_offset"}},
+                      DegenerateCase{MotionType::kConstantAngularVelocityWithoutTranslation, false,
+                                     {"extrinsic_rotation", "extrinsic_translation", "time_offset"}},
                       DegenerateCase{MotionType::kNoMotion, false,
                                      {"extrinsic_rotation", "extrinsic_translation", "time_offset"}},
                       DegenerateCase{MotionType::kPlanar, true, {"extrinsic_translation"}}));

@@ -122,7 +122,12 @@ TEST(SensorStreamsTest, PoseNoiseHasThePerAxisStandardDeviations) {
   PoseStreamOptions options{200.0, {Eigen::Vector3d(0.01, 0.02, 0.0), Eigen::Vector3d(0.0, 0.05, 0.1)}, 2};
   const std::vector<StampedPose> poses = simulateLocalPoses(motion, options);
   Eigen::Matrix<double, 6, 1> sum_sq = Eigen::Matrix<double, 6, 1>::Zero();
-  for (const StampedPose& p : poses) sum_sq += p.T_ab.minus(motion.stateAt(p.t_ns).T_ab).cwiseAbs2();
+  for (const StampedPose& p : poses) {
+    const SE3 truth = motion.stateAt(p.t_ns).T_ab;
+    Eigen::Matrix<double, 6, 1> error;
+    error << p.T_ab.rotation().minus(truth.rotation()), p.T_ab.translation() - truth.translation();
+    sum_sq += error.cwiseAbs2();
+  }
   const Eigen::Matrix<double, 6, 1> sigma = (sum_sq / static_cast<double>(poses.size())).cwiseSqrt();
   const Eigen::Matrix<double, 6, 1> expected = (Eigen::Matrix<double, 6, 1>() << 0.01, 0.02, 0.0, 0.0, 0.05, 0.1).finished();
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(sigma[i], expected[i], 0.05 * expected[i] + 1e-12) << "axis " << i;

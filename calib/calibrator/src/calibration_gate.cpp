@@ -34,7 +34,11 @@ std::vector<BlockLayout> layoutFor(GlobalSensorKind kind, const ParameterToleran
   return {{"extrinsic_translation", 0, 3, t.translation_m, "m", 1.0}, {"time_offset", 3, 1, t.time_s, "s", 1.0}};
 }
 
-// Orthonormal basis of the span of `vectors` (columns with singular value above 1e-6).
+// Orthonormal basis of the span of unit `vectors`: the left singular vectors with singular value
+// above kIndependentShare of the largest. The analytic directions come from axes and velocities
+// estimated on noisy data, so directions that are the same in theory differ by ~1e-3; only a
+// clearly independent component makes another dimension.
+constexpr double kIndependentShare = 0.1;
 std::vector<Eigen::VectorXd> orthonormalBasis(const std::vector<Eigen::VectorXd>& vectors, int n) {
   if (vectors.empty()) return {};
   Eigen::MatrixXd M(n, static_cast<Eigen::Index>(vectors.size()));
@@ -43,7 +47,7 @@ std::vector<Eigen::VectorXd> orthonormalBasis(const std::vector<Eigen::VectorXd>
   std::vector<Eigen::VectorXd> basis;
   const double top = svd.singularValues()(0);
   for (int k = 0; k < svd.singularValues().size(); ++k) {
-    if (svd.singularValues()(k) > 1e-6 * std::max(1.0, top)) basis.push_back(svd.matrixU().col(k));
+    if (svd.singularValues()(k) > kIndependentShare * top) basis.push_back(svd.matrixU().col(k));
   }
   return basis;
 }

@@ -25,7 +25,7 @@ double maxPerpendicular(const std::vector<Eigen::Vector3d>& vectors, const Eigen
   return worst;
 }
 
-// Trapezoidal integral over the window of |x_k - mean|, with the time-weighted mean.
+// How far the motion departs from x being constant (the time-weighted mean of x, returned).
 template <typename Get>
 double integratedDeviation(const std::vector<MotionSample>& w, Get get, Eigen::Vector3d* mean_out) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -36,10 +36,15 @@ double integratedDeviation(const std::vector<MotionSample>& w, Get get, Eigen::V
     total += h;
   }
   mean /= total;
+  // The largest excursion of the running integral of (x - mean): the position (or angle) by which
+  // the motion departs from the constant-rate one. Integrating the vector, not its norm, lets the
+  // sample-to-sample noise of differentiated poses cancel, so noise alone does not break the class.
+  Eigen::Vector3d running = Eigen::Vector3d::Zero();
   double deviation = 0.0;
   for (std::size_t k = 0; k + 1 < w.size(); ++k) {
     const double h = toSeconds(w[k + 1].t_ns - w[k].t_ns);
-    deviation += 0.5 * h * ((get(k) - mean).norm() + (get(k + 1) - mean).norm());
+    running += 0.5 * h * ((get(k) - mean) + (get(k + 1) - mean));
+    deviation = std::max(deviation, running.norm());
   }
   *mean_out = mean;
   return deviation;

@@ -47,10 +47,9 @@ Eigen::Vector3d gaussian(std::mt19937& rng, const Eigen::Vector3d& sigma) {
 // Noise-free input is returned as it is (no draws), so a zero-noise stream is exactly the truth.
 SE3 perturb(const SE3& T, const PoseNoise& noise, std::mt19937& rng) {
   if (noise.rotation_rad.isZero(0.0) && noise.position_m.isZero(0.0)) return T;
-  SE3::Tangent delta;
-  delta.head<3>() = gaussian(rng, noise.rotation_rad);
-  delta.tail<3>() = gaussian(rng, noise.position_m);
-  return T.plus(delta);
+  const Eigen::Vector3d dphi = gaussian(rng, noise.rotation_rad);
+  const Eigen::Vector3d dr = gaussian(rng, noise.position_m);
+  return SE3(SO3::Exp(dphi) * T.rotation(), T.translation() + dr);
 }
 
 // Offset of sample k from the start: k / rate_hz rounded to the nanosecond, without accumulating error.

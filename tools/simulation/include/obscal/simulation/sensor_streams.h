@@ -16,8 +16,11 @@
 //   Sampling: body streams at t_b = startTime() + k / rate_hz, k = 0, 1, ... while t_b <= endTime().
 //   Streams of c are regular in c's own clock: t_c = startTime() + k / rate_hz for every k >= 0 whose
 //   body time t_c + tau_bc lies in [startTime(), endTime()].
-//   Pose noise is the project's left perturbation (core/se3.h): T_noisy = T.plus((dphi, dr)), with
-//   dphi, dr zero-mean Gaussian of per-axis standard deviations (rad, m), resolved in a.
+//   Pose noise is independent on rotation and position, as pose sensors report it and as the
+//   global pose model measures it (models/global_pose.h, globalPoseError): C_noisy = Exp(dphi) C,
+//   r_noisy = r + dr, with dphi, dr zero-mean Gaussian of per-axis standard deviations (rad, m),
+//   resolved in a. (The split perturbation SE3::plus would also turn r by dphi, a position error that
+//   grows with the distance from the origin.)
 //   IMU (seed 1.1): gyro = omega_ba_b + b_g + n_g, accel = C_ab^T (a_ba_a - g_a) + b_a + n_a with
 //   g_a = (0, 0, -kStandardGravity); Kalibr-style continuous densities, discretised at the sample
 //   interval dt as sigma_white = density / sqrt(dt), sigma_bias_step = random_walk * sqrt(dt).
