@@ -2,3 +2,4 @@
 add_subdirectory(stm)
 add_subdirectory(models)
 add_subdirectory(observability)
+add_subdirectory(calib)

@@ -1,0 +1,18 @@
+# calib_bench: accuracy against the Cramer-Rao bound and NEES, comparison with OpenCV's hand-eye
+# methods, and update latency / throughput / memory of the sliding-window calibrator (issue 5).
+# A benchmark, not a test: run the Release build; it prints plain-text tables.
+find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
+find_package(CLI11 CONFIG REQUIRED)
+
+add_executable(calib_bench
+  calib_bench.cpp
+  accuracy_bench.cpp
+  cramer_rao.cpp
+  hand_eye_bench.cpp
+  noise_runs.cpp
+  speed_bench.cpp)
+# calibration_data.h (the simulated cases the calibrator tests use) lives with the tests.
+target_include_directories(calib_bench PRIVATE ${PROJECT_SOURCE_DIR}/test/calib)
+target_include_directories(calib_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(calib_bench PRIVATE obscal::calib obscal::simulation ${OpenCV_LIBS} CLI11::CLI11)
+obscal_set_warnings(calib_bench)

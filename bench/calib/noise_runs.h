@@ -1,0 +1,56 @@
+// Simulated data for the benchmarks, on top of the calibrator tests' cases (calibration_data.h).
+#pragma once
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "calibration_data.h"
+#include "obscal/calib/calibration_result.h"
+
+namespace obscal::bench {
+
+using Vector7d = Eigen::Matrix<double, 7, 1>;
+using Matrix7d = Eigen::Matrix<double, 7, 7>;
+
+// The odometry noise of a run.
+//   kWhitePose   the simulator's: every odometry pose perturbed independently, T.plus((dphi, dr)) with
+//                the case's sigmas (drift-free odometry).
+//   kRandomWalk  the calibrator's model: every 100 Hz increment perturbed independently,
+//                y.plus(e) with e of sigma = optionsFor(c)'s *_per_sqrt_s times sqrt(dt), so that the
+//                odometry drifts as the calibrator assumes. Generated here, not by the simulator.
+enum class OdometryNoise { kWhitePose, kRandomWalk };
+const char* odometryNoiseName(OdometryNoise kind);
+
+// The case's motion (from c.seed) with the stream noise drawn from noise_seed. Monte Carlo runs over
+// the noise of one fixed trajectory share one truth, hence one Cramer-Rao bound; simulateCase would
+// redraw the motion with every seed.
+simulation::SimulatedData simulateNoiseRun(const test::CalibrationCase& c, std::uint32_t noise_seed,
+                                           OdometryNoise odometry = OdometryNoise::kWhitePose);
+
+// How the simulator's pose noise (dphi, dr), C = Exp(dphi) C and r = r + dr independently
+// (sensor_streams.h), appears in the split left perturbation (SE3::minus) in which the calibrator's
+// body states and odometry increments are expressed: (dphi, dr + r^x dphi), r the noise-free position.
+// (A global pose's error, globalPoseError, is (dphi, dr) itself: its model matches exactly.)
+Matrix6d poseNoiseMap(const Eigen::Vector3d& r);
+
+// Visits the global poses and the local poses in time order, a local pose before a global pose of
+// the same stamp (the order of test::feed, the order a live system sees them).
+template <class OnGlobal, class OnLocal>
+void inTimeOrder(const simulation::SimulatedData& data, OnGlobal on_global, OnLocal on_local) {
+  std::size_t j = 0;
+  for (const StampedPose& local : data.local_poses) {
+    for (; j < data.global_poses.size() && data.global_poses[j].t_c_ns < local.t_ns; ++j) on_global(data.global_poses[j]);
+    on_local(local);
+  }
+  for (; j < data.global_poses.size(); ++j) on_global(data.global_poses[j]);
+}
+
+// Feeds the data in time order and returns the final estimate.
+CalibrationEstimate runCalibrator(const test::CalibrationCase& c, const CalibratorOptions& options,
+                                  const simulation::SimulatedData& data);
+
+// Estimate minus truth in the covariance's tangent (dphi_bc, dr_cb_b, dtau), C_est = Exp(dphi) C_true.
+Vector7d calibrationError(const CalibrationEstimate& e, const test::CalibrationCase& c);
+
+}  // namespace obscal::bench
