@@ -3,7 +3,7 @@
 
 #include "obscal/core/se3.h"
 #include "obscal/core/skew.h"
-#include "obscal/models/body_twist.h"
+#include "obscal/core/body_twist.h"
 
 namespace obscal::detail {
 

@@ -16,7 +16,7 @@
 
 #include "obscal/core/se3.h"
 #include "obscal/core/time.h"
-#include "obscal/models/body_twist.h"
+#include "obscal/core/body_twist.h"
 #include "obscal/models/global_pose.h"
 
 namespace obscal {

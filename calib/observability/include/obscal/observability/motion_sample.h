@@ -2,7 +2,7 @@
 //
 // Contract
 //   A MotionSample is the body pose T_ab at body time t_ns with its instantaneous twist (body angular
-//   velocity omega_ba_b and linear velocity v_ba_b, both resolved in b; obscal/models/body_twist.h).
+//   velocity omega_ba_b and linear velocity v_ba_b, both resolved in b; obscal/core/body_twist.h).
 //   A window is a vector of samples in strictly increasing time. samplesFromTrajectory takes every
 //   knot of the trajectory inside [start_ns, end_ns], with the trajectory's knot velocities
 //   (core/trajectory.h: second-order finite differences), and throws InvalidArgument if the span holds
@@ -14,7 +14,7 @@
 #include "obscal/core/se3.h"
 #include "obscal/core/time.h"
 #include "obscal/core/trajectory.h"
-#include "obscal/models/body_twist.h"
+#include "obscal/core/body_twist.h"
 
 namespace obscal {
 

@@ -31,7 +31,7 @@
 #include <Eigen/Core>
 
 #include "obscal/core/se3.h"
-#include "obscal/models/body_twist.h"
+#include "obscal/core/body_twist.h"
 
 namespace obscal {
 

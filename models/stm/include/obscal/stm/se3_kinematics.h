@@ -15,14 +15,11 @@
 
 #include <Eigen/Core>
 
+#include "obscal/core/body_twist.h"
 #include "obscal/core/se3.h"
 
 namespace obscal {
 
-struct BodyTwist {
-  Eigen::Vector3d omega_ba_b = Eigen::Vector3d::Zero();  // rad/s
-  Eigen::Vector3d v_ba_b = Eigen::Vector3d::Zero();      // m/s, resolved in b
-};
 
 SE3 propagateSe3(const SE3& T_ab, const BodyTwist& twist, double dt_s);
 

@@ -30,7 +30,7 @@
 
 #include "obscal/io/imu_files.h"
 #include "obscal/io/pose_files.h"
-#include "obscal/models/body_twist.h"
+#include "obscal/core/body_twist.h"
 
 namespace obscal::io {
 

@@ -1,4 +1,5 @@
-// The body's instantaneous twist, used to shift a pose by a small time offset.
+// The body's instantaneous twist: what drives SE(3) kinematics (seed 1.2) and shifts a pose by a
+// small time offset (models/global_pose.h).
 #pragma once
 
 #include <Eigen/Core>
