@@ -422,9 +422,13 @@ struct Calibrator::Impl {
 
   // The analytic null directions of the motion classes of all data so far (within the trust
   // tolerances), from obscal::observability.
-  std::vector<NullDirection> analyticNullDirections() const {
+  // More data can only break a motion constraint, never restore one: once the motion is general,
+  // it stays general and the classification (linear in the data) is not repeated.
+  std::vector<NullDirection> analyticNullDirections() {
+    if (motion_is_general) return {};
     const MotionClassification classes =
         classifyMotion(motion_samples, MotionTolerances{options.tolerances.rotation_rad, options.tolerances.translation_m});
+    motion_is_general = classes.classes.size() == 1 && classes.classes.front() == MotionClass::kGeneral;
     return positionSensor() ? globalPositionNullDirections(motion_samples, classes, lever)
                             : globalPoseNullDirections(motion_samples, classes);
   }
@@ -514,6 +518,7 @@ struct Calibrator::Impl {
   double tau[1] = {0.0};
   std::deque<std::unique_ptr<Keyframe>> window;
   std::vector<MotionSample> motion_samples;  // every keyframe's odometry pose (world-aligned) and twist
+  bool motion_is_general = false;
   std::optional<detail::Factor> prior;
   std::vector<Eigen::VectorXd> held;
   Eigen::VectorXd held_scale;

@@ -1,0 +1,132 @@
+#include "calibrate_config.h"
+
+#include <cmath>
+#include <memory>
+
+#include "obscal/core/errors.h"
+#include "yaml_config.h"
+
+namespace obscal::tools {
+
+void addOptions(CLI::App& app, CalibrateConfig& c) {
+  app.config_formatter(std::make_shared<YamlConfig>());
+  app.set_config("--config", "", "YAML file of options (keys: the long option names)");
+
+  auto* inputs = "Inputs";
+  app.add_option("--local", c.local_file, "local odometry poses: TUM, EuRoC CSV or hand-eye CSV")->group(inputs);
+  app.add_option("--local-format", c.local_format, "format of --local: auto, tum, euroc, hand-eye")
+      ->check(CLI::IsMember({"auto", "tum", "euroc", "hand-eye"}))->group(inputs);
+  app.add_option("--global", c.global_file, "global sensor poses (T_world_sensor): TUM, EuRoC CSV or hand-eye CSV")
+      ->group(inputs);
+  app.add_option("--global-format", c.global_format, "format of --global: auto, tum, euroc, hand-eye")
+      ->check(CLI::IsMember({"auto", "tum", "euroc", "hand-eye"}))->group(inputs);
+  app.add_option("--global-position", c.global_position_file,
+                 "global positions (GPS, total station): EuRoC-style 't[ns],x,y,z' or 't x y z' (seconds)")
+      ->group(inputs);
+  app.add_option("--bag", c.bag, "ROS 1 bag holding --local-topic and --global-topic")->group(inputs);
+  app.add_option("--local-topic", c.local_topic,
+                 "local pose topic (nav_msgs/Odometry, geometry_msgs/PoseStamped, PoseWithCovarianceStamped, "
+                 "TransformStamped, tf2_msgs/TFMessage)")->group(inputs);
+  app.add_option("--global-topic", c.global_topic,
+                 "global topic: any pose type above, or sensor_msgs/NavSatFix / geometry_msgs/PointStamped")
+      ->group(inputs);
+  app.add_option("--local-parent-frame", c.local_parent_frame, "parent frame of a TFMessage local topic")->group(inputs);
+  app.add_option("--local-child-frame", c.local_child_frame, "child frame of a TFMessage local topic")->group(inputs);
+  app.add_option("--global-parent-frame", c.global_parent_frame, "parent frame of a TFMessage global topic")->group(inputs);
+  app.add_option("--global-child-frame", c.global_child_frame, "child frame of a TFMessage global topic")->group(inputs);
+  app.add_flag("--use-record-time", c.use_record_time, "stamp bag messages by record time instead of header stamps")
+      ->group(inputs);
+  app.add_flag("--skip-invalid", c.skip_invalid, "skip (and count) invalid lines or messages instead of stopping")
+      ->group(inputs);
+
+  auto* calib = "Calibration";
+  app.add_option("--initial-extrinsic", c.initial_extrinsic,
+                 "prior T_body_sensor as 'x y z qx qy qz qw' (default identity); unobservable directions stay here")
+      ->expected(7)->group(calib);
+  app.add_option("--initial-time-offset", c.initial_time_offset_s, "prior time offset in s (t_body = t_sensor + offset)")
+      ->group(calib);
+  app.add_option("--time-offset-search", c.time_offset_search, "time-offset search range 'min max' in s")
+      ->expected(2)->capture_default_str()->group(calib);
+  app.add_flag("--wide-time-offset-search", c.wide_time_offset_search,
+               "search time offsets in [-600, 600] s (clocks minutes apart)")->group(calib);
+  app.add_flag("--no-initialisation", c.no_initialisation,
+               "start from the prior instead of cross-correlation, hand-eye and least squares")->group(calib);
+  app.add_option("--local-rotation-noise", c.local_rotation_noise, "odometry rotation noise, rad/sqrt(s)")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  app.add_option("--local-translation-noise", c.local_translation_noise, "odometry translation noise, m/sqrt(s)")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  app.add_option("--global-rotation-noise", c.global_rotation_noise,
+                 "global rotation noise in rad (used when a message has no usable covariance)")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  app.add_option("--global-translation-noise", c.global_translation_noise,
+                 "global position noise in m (used when a message has no usable covariance)")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  app.add_option("--rotation-tolerance-deg", c.rotation_tolerance_deg, "trust tolerance of the extrinsic rotation")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  app.add_option("--translation-tolerance-m", c.translation_tolerance_m, "trust tolerance of the extrinsic translation")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  app.add_option("--time-offset-tolerance-s", c.time_offset_tolerance_s, "trust tolerance of the time offset")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  app.add_option("--window", c.window, "sliding-window length in keyframes")
+      ->check(CLI::Range(4, 100000))->capture_default_str()->group(calib);
+
+  auto* outputs = "Outputs";
+  app.add_option("--output,-o", c.output, "result file (default obscal_result.yaml, or .json with --json)")
+      ->group(outputs);
+  app.add_flag("--json", c.json, "write the result as JSON instead of YAML")->group(outputs);
+  app.add_option("--launch", c.launch, "also write a ROS launch file with a static transform of the trusted result")
+      ->group(outputs);
+  app.add_option("--body-frame", c.body_frame, "parent frame name in the launch file")->capture_default_str()->group(outputs);
+  app.add_option("--sensor-frame", c.sensor_frame, "child frame name in the launch file")->capture_default_str()->group(outputs);
+  app.add_flag("--quiet,-q", c.quiet, "print only errors")->group(outputs);
+  app.add_flag("--verbose,-v", c.verbose, "print the calibrator's status and every read issue")->group(outputs);
+}
+
+void validate(const CalibrateConfig& c) {
+  const bool files = !c.local_file.empty() || !c.global_file.empty() || !c.global_position_file.empty();
+  const bool bag = !c.bag.empty();
+  if (files && bag) throw InvalidArgument("give either --bag with topics or --local/--global files, not both");
+  if (bag) {
+    if (c.local_topic.empty() || c.global_topic.empty()) {
+      throw InvalidArgument("--bag needs --local-topic and --global-topic");
+    }
+  } else {
+    if (c.local_file.empty()) throw InvalidArgument("missing input: give --local FILE (or --bag FILE with topics)");
+    if (c.global_file.empty() == c.global_position_file.empty()) {
+      throw InvalidArgument("give exactly one of --global FILE (poses) and --global-position FILE (positions)");
+    }
+  }
+  if (c.time_offset_search.size() != 2 || !(c.time_offset_search[0] < c.time_offset_search[1])) {
+    throw InvalidArgument("--time-offset-search needs 'min max' with min < max");
+  }
+  if (c.quiet && c.verbose) throw InvalidArgument("--quiet and --verbose exclude each other");
+}
+
+CalibratorOptions toCalibratorOptions(const CalibrateConfig& c, bool position_sensor) {
+  CalibratorOptions o;
+  o.global_kind = position_sensor ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
+  if (!c.initial_extrinsic.empty()) {
+    const auto& e = c.initial_extrinsic;
+    const Eigen::Quaterniond q(e[6], e[3], e[4], e[5]);
+    try {
+      o.prior_T_bc = SE3(SO3::fromQuaternion(q, 1e-3), Eigen::Vector3d(e[0], e[1], e[2]));
+    } catch (const InvalidArgument& error) {
+      throw InvalidArgument(std::string("--initial-extrinsic: ") + error.what());
+    }
+  }
+  o.prior_tau_bc_s = c.initial_time_offset_s;
+  o.initialise_from_data = !c.no_initialisation;
+  o.time_offset_search_min_s = c.wide_time_offset_search ? -600.0 : c.time_offset_search[0];
+  o.time_offset_search_max_s = c.wide_time_offset_search ? 600.0 : c.time_offset_search[1];
+  o.local_rotation_noise_rad_per_sqrt_s = c.local_rotation_noise;
+  o.local_translation_noise_m_per_sqrt_s = c.local_translation_noise;
+  o.global_rotation_noise_rad = c.global_rotation_noise;
+  o.global_translation_noise_m = c.global_translation_noise;
+  o.tolerances.rotation_rad = c.rotation_tolerance_deg * M_PI / 180.0;
+  o.tolerances.translation_m = c.translation_tolerance_m;
+  o.tolerances.time_s = c.time_offset_tolerance_s;
+  o.window_keyframes = static_cast<std::size_t>(c.window);
+  return o;
+}
+
+}  // namespace obscal::tools

@@ -1,0 +1,82 @@
+// obscal_calibrate: offline calibration of the extrinsic and time offset between a local odometry
+// stream and a global pose or position stream, from trajectory files or a ROS 1 bag.
+//
+// Exit codes: 0 every parameter trusted; 3 finished, but some parameter is unobservable or
+// untrusted (or no estimate could be formed from the data); 2 bad input or usage; 1 an output could
+// not be written.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "calibrate_config.h"
+#include "input_document.h"
+#include "input_streams.h"
+#include "obscal/calib/calibrator.h"
+#include "obscal/core/errors.h"
+#include "obscal/io/atomic_file.h"
+#include "obscal/output/result_document.h"
+#include "replay.h"
+#include "summary.h"
+
+namespace {
+
+constexpr int kExitTrusted = 0;
+constexpr int kExitWriteFailure = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitUntrusted = 3;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace obscal;
+  using namespace obscal::tools;
+  CLI::App app{
+      "obscal_calibrate: estimate the extrinsic T_body_sensor and the time offset between a local odometry\n"
+      "stream and a global pose or position stream, and say which parameters the motion determines.\n"
+      "Examples:\n"
+      "  obscal_calibrate --local odom.tum --global mocap.tum\n"
+      "  obscal_calibrate --local odom.csv --global-position gps.txt\n"
+      "  obscal_calibrate --bag run.bag --local-topic /odom --global-topic /mocap/pose"};
+  CalibrateConfig config;
+  addOptions(app, config);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitTrusted : kExitBadInput;
+  }
+
+  try {
+    validate(config);
+    if (!config.quiet) std::cout << "# effective configuration\n" << app.config_to_str(true, false) << "\n";
+    const LoadedInput input = loadInput(config);
+    CalibratorOptions options = toCalibratorOptions(config, input.position_sensor);
+    checkOverlap(input, options.time_offset_search_min_s, options.time_offset_search_max_s);
+
+    Calibrator calibrator(options);
+    replay(input, calibrator, !config.quiet && isatty(STDERR_FILENO));
+    const CalibrationEstimate estimate = calibrator.estimate();
+
+    output::Document document = output::calibrationDocument(estimate, input.position_sensor);
+    document["input"] = inputDocument(input);
+    const std::string output_path = config.output.empty() ? (config.json ? "obscal_result.json" : "obscal_result.yaml")
+                                                     : config.output;
+    try {
+      io::writeTextFileAtomically(output_path, config.json ? output::renderJson(document) : output::renderYaml(document));
+      if (!config.launch.empty()) {
+        io::writeTextFileAtomically(config.launch, output::renderLaunch(estimate, config.body_frame, config.sensor_frame));
+      }
+    } catch (const Error& e) {
+      std::cerr << "obscal_calibrate: " << e.what() << "\n";
+      return kExitWriteFailure;
+    }
+    if (!config.quiet) std::cout << humanSummary(estimate, input, config.verbose) << "result written to " << output_path << "\n";
+    return estimate.allTrusted() ? kExitTrusted : kExitUntrusted;
+  } catch (const InvalidArgument& e) {
+    std::cerr << "obscal_calibrate: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+}

@@ -1,0 +1,67 @@
+#include "summary.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace obscal::tools {
+namespace {
+
+void streamLine(std::ostringstream& out, const StreamSummary& s, bool verbose) {
+  out << "  " << s.role << ": " << s.source << " (" << s.report.format << "), " << s.report.accepted << " of "
+      << s.report.data_lines << " used";
+  if (s.report.invalid_lines) out << ", " << s.report.invalid_lines << " invalid";
+  if (s.report.duplicate_stamps) out << ", " << s.report.duplicate_stamps << " duplicate stamps";
+  if (s.report.out_of_order) out << ", " << s.report.out_of_order << " reordered";
+  if (s.skipped_no_fix) out << ", " << s.skipped_no_fix << " without fix";
+  out << std::fixed << std::setprecision(2) << ", " << toSeconds(s.last_ns - s.first_ns) << " s\n";
+  if (verbose) {
+    for (const io::ReadIssue& issue : s.report.issues) out << "    line " << issue.line << ": " << issue.message << "\n";
+  }
+}
+
+std::string valueWithSigma(double value, double sigma, double factor, int precision) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(precision) << value * factor << " +- ";
+  if (std::isinf(sigma)) {
+    s << "inf";
+  } else {
+    s << sigma * factor;
+  }
+  return s.str();
+}
+
+}  // namespace
+
+std::string humanSummary(const CalibrationEstimate& e, const LoadedInput& input, bool verbose) {
+  std::ostringstream out;
+  out << "input\n";
+  streamLine(out, input.local_summary, verbose);
+  streamLine(out, input.global_summary, verbose);
+  if (!e.valid) {
+    out << "no estimate: " << e.status << "\n";
+    return out.str();
+  }
+  if (verbose) out << "status: " << e.status << "\n";
+  const Eigen::Vector3d r = e.T_bc.translation();
+  const Eigen::Vector3d rpy = e.T_bc.rotation().Log() * 180.0 / M_PI;
+  out << "result (T_body_sensor, timeshift_sensor_body)\n";
+  for (const ParameterReport& p : e.parameters) {
+    out << "  " << std::left << std::setw(22) << p.name << std::setw(18) << verdictName(p.verdict)
+        << (p.trusted ? "trusted  " : "UNTRUSTED") << "  ";
+    if (p.name == "extrinsic_rotation") {
+      out << "rotation vector [deg] ";
+      for (int a = 0; a < 3; ++a) out << valueWithSigma(rpy(a) * M_PI / 180.0, p.stddev(a), 180.0 / M_PI, 3) << (a < 2 ? ", " : "");
+    } else if (p.name == "extrinsic_translation") {
+      out << "[m] ";
+      for (int a = 0; a < 3; ++a) out << valueWithSigma(r(a), p.stddev(a), 1.0, 4) << (a < 2 ? ", " : "");
+    } else {
+      out << "[ms] " << valueWithSigma(e.tau_bc_s, p.stddev(0), 1e3, 3);
+    }
+    out << "\n";
+    if (!p.trusted) out << "      why: " << p.reason << "\n      fix: " << p.advice << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace obscal::tools

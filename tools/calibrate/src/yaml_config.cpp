@@ -1,0 +1,67 @@
+#include "yaml_config.h"
+
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+namespace obscal::tools {
+
+std::vector<CLI::ConfigItem> YamlConfig::from_config(std::istream& input) const {
+  YAML::Node root;
+  try {
+    root = YAML::Load(input);
+  } catch (const YAML::Exception& e) {
+    throw CLI::ConversionError("config file is not valid YAML: " + std::string(e.what()));
+  }
+  std::vector<CLI::ConfigItem> parsed;
+  if (root.IsNull()) return parsed;
+  if (!root.IsMap()) throw CLI::ConversionError("config file must be a YAML map of option names to values");
+  for (const auto& entry : root) {
+    CLI::ConfigItem item;
+    item.name = entry.first.as<std::string>();
+    const YAML::Node& value = entry.second;
+    if (value.IsSequence()) {
+      for (const auto& element : value) item.inputs.push_back(element.as<std::string>());
+    } else if (value.IsScalar()) {
+      item.inputs.push_back(value.as<std::string>());
+    } else {
+      throw CLI::ConversionError("config key '" + item.name + "' must be a scalar or a list");
+    }
+    parsed.push_back(item);
+  }
+  return parsed;
+}
+
+std::string YamlConfig::to_config(const CLI::App* app, bool default_also, bool, std::string) const {
+  // The effective configuration, as a YAML file that --config reads back.
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  for (const CLI::Option* option : app->get_options()) {
+    if (option->get_lnames().empty() || option->get_lnames().front() == "help" ||
+        option->get_lnames().front() == "config") {
+      continue;
+    }
+    std::vector<std::string> values = option->results();
+    if (values.empty() && default_also && !option->get_default_str().empty()) {
+      // CLI11 prints a vector default as "[a,b]": split it back into its elements.
+      std::string text = option->get_default_str();
+      if (text.size() > 1 && text.front() == '[' && text.back() == ']') {
+        std::stringstream elements(text.substr(1, text.size() - 2));
+        for (std::string element; std::getline(elements, element, ',');) values.push_back(element);
+      } else {
+        values = {text};
+      }
+    }
+    if (values.empty()) continue;
+    out << YAML::Key << option->get_lnames().front();
+    if (values.size() == 1) {
+      out << YAML::Value << values.front();
+    } else {
+      out << YAML::Value << YAML::Flow << values;
+    }
+  }
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace obscal::tools

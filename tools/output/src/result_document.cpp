@@ -1,0 +1,139 @@
+#include "obscal/output/result_document.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+namespace obscal::output {
+namespace {
+
+Document vector(const Eigen::VectorXd& v) {
+  Document out = Document::array();
+  for (int i = 0; i < v.size(); ++i) out.push_back(v(i));
+  return out;
+}
+
+Document matrix(const Eigen::MatrixXd& m) {
+  Document out = Document::array();
+  for (int i = 0; i < m.rows(); ++i) out.push_back(vector(m.row(i).transpose()));
+  return out;
+}
+
+const char* unitOf(const std::string& block) {
+  if (block == "extrinsic_rotation") return "rad";
+  if (block == "extrinsic_translation") return "m";
+  return "s";
+}
+
+void emit(YAML::Emitter& out, const Document& j) {
+  if (j.is_object()) {
+    out << YAML::BeginMap;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      out << YAML::Key << it.key() << YAML::Value;
+      emit(out, it.value());
+    }
+    out << YAML::EndMap;
+  } else if (j.is_array()) {
+    const bool flat = std::all_of(j.begin(), j.end(), [](const Document& e) { return e.is_primitive(); });
+    out << (flat ? YAML::Flow : YAML::Block) << YAML::BeginSeq;
+    for (const auto& e : j) emit(out, e);
+    out << YAML::EndSeq;
+  } else if (j.is_number_float()) {
+    const double v = j.get<double>();
+    if (std::isinf(v)) {
+      out << (v > 0 ? ".inf" : "-.inf");
+    } else {
+      out << YAML::Precision(12) << v;
+    }
+  } else if (j.is_number_integer()) {
+    out << j.get<long long>();
+  } else if (j.is_boolean()) {
+    out << j.get<bool>();
+  } else if (j.is_null()) {
+    out << YAML::Null;
+  } else {
+    out << YAML::DoubleQuoted << j.get<std::string>();
+  }
+}
+
+}  // namespace
+
+Document calibrationDocument(const CalibrationEstimate& e, bool position_sensor) {
+  Document doc;
+  doc["obscal_version"] = "0.1.0";
+  doc["valid"] = e.valid;
+  doc["all_trusted"] = e.allTrusted();
+  doc["status"] = e.status;
+  doc["sensor"] = position_sensor ? "global_position" : "global_pose";
+  if (e.valid) {
+    doc["T_body_sensor"] = matrix(e.T_bc.matrix());
+    doc["T_body_sensor_quaternion_xyzw"] = vector(e.T_bc.rotation().quaternion().coeffs());
+    doc["T_body_sensor_translation"] = vector(e.T_bc.translation());
+    doc["timeshift_sensor_body"] = e.tau_bc_s;
+    doc["timeshift_convention"] = "t_body = t_sensor + timeshift_sensor_body";
+    Document order = position_sensor
+                               ? Document::array({"translation_x", "translation_y", "translation_z", "time_offset"})
+                               : Document::array({"rotation_x", "rotation_y", "rotation_z", "translation_x",
+                                                        "translation_y", "translation_z", "time_offset"});
+    doc["covariance"] = {{"order", order},
+                         {"note", "rotation in rad as C_bc = Exp(dphi) C_bc_estimate; translation in m; time in s"},
+                         {"matrix", matrix(e.covariance)}};
+    for (const ParameterReport& p : e.parameters) {
+      Document directions = Document::array();
+      for (const Eigen::VectorXd& d : p.unobservable_directions) directions.push_back(vector(d));
+      doc["parameters"][p.name] = {{"trusted", p.trusted},
+                                   {"verdict", verdictName(p.verdict)},
+                                   {"stddev", vector(p.stddev)},
+                                   {"unit", unitOf(p.name)},
+                                   {"tolerance", p.tolerance},
+                                   {"unobservable_directions_body", directions},
+                                   {"reason", p.reason},
+                                   {"advice", p.advice}};
+    }
+  }
+  const MeasurementCounts& c = e.counts;
+  doc["calibrator_counts"] = {{"local_accepted", c.local_accepted},
+                              {"global_accepted", c.global_accepted},
+                              {"keyframes", c.keyframes},
+                              {"marginalized", c.marginalized},
+                              {"rejected_non_finite", c.rejected_non_finite},
+                              {"rejected_out_of_order", c.rejected_out_of_order},
+                              {"rejected_bad_covariance", c.rejected_bad_covariance},
+                              {"rejected_outside_local_span", c.rejected_outside_local_span},
+                              {"rejected_in_local_gap", c.rejected_in_local_gap}};
+  return doc;
+}
+
+std::string renderYaml(const Document& document) {
+  YAML::Emitter out;
+  emit(out, document);
+  return "# obscal calibration result (docs/calibrate.md)\n" + std::string(out.c_str()) + "\n";
+}
+
+std::string renderJson(const Document& document) { return document.dump(2) + "\n"; }
+
+std::string renderLaunch(const CalibrationEstimate& e, const std::string& body_frame, const std::string& sensor_frame) {
+  std::ostringstream out;
+  out << "<launch>\n";
+  std::string untrusted;
+  for (const ParameterReport& p : e.parameters) {
+    if (p.name != "time_offset" && !p.trusted) untrusted += (untrusted.empty() ? "" : ", ") + p.name + " (" + p.reason + ")";
+  }
+  if (!e.valid) untrusted = "no estimate: " + e.status;
+  if (!untrusted.empty()) {
+    out << "  <!-- obscal: no transform published; untrusted: " << untrusted << " -->\n";
+  } else {
+    const Eigen::Quaterniond q = e.T_bc.rotation().quaternion();
+    const Eigen::Vector3d& r = e.T_bc.translation();
+    out.precision(9);
+    out << "  <!-- obscal: trusted extrinsic " << body_frame << " <- " << sensor_frame << " -->\n"
+        << "  <node pkg=\"tf2_ros\" type=\"static_transform_publisher\" name=\"obscal_" << body_frame << "_to_"
+        << sensor_frame << "\"\n        args=\"" << r.x() << " " << r.y() << " " << r.z() << " " << q.x() << " " << q.y()
+        << " " << q.z() << " " << q.w() << " " << body_frame << " " << sensor_frame << "\" />\n";
+  }
+  out << "</launch>\n";
+  return out.str();
+}
+
+}  // namespace obscal::output
