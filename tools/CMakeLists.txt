@@ -3,3 +3,6 @@ add_subdirectory(simulation)  # obscal::simulation and obscal_simulate
 add_subdirectory(degeneracy)  # obscal_degeneracy
 add_subdirectory(output)      # obscal::output (result document shared by the tools)
 add_subdirectory(calibrate)   # obscal_calibrate
+if(OBSCAL_WITH_ROS)
+  add_subdirectory(samples)   # the bundled sample bag, simulated at build time
+endif()
