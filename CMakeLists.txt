@@ -10,6 +10,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Installed libraries find each other in their own directory.
+set(CMAKE_INSTALL_RPATH "$ORIGIN")
 
 option(OBSCAL_WITH_ROS "Build the ROS 1 adapters (rosbag reader/writer, node)" ON)
 option(OBSCAL_WITH_LCM "Build the LCM adapters (live tool, message types)" ON)
