@@ -1,6 +1,7 @@
 // The calibrator on simulated data with a known truth (obscal::simulation).
 #include "obscal/calib/calibrator.h"
 
+#include <cctype>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -219,7 +220,21 @@ INSTANTIATE_TEST_SUITE_P(
                                      {"extrinsic_rotation", "extrinsic_translation", "time_offset"}},
                       DegenerateCase{MotionType::kNoMotion, false,
                                      {"extrinsic_rotation", "extrinsic_translation", "time_offset"}},
-                      DegenerateCase{MotionType::kPlanar, true, {"extrinsic_translation"}}));
+                      DegenerateCase{MotionType::kPlanar, true, {"extrinsic_translation"}}),
+    [](const ::testing::TestParamInfo<DegenerateCase>& info) {
+      // GoogleTest names: letters and digits only ("planar" -> "Planar", "one-axis-rotation" -> "OneAxisRotation").
+      std::string name;
+      bool upper = true;
+      for (const char ch : simulation::motionTypeName(info.param.motion)) {
+        if (ch == '-') {
+          upper = true;
+          continue;
+        }
+        name += upper ? static_cast<char>(std::toupper(ch)) : ch;
+        upper = false;
+      }
+      return name + (info.param.position_sensor ? "WithGlobalPosition" : "WithGlobalPose");
+    });
 
 TEST(CalibratorInputTest, RejectsAndCountsBadMeasurementsWithoutCorruptingTheEstimate) {
   const CalibrationCase c;
