@@ -221,11 +221,11 @@ INSTANTIATE_TEST_SUITE_P(
                       DegenerateCase{MotionType::kNoMotion, false,
                                      {"extrinsic_rotation", "extrinsic_translation", "time_offset"}},
                       DegenerateCase{MotionType::kPlanar, true, {"extrinsic_translation"}}),
-    [](const ::testing::TestParamInfo<DegenerateCase>& info) {
+    [](const ::testing::TestParamInfo<DegenerateCase>& param_info) {
       // GoogleTest names: letters and digits only ("planar" -> "Planar", "one-axis-rotation" -> "OneAxisRotation").
       std::string name;
       bool upper = true;
-      for (const char ch : simulation::motionTypeName(info.param.motion)) {
+      for (const char ch : simulation::motionTypeName(param_info.param.motion)) {
         if (ch == '-') {
           upper = true;
           continue;
@@ -233,7 +233,7 @@ INSTANTIATE_TEST_SUITE_P(
         name += upper ? static_cast<char>(std::toupper(ch)) : ch;
         upper = false;
       }
-      return name + (info.param.position_sensor ? "WithGlobalPosition" : "WithGlobalPose");
+      return name + (param_info.param.position_sensor ? "WithGlobalPosition" : "WithGlobalPose");
     });
 
 TEST(CalibratorInputTest, RejectsAndCountsBadMeasurementsWithoutCorruptingTheEstimate) {
