@@ -6,3 +6,6 @@ add_subdirectory(calibrate)   # obscal_calibrate
 if(OBSCAL_WITH_ROS)
   add_subdirectory(samples)   # the bundled sample bag, simulated at build time
 endif()
+if(OBSCAL_WITH_LCM)
+  add_subdirectory(lcm)       # obscal::lcm (LCM types and live node) and obscal_lcm_live
+endif()

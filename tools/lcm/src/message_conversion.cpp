@@ -1,0 +1,108 @@
+#include "obscal/lcm/message_conversion.h"
+
+#include <algorithm>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "obscal/core/errors.h"
+#include "obscal/observability/observability_analysis.h"
+
+namespace obscal::lcm_bridge {
+namespace {
+
+// The tolerance obscal_calibrate accepts for quaternions read from files (calibrate_config.cpp):
+// messages are often written with single-precision or rounded quaternions.
+constexpr double kQuaternionTolerance = 1e-3;
+
+SO3 rotationOf(const double xyzw[4]) {
+  const Eigen::Quaterniond q(xyzw[3], xyzw[0], xyzw[1], xyzw[2]);
+  if (!q.coeffs().allFinite()) throw InvalidArgument("quaternion is not finite");
+  return SO3::fromQuaternion(q, kQuaternionTolerance);
+}
+
+obscal_lcm::parameter_status_t absentBlock(const std::string& name) {
+  obscal_lcm::parameter_status_t p;
+  p.name = name;
+  p.present = false;
+  p.trusted = false;
+  p.dimension = 0;
+  p.tolerance = 0.0;
+  return p;
+}
+
+obscal_lcm::parameter_status_t blockMessage(const ParameterReport& report) {
+  obscal_lcm::parameter_status_t p;
+  p.name = report.name;
+  p.present = true;
+  p.trusted = report.trusted;
+  p.verdict = verdictName(report.verdict);
+  p.dimension = static_cast<int8_t>(report.stddev.size());
+  p.stddev.assign(report.stddev.data(), report.stddev.data() + report.stddev.size());
+  p.tolerance = report.tolerance;
+  p.reason = report.reason;
+  p.advice = report.advice;
+  return p;
+}
+
+}  // namespace
+
+PoseInput toPose(const obscal_lcm::pose_with_covariance_t& m) {
+  PoseInput in;
+  in.t_ns = m.t_ns;
+  in.T = SE3(rotationOf(m.orientation_xyzw), Eigen::Vector3d(m.position[0], m.position[1], m.position[2]));
+  if (m.has_covariance) in.covariance = Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(m.covariance);
+  return in;
+}
+
+PositionInput toPosition(const obscal_lcm::position_with_covariance_t& m) {
+  PositionInput in;
+  in.t_ns = m.t_ns;
+  in.r = Eigen::Vector3d(m.position[0], m.position[1], m.position[2]);
+  if (m.has_covariance) in.covariance = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.covariance);
+  return in;
+}
+
+obscal_lcm::pose_with_covariance_t toMessage(Timestamp t_ns, const SE3& T, const Matrix6d* covariance) {
+  obscal_lcm::pose_with_covariance_t m{};
+  m.t_ns = t_ns;
+  Eigen::Map<Eigen::Vector3d>(m.position) = T.translation();
+  Eigen::Map<Eigen::Vector4d>(m.orientation_xyzw) = T.rotation().quaternion().coeffs();
+  m.has_covariance = covariance != nullptr;
+  if (covariance) Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(m.covariance) = *covariance;
+  return m;
+}
+
+obscal_lcm::position_with_covariance_t toMessage(Timestamp t_ns, const Eigen::Vector3d& r,
+                                                 const Eigen::Matrix3d* covariance) {
+  obscal_lcm::position_with_covariance_t m{};
+  m.t_ns = t_ns;
+  Eigen::Map<Eigen::Vector3d>(m.position) = r;
+  m.has_covariance = covariance != nullptr;
+  if (covariance) Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.covariance) = *covariance;
+  return m;
+}
+
+obscal_lcm::calibration_status_t toStatusMessage(const CalibrationEstimate& e, bool position_sensor) {
+  obscal_lcm::calibration_status_t s{};
+  s.valid = e.valid;
+  s.status = e.status;
+  s.position_sensor = position_sensor;
+  Eigen::Map<Eigen::Vector3d>(s.translation) = e.T_bc.translation();
+  Eigen::Map<Eigen::Vector4d>(s.orientation_xyzw) = e.T_bc.rotation().quaternion().coeffs();
+  s.time_offset_s = e.tau_bc_s;
+  s.all_trusted = e.allTrusted();
+  s.extrinsic_rotation = absentBlock("extrinsic_rotation");
+  s.extrinsic_translation = absentBlock("extrinsic_translation");
+  s.time_offset = absentBlock("time_offset");
+  if (e.valid) {
+    for (const ParameterReport& report : e.parameters) {
+      if (report.name == "extrinsic_rotation") s.extrinsic_rotation = blockMessage(report);
+      if (report.name == "extrinsic_translation") s.extrinsic_translation = blockMessage(report);
+      if (report.name == "time_offset") s.time_offset = blockMessage(report);
+    }
+  }
+  return s;
+}
+
+}  // namespace obscal::lcm_bridge
