@@ -6,7 +6,6 @@
 #include <memory>
 #include <sstream>
 
-#include <GeographicLib/LocalCartesian.hpp>
 #include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
@@ -20,7 +19,7 @@
 #include <tf2/exceptions.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include "obscal/models/global_pose.h"
+#include "obscal/io/ros_message_conversion.h"
 #include "sample_sequence.h"
 
 namespace obscal::io {
@@ -89,59 +88,24 @@ Timestamp stampOf(const ros::Time& header_stamp, const rosbag::MessageInstance& 
   return static_cast<Timestamp>(use_record_time ? m.getTime().toNSec() : header_stamp.toNSec());
 }
 
-// Pose from ROS position + quaternion, or the reason it is invalid.
-std::optional<SE3> poseFrom(double x, double y, double z, double qx, double qy, double qz, double qw, std::string& why) {
-  const Eigen::Vector3d r(x, y, z);
-  const Eigen::Quaterniond q(qw, qx, qy, qz);
-  if (!r.allFinite() || !q.coeffs().allFinite()) {
-    why = "position or orientation is not finite";
-    return std::nullopt;
-  }
-  if (std::abs(q.norm() - 1.0) > kQuaternionNormTolerance) {
-    why = "orientation quaternion is not unit (norm " + std::to_string(q.norm()) + ")";
-    return std::nullopt;
-  }
-  return SE3(SO3::fromQuaternion(q.normalized()), r);
-}
-
 template <typename Msg>
 std::optional<SE3> poseFromMsg(const Msg& pose, std::string& why) {
-  return poseFrom(pose.position.x, pose.position.y, pose.position.z, pose.orientation.x, pose.orientation.y,
-                  pose.orientation.z, pose.orientation.w, why);
+  return poseFromRos(pose, why);
 }
 
 std::optional<SE3> poseFromTransform(const geometry_msgs::Transform& t, std::string& why) {
-  return poseFrom(t.translation.x, t.translation.y, t.translation.z, t.rotation.x, t.rotation.y, t.rotation.z,
-                  t.rotation.w, why);
+  return poseFromRos(t, why);
 }
 
-// ROS (x, y, z, rx, ry, rz) row-major covariance -> obscal (rotation, position); empty if unusable.
 void setPoseCovariance(const boost::array<double, 36>& ros, BagPose& out) {
-  Eigen::Matrix<double, 6, 6> P;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) P(i, j) = ros[static_cast<std::size_t>(6 * i + j)];
-  Eigen::Matrix<double, 6, 6> Q;
-  Q << P.bottomRightCorner<3, 3>(), P.bottomLeftCorner<3, 3>(), P.topRightCorner<3, 3>(), P.topLeftCorner<3, 3>();
-  try {
-    validateCovariance(Q, "pose covariance");
-    out.covariance = Q;
-    out.has_covariance = true;
-  } catch (const InvalidArgument&) {
-    out.has_covariance = false;
-  }
+  const auto covariance = poseCovarianceFromRos(ros);
+  out.has_covariance = covariance.has_value();
+  if (covariance) out.covariance = *covariance;
 }
 
-void setPositionCovariance(const boost::array<double, 9>& ros, BagPosition& out) {
-  Eigen::Matrix3d P;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) P(i, j) = ros[static_cast<std::size_t>(3 * i + j)];
-  try {
-    validateCovariance(P, "position covariance");
-    out.covariance = P;
-    out.has_covariance = true;
-  } catch (const InvalidArgument&) {
-    out.has_covariance = false;
-  }
+void setPositionCovariance(const std::optional<Eigen::Matrix3d>& covariance, BagPosition& out) {
+  out.has_covariance = covariance.has_value();
+  if (covariance) out.covariance = *covariance;
 }
 
 // Runs `visit` on every message of the topic, turning rosbag read failures into InputError.
@@ -281,38 +245,29 @@ BagPositionStream readBagPositions(const std::string& bag_path, const std::strin
   report.source = source;
   report.format = type;
   BagPositionStream stream;
-  std::optional<GeographicLib::LocalCartesian> enu;
-  if (options.enu_origin) {
-    stream.enu_origin = options.enu_origin;
-    enu.emplace(options.enu_origin->latitude_deg, options.enu_origin->longitude_deg, options.enu_origin->altitude_m);
-  }
+  NavSatFixToEnu enu(options.enu_origin);
+  stream.enu_origin = options.enu_origin;
   std::size_t index = 0;
   forEachMessage(bag_path, *bag, {topic}, [&](const rosbag::MessageInstance& m) {
     ++index;
     ++report.data_lines;
     BagPosition out;
     if (const auto fix = m.instantiate<sensor_msgs::NavSatFix>()) {
-      if (fix->status.status < sensor_msgs::NavSatStatus::STATUS_FIX) {
+      std::optional<Eigen::Matrix3d> covariance;
+      const NavSatFixToEnu::Outcome outcome = enu.convert(*fix, out.position.r, covariance);
+      if (outcome == NavSatFixToEnu::Outcome::kNoFix) {
         ++stream.skipped_no_fix;
         --report.data_lines;
         return;
       }
-      if (!std::isfinite(fix->latitude) || !std::isfinite(fix->longitude) || !std::isfinite(fix->altitude) ||
-          std::abs(fix->latitude) > 90.0 || std::abs(fix->longitude) > 180.0) {
+      if (outcome == NavSatFixToEnu::Outcome::kInvalid) {
         detail::rejectLine(source, 0, "message " + std::to_string(index) + ": latitude/longitude/altitude invalid",
                            options.read, report);
         return;
       }
-      if (!enu) {
-        stream.enu_origin = GeodeticPoint{fix->latitude, fix->longitude, fix->altitude};
-        enu.emplace(fix->latitude, fix->longitude, fix->altitude);
-      }
-      enu->Forward(fix->latitude, fix->longitude, fix->altitude, out.position.r.x(), out.position.r.y(),
-                   out.position.r.z());
+      stream.enu_origin = enu.origin();
       out.position.t_ns = stampOf(fix->header.stamp, m, options.use_record_time);
-      if (fix->position_covariance_type != sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN) {
-        setPositionCovariance(fix->position_covariance, out);
-      }
+      setPositionCovariance(covariance, out);
     } else if (const auto p = m.instantiate<geometry_msgs::PointStamped>()) {
       out.position.r = Eigen::Vector3d(p->point.x, p->point.y, p->point.z);
       out.position.t_ns = stampOf(p->header.stamp, m, options.use_record_time);
