@@ -14,11 +14,11 @@ using Vector7d = Eigen::Matrix<double, 7, 1>;
 using Matrix7d = Eigen::Matrix<double, 7, 7>;
 
 // The odometry noise of a run.
-//   kWhitePose   the simulator's: every odometry pose perturbed independently, T.plus((dphi, dr)) with
-//                the case's sigmas (drift-free odometry).
-//   kRandomWalk  the calibrator's model: every 100 Hz increment perturbed independently,
-//                y.plus(e) with e of sigma = optionsFor(c)'s *_per_sqrt_s times sqrt(dt), so that the
-//                odometry drifts as the calibrator assumes. Generated here, not by the simulator.
+//   kWhitePose   every odometry pose perturbed independently with the case's sigmas (drift-free
+//                odometry: PoseStreamOptions::noise).
+//   kRandomWalk  the calibrator's model: every 100 Hz increment perturbed independently with
+//                optionsFor(c)'s *_per_sqrt_s times sqrt(dt), so that the odometry drifts as the
+//                calibrator assumes (PoseStreamOptions::drift).
 enum class OdometryNoise { kWhitePose, kRandomWalk };
 const char* odometryNoiseName(OdometryNoise kind);
 

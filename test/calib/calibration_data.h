@@ -17,6 +17,11 @@ struct CalibrationCase {
   SE3 T_oa = SE3(SO3::Exp(Eigen::Vector3d(0.0, 0.0, 1.1)), Eigen::Vector3d(3.0, -2.0, 0.5));
   double local_rate_hz = 100.0;
   double global_rate_hz = 20.0;
+  // Odometry noise: drift (a random walk of the increments, the calibrator's model) by default, or
+  // white noise on every pose (drift-free odometry) when odometry_drifts is false.
+  bool odometry_drifts = false;
+  double local_rotation_drift_rad_per_sqrt_s = 1e-3;
+  double local_position_drift_m_per_sqrt_s = 3e-3;
   double local_rotation_sigma_rad = 2e-4;
   double local_position_sigma_m = 5e-4;
   double global_rotation_sigma_rad = 2e-3;
@@ -33,8 +38,13 @@ inline simulation::SimulatedData simulateCase(const CalibrationCase& c) {
   s.extrinsic.T_bc = c.T_bc;
   s.extrinsic.tau_bc_s = c.tau_bc_s;
   s.local_pose.rate_hz = c.local_rate_hz;
-  s.local_pose.noise.rotation_rad.setConstant(c.local_rotation_sigma_rad);
-  s.local_pose.noise.position_m.setConstant(c.local_position_sigma_m);
+  if (c.odometry_drifts) {
+    s.local_pose.drift.rotation_rad.setConstant(c.local_rotation_drift_rad_per_sqrt_s);
+    s.local_pose.drift.position_m.setConstant(c.local_position_drift_m_per_sqrt_s);
+  } else {
+    s.local_pose.noise.rotation_rad.setConstant(c.local_rotation_sigma_rad);
+    s.local_pose.noise.position_m.setConstant(c.local_position_sigma_m);
+  }
   s.global_pose.rate_hz = c.global_rate_hz;
   s.global_pose.noise.rotation_rad.setConstant(c.global_rotation_sigma_rad);
   s.global_pose.noise.position_m.setConstant(c.global_position_sigma_m);
@@ -44,13 +54,16 @@ inline simulation::SimulatedData simulateCase(const CalibrationCase& c) {
   return simulation::simulate(s);
 }
 
-// Options matching the simulated noise: white pose noise of sigma on both ends of an increment of
-// duration 1/global_rate is a random walk of sqrt(2) sigma sqrt(global_rate) per sqrt(second).
+// Options matching the simulated noise: the drift itself, or for white pose noise of sigma on both
+// ends of an increment of duration 1/global_rate the random walk of the same increment variance,
+// sqrt(2) sigma sqrt(global_rate) per sqrt(second) (an approximation: see docs/calibrator.md).
 inline CalibratorOptions optionsFor(const CalibrationCase& c) {
   CalibratorOptions o;
   o.global_kind = c.position_sensor ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
-  o.local_rotation_noise_rad_per_sqrt_s = std::sqrt(2.0 * c.global_rate_hz) * c.local_rotation_sigma_rad;
-  o.local_translation_noise_m_per_sqrt_s = std::sqrt(2.0 * c.global_rate_hz) * c.local_position_sigma_m;
+  o.local_rotation_noise_rad_per_sqrt_s = c.odometry_drifts ? c.local_rotation_drift_rad_per_sqrt_s
+                                                            : std::sqrt(2.0 * c.global_rate_hz) * c.local_rotation_sigma_rad;
+  o.local_translation_noise_m_per_sqrt_s = c.odometry_drifts ? c.local_position_drift_m_per_sqrt_s
+                                                             : std::sqrt(2.0 * c.global_rate_hz) * c.local_position_sigma_m;
   o.global_rotation_noise_rad = c.global_rotation_sigma_rad;
   o.global_translation_noise_m = c.global_position_sigma_m;
   return o;

@@ -54,6 +54,29 @@ TEST(CalibratorTest, RecoversGeneralMotionWithinItsReportedUncertainty) {
   EXPECT_EQ(e.counts.keyframes, e.counts.global_accepted);
 }
 
+TEST(CalibratorTest, CovarianceIsHonestOverMonteCarloRuns) {
+  // With odometry that drifts as the calibrator models it, the normalised estimation error squared
+  // (NEES, 7 dof) averaged over 25 runs must lie in its two-sided 95 % band: chi-square with 175 dof
+  // divided by 25, i.e. [5.53, 8.47] (Wilson-Hilferty). A covariance that is too small or too large
+  // by 20 % in standard deviation already fails.
+  constexpr int kRuns = 25;
+  double nees_sum = 0.0;
+  for (int k = 0; k < kRuns; ++k) {
+    CalibrationCase c;
+    c.odometry_drifts = true;
+    c.seed = static_cast<std::uint32_t>(100 + k);
+    const CalibrationEstimate e = run(c, test::optionsFor(c));
+    ASSERT_TRUE(e.valid) << e.status;
+    Eigen::VectorXd error(7);
+    error << rotationError(e, c), translationError(e, c), e.tau_bc_s - c.tau_bc_s;
+    nees_sum += error.dot(e.covariance.ldlt().solve(error));
+  }
+  const double mean_nees = nees_sum / kRuns;
+  RecordProperty("mean_nees", std::to_string(mean_nees));
+  EXPECT_GT(mean_nees, 5.53);
+  EXPECT_LT(mean_nees, 8.47);
+}
+
 TEST(CalibratorTest, MarginalisationKeepsTheBatchSolution) {
   // A 20-keyframe window (marginalising 10 at a time) against one window holding all 800
   // keyframes: the Schur-complement prior must carry the old data's information.

@@ -28,7 +28,7 @@ TEST(SensorStreamsTest, NoiseFreeGlobalPoseIsBodyPoseAtShiftedTimeTimesExtrinsic
   const Motion motion = testMotion();
   for (const double tau : {0.0123456789, -0.25}) {
     const SensorExtrinsic extrinsic = testExtrinsic(tau);
-    const std::vector<GlobalPoseSample> samples = simulateGlobalPoses(motion, extrinsic, PoseStreamOptions{20.0, {}, 1});
+    const std::vector<GlobalPoseSample> samples = simulateGlobalPoses(motion, extrinsic, PoseStreamOptions{20.0, {}, 1, {}});
     ASSERT_GT(samples.size(), 150U);
     for (const GlobalPoseSample& y : samples) {
       EXPECT_EQ(y.T_ac.matrix(), (motion.stateAt(y.t_c_ns, tau).T_ab * extrinsic.T_bc).matrix());
@@ -54,7 +54,7 @@ TEST(SensorStreamsTest, NoiseFreeGlobalPositionIsBodyPositionPlusLeverArm) {
 
 TEST(SensorStreamsTest, NoiseFreeLocalPosesAreTheTrajectoryAndBuildACoreTrajectory) {
   const Motion motion = testMotion();
-  const std::vector<StampedPose> poses = simulateLocalPoses(motion, PoseStreamOptions{50.0, {}, 1});
+  const std::vector<StampedPose> poses = simulateLocalPoses(motion, PoseStreamOptions{50.0, {}, 1, {}});
   ASSERT_EQ(poses.size(), 501U);
   EXPECT_EQ(poses.front().t_ns, motion.startTime());
   EXPECT_EQ(poses.back().t_ns, motion.endTime());
@@ -117,9 +117,34 @@ TEST(SensorStreamsTest, ImuWhiteNoiseHasTheDiscretisedDensity) {
   EXPECT_NEAR(std::sqrt(accel_sq / n), 2.0e-3 / sqrt_dt, 0.03 * 2.0e-3 / sqrt_dt);
 }
 
+TEST(SensorStreamsTest, OdometryDriftIsARandomWalkOfTheIncrements) {
+  // Each increment carries the drift sigma * sqrt(dt), and the errors accumulate.
+  const Motion motion = testMotion(200.0);
+  PoseStreamOptions options;
+  options.rate_hz = 50.0;
+  options.drift.rotation_rad = Eigen::Vector3d(1e-3, 2e-3, 3e-3);
+  options.drift.position_m = Eigen::Vector3d(4e-3, 5e-3, 6e-3);
+  const std::vector<StampedPose> poses = simulateLocalPoses(motion, options);
+  Eigen::Matrix<double, 6, 1> sum_sq = Eigen::Matrix<double, 6, 1>::Zero();
+  std::size_t n = 0;
+  for (std::size_t k = 1; k < poses.size(); ++k, ++n) {
+    const SE3 measured = poses[k - 1].T_ab.inverse() * poses[k].T_ab;
+    const SE3 truth = motion.stateAt(poses[k - 1].t_ns).T_ab.inverse() * motion.stateAt(poses[k].t_ns).T_ab;
+    sum_sq += measured.minus(truth).cwiseAbs2();
+  }
+  const Eigen::Matrix<double, 6, 1> sigma = (sum_sq / static_cast<double>(n)).cwiseSqrt();
+  Eigen::Matrix<double, 6, 1> expected;
+  expected << options.drift.rotation_rad, options.drift.position_m;
+  expected *= std::sqrt(1.0 / options.rate_hz);
+  // 10000 increments: the sample sigma is within 3 % (~4 standard errors).
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(sigma[i], expected[i], 0.03 * expected[i]) << "axis " << i;
+  // And the error accumulates: after 100 s the drift is far above one increment's.
+  EXPECT_GT(poses.back().T_ab.minus(motion.stateAt(poses.back().t_ns).T_ab).norm(), 3.0 * expected.norm());
+}
+
 TEST(SensorStreamsTest, PoseNoiseHasThePerAxisStandardDeviations) {
   const Motion motion = testMotion(20.0);
-  PoseStreamOptions options{200.0, {Eigen::Vector3d(0.01, 0.02, 0.0), Eigen::Vector3d(0.0, 0.05, 0.1)}, 2};
+  PoseStreamOptions options{200.0, {Eigen::Vector3d(0.01, 0.02, 0.0), Eigen::Vector3d(0.0, 0.05, 0.1)}, 2, {}};
   const std::vector<StampedPose> poses = simulateLocalPoses(motion, options);
   Eigen::Matrix<double, 6, 1> sum_sq = Eigen::Matrix<double, 6, 1>::Zero();
   for (const StampedPose& p : poses) {
@@ -157,8 +182,8 @@ TEST(SensorStreamsTest, SameSeedSameSamplesDifferentSeedDifferentNoise) {
 
 TEST(SensorStreamsTest, InvalidStreamOptionsThrow) {
   const Motion motion = testMotion(1.0);
-  EXPECT_THROW(simulateLocalPoses(motion, PoseStreamOptions{0.0, {}, 1}), InvalidArgument);
-  PoseStreamOptions negative{10.0, {Eigen::Vector3d(-1.0, 0.0, 0.0), Eigen::Vector3d::Zero()}, 1};
+  EXPECT_THROW(simulateLocalPoses(motion, PoseStreamOptions{0.0, {}, 1, {}}), InvalidArgument);
+  PoseStreamOptions negative{10.0, {Eigen::Vector3d(-1.0, 0.0, 0.0), Eigen::Vector3d::Zero()}, 1, {}};
   EXPECT_THROW(simulateLocalPoses(motion, negative), InvalidArgument);
   ImuStreamOptions imu;
   imu.noise.accelerometer_noise_density = -1.0;

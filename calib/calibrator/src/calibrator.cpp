@@ -42,6 +42,7 @@ struct Keyframe {
   Timestamp t_k_ns = 0;
   std::array<double, 7> pose{};  // T_ab_k, layout of Se3Manifold
   SE3 T_ob;                      // odometry pose at t_k
+  BodyTwist twist;               // odometry twist at t_k
   detail::Factor global;
   detail::Factor odometry;       // to the previous keyframe; empty for the first or after marginalisation
 };
@@ -283,7 +284,7 @@ struct Calibrator::Impl {
     }
     kf->global.blocks = {poseBlock(*kf), calib[0], calib[1]};
     kf->global.robust = true;
-    motion_samples.push_back({t_k, T_ao * kf->T_ob, here->second});
+    kf->twist = here->second;
     window.push_back(std::move(kf));
     ++counts.keyframes;
 
@@ -311,6 +312,9 @@ struct Calibrator::Impl {
       removed.insert(kf.pose.data());
       factors.push_back(kf.global);
       if (kf.odometry.cost) factors.push_back(kf.odometry);
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+      marginalized_motion.push_back({window[k]->t_k_ns, se3FromParameters(window[k]->pose.data()), window[k]->twist});
     }
     Keyframe& first_kept = *window[count];
     if (first_kept.odometry.cost) factors.push_back(first_kept.odometry);
@@ -424,8 +428,12 @@ struct Calibrator::Impl {
   // tolerances), from obscal::observability.
   // More data can only break a motion constraint, never restore one: once the motion is general,
   // it stays general and the classification (linear in the data) is not repeated.
+  // The motion is classified on the estimated body poses (fused with the global sensor), not on the
+  // raw odometry, whose drift alone could break a constraint such as a fixed rotation axis.
   std::vector<NullDirection> analyticNullDirections() {
     if (motion_is_general) return {};
+    std::vector<MotionSample> motion_samples = marginalized_motion;
+    for (const auto& kf : window) motion_samples.push_back({kf->t_k_ns, se3FromParameters(kf->pose.data()), kf->twist});
     const MotionClassification classes =
         classifyMotion(motion_samples, MotionTolerances{options.tolerances.rotation_rad, options.tolerances.translation_m});
     motion_is_general = classes.classes.size() == 1 && classes.classes.front() == MotionClass::kGeneral;
@@ -517,7 +525,7 @@ struct Calibrator::Impl {
   Eigen::Vector3d lever = Eigen::Vector3d::Zero();
   double tau[1] = {0.0};
   std::deque<std::unique_ptr<Keyframe>> window;
-  std::vector<MotionSample> motion_samples;  // every keyframe's odometry pose (world-aligned) and twist
+  std::vector<MotionSample> marginalized_motion;  // estimated pose and twist of every marginalised keyframe
   bool motion_is_general = false;
   std::optional<detail::Factor> prior;
   std::vector<Eigen::VectorXd> held;

@@ -15,6 +15,7 @@ constexpr std::uint32_t kLocalPoseTag = 1;
 constexpr std::uint32_t kGlobalPoseTag = 2;
 constexpr std::uint32_t kGlobalPositionTag = 3;
 constexpr std::uint32_t kImuTag = 4;
+constexpr std::uint32_t kLocalDriftTag = 5;
 
 void requireRate(double rate_hz, const std::string& stream) {
   if (!std::isfinite(rate_hz) || rate_hz <= 0.0) {
@@ -87,10 +88,27 @@ std::vector<Timestamp> sensorSampleTimes(const Motion& motion, double rate_hz, d
 std::vector<StampedPose> simulateLocalPoses(const Motion& motion, const PoseStreamOptions& options) {
   requireSigma(options.noise.rotation_rad, "local pose rotation noise");
   requireSigma(options.noise.position_m, "local pose position noise");
+  requireSigma(options.drift.rotation_rad, "local pose rotation drift");
+  requireSigma(options.drift.position_m, "local pose position drift");
   std::mt19937 rng = detail::makeGenerator(options.seed, kLocalPoseTag);
+  std::mt19937 drift_rng = detail::makeGenerator(options.seed, kLocalDriftTag);
+  const bool drifting = !options.drift.rotation_rad.isZero(0.0) || !options.drift.position_m.isZero(0.0);
   std::vector<StampedPose> poses;
+  SE3 previous_truth, drifted;  // the drifted odometry pose chains perturbed true increments
   for (const Timestamp t : bodySampleTimes(motion, options.rate_hz)) {
-    poses.push_back({t, perturb(motion.stateAt(t).T_ab, options.noise, rng)});
+    const SE3 truth = motion.stateAt(t).T_ab;
+    if (drifting) {
+      if (poses.empty()) {
+        drifted = truth;
+      } else {
+        const double sqrt_dt = std::sqrt(toSeconds(t - poses.back().t_ns));
+        SE3::Tangent e;
+        e << gaussian(drift_rng, options.drift.rotation_rad * sqrt_dt), gaussian(drift_rng, options.drift.position_m * sqrt_dt);
+        drifted = drifted * (previous_truth.inverse() * truth).plus(e);
+      }
+      previous_truth = truth;
+    }
+    poses.push_back({t, perturb(drifting ? drifted : truth, options.noise, rng)});
   }
   return poses;
 }

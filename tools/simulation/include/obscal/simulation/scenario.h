@@ -30,7 +30,7 @@ struct Scenario {
   MotionOptions motion;
   SensorExtrinsic extrinsic;
   PoseStreamOptions local_pose;
-  PoseStreamOptions global_pose{20.0, PoseNoise(), 1};
+  PoseStreamOptions global_pose{20.0, PoseNoise(), 1, PoseNoise()};
   PositionStreamOptions global_position;
   ImuStreamOptions imu;
   GeodeticOrigin origin;

@@ -47,7 +47,7 @@ struct SensorExtrinsic {
   double tau_bc_s = 0.0;  // t_b = t_c + tau_bc
 };
 
-// Per-axis standard deviations of the left perturbation (dphi, dr).
+// Per-axis standard deviations of the rotation (dphi, left) and position (dr) noise.
 struct PoseNoise {
   Eigen::Vector3d rotation_rad = Eigen::Vector3d::Zero();
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
@@ -55,8 +55,12 @@ struct PoseNoise {
 
 struct PoseStreamOptions {
   double rate_hz = 100.0;
-  PoseNoise noise;
+  PoseNoise noise;  // white noise on each pose
   std::uint32_t seed = 1;
+  // Odometry drift (local stream only): each increment between consecutive samples is perturbed
+  // in the body frame by (dphi, dr) of standard deviation drift * sqrt(dt), and the increments are
+  // chained, so the error is a random walk (per sqrt(second)), as wheel or visual odometry drifts.
+  PoseNoise drift;
 };
 
 struct PositionStreamOptions {
