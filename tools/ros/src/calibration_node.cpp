@@ -1,0 +1,187 @@
+#include "calibration_node.h"
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <std_msgs/String.h>
+
+#include "diagnostics.h"
+#include "obscal/core/errors.h"
+#include "obscal/io/atomic_file.h"
+
+namespace obscal::ros_node {
+namespace {
+
+// Generous queues: estimate() runs in the same single-threaded spinner and may take a few hundred
+// milliseconds, during which a bag played fast must not overflow the queues (dropped messages
+// would silently thin the data).
+constexpr uint32_t kQueueSize = 100000;
+
+// A trusted extrinsic is re-broadcast only when it moved by a tenth of its tolerance, so that
+// /tf_static does not churn with every estimate.
+bool movedSignificantly(const SE3& a, const SE3& b, const CalibratorOptions& options) {
+  const double rotation = (a.rotation() * b.rotation().inverse()).Log().norm();
+  const double translation = (a.translation() - b.translation()).norm();
+  return rotation > 0.1 * options.tolerances.rotation_rad || translation > 0.1 * options.tolerances.translation_m;
+}
+
+output::Document streamDocument(const StreamConverter& s) {
+  output::Document out;
+  out["topic"] = s.topic();
+  out["type"] = s.type();
+  out["messages"] = s.counts().messages;
+  out["samples"] = s.counts().samples;
+  out["rejected"] = {{"invalid", s.counts().invalid}};
+  if (s.counts().no_fix > 0) out["rejected"]["no_fix"] = s.counts().no_fix;
+  if (s.usesTf()) out["rejected"]["tf_unresolved"] = s.counts().tf_unresolved;
+  return out;
+}
+
+}  // namespace
+
+CalibrationNode::CalibrationNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, NodeParameters parameters)
+    : parameters_(std::move(parameters)),
+      local_(StreamRole::kLocal, nh.resolveName(parameters_.calibrate.local_topic), parameters_.calibrate.local_parent_frame,
+             parameters_.calibrate.local_child_frame, parameters_.calibrate.use_record_time),
+      global_(StreamRole::kGlobal, nh.resolveName(parameters_.calibrate.global_topic),
+              parameters_.calibrate.global_parent_frame, parameters_.calibrate.global_child_frame,
+              parameters_.calibrate.use_record_time) {
+  // The calibrator's options are validated now (pose-sensor variant), so a bad value fails at start
+  // and not at the first global message.
+  Calibrator check(tools::toCalibratorOptions(parameters_.calibrate, false));
+  local_sub_ = nh.subscribe(local_.topic(), kQueueSize, &CalibrationNode::onLocal, this);
+  global_sub_ = nh.subscribe(global_.topic(), kQueueSize, &CalibrationNode::onGlobal, this);
+  tf_static_sub_ = nh.subscribe("/tf_static", 100, &CalibrationNode::onTfStatic, this);
+  result_pub_ = private_nh.advertise<std_msgs::String>("result", 1, /*latch=*/true);
+  diagnostics_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  timer_ = nh.createWallTimer(ros::WallDuration(parameters_.estimate_period_s), &CalibrationNode::onTimer, this);
+}
+
+void CalibrationNode::failConfiguration(const std::string& why) {
+  ROS_FATAL("obscal_ros_node: %s", why.c_str());
+  configuration_failed_ = true;
+  ros::requestShutdown();
+}
+
+void CalibrationNode::onLocal(const topic_tools::ShapeShifter::ConstPtr& message) {
+  if (configuration_failed_) return;
+  try {
+    for (const Sample& s : local_.convert(*message, ros::Time::now())) feedLocal(s);
+  } catch (const InvalidArgument& e) {
+    failConfiguration(e.what());
+  }
+}
+
+void CalibrationNode::onGlobal(const topic_tools::ShapeShifter::ConstPtr& message) {
+  if (configuration_failed_) return;
+  try {
+    const std::vector<Sample> samples = global_.convert(*message, ros::Time::now());
+    if (!calibrator_) {
+      calibrator_ = std::make_unique<Calibrator>(tools::toCalibratorOptions(parameters_.calibrate, global_.isPositionStream()));
+      ROS_INFO("obscal_ros_node: global stream %s is %s (%s); calibrating", global_.topic().c_str(),
+               global_.isPositionStream() ? "positions" : "poses", global_.type().c_str());
+      for (const Sample& s : held_local_) calibrator_->addLocalPose(s.t_ns, s.T);
+      held_local_.clear();
+      held_local_.shrink_to_fit();
+    }
+    for (const Sample& s : samples) feedGlobal(s);
+  } catch (const InvalidArgument& e) {
+    failConfiguration(e.what());
+  }
+}
+
+void CalibrationNode::onTfStatic(const tf2_msgs::TFMessage::ConstPtr& message) {
+  local_.addStatic(*message);
+  global_.addStatic(*message);
+}
+
+void CalibrationNode::feedLocal(const Sample& s) {
+  if (!calibrator_) {
+    if (held_local_.size() == kMaxHeldLocal) {
+      held_local_.erase(held_local_.begin());
+      ++dropped_held_local_;
+    }
+    held_local_.push_back(s);
+    return;
+  }
+  calibrator_->addLocalPose(s.t_ns, s.T);  // rejections are counted by the calibrator (document "counts")
+  new_data_ = true;
+}
+
+void CalibrationNode::feedGlobal(const Sample& s) {
+  if (s.is_position) {
+    calibrator_->addGlobalPosition(s.t_ns, s.r, s.position_covariance ? &*s.position_covariance : nullptr);
+  } else {
+    calibrator_->addGlobalPose(s.t_ns, s.T, s.pose_covariance ? &*s.pose_covariance : nullptr);
+  }
+  new_data_ = true;
+}
+
+void CalibrationNode::onTimer(const ros::WallTimerEvent&) {
+  if (!calibrator_ || !new_data_) return;
+  new_data_ = false;
+  publish(calibrator_->estimate());
+}
+
+output::Document CalibrationNode::document(const CalibrationEstimate& estimate) const {
+  output::Document doc = output::calibrationDocument(estimate, global_.isPositionStream());
+  output::Document input;
+  input["local"] = streamDocument(local_);
+  input["global"] = streamDocument(global_);
+  if (dropped_held_local_ > 0) input["local"]["rejected"]["held_before_global_overflow"] = dropped_held_local_;
+  if (const auto& o = global_.enuOrigin()) {
+    input["global"]["enu_origin_lat_lon_alt"] = {o->latitude_deg, o->longitude_deg, o->altitude_m};
+  }
+  input["stamps"] = parameters_.calibrate.use_record_time ? "receipt time" : "header stamps";
+  doc["input"] = input;
+  return doc;
+}
+
+void CalibrationNode::publish(const CalibrationEstimate& estimate) {
+  if (parameters_.publish_tf && staticTransformWithheldReason(estimate).empty() &&
+      (!published_T_bc_ || movedSignificantly(*published_T_bc_, estimate.T_bc, calibrator_->options()))) {
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = ros::Time::now();
+    t.header.frame_id = parameters_.calibrate.body_frame;
+    t.child_frame_id = parameters_.calibrate.sensor_frame;
+    const Eigen::Quaterniond q = estimate.T_bc.rotation().quaternion();
+    const Eigen::Vector3d& r = estimate.T_bc.translation();
+    t.transform.translation.x = r.x();
+    t.transform.translation.y = r.y();
+    t.transform.translation.z = r.z();
+    t.transform.rotation.x = q.x();
+    t.transform.rotation.y = q.y();
+    t.transform.rotation.z = q.z();
+    t.transform.rotation.w = q.w();
+    static_broadcaster_.sendTransform(t);
+    published_T_bc_ = estimate.T_bc;
+    ROS_INFO("obscal_ros_node: trusted extrinsic published on /tf_static (%s -> %s)", t.header.frame_id.c_str(),
+             t.child_frame_id.c_str());
+  }
+
+  std_msgs::String result;
+  result.data = output::renderJson(document(estimate));
+  result_pub_.publish(result);
+
+  diagnostic_msgs::DiagnosticArray diagnostics;
+  diagnostics.header.stamp = ros::Time::now();
+  diagnostics.status = diagnosticsOf(estimate, ros::this_node::getName(), parameters_.calibrate.sensor_frame,
+                                     published_T_bc_.has_value());
+  diagnostics_pub_.publish(diagnostics);
+}
+
+CalibrationEstimate CalibrationNode::finish() {
+  timer_.stop();
+  CalibrationEstimate estimate;
+  if (calibrator_) {
+    estimate = calibrator_->estimate();
+  } else {
+    estimate.status = "waiting for data: no global message received on " + global_.topic();
+  }
+  const output::Document doc = document(estimate);
+  const std::string path = resultPath(parameters_);
+  io::writeTextFileAtomically(path, parameters_.calibrate.json ? output::renderJson(doc) : output::renderYaml(doc));
+  ROS_INFO("obscal_ros_node: result written to %s", path.c_str());
+  return estimate;
+}
+
+}  // namespace obscal::ros_node

@@ -1,0 +1,73 @@
+// obscal_ros_node's adapter: ROS topics in, Calibrator calls, results out. No estimation logic
+// lives here; every number comes from obscal::Calibrator (calib/calibrator).
+//
+// In: ~local_topic and ~global_topic, subscribed as topic_tools::ShapeShifter (the type is read
+// from each connection, see stream_converter.h), and /tf_static when either is a TFMessage topic.
+// The calibrator needs to know whether the global sensor gives poses or positions, so it is built
+// when the first global message shows its type; local poses received before that are held (up to
+// kMaxHeldLocal, oldest dropped) and fed first.
+// Out, every ~estimate_period_s of wall time while new data arrive: ~result (std_msgs/String, latched:
+// the JSON result document, same schema as obscal_calibrate's file), /diagnostics
+// (diagnostic_msgs/DiagnosticArray, diagnostics.h) and, only once every extrinsic block is trusted,
+// the extrinsic on /tf_static (~body_frame -> ~sensor_frame; for a position sensor the rotation is
+// identity: only the lever arm is estimated). finish() makes the final estimate and writes the result
+// file atomically.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <ros/ros.h>
+#include <tf2_msgs/TFMessage.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <topic_tools/shape_shifter.h>
+
+#include "node_parameters.h"
+#include "obscal/calib/calibrator.h"
+#include "obscal/output/result_document.h"
+#include "stream_converter.h"
+
+namespace obscal::ros_node {
+
+class CalibrationNode {
+ public:
+  static constexpr std::size_t kMaxHeldLocal = 200000;
+
+  CalibrationNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, NodeParameters parameters);
+
+  // Final estimate (no publishing: the node may be shutting down) and the result file.
+  // Returns the estimate; throws obscal::Error if the file cannot be written.
+  CalibrationEstimate finish();
+  // True when a topic delivered an unsupported type (the node then requested shutdown).
+  bool configurationFailed() const { return configuration_failed_; }
+
+ private:
+  void onLocal(const topic_tools::ShapeShifter::ConstPtr& message);
+  void onGlobal(const topic_tools::ShapeShifter::ConstPtr& message);
+  void onTfStatic(const tf2_msgs::TFMessage::ConstPtr& message);
+  void onTimer(const ros::WallTimerEvent& event);
+  void feedLocal(const Sample& sample);
+  void feedGlobal(const Sample& sample);
+  void failConfiguration(const std::string& why);
+  output::Document document(const CalibrationEstimate& estimate) const;
+  void publish(const CalibrationEstimate& estimate);
+
+  NodeParameters parameters_;
+  StreamConverter local_, global_;
+  std::unique_ptr<Calibrator> calibrator_;  // built at the first global message
+  std::vector<Sample> held_local_;
+  std::size_t dropped_held_local_ = 0;
+  bool new_data_ = false;
+  bool configuration_failed_ = false;
+
+  ros::Subscriber local_sub_, global_sub_, tf_static_sub_;
+  ros::Publisher result_pub_, diagnostics_pub_;
+  tf2_ros::StaticTransformBroadcaster static_broadcaster_;
+  std::optional<SE3> published_T_bc_;
+  ros::WallTimer timer_;
+};
+
+}  // namespace obscal::ros_node

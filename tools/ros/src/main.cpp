@@ -1,0 +1,72 @@
+// obscal_ros_node: live calibration of the extrinsic T_body_sensor and the time offset between a
+// local odometry topic and a global pose or position topic, gated by observability (docs/ros.md).
+//
+// Exit codes (DESIGN.md section 7): 0 every parameter trusted at shutdown; 3 finished, but some
+// parameter is unobservable or untrusted (or no estimate could be formed); 2 bad parameters or an
+// unsupported topic type; 1 the result file could not be written.
+#include <csignal>
+#include <cstring>
+#include <iostream>
+
+#include <ros/ros.h>
+
+#include "calibration_node.h"
+#include "node_parameters.h"
+#include "obscal/core/errors.h"
+
+namespace {
+
+constexpr int kExitTrusted = 0;
+constexpr int kExitWriteFailure = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitUntrusted = 3;
+
+// SIGINT (roslaunch, Ctrl-C) and SIGTERM (process managers) both end the spin, so that the result
+// file is written either way. requestShutdown only sets a flag: safe in a signal handler.
+void onSignal(int) { ros::requestShutdown(); }
+
+bool wantsHelp(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (wantsHelp(argc, argv)) {
+    std::cout << "obscal_ros_node: calibrate T_body_sensor and the time offset between ~local_topic (odometry) and\n"
+                 "~global_topic (poses or positions) live; publishes ~result (JSON), /diagnostics and the trusted\n"
+                 "extrinsic on /tf_static; writes ~result_path on shutdown. Parameters: docs/ros.md.\n"
+                 "Example: obscal_ros_node _local_topic:=/odom _global_topic:=/global/pose\n"
+                 "Exit codes: 0 trusted, 3 some parameter untrusted, 2 bad parameters, 1 result not written.\n";
+    return kExitTrusted;
+  }
+  ros::init(argc, argv, "obscal", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  ros::NodeHandle nh;
+  ros::NodeHandle private_nh("~");
+
+  std::unique_ptr<obscal::ros_node::CalibrationNode> node;
+  try {
+    std::vector<std::string> unknown;
+    obscal::ros_node::NodeParameters parameters = obscal::ros_node::readParameters(private_nh, unknown);
+    for (const std::string& name : unknown) ROS_WARN("obscal_ros_node: unknown parameter ~%s ignored", name.c_str());
+    node = std::make_unique<obscal::ros_node::CalibrationNode>(nh, private_nh, std::move(parameters));
+  } catch (const obscal::InvalidArgument& e) {
+    ROS_FATAL("obscal_ros_node: %s", e.what());
+    return kExitBadInput;
+  }
+
+  ros::spin();
+  if (node->configurationFailed()) return kExitBadInput;
+  try {
+    const obscal::CalibrationEstimate estimate = node->finish();
+    return estimate.valid && estimate.allTrusted() ? kExitTrusted : kExitUntrusted;
+  } catch (const obscal::Error& e) {
+    std::cerr << "obscal_ros_node: " << e.what() << "\n";
+    return kExitWriteFailure;
+  }
+}

@@ -1,0 +1,93 @@
+#include "node_parameters.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "obscal/core/errors.h"
+
+namespace obscal::ros_node {
+namespace {
+
+// Reads ~name into value if present; a present value of the wrong type is an error, not a default.
+template <typename T>
+void read(const ros::NodeHandle& nh, const std::string& name, T& value, std::vector<std::string>& known) {
+  known.push_back(name);
+  if (!nh.hasParam(name)) return;
+  if (!nh.getParam(name, value)) {
+    throw InvalidArgument("parameter ~" + name + " has the wrong type (see docs/ros.md)");
+  }
+}
+
+void readPositive(const ros::NodeHandle& nh, const std::string& name, double& value, std::vector<std::string>& known) {
+  read(nh, name, value, known);
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw InvalidArgument("parameter ~" + name + " must be a number > 0, got " + std::to_string(value));
+  }
+}
+
+}  // namespace
+
+NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string>& unknown) {
+  NodeParameters p;
+  tools::CalibrateConfig& c = p.calibrate;
+  std::vector<std::string> known;
+  read(nh, "local_topic", c.local_topic, known);
+  read(nh, "global_topic", c.global_topic, known);
+  read(nh, "local_parent_frame", c.local_parent_frame, known);
+  read(nh, "local_child_frame", c.local_child_frame, known);
+  read(nh, "global_parent_frame", c.global_parent_frame, known);
+  read(nh, "global_child_frame", c.global_child_frame, known);
+  read(nh, "use_record_time", c.use_record_time, known);
+
+  read(nh, "initial_extrinsic", c.initial_extrinsic, known);
+  read(nh, "initial_time_offset", c.initial_time_offset_s, known);
+  read(nh, "time_offset_search", c.time_offset_search, known);
+  read(nh, "wide_time_offset_search", c.wide_time_offset_search, known);
+  read(nh, "no_initialisation", c.no_initialisation, known);
+  readPositive(nh, "local_rotation_noise", c.local_rotation_noise, known);
+  readPositive(nh, "local_translation_noise", c.local_translation_noise, known);
+  readPositive(nh, "global_rotation_noise", c.global_rotation_noise, known);
+  readPositive(nh, "global_translation_noise", c.global_translation_noise, known);
+  readPositive(nh, "rotation_tolerance_deg", c.rotation_tolerance_deg, known);
+  readPositive(nh, "translation_tolerance_m", c.translation_tolerance_m, known);
+  readPositive(nh, "time_offset_tolerance_s", c.time_offset_tolerance_s, known);
+  read(nh, "window", c.window, known);
+
+  read(nh, "json", c.json, known);
+  read(nh, "body_frame", c.body_frame, known);
+  read(nh, "sensor_frame", c.sensor_frame, known);
+  read(nh, "result_path", p.result_path, known);
+  readPositive(nh, "estimate_period_s", p.estimate_period_s, known);
+  read(nh, "publish_tf", p.publish_tf, known);
+
+  if (c.local_topic.empty() || c.global_topic.empty()) {
+    throw InvalidArgument("parameters ~local_topic and ~global_topic are required");
+  }
+  if (c.time_offset_search.size() != 2 || !(c.time_offset_search[0] < c.time_offset_search[1])) {
+    throw InvalidArgument("parameter ~time_offset_search needs [min, max] with min < max");
+  }
+  if (!c.initial_extrinsic.empty() && c.initial_extrinsic.size() != 7) {
+    throw InvalidArgument("parameter ~initial_extrinsic needs [x, y, z, qx, qy, qz, qw]");
+  }
+  if (c.window < 4) throw InvalidArgument("parameter ~window must be >= 4");
+  if (c.body_frame.empty() || c.sensor_frame.empty() || c.body_frame == c.sensor_frame) {
+    throw InvalidArgument("parameters ~body_frame and ~sensor_frame must be two different, non-empty frame names");
+  }
+
+  std::vector<std::string> names;
+  nh.getParamNames(names);
+  const std::string prefix = nh.getNamespace() + "/";
+  for (const std::string& name : names) {
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string key = name.substr(prefix.size());
+    if (std::find(known.begin(), known.end(), key) == known.end()) unknown.push_back(key);
+  }
+  return p;
+}
+
+std::string resultPath(const NodeParameters& p) {
+  if (!p.result_path.empty()) return p.result_path;
+  return p.calibrate.json ? "obscal_result.json" : "obscal_result.yaml";
+}
+
+}  // namespace obscal::ros_node

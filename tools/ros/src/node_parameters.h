@@ -1,0 +1,37 @@
+// The parameters of obscal_ros_node, read from its private namespace (~) on the parameter server.
+//
+// Names are obscal_calibrate's long option names (docs/calibrate.md) with underscores instead of
+// dashes (`--rotation-tolerance-deg` -> `~rotation_tolerance_deg`), and they map to the
+// calibrator's options through the same function (tools/calibrate/src/calibrate_config.cpp), so a
+// value means the same in the offline tool and the node. Node-only parameters: ~result_path,
+// ~estimate_period_s, ~publish_tf. docs/ros.md lists them all.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <ros/node_handle.h>
+
+#include "calibrate_config.h"
+#include "obscal/calib/calibrator_options.h"
+
+namespace obscal::ros_node {
+
+struct NodeParameters {
+  // The offline tool's configuration: topics, TF frame pairs, use_record_time, every calibration
+  // option, body_frame/sensor_frame (tf parent/child) and json. File inputs do not apply.
+  tools::CalibrateConfig calibrate;
+  std::string result_path;        // written atomically on shutdown; empty: obscal_result.yaml/.json
+  double estimate_period_s = 2.0;  // wall-clock period of estimate() while data arrive
+  bool publish_tf = true;          // broadcast the trusted extrinsic on /tf_static
+};
+
+// Reads every parameter from `private_nh`; throws InvalidArgument naming the parameter when a
+// value has the wrong type or is out of range. Unknown private parameters are returned in
+// `unknown` (likely typos), so the caller can warn about them.
+NodeParameters readParameters(const ros::NodeHandle& private_nh, std::vector<std::string>& unknown);
+
+// The result file's path (result_path, or the offline tool's default name).
+std::string resultPath(const NodeParameters& parameters);
+
+}  // namespace obscal::ros_node
