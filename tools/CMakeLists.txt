@@ -5,6 +5,7 @@ add_subdirectory(output)      # obscal::output (result document shared by the to
 add_subdirectory(calibrate)   # obscal_calibrate
 if(OBSCAL_WITH_ROS)
   add_subdirectory(samples)   # the bundled sample bag, simulated at build time
+  add_subdirectory(ros)       # obscal_ros_node (docs/ros.md)
 endif()
 if(OBSCAL_WITH_LCM)
   add_subdirectory(lcm)       # obscal::lcm (LCM types and live node) and obscal_lcm_live
