@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
       const std::chrono::milliseconds wait = node.tick(Clock::now());
       const int handled = lcm.handleTimeout(static_cast<int>(std::max<long long>(1, wait.count())));
       if (handled < 0 && !g_stop) {
-        std::cerr << "obscal_lcm_live: the LCM provider reported an error; finishing\n";
+        std::cerr << "obscal_lcm_live: the LCM provider stopped (end of a log file, or an error); finishing\n";
         break;
       }
       if (config.idle_timeout_s > 0 && node.messagesReceived() > 0 &&

@@ -1,0 +1,283 @@
+// obscal_lcm_live end to end: (a) real LCM over UDP multicast inside a private network namespace
+// the test creates (never the host network), (b) LCM's log-file provider, (c) malformed,
+// out-of-order, invalid and burst input. Every child runs under timeout(1), so no test can hang.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+#include <nlohmann/json.hpp>
+
+#include "lcm_test_data.h"
+
+namespace obscal::test {
+namespace {
+
+using Json = nlohmann::json;
+
+// Truth tolerances: the calibrator's default trust tolerances (0.5 deg, 2 cm, 2 ms).
+constexpr double kRotationToleranceRad = 0.5 * M_PI / 180.0;
+constexpr double kTranslationToleranceM = 0.02;
+constexpr double kTimeToleranceS = 0.002;
+constexpr const char* kMulticastUrl = "udpm://239.255.76.67:7667?ttl=0";
+
+class TempDir {
+ public:
+  TempDir() {
+    char pattern[] = "/tmp/obscal_lcm_test_XXXXXX";
+    path_ = mkdtemp(pattern);
+  }
+  ~TempDir() { if (!std::getenv("OBSCAL_KEEP_TEST_DIR")) std::system(("rm -rf '" + path_ + "'").c_str()); }
+  std::string operator/(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
+// Runs a shell script; returns its exit status (or -1 if it did not exit normally).
+int runScript(const std::string& path, const std::string& script) {
+  std::ofstream(path) << "set -u\n" << script;
+  const int status = std::system(("sh '" + path + "'").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string joined(const std::vector<std::string>& args) {
+  std::string out;
+  for (const std::string& a : args) out += " '" + a + "'";
+  return out;
+}
+
+std::string liveCommand(const std::string& url, const std::string& output, const std::string& extra) {
+  return std::string(OBSCAL_LCM_LIVE_EXE) + " --lcm-url '" + url + "' --json -q -o '" + output + "'" +
+         joined(calibrationArguments(LcmCase())) + " " + extra;
+}
+
+Json readJson(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return Json();
+  return Json::parse(in, nullptr, false);
+}
+
+std::vector<Json> readJsonLines(const std::string& path) {
+  std::vector<Json> lines;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    Json j = Json::parse(line, nullptr, false);
+    if (!j.is_discarded()) lines.push_back(j);
+  }
+  return lines;
+}
+
+SE3 poseOf(const Json& translation, const Json& xyzw) {
+  const Eigen::Quaterniond q(xyzw[3].get<double>(), xyzw[0].get<double>(), xyzw[1].get<double>(), xyzw[2].get<double>());
+  return SE3(SO3::fromQuaternion(q, 1e-6),
+             Eigen::Vector3d(translation[0].get<double>(), translation[1].get<double>(), translation[2].get<double>()));
+}
+
+void expectNearTruth(const SE3& T_bc, double tau_bc_s, const LcmCase& truth) {
+  EXPECT_LT(T_bc.rotation().minus(truth.T_bc.rotation()).norm(), kRotationToleranceRad);
+  EXPECT_LT((T_bc.translation() - truth.T_bc.translation()).norm(), kTranslationToleranceM);
+  EXPECT_LT(std::abs(tau_bc_s - truth.tau_bc_s), kTimeToleranceS);
+}
+
+void expectResultNearTruth(const Json& result, const LcmCase& truth) {
+  ASSERT_TRUE(result.is_object()) << "no result file";
+  ASSERT_TRUE(result["valid"].get<bool>()) << result["status"];
+  EXPECT_TRUE(result["all_trusted"].get<bool>()) << result.dump(1);
+  expectNearTruth(poseOf(result["T_body_sensor_translation"], result["T_body_sensor_quaternion_xyzw"]),
+                  result["timeshift_sensor_body"].get<double>(), truth);
+}
+
+std::size_t countWhere(const std::vector<ReplayEvent>& events, bool global) {
+  std::size_t n = 0;
+  for (const ReplayEvent& e : events) n += e.global == global ? 1 : 0;
+  return n;
+}
+
+void writeLog(const std::string& path, const std::vector<ReplayEvent>& events) {
+  lcm::LogFile log(path, "w");
+  ASSERT_TRUE(log.good());
+  int64_t number = 0;
+  for (const ReplayEvent& e : events) {
+    lcm::LogEvent event;
+    event.eventnum = number++;
+    event.timestamp = e.t_ns / 1000;  // LCM logs stamp in microseconds
+    event.channel = e.channel;
+    event.datalen = static_cast<int32_t>(e.data.size());
+    event.data = const_cast<std::uint8_t*>(e.data.data());
+    ASSERT_EQ(log.writeEvent(&event), 0);
+  }
+}
+
+// True if this process may create a network namespace (root or user namespaces).
+bool canUnshareNetwork() { return std::system("timeout 5 unshare -n true >/dev/null 2>&1") == 0; }
+
+constexpr int kExitNotIsolated = 92;
+constexpr int kExitNoMulticast = 90;
+
+// Runs a script inside a fresh network namespace (unshare -n), and only there: the script first
+// checks that it sees no interface but a loopback (so it can never configure or send on the host
+// network, whatever the caller does), then brings up multicast on that private loopback.
+int runInPrivateNetwork(const std::string& path, const std::string& script) {
+  const std::string body =
+      "[ \"$(ip -o link show | wc -l)\" = 1 ] || exit " + std::to_string(kExitNotIsolated) + "\n" +
+      "ip link set lo up && ip link set lo multicast on && ip route add 224.0.0.0/4 dev lo || exit " +
+      std::to_string(kExitNoMulticast) + "\n" + script;
+  std::ofstream(path + ".inner") << "set -u\n" << body;
+  return runScript(path, "timeout -k 5 55 unshare -n sh '" + path + ".inner'\n");
+}
+
+// (b) The log provider replays the file as fast as the tool reads it; --idle-timeout ends the run.
+TEST(LcmLogReplayTest, RecoversTheTruthFromAnLcmLogFile) {
+  TempDir dir;
+  const LcmCase truth;
+  const std::vector<ReplayEvent> events = buildEvents(truth);
+  writeLog(dir / "run.lcmlog", events);
+  const int rc = runScript(dir / "run.sh", "timeout -k 2 40 " +
+                                               liveCommand("file://" + (dir / "run.lcmlog") + "?speed=0",
+                                                           dir / "result.json", "--idle-timeout 1") + "\n");
+  EXPECT_EQ(rc, 0);
+  const Json result = readJson(dir / "result.json");
+  expectResultNearTruth(result, truth);
+  ASSERT_TRUE(result.contains("input"));
+  EXPECT_EQ(result["input"]["local"]["messages"].get<std::size_t>(), countWhere(events, false));
+  EXPECT_EQ(result["input"]["local"]["used"].get<std::size_t>(), countWhere(events, false));
+  EXPECT_EQ(result["input"]["global"]["messages"].get<std::size_t>(), countWhere(events, true));
+}
+
+// (c) Faults in a log (deterministic: the log provider never drops) are counted by reason, exactly,
+// and the estimate stays at the truth.
+TEST(LcmFaultTest, CountsMalformedOutOfOrderAndInvalidMessagesAndSurvives) {
+  TempDir dir;
+  const LcmCase truth;
+  Faults faults;
+  faults.garbage_local = 40;
+  faults.garbage_global = 10;
+  faults.out_of_order_local = 25;
+  faults.invalid_rotation_local = 5;
+  faults.bad_covariance_global = 3;
+  const std::vector<ReplayEvent> events = buildEvents(truth, faults);
+  writeLog(dir / "faults.lcmlog", events);
+  const int rc = runScript(dir / "run.sh", "timeout -k 2 40 " +
+                                               liveCommand("file://" + (dir / "faults.lcmlog") + "?speed=0",
+                                                           dir / "result.json", "--idle-timeout 1") + "\n");
+  EXPECT_EQ(rc, 0);
+  const Json result = readJson(dir / "result.json");
+  expectResultNearTruth(result, truth);
+  const Json& local = result["input"]["local"];
+  const Json& global = result["input"]["global"];
+  EXPECT_EQ(local["messages"].get<std::size_t>(), countWhere(events, false));
+  EXPECT_EQ(local["rejected"]["undecodable"].get<int>(), faults.garbage_local);
+  EXPECT_EQ(local["rejected"]["out_of_order"].get<int>(), faults.out_of_order_local);
+  EXPECT_EQ(local["rejected"]["invalid_rotation"].get<int>(), faults.invalid_rotation_local);
+  EXPECT_EQ(local["used"].get<std::size_t>(),
+            countWhere(events, false) - faults.garbage_local - faults.out_of_order_local - faults.invalid_rotation_local);
+  EXPECT_EQ(global["rejected"]["undecodable"].get<int>(), faults.garbage_global);
+  EXPECT_EQ(global["rejected"]["bad_covariance"].get<int>(), faults.bad_covariance_global);
+  EXPECT_EQ(result["calibrator_counts"]["rejected_out_of_order"].get<int>(), faults.out_of_order_local);
+  EXPECT_FALSE(local["first_issues"].empty());
+}
+
+// (a) Real multicast, private namespace: the live tool, a status probe and a publisher replaying
+// the case at 3x real time. Statuses must converge to the truth with every flag trusted; SIGINT
+// then writes the result file.
+TEST(LcmMulticastTest, ConvergesLiveOverUdpMulticastInAPrivateNetworkNamespace) {
+  if (!canUnshareNetwork()) GTEST_SKIP() << "cannot create a network namespace (unshare -n); multicast is never "
+                                            "sent on the host network, so this test is skipped";
+  TempDir dir;
+  const LcmCase truth;
+  std::ostringstream script;
+  script << "timeout -k 2 40 " << OBSCAL_LCM_PROBE_EXE << " --lcm-url '" << kMulticastUrl << "' --output '"
+         << (dir / "status.jsonl") << "' --max-seconds 35 & PROBE=$!\n"
+         << "timeout -k 2 40 " << liveCommand(kMulticastUrl, dir / "result.json", "--status-rate 4 --estimate-rate 4")
+         << " & LIVE=$!\n"
+         << "sleep 0.5\n"
+         << "timeout -k 2 30 " << OBSCAL_LCM_PUBLISHER_EXE << " --lcm-url '" << kMulticastUrl << "' --speed 3 >/dev/null"
+         << " || echo publisher failed >&2\n"
+         << "sleep 1\n"
+         << "kill -INT $LIVE; wait $LIVE; RC=$?\n"
+         << "sleep 0.5; kill -TERM $PROBE; wait $PROBE\n"
+         << "exit $RC\n";
+  const int rc = runInPrivateNetwork(dir / "run.sh", script.str());
+  ASSERT_NE(rc, kExitNotIsolated) << "the script did not run in a private network namespace";
+  ASSERT_NE(rc, kExitNoMulticast) << "could not enable multicast on the namespace's loopback";
+  EXPECT_EQ(rc, 0);
+
+  const std::vector<Json> statuses = readJsonLines(dir / "status.jsonl");
+  ASSERT_GE(statuses.size(), 5u);
+  // Trust is reached during the run (a trust_changed status), and the last status is at the truth.
+  bool trust_announced = false;
+  for (const Json& s : statuses) trust_announced |= s["trust_changed"].get<bool>() && s["all_trusted"].get<bool>();
+  EXPECT_TRUE(trust_announced);
+  const Json& last = statuses.back();
+  ASSERT_TRUE(last["valid"].get<bool>()) << last["status"];
+  EXPECT_TRUE(last["all_trusted"].get<bool>());
+  EXPECT_TRUE(last["extrinsic_rotation"]["trusted"].get<bool>());
+  EXPECT_TRUE(last["extrinsic_translation"]["trusted"].get<bool>());
+  EXPECT_TRUE(last["time_offset"]["trusted"].get<bool>());
+  expectNearTruth(poseOf(last["translation"], last["orientation_xyzw"]), last["time_offset_s"].get<double>(), truth);
+  // Paced at 3x real time over loopback nothing is lost.
+  const std::vector<ReplayEvent> events = buildEvents(truth);
+  EXPECT_EQ(last["counts"]["local_received"].get<std::size_t>(), countWhere(events, false));
+  EXPECT_EQ(last["counts"]["global_received"].get<std::size_t>(), countWhere(events, true));
+
+  expectResultNearTruth(readJson(dir / "result.json"), truth);
+}
+
+// (c) A burst over multicast: the whole case with garbage, unpaced (about 3700 datagrams in a few
+// milliseconds). LCM's UDP transport itself loses most of such a burst (a subscriber that only
+// counts received 851-923 of 3601 here), and no receiver can count datagrams it never got; so the
+// test demands what the tool controls: it keeps running, writes its result on SIGTERM, counts the
+// garbage it got as undecodable, and accounts for every message it received by a reason.
+TEST(LcmMulticastTest, SurvivesAnUnpacedBurstWithGarbage) {
+  if (!canUnshareNetwork()) GTEST_SKIP() << "cannot create a network namespace (unshare -n); skipped";
+  TempDir dir;
+  const std::string receiver_url = std::string(kMulticastUrl) + "&recv_buf_size=4194304";
+  std::ostringstream script;
+  script << "timeout -k 2 40 " << liveCommand(receiver_url, dir / "result.json", "") << " & LIVE=$!\n"
+         << "sleep 0.5\n"
+         << "timeout -k 2 20 " << OBSCAL_LCM_PUBLISHER_EXE << " --lcm-url '" << kMulticastUrl
+         << "' --speed 0 --garbage-local 300 --garbage-global 60 >/dev/null || echo publisher failed >&2\n"
+         << "sleep 1\n"
+         << "kill -0 $LIVE || exit 91\n"  // it must still be running
+         << "kill -TERM $LIVE; wait $LIVE; exit $?\n";
+  const int rc = runInPrivateNetwork(dir / "run.sh", script.str());
+  ASSERT_NE(rc, kExitNotIsolated) << "the script did not run in a private network namespace";
+  ASSERT_NE(rc, kExitNoMulticast) << "could not enable multicast on the namespace's loopback";
+  ASSERT_NE(rc, 91) << "obscal_lcm_live died during the burst";
+  EXPECT_TRUE(rc == 0 || rc == 3) << rc;
+  const Json result = readJson(dir / "result.json");
+  ASSERT_TRUE(result.is_object());
+  for (const char* stream : {"local", "global"}) {
+    const Json& s = result["input"][stream];
+    const Json& r = s["rejected"];
+    const auto received = s["messages"].get<std::size_t>();
+    EXPECT_GT(received, 0u) << stream;
+    EXPECT_GT(r["undecodable"].get<std::size_t>(), 0u) << stream;
+    EXPECT_EQ(received, s["used"].get<std::size_t>() + r["undecodable"].get<std::size_t>() +
+                            r["invalid_rotation"].get<std::size_t>() + r["non_finite"].get<std::size_t>() +
+                            r["out_of_order"].get<std::size_t>() + r["bad_covariance"].get<std::size_t>())
+        << stream;
+  }
+}
+
+TEST(LcmLiveCliTest, ExitCodesForHelpBadUsageAndBadUrl) {
+  EXPECT_EQ(std::system((std::string(OBSCAL_LCM_LIVE_EXE) + " --help >/dev/null").c_str()), 0);
+  EXPECT_EQ(WEXITSTATUS(std::system((std::string(OBSCAL_LCM_LIVE_EXE) + " --no-such-option 2>/dev/null").c_str())), 2);
+  EXPECT_EQ(WEXITSTATUS(std::system(
+                (std::string(OBSCAL_LCM_LIVE_EXE) + " --lcm-url 'nosuchprovider://x' -q 2>/dev/null").c_str())),
+            2);
+  EXPECT_EQ(WEXITSTATUS(std::system(
+                (std::string(OBSCAL_LCM_LIVE_EXE) + " --local-channel A --global-channel A -q 2>/dev/null").c_str())),
+            2);
+}
+
+}  // namespace
+}  // namespace obscal::test

@@ -1,0 +1,98 @@
+#include "lcm_test_data.h"
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "obscal/lcm/message_conversion.h"
+#include "obscal/simulation/scenario.h"
+
+namespace obscal::test {
+namespace {
+
+template <typename Message>
+std::vector<std::uint8_t> encode(const Message& m) {
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  return bytes;
+}
+
+// Indices 1..n of n faults spread evenly over `count` items.
+bool faultAt(std::size_t index, std::size_t count, int n, int& done) {
+  if (done >= n) return false;
+  const std::size_t next = (static_cast<std::size_t>(done) + 1) * count / (static_cast<std::size_t>(n) + 1);
+  if (index != next) return false;
+  ++done;
+  return true;
+}
+
+}  // namespace
+
+std::vector<ReplayEvent> buildEvents(const LcmCase& c, const Faults& f, const Channels& ch) {
+  simulation::Scenario s;
+  s.motion_type = simulation::MotionType::kGeneral;
+  s.motion.duration_s = c.duration_s;
+  s.extrinsic.T_bc = c.T_bc;
+  s.extrinsic.tau_bc_s = c.tau_bc_s;
+  s.local_pose.rate_hz = c.local_rate_hz;
+  s.local_pose.noise.rotation_rad.setConstant(c.local_rotation_sigma_rad);
+  s.local_pose.noise.position_m.setConstant(c.local_position_sigma_m);
+  s.global_pose.rate_hz = c.global_rate_hz;
+  s.global_pose.noise.rotation_rad.setConstant(c.global_rotation_sigma_rad);
+  s.global_pose.noise.position_m.setConstant(c.global_position_sigma_m);
+  s.seed = c.seed;
+  const simulation::SimulatedData data = simulation::simulate(s);
+
+  std::mt19937 rng(f.seed);
+  std::uniform_int_distribution<int> byte(0, 255), length(1, 400);
+  const auto garbage = [&](const std::string& channel, Timestamp t_ns, bool global) {
+    ReplayEvent e{t_ns, channel, std::vector<std::uint8_t>(static_cast<std::size_t>(length(rng))), global};
+    for (auto& b : e.data) b = static_cast<std::uint8_t>(byte(rng));
+    return e;
+  };
+
+  std::vector<ReplayEvent> events;
+  const auto& local = data.local_poses;
+  const auto& global = data.global_poses;
+  int garbage_local = 0, garbage_global = 0, out_of_order = 0, invalid = 0, bad_cov = 0;
+  std::size_t i = 0, j = 0;
+  while (i < local.size() || j < global.size()) {
+    const Timestamp t_global = j < global.size() ? global[j].t_c_ns : std::numeric_limits<Timestamp>::max();
+    if (i < local.size() && local[i].t_ns <= t_global) {
+      const Timestamp t = local[i].t_ns;
+      events.push_back({t, ch.local, encode(lcm_bridge::toMessage(t, c.T_oa * local[i].T_ab)), false});
+      if (faultAt(i, local.size(), f.garbage_local, garbage_local)) events.push_back(garbage(ch.local, t, false));
+      if (i > 0 && faultAt(i, local.size(), f.out_of_order_local, out_of_order)) {
+        events.push_back({t, ch.local, encode(lcm_bridge::toMessage(local[i - 1].t_ns, c.T_oa * local[i - 1].T_ab)), false});
+      }
+      if (faultAt(i, local.size(), f.invalid_rotation_local, invalid)) {
+        auto m = lcm_bridge::toMessage(t + 1, c.T_oa * local[i].T_ab);
+        for (double& q : m.orientation_xyzw) q = 0.0;
+        events.push_back({t, ch.local, encode(m), false});
+      }
+      ++i;
+    } else {
+      const Timestamp t = global[j].t_c_ns;
+      if (faultAt(j, global.size(), f.bad_covariance_global, bad_cov)) {
+        // Sent in place of the sample: the calibrator must reject it before it updates its clock.
+        Matrix6d not_positive = -Matrix6d::Identity();
+        events.push_back({t, ch.global, encode(lcm_bridge::toMessage(t, global[j].T_ac, &not_positive)), true});
+      } else {
+        events.push_back({t, ch.global, encode(lcm_bridge::toMessage(t, global[j].T_ac)), true});
+      }
+      if (faultAt(j, global.size(), f.garbage_global, garbage_global)) events.push_back(garbage(ch.global, t, true));
+      ++j;
+    }
+  }
+  return events;
+}
+
+std::vector<std::string> calibrationArguments(const LcmCase& c) {
+  const double k = std::sqrt(2.0 * c.global_rate_hz);
+  return {"--local-rotation-noise",   std::to_string(k * c.local_rotation_sigma_rad),
+          "--local-translation-noise", std::to_string(k * c.local_position_sigma_m),
+          "--global-rotation-noise",  std::to_string(c.global_rotation_sigma_rad),
+          "--global-translation-noise", std::to_string(c.global_position_sigma_m)};
+}
+
+}  // namespace obscal::test
