@@ -1,0 +1,319 @@
+// obscal_ros_node end to end, on a real ROS master: the test starts its own roscore on loopback
+// (free port, ROS_HOME and ROS_LOG_DIR in a temporary directory), simulates bags with known truth
+// (obscal_simulate), plays them with `rosbag play --clock`, runs the node, and checks what it
+// publishes (/tf_static, /diagnostics, ~result) and the result file it writes on shutdown.
+//
+// Tolerances: a trusted extrinsic must be within the trust tolerances the node uses (0.5 deg,
+// 2 cm; 3 cm for the GPS lever arm, whose z std is ~6 mm at 2 cm noise) and the pose sensor's
+// time offset within 2 ms of the truth. Every wait has a timeout; the processes are stopped by
+// process group.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <stdlib.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <std_msgs/String.h>
+#include <tf2_msgs/TFMessage.h>
+#include <yaml-cpp/yaml.h>
+
+#include "child_process.h"
+
+namespace {
+
+using obscal::test::ChildProcess;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+int freeLoopbackPort() {
+  const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  socklen_t n = sizeof(a);
+  if (::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof(a)) != 0 || ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &n) != 0) {
+    ::close(s);
+    return -1;
+  }
+  ::close(s);
+  return ntohs(a.sin_port);
+}
+
+bool waitUntil(const std::function<bool()>& condition, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(100ms);
+  }
+  return true;
+}
+
+struct Truth {
+  Eigen::Quaterniond q_bc;
+  Eigen::Vector3d r_bc;
+  double tau_bc_s = 0.0;
+};
+
+Truth readTruth(const std::string& path) {
+  const YAML::Node y = YAML::LoadFile(path);
+  const auto q = y["extrinsic"]["q_body_sensor_xyzw"].as<std::vector<double>>();
+  const auto r = y["extrinsic"]["r_body_sensor"].as<std::vector<double>>();
+  return {Eigen::Quaterniond(q[3], q[0], q[1], q[2]), Eigen::Vector3d(r[0], r[1], r[2]),
+          y["timeshift_sensor_body"].as<double>()};
+}
+
+double angleDeg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return a.angularDistance(b) * 180.0 / M_PI;
+}
+
+// What the node published, as seen by a subscriber in the test process.
+class Recorder {
+ public:
+  void onTfStatic(const tf2_msgs::TFMessage::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& t : m->transforms) transforms_[t.child_frame_id] = t;
+  }
+  void onDiagnostics(const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& s : m->status) {
+      std::map<std::string, std::string> values;
+      for (const auto& kv : s.values) values[kv.key] = kv.value;
+      values["__level"] = std::to_string(static_cast<int>(s.level));
+      values["__message"] = s.message;
+      diagnostics_[s.name] = values;
+    }
+  }
+  std::optional<geometry_msgs::TransformStamped> transform(const std::string& child) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = transforms_.find(child);
+    if (it == transforms_.end()) return std::nullopt;
+    return it->second;
+  }
+  // The latest key/values of the diagnostic status `name` ("" when never received).
+  std::string diagnostic(const std::string& name, const std::string& key) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = diagnostics_.find(name);
+    if (it == diagnostics_.end()) return "";
+    const auto kv = it->second.find(key);
+    return kv == it->second.end() ? "" : kv->second;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, geometry_msgs::TransformStamped> transforms_;
+  std::map<std::string, std::map<std::string, std::string>> diagnostics_;
+};
+
+class RosNodeTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    char pattern[] = "/tmp/obscal_ros_test_XXXXXX";
+    ASSERT_NE(::mkdtemp(pattern), nullptr);
+    dir_ = pattern;
+    const int port = freeLoopbackPort();
+    ASSERT_GT(port, 0);
+    master_uri_ = "http://127.0.0.1:" + std::to_string(port);
+    // Children inherit this environment. /usr/bin first: ROS' Python tools need the system
+    // interpreter's modules, which a pyenv python3 earlier on PATH lacks.
+    const char* path = std::getenv("PATH");
+    ::setenv("PATH", ("/usr/bin:" + std::string(path ? path : "/bin")).c_str(), 1);
+    ::setenv("ROS_MASTER_URI", master_uri_.c_str(), 1);
+    ::setenv("ROS_IP", "127.0.0.1", 1);
+    ::unsetenv("ROS_HOSTNAME");
+    ::setenv("ROS_HOME", dir_.c_str(), 1);
+    ::setenv("ROS_LOG_DIR", (dir_ + "/log").c_str(), 1);
+    const char* package_path = std::getenv("ROS_PACKAGE_PATH");
+    ::setenv("ROS_PACKAGE_PATH",
+             (std::string(OBSCAL_ROS_PACKAGE_PARENT) + (package_path ? ":" + std::string(package_path) : "")).c_str(), 1);
+
+    roscore_ = std::make_unique<ChildProcess>(
+        std::vector<std::string>{"/usr/bin/roscore", "-p", std::to_string(port)}, dir_ + "/roscore.log");
+    simulate("general", "general");
+    simulate("planar", "planar");
+
+    ros::M_string remappings{{"__master", master_uri_}, {"__ip", "127.0.0.1"}};
+    ros::init(remappings, "obscal_ros_node_test", ros::init_options::NoSigintHandler | ros::init_options::AnonymousName);
+    ros::master::setRetryTimeout(ros::WallDuration(5.0));
+    ASSERT_TRUE(waitUntil([] { return ros::master::check(); }, 20s)) << "roscore did not start:\n" << roscore_->log();
+    // The node runs on the played clock; the test itself measures wall time.
+    ros::param::set("/use_sim_time", true);
+    nh_ = std::make_unique<ros::NodeHandle>();
+    recorder_ = std::make_unique<Recorder>();
+    subscribers_.push_back(nh_->subscribe("/tf_static", 100, &Recorder::onTfStatic, recorder_.get()));
+    subscribers_.push_back(nh_->subscribe("/diagnostics", 1000, &Recorder::onDiagnostics, recorder_.get()));
+    spinner_ = std::make_unique<ros::AsyncSpinner>(1);
+    spinner_->start();
+  }
+
+  static void TearDownTestSuite() {
+    if (spinner_) spinner_->stop();
+    subscribers_.clear();
+    nh_.reset();
+    ros::shutdown();
+    if (roscore_) roscore_->stop();
+    roscore_.reset();
+    if (!dir_.empty() && !std::getenv("OBSCAL_KEEP_TEST_DIR")) fs::remove_all(dir_);
+  }
+
+  static void simulate(const std::string& motion, const std::string& name) {
+    ChildProcess sim({OBSCAL_SIMULATE_EXE, "--motion", motion, "--duration", "30", "--bag", "--truth", "-o", dir_ + "/" + name},
+                     dir_ + "/simulate_" + name + ".log");
+    const auto code = sim.waitFor(60s);
+    ASSERT_TRUE(code && *code == 0) << sim.log();
+  }
+
+  static std::unique_ptr<ChildProcess> startNode(const std::string& name, const std::vector<std::string>& parameters) {
+    std::vector<std::string> argv = {OBSCAL_ROS_NODE_EXE, "__name:=" + name, "_estimate_period_s:=0.5"};
+    argv.insert(argv.end(), parameters.begin(), parameters.end());
+    return std::make_unique<ChildProcess>(argv, dir_ + "/" + name + ".log");
+  }
+
+  // Waits until the node has advertised its ~result topic (it subscribes to its inputs before).
+  static bool waitForNode(const std::string& name) {
+    return waitUntil(
+        [&] {
+          ros::master::V_TopicInfo topics;
+          if (!ros::master::getTopics(topics)) return false;
+          for (const auto& t : topics) {
+            if (t.name == "/" + name + "/result") return true;
+          }
+          return false;
+        },
+        20s);
+  }
+
+  static int play(const std::string& bag) {
+    ChildProcess player({"/usr/bin/rosbag", "play", "--clock", "-q", "-r", "3", bag}, dir_ + "/rosbag_play.log");
+    const auto code = player.waitFor(45s);
+    return code ? *code : -1;
+  }
+
+  static std::string dir_, master_uri_;
+  static std::unique_ptr<ChildProcess> roscore_;
+  static std::unique_ptr<ros::NodeHandle> nh_;
+  static std::unique_ptr<Recorder> recorder_;
+  static std::vector<ros::Subscriber> subscribers_;
+  static std::unique_ptr<ros::AsyncSpinner> spinner_;
+};
+
+std::string RosNodeTest::dir_, RosNodeTest::master_uri_;
+std::unique_ptr<ChildProcess> RosNodeTest::roscore_;
+std::unique_ptr<ros::NodeHandle> RosNodeTest::nh_;
+std::unique_ptr<Recorder> RosNodeTest::recorder_;
+std::vector<ros::Subscriber> RosNodeTest::subscribers_;
+std::unique_ptr<ros::AsyncSpinner> RosNodeTest::spinner_;
+
+// General motion: the pose-sensor node and the GPS node (both fed by one playback) publish their
+// trusted extrinsic on /tf_static, close to the truth, say so in /diagnostics, exit 0 on SIGINT
+// with a result file of the offline tool's schema; a node given an IMU topic as odometry exits 2.
+TEST_F(RosNodeTest, GeneralMotionPublishesTrustedExtrinsic) {
+  const Truth truth = readTruth(dir_ + "/general/truth.yaml");
+  const std::string pose_result = dir_ + "/general_pose.yaml", gps_result = dir_ + "/general_gps.json";
+  auto pose_node = startNode("obscal_pose", {"_local_topic:=/odom", "_global_topic:=/global/pose",
+                                             "_body_frame:=base_link", "_sensor_frame:=mocap",
+                                             "_result_path:=" + pose_result});
+  auto gps_node = startNode("obscal_gps", {"_local_topic:=/odom", "_global_topic:=/gps/fix", "_sensor_frame:=gps",
+                                           "_global_translation_noise:=0.02", "_json:=true",
+                                           "_result_path:=" + gps_result});
+  auto bad_node = startNode("obscal_bad", {"_local_topic:=/imu", "_global_topic:=/global/pose",
+                                           "_result_path:=" + dir_ + "/bad.yaml"});
+  ASSERT_TRUE(waitForNode("obscal_pose")) << pose_node->log();
+  ASSERT_TRUE(waitForNode("obscal_gps")) << gps_node->log();
+  ASSERT_TRUE(waitForNode("obscal_bad")) << bad_node->log();
+
+  ASSERT_EQ(play(dir_ + "/general/simulation.bag"), 0);
+
+  const auto bad_code = bad_node->waitFor(10s);
+  ASSERT_TRUE(bad_code.has_value()) << "a node with an unsupported topic type must stop by itself";
+  EXPECT_EQ(*bad_code, 2);
+  EXPECT_NE(bad_node->log().find("sensor_msgs/Imu"), std::string::npos) << bad_node->log();
+  EXPECT_FALSE(fs::exists(dir_ + "/bad.yaml"));
+
+  ASSERT_TRUE(waitUntil([&] { return recorder_->transform("mocap") && recorder_->transform("gps"); }, 20s))
+      << pose_node->log() << gps_node->log();
+  const auto mocap = *recorder_->transform("mocap");
+  EXPECT_EQ(mocap.header.frame_id, "base_link");
+  const Eigen::Quaterniond q(mocap.transform.rotation.w, mocap.transform.rotation.x, mocap.transform.rotation.y,
+                             mocap.transform.rotation.z);
+  const Eigen::Vector3d r(mocap.transform.translation.x, mocap.transform.translation.y, mocap.transform.translation.z);
+  EXPECT_LT(angleDeg(q, truth.q_bc), 0.5);
+  EXPECT_LT((r - truth.r_bc).norm(), 0.02) << r.transpose();
+
+  const auto gps = *recorder_->transform("gps");
+  const Eigen::Vector3d lever(gps.transform.translation.x, gps.transform.translation.y, gps.transform.translation.z);
+  EXPECT_LT((lever - truth.r_bc).norm(), 0.03) << lever.transpose();
+  EXPECT_DOUBLE_EQ(gps.transform.rotation.w, 1.0) << "a position sensor has no rotation estimate: identity";
+
+  ASSERT_TRUE(waitUntil([&] { return recorder_->diagnostic("/obscal_pose: calibration", "all_trusted") == "true"; }, 10s));
+  EXPECT_EQ(recorder_->diagnostic("/obscal_pose: calibration", "static_transform"), "published");
+  EXPECT_EQ(recorder_->diagnostic("/obscal_pose: extrinsic_translation", "trusted"), "true");
+  EXPECT_EQ(recorder_->diagnostic("/obscal_pose: extrinsic_rotation", "verdict"), "observable");
+  EXPECT_EQ(recorder_->diagnostic("/obscal_gps: extrinsic_translation", "trusted"), "true");
+  EXPECT_EQ(recorder_->diagnostic("/obscal_gps: extrinsic_rotation", "trusted"), "") << "no rotation block for GPS";
+
+  EXPECT_EQ(pose_node->stop(15s), 0) << pose_node->log();
+  const YAML::Node pose = YAML::LoadFile(pose_result);
+  EXPECT_TRUE(pose["all_trusted"].as<bool>());
+  EXPECT_EQ(pose["sensor"].as<std::string>(), "global_pose");
+  EXPECT_NEAR(pose["timeshift_sensor_body"].as<double>(), truth.tau_bc_s, 0.002);
+  const auto t = pose["T_body_sensor_translation"].as<std::vector<double>>();
+  EXPECT_LT((Eigen::Vector3d(t[0], t[1], t[2]) - truth.r_bc).norm(), 0.02);
+  EXPECT_EQ(pose["input"]["local"]["type"].as<std::string>(), "nav_msgs/Odometry");
+  EXPECT_EQ(pose["input"]["global"]["messages"].as<int>(), 600) << "every global message of the bag arrived";
+
+  // The exit code and the file agree on trust (the GPS time offset's std is close to its tolerance).
+  const int gps_code = gps_node->stop(15s);
+  const YAML::Node gps_doc = YAML::LoadFile(gps_result);  // JSON is YAML
+  EXPECT_EQ(gps_code, gps_doc["all_trusted"].as<bool>() ? 0 : 3) << gps_node->log();
+  EXPECT_EQ(gps_doc["sensor"].as<std::string>(), "global_position");
+  EXPECT_TRUE(gps_doc["parameters"]["extrinsic_translation"]["trusted"].as<bool>());
+  EXPECT_TRUE(gps_doc["input"]["global"]["enu_origin_lat_lon_alt"].IsSequence());
+}
+
+// Planar motion, through the replay launch file: the translation along the rotation axis is
+// unobservable, so the node never publishes a static transform, and its diagnostics and result
+// file say that the translation is untrusted and why.
+TEST_F(RosNodeTest, PlanarMotionWithholdsTheStaticTransform) {
+  const std::string result = dir_ + "/planar.yaml";
+  ChildProcess launch({"/usr/bin/roslaunch", "obscal", "obscal_replay.launch", "bag:=" + dir_ + "/planar/simulation.bag",
+                       "rate:=3", "start_delay:=1", "exit_when_done:=true", "node_name:=obscal_planar",
+                       "sensor_frame:=mocap_planar", "result_path:=" + result},
+                      dir_ + "/roslaunch_planar.log");
+  const auto code = launch.waitFor(60s);
+  ASSERT_TRUE(code.has_value()) << launch.log();
+  EXPECT_EQ(*code, 0) << launch.log();
+
+  EXPECT_FALSE(recorder_->transform("mocap_planar").has_value()) << "an untrusted extrinsic was published";
+  const std::string node = "/obscal_planar";
+  EXPECT_EQ(recorder_->diagnostic(node + ": calibration", "static_transform"), "withheld");
+  EXPECT_NE(recorder_->diagnostic(node + ": calibration", "static_transform_reason").find("extrinsic_translation untrusted"),
+            std::string::npos);
+  EXPECT_EQ(recorder_->diagnostic(node + ": extrinsic_translation", "trusted"), "false");
+  EXPECT_EQ(recorder_->diagnostic(node + ": extrinsic_translation", "verdict"), "unobservable");
+  EXPECT_NE(recorder_->diagnostic(node + ": extrinsic_translation", "std").find("inf"), std::string::npos);
+
+  ASSERT_TRUE(fs::exists(result)) << launch.log();
+  const YAML::Node doc = YAML::LoadFile(result);
+  EXPECT_FALSE(doc["all_trusted"].as<bool>());
+  EXPECT_FALSE(doc["parameters"]["extrinsic_translation"]["trusted"].as<bool>());
+  EXPECT_EQ(doc["parameters"]["extrinsic_translation"]["verdict"].as<std::string>(), "unobservable");
+  EXPECT_FALSE(doc["parameters"]["extrinsic_translation"]["reason"].as<std::string>().empty());
+}
+
+}  // namespace
