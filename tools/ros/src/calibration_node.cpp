@@ -119,6 +119,17 @@ void CalibrationNode::feedGlobal(const Sample& s) {
 void CalibrationNode::onTimer(const ros::WallTimerEvent&) {
   if (!calibrator_ || !new_data_) return;
   new_data_ = false;
+  // estimate() initialises the calibrator with whatever data it holds; asked too early it would
+  // initialise from a few seconds of data instead of options.initialisation_duration_s. Until the
+  // calibrator has initialised itself (its first keyframe), only the waiting state is reported.
+  if (calibrator_->counts().keyframes == 0) {
+    CalibrationEstimate waiting;
+    waiting.status = "waiting for data: the calibrator initialises after initialisation_duration_s (" +
+                     std::to_string(calibrator_->options().initialisation_duration_s) + " s) of overlapping data";
+    waiting.counts = calibrator_->counts();
+    publish(waiting);
+    return;
+  }
   publish(calibrator_->estimate());
 }
 

@@ -6,7 +6,8 @@
 // The calibrator needs to know whether the global sensor gives poses or positions, so it is built
 // when the first global message shows its type; local poses received before that are held (up to
 // kMaxHeldLocal, oldest dropped) and fed first.
-// Out, every ~estimate_period_s of wall time while new data arrive: ~result (std_msgs/String, latched:
+// Out, every ~estimate_period_s of wall time while new data arrive (before the calibrator has
+// initialised itself only its waiting state, see onTimer): ~result (std_msgs/String, latched:
 // the JSON result document, same schema as obscal_calibrate's file), /diagnostics
 // (diagnostic_msgs/DiagnosticArray, diagnostics.h) and, only once every extrinsic block is trusted,
 // the extrinsic on /tf_static (~body_frame -> ~sensor_frame; for a position sensor the rotation is
