@@ -295,6 +295,9 @@ TEST_F(RosNodeTest, PlanarMotionWithholdsTheStaticTransform) {
                        "rate:=3", "start_delay:=1", "exit_when_done:=true", "node_name:=obscal_planar",
                        "sensor_frame:=mocap_planar", "result_path:=" + result},
                       dir_ + "/roslaunch_planar.log");
+  // The absence of a transform below means something only once the node's /tf_static publisher
+  // is connected to the test's subscriber.
+  EXPECT_TRUE(waitUntil([] { return subscribers_[0].getNumPublishers() > 0; }, 20s)) << launch.log();
   const auto code = launch.waitFor(60s);
   ASSERT_TRUE(code.has_value()) << launch.log();
   EXPECT_EQ(*code, 0) << launch.log();
