@@ -3,7 +3,8 @@
      (Ctrl-C). Move the robot with rotation about at least two axes, or the diagnostics will say
      which parameter the motion cannot determine and what motion would.
      roslaunch obscal obscal_live.launch local_topic:=/odom global_topic:=/mocap/pose sensor_frame:=mocap
-     For a GPS: global_topic:=/gps/fix extra_params:=$(find obscal)/launch/obscal_gps_params.yaml -->
+     For a GPS: global_topic:=/gps/fix extra_params:=/path/to/obscal/launch/obscal_gps_params.yaml
+     (an absolute path: roslaunch does not expand $(find) inside a command-line argument). -->
 <launch>
   <arg name="local_topic" default="/odom"/>
   <arg name="global_topic" default="/global/pose"/>
