@@ -62,24 +62,85 @@ LiveNode::LiveNode(lcm::LCM& lcm, const LiveOptions& options, const CalibratorOp
   const std::string& global_channel = position_sensor_ ? options_.global_position_channel : options_.global_channel;
   if (options_.local_channel.empty() || global_channel.empty()) throw InvalidArgument("channel names must not be empty");
   if (options_.local_channel == global_channel) throw InvalidArgument("the local and global channels must differ");
-  // Raw subscriptions: decoding here lets an undecodable message be counted instead of vanishing.
+  estimate_.status = "waiting for data: no message received yet";
+  next_status_ = Clock::now() + status_period_;
+  worker_ = std::thread([this] { run(); });
+  // Raw subscriptions: decoding in the worker lets an undecodable message be counted, not vanish.
   subscriptions_.push_back(lcm_.subscribe(options_.local_channel, &LiveNode::onLocal, this));
   subscriptions_.push_back(lcm_.subscribe(global_channel, &LiveNode::onGlobal, this));
   for (lcm::Subscription* s : subscriptions_) {
-    if (s == nullptr) throw InvalidArgument("LCM refused a subscription (channel name not a valid regex?)");
+    if (s == nullptr) {
+      stopWorker(false);
+      throw InvalidArgument("LCM refused a subscription (channel name not a valid regex?)");
+    }
   }
-  estimate_.status = "waiting for data: no message received yet";
-  next_status_ = Clock::now() + status_period_;
 }
 
 LiveNode::~LiveNode() {
-  for (lcm::Subscription* s : subscriptions_) lcm_.unsubscribe(s);
+  for (lcm::Subscription* s : subscriptions_) {
+    if (s != nullptr) lcm_.unsubscribe(s);
+  }
+  stopWorker(false);
 }
 
-void LiveNode::received(StreamCounts& stream) {
-  ++stream.received;
-  last_message_ = Clock::now();
+void LiveNode::stopWorker(bool drain) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+    if (!drain) queue_.clear();
+  }
+  wake_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+// LCM thread: copy and go; nothing here can fail except memory.
+void LiveNode::enqueue(const lcm::ReceiveBuffer* buffer, bool global) {
+  const auto* data = static_cast<const std::uint8_t*>(buffer->data);
+  Raw raw{global, std::vector<std::uint8_t>(data, data + buffer->data_size)};
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    queue_.push_back(std::move(raw));
+  }
+  ++arrived_;
+  last_arrival_ = Clock::now().time_since_epoch().count();
+  wake_.notify_one();
+}
+
+void LiveNode::onLocal(const lcm::ReceiveBuffer* buffer, const std::string& /*channel*/) { enqueue(buffer, false); }
+void LiveNode::onGlobal(const lcm::ReceiveBuffer* buffer, const std::string& /*channel*/) { enqueue(buffer, true); }
+
+void LiveNode::run() {
+  try {
+    std::deque<Raw> batch;
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait_until(lock, nextDue(), [this] { return stopping_ || !queue_.empty(); });
+        batch.swap(queue_);
+        if (stopping_ && batch.empty()) return;
+      }
+      for (const Raw& raw : batch) {
+        process(raw);
+        ++processed_;
+      }
+      batch.clear();
+      schedule(Clock::now());
+    }
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    worker_error_ = std::current_exception();
+  }
+}
+
+void LiveNode::process(const Raw& raw) {
   dirty_ = true;
+  if (raw.global) {
+    ++global_.received;
+    processGlobal(raw);
+  } else {
+    ++local_.received;
+    processLocal(raw);
+  }
 }
 
 // Attributes a calibrator rejection to its reason through the calibrator's counters, so the reason
@@ -96,72 +157,56 @@ void LiveNode::record(StreamCounts& stream, const MeasurementStatus& status, con
   keepIssue(stream, status.reason);
 }
 
-void LiveNode::onLocal(const lcm::ReceiveBuffer* buffer, const std::string& /*channel*/) {
-  if (pending_error_) return;
-  received(local_);
+void LiveNode::processLocal(const Raw& raw) {
   obscal_lcm::pose_with_covariance_t message;
-  if (message.decode(buffer->data, 0, buffer->data_size) < 0) {
+  if (message.decode(raw.bytes.data(), 0, static_cast<int>(raw.bytes.size())) < 0) {
     ++local_.undecodable;
     return;
   }
+  PoseInput in;
   try {
+    in = toPose(message);
+  } catch (const InvalidArgument& e) {
+    ++local_.invalid_rotation;
+    keepIssue(local_, e.what());
+    return;
+  }
+  const MeasurementCounts before = calibrator_.counts();
+  record(local_, calibrator_.addLocalPose(in.t_ns, in.T), before);
+}
+
+void LiveNode::processGlobal(const Raw& raw) {
+  const MeasurementCounts before = calibrator_.counts();
+  MeasurementStatus status;
+  Timestamp t_ns = 0;
+  if (position_sensor_) {
+    obscal_lcm::position_with_covariance_t message;
+    if (message.decode(raw.bytes.data(), 0, static_cast<int>(raw.bytes.size())) < 0) {
+      ++global_.undecodable;
+      return;
+    }
+    const PositionInput in = toPosition(message);
+    t_ns = in.t_ns;
+    status = calibrator_.addGlobalPosition(in.t_ns, in.r, in.covariance ? &*in.covariance : nullptr);
+  } else {
+    obscal_lcm::pose_with_covariance_t message;
+    if (message.decode(raw.bytes.data(), 0, static_cast<int>(raw.bytes.size())) < 0) {
+      ++global_.undecodable;
+      return;
+    }
     PoseInput in;
     try {
       in = toPose(message);
     } catch (const InvalidArgument& e) {
-      ++local_.invalid_rotation;
-      keepIssue(local_, e.what());
+      ++global_.invalid_rotation;
+      keepIssue(global_, e.what());
       return;
     }
-    const MeasurementCounts before = calibrator_.counts();
-    record(local_, calibrator_.addLocalPose(in.t_ns, in.T), before);
-  } catch (...) {
-    pending_error_ = std::current_exception();
+    t_ns = in.t_ns;
+    status = calibrator_.addGlobalPose(in.t_ns, in.T, in.covariance ? &*in.covariance : nullptr);
   }
-}
-
-void LiveNode::onGlobal(const lcm::ReceiveBuffer* buffer, const std::string& /*channel*/) {
-  if (pending_error_) return;
-  received(global_);
-  try {
-    const MeasurementCounts before = calibrator_.counts();
-    MeasurementStatus status;
-    Timestamp t_ns = 0;
-    if (position_sensor_) {
-      obscal_lcm::position_with_covariance_t message;
-      if (message.decode(buffer->data, 0, buffer->data_size) < 0) {
-        ++global_.undecodable;
-        return;
-      }
-      const PositionInput in = toPosition(message);
-      t_ns = in.t_ns;
-      status = calibrator_.addGlobalPosition(in.t_ns, in.r, in.covariance ? &*in.covariance : nullptr);
-    } else {
-      obscal_lcm::pose_with_covariance_t message;
-      if (message.decode(buffer->data, 0, buffer->data_size) < 0) {
-        ++global_.undecodable;
-        return;
-      }
-      PoseInput in;
-      try {
-        in = toPose(message);
-      } catch (const InvalidArgument& e) {
-        ++global_.invalid_rotation;
-        keepIssue(global_, e.what());
-        return;
-      }
-      t_ns = in.t_ns;
-      status = calibrator_.addGlobalPose(in.t_ns, in.T, in.covariance ? &*in.covariance : nullptr);
-    }
-    if (status.accepted) last_global_t_ns_ = t_ns;
-    record(global_, status, before);
-  } catch (...) {
-    pending_error_ = std::current_exception();
-  }
-}
-
-void LiveNode::rethrowPending() {
-  if (pending_error_) std::rethrow_exception(pending_error_);
+  if (status.accepted) last_global_t_ns_ = t_ns;
+  record(global_, status, before);
 }
 
 void LiveNode::estimateNow() {
@@ -173,7 +218,7 @@ void LiveNode::publish(bool trust_changed) {
   obscal_lcm::calibration_status_t s = toStatusMessage(estimate_, position_sensor_);
   s.wall_time_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                        std::chrono::system_clock::now().time_since_epoch()).count();
-  s.sequence = sequence_++;
+  s.sequence = static_cast<int64_t>(published_.load());
   s.last_global_t_ns = last_global_t_ns_;
   s.trust_changed = trust_changed;
   const MeasurementCounts& c = calibrator_.counts();
@@ -192,13 +237,29 @@ void LiveNode::publish(bool trust_changed) {
   m.rejected_in_local_gap = static_cast<int64_t>(c.rejected_in_local_gap);
   m.keyframes = static_cast<int64_t>(c.keyframes);
   m.marginalized = static_cast<int64_t>(c.marginalized);
+  // LCM's publish is thread-safe: the LCM thread may be inside handleTimeout meanwhile.
   if (!options_.status_channel.empty()) lcm_.publish(options_.status_channel, &s);
+  ++published_;
   published_trust_ = trustOf(estimate_);
 }
 
-std::chrono::milliseconds LiveNode::tick(Clock::time_point now) {
-  rethrowPending();
-  if (dirty_ && now >= next_estimate_) {
+LiveNode::Clock::time_point LiveNode::nextDue() const {
+  Clock::time_point next = next_status_;
+  if (dirty_ && calibrator_.counts().keyframes > 0) next = std::min(next, next_estimate_);
+  return next;
+}
+
+void LiveNode::schedule(Clock::time_point now) {
+  // Calibrator::estimate() forces the initialisation; asked before the calibrator has gathered its
+  // initialisation_duration_s of overlapping data (it then makes keyframes) it would initialise from
+  // a fraction of a second and fall back to the prior. So the node waits for the first keyframe.
+  const bool initialised = calibrator_.counts().keyframes > 0;
+  if (!initialised && (local_.received + global_.received) > 0) {
+    estimate_.status = "waiting for data: the calibrator initialises after " +
+                       std::to_string(calibrator_.options().initialisation_duration_s) +
+                       " s of overlapping local and global data";
+  }
+  if (initialised && dirty_ && now >= next_estimate_) {
     estimateNow();
     next_estimate_ = now + estimate_period_;
     if (trustOf(estimate_) != published_trust_) publish(true);
@@ -207,14 +268,17 @@ std::chrono::milliseconds LiveNode::tick(Clock::time_point now) {
     publish(false);
     next_status_ = now + status_period_;
   }
-  Clock::time_point next = next_status_;
-  if (dirty_) next = std::min(next, next_estimate_);
-  const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(next - Clock::now());
-  return std::clamp(wait, std::chrono::milliseconds(0), kMaxWait);
+}
+
+std::chrono::milliseconds LiveNode::tick(Clock::time_point /*now*/) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (worker_error_) std::rethrow_exception(worker_error_);
+  return kMaxWait;
 }
 
 CalibrationEstimate LiveNode::finish() {
-  rethrowPending();
+  stopWorker(true);
+  if (worker_error_) std::rethrow_exception(worker_error_);
   estimateNow();
   publish(false);
   return estimate_;
@@ -229,7 +293,7 @@ output::Document LiveNode::inputDocument(const std::string& lcm_url) const {
   const MeasurementCounts& c = calibrator_.counts();
   d["global"]["rejected"]["outside_local_span"] = c.rejected_outside_local_span;
   d["global"]["rejected"]["in_local_gap"] = c.rejected_in_local_gap;
-  d["statuses_published"] = sequence_;
+  d["statuses_published"] = published_.load();
   return d;
 }
 

@@ -2,28 +2,38 @@
 // feeds every message to the Calibrator as it arrives, and publishes calibration_status_t.
 //
 // Contract
-//   The node never blocks and owns no thread: the caller runs the LCM loop (lcm.handleTimeout) and
-//   calls tick() between handles; tick() runs the work that is due and returns how long the loop
-//   may wait before calling it again.
+//   The caller runs the LCM loop (lcm.handleTimeout) on one thread and calls tick() between
+//   handles. LCM's callbacks only copy each message into a queue; a worker thread owned by the node
+//   decodes, feeds the calibrator, estimates and publishes. So a long calibrator step (the
+//   initialisation, a marginalisation) never stops the LCM thread from draining its socket, and a
+//   UDP receive buffer does not overflow behind it.
 //   - Every message is counted on arrival. A message LCM cannot decode, or whose quaternion is not a
 //     finite unit quaternion, is counted by reason and dropped; every other message goes to the
 //     calibrator, whose rejections (out of order, non-finite, bad covariance, ...) are counted by
 //     reason per stream. No message can stop the node.
-//   - The calibrator is asked for an estimate at most estimate_rate_hz times per second, and only
-//     when messages arrived since the last one. A status goes out every 1 / status_rate_hz seconds
-//     (with the latest estimate) and immediately after an estimate whose trusted flags differ from
-//     the ones last published (trust_changed = true).
-//   - finish() estimates with everything received, publishes that status and returns the estimate.
-//   An exception escaping the calibrator inside an LCM callback is kept (it must not unwind through
-//   LCM's C dispatcher) and rethrown from the next tick() or finish().
-//   Invalid options throw InvalidArgument from the constructor.
+//   - The calibrator is asked for an estimate at most estimate_rate_hz times per second, only when
+//     messages arrived since the last one, and only once it has initialised by itself (its first
+//     keyframe): estimate() would force an early initialisation from too little data.
+//   - A status goes out every 1 / status_rate_hz seconds (with the latest estimate) and immediately
+//     after an estimate whose trusted flags differ from the ones last published (trust_changed).
+//   - finish() processes every queued message, stops the worker, estimates with everything
+//     received, publishes that status and returns the estimate. localCounts(), globalCounts() and
+//     inputDocument() are meant for after finish().
+//   An exception in the worker (the calibrator failing) stops it and is rethrown from the next
+//   tick() or from finish(). Invalid options throw InvalidArgument from the constructor.
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstddef>
+#include <cstdint>
+#include <deque>
 #include <exception>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <lcm/lcm-cpp.hpp>
@@ -64,26 +74,39 @@ class LiveNode {
   LiveNode(const LiveNode&) = delete;
   LiveNode& operator=(const LiveNode&) = delete;
 
+  // Rethrows a worker failure; returns how long the LCM loop may wait before calling again.
   std::chrono::milliseconds tick(Clock::time_point now);
   CalibrationEstimate finish();
 
   const StreamCounts& localCounts() const { return local_; }
   const StreamCounts& globalCounts() const { return global_; }
-  std::size_t messagesReceived() const { return local_.received + global_.received; }
-  Clock::time_point lastMessageTime() const { return last_message_; }
-  std::size_t statusesPublished() const { return static_cast<std::size_t>(sequence_); }
+  // Thread-safe: messages that arrived (queued) and that the worker has processed.
+  std::size_t messagesReceived() const { return arrived_; }
+  std::size_t messagesProcessed() const { return processed_; }
+  Clock::time_point lastMessageTime() const { return Clock::time_point(Clock::duration(last_arrival_.load())); }
+  std::size_t statusesPublished() const { return published_; }
   bool positionSensor() const { return position_sensor_; }
   // The "input" section of the result document: channels and the per-stream counts.
   output::Document inputDocument(const std::string& lcm_url) const;
 
  private:
+  struct Raw {
+    bool global = false;
+    std::vector<std::uint8_t> bytes;
+  };
+  void enqueue(const lcm::ReceiveBuffer* buffer, bool global);
   void onLocal(const lcm::ReceiveBuffer* buffer, const std::string& channel);
   void onGlobal(const lcm::ReceiveBuffer* buffer, const std::string& channel);
-  void received(StreamCounts& stream);
+  void run();  // the worker
+  void process(const Raw& raw);
+  void processLocal(const Raw& raw);
+  void processGlobal(const Raw& raw);
   void record(StreamCounts& stream, const MeasurementStatus& status, const MeasurementCounts& before);
+  void schedule(Clock::time_point now);
+  Clock::time_point nextDue() const;
   void estimateNow();
   void publish(bool trust_changed);
-  void rethrowPending();
+  void stopWorker(bool drain);
 
   lcm::LCM& lcm_;
   LiveOptions options_;
@@ -91,17 +114,24 @@ class LiveNode {
   Calibrator calibrator_;
   std::vector<lcm::Subscription*> subscriptions_;
 
+  // Shared between the LCM thread and the worker.
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<Raw> queue_;
+  bool stopping_ = false;
+  std::exception_ptr worker_error_;
+  std::atomic<std::size_t> arrived_{0}, processed_{0}, published_{0};
+  std::atomic<Clock::rep> last_arrival_{0};
+
+  // The worker's own state.
   StreamCounts local_, global_;
   Timestamp last_global_t_ns_ = -1;
-  Clock::time_point last_message_{};
-  bool dirty_ = false;  // messages arrived since the last estimate
-
+  bool dirty_ = false;  // messages processed since the last estimate
   CalibrationEstimate estimate_;
   std::array<bool, 3> published_trust_{};  // rotation, translation, time offset
   Clock::duration estimate_period_, status_period_;
   Clock::time_point next_estimate_{}, next_status_{};
-  long long sequence_ = 0;
-  std::exception_ptr pending_error_;
+  std::thread worker_;
 };
 
 }  // namespace obscal::lcm_bridge

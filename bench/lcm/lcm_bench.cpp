@@ -1,0 +1,169 @@
+// lcm_bench: feeds the live node (obscal/lcm/live_node.h, the loop of obscal_lcm_live) a general
+// motion at --local-rate / --global-rate in real time and reports
+//   - drops: messages published minus messages the node received (memq never drops; over UDP the
+//     kernel or LCM's receive buffer may);
+//   - lag: how long after the last message the node had received everything (it keeps up when this
+//     stays near zero), and the largest backlog of the node's worker;
+//   - latency from publishing global message k to receiving the first status whose
+//     last_global_t_ns >= t_k (median, 99th percentile, max), overall and after the first valid estimate.
+// --udpm re-runs the bench inside `unshare -n` (a private network namespace with only a loopback)
+// over udpm://; it refuses to run over UDP if it sees any other interface.
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include "lcm_test_data.h"
+#include "obscal/lcm/live_node.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using obscal::Timestamp;
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(p * (v.size() - 1) + 0.5)))];
+}
+
+struct StatusLog {
+  std::mutex mutex;
+  std::vector<std::pair<Clock::time_point, Timestamp>> received;  // (arrival, last_global_t_ns)
+  Clock::time_point first_valid = Clock::time_point::max();
+  void onStatus(const lcm::ReceiveBuffer*, const std::string&, const obscal_lcm::calibration_status_t* s) {
+    std::lock_guard<std::mutex> lock(mutex);
+    received.emplace_back(Clock::now(), s->last_global_t_ns);
+    if (s->valid && first_valid == Clock::time_point::max()) first_valid = Clock::now();
+  }
+};
+
+bool onlyLoopback() { return std::system("[ \"$(ip -o link show | wc -l)\" = 1 ]") == 0; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"lcm_bench: sustained input rate and global-to-status latency of obscal_lcm's live node"};
+  double local_rate = 1000.0, global_rate = 100.0, duration = 15.0, status_rate = 10.0, estimate_rate = 10.0;
+  bool udpm = false, in_namespace = false;
+  app.add_option("--local-rate", local_rate, "local messages per second")->capture_default_str();
+  app.add_option("--global-rate", global_rate, "global messages per second")->capture_default_str();
+  app.add_option("--duration", duration, "seconds of real-time input")->capture_default_str();
+  app.add_option("--status-rate", status_rate, "node's status rate")->capture_default_str();
+  app.add_option("--estimate-rate", estimate_rate, "node's estimate rate")->capture_default_str();
+  app.add_flag("--udpm", udpm, "UDP multicast inside a private network namespace instead of memq://");
+  app.add_flag("--in-namespace", in_namespace)->group("");  // internal: set by the re-exec below
+  CLI11_PARSE(app, argc, argv);
+
+  if (udpm && !in_namespace) {
+    std::string command = "unshare -n sh -c '[ \"$(ip -o link show | wc -l)\" = 1 ] || exit 92; "
+                          "ip link set lo up && ip link set lo multicast on && ip route add 224.0.0.0/4 dev lo && exec";
+    for (int i = 0; i < argc; ++i) command += std::string(" ") + argv[i];
+    command += " --in-namespace'";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+  }
+  if (udpm && !onlyLoopback()) {
+    std::cerr << "lcm_bench: not in a private network namespace; refusing to send multicast\n";
+    return 2;
+  }
+
+  obscal::test::LcmCase c;
+  c.duration_s = duration;
+  c.local_rate_hz = local_rate;
+  c.global_rate_hz = global_rate;
+  const std::vector<obscal::test::ReplayEvent> events = obscal::test::buildEvents(c);
+  std::vector<Timestamp> global_stamps;
+  for (const auto& e : events) if (e.global) global_stamps.push_back(e.t_ns);
+  std::vector<Clock::time_point> global_sent(global_stamps.size());
+
+  const std::string url = udpm ? "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304" : "memq://";
+  lcm::LCM node_lcm(url);
+  // memq delivers only within one LCM instance; over UDP the publisher has its own socket.
+  std::unique_ptr<lcm::LCM> own_publisher = udpm ? std::make_unique<lcm::LCM>(url) : nullptr;
+  lcm::LCM& publisher = udpm ? *own_publisher : node_lcm;
+  if (!node_lcm.good() || !publisher.good()) {
+    std::cerr << "lcm_bench: LCM did not start on " << url << "\n";
+    return 2;
+  }
+
+  obscal::CalibratorOptions options;
+  options.local_rotation_noise_rad_per_sqrt_s = std::sqrt(2.0 * global_rate) * c.local_rotation_sigma_rad;
+  options.local_translation_noise_m_per_sqrt_s = std::sqrt(2.0 * global_rate) * c.local_position_sigma_m;
+  obscal::lcm_bridge::LiveOptions live;
+  live.status_rate_hz = status_rate;
+  live.estimate_rate_hz = estimate_rate;
+  obscal::lcm_bridge::LiveNode node(node_lcm, live, options);
+  StatusLog statuses;
+  node_lcm.subscribe(live.status_channel, &StatusLog::onStatus, &statuses);
+
+  // The node's LCM loop (as in obscal_lcm_live) on its own thread; it also samples the worker's
+  // backlog (messages arrived but not yet processed).
+  std::atomic<bool> stop{false};
+  std::size_t max_backlog = 0;
+  std::thread loop([&] {
+    while (!stop) {
+      const auto wait = node.tick(Clock::now());
+      node_lcm.handleTimeout(static_cast<int>(std::max<long long>(1, std::min<long long>(10, wait.count()))));
+      max_backlog = std::max(max_backlog, node.messagesReceived() - node.messagesProcessed());
+    }
+  });
+
+  const auto start = Clock::now() + std::chrono::milliseconds(200);
+  const Timestamp t0 = events.front().t_ns;
+  std::size_t g = 0;
+  for (const auto& e : events) {
+    std::this_thread::sleep_until(start + std::chrono::nanoseconds(e.t_ns - t0));
+    if (e.global) global_sent[g++] = Clock::now();
+    publisher.publish(e.channel, e.data.data(), static_cast<unsigned>(e.data.size()));
+  }
+  const auto published = Clock::now();
+  while (node.messagesProcessed() < events.size() && Clock::now() - published < std::chrono::seconds(5)) {
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  const double lag_ms = std::chrono::duration<double, std::milli>(Clock::now() - published).count();
+  std::this_thread::sleep_for(std::chrono::duration<double>(2.0 / status_rate));
+  stop = true;
+  loop.join();
+
+  // Latency of each global message to the first status that includes it.
+  std::vector<double> latency_ms, steady_ms;  // steady: globals sent after the first valid estimate
+  {
+    std::lock_guard<std::mutex> lock(statuses.mutex);
+    std::size_t s = 0;
+    for (std::size_t k = 0; k < global_stamps.size(); ++k) {
+      while (s < statuses.received.size() &&
+             (statuses.received[s].second < global_stamps[k] || statuses.received[s].first < global_sent[k])) {
+        ++s;
+      }
+      if (s == statuses.received.size()) break;
+      const double ms = std::chrono::duration<double, std::milli>(statuses.received[s].first - global_sent[k]).count();
+      latency_ms.push_back(ms);
+      if (global_sent[k] > statuses.first_valid) steady_ms.push_back(ms);
+    }
+  }
+  const obscal::CalibrationEstimate estimate = node.finish();
+  std::printf("transport %s, %.0f Hz local + %.0f Hz global for %.0f s, status %.0f Hz, estimate %.0f Hz\n",
+              udpm ? "udpm (private netns)" : "memq", local_rate, global_rate, duration, status_rate, estimate_rate);
+  std::printf("  published %zu, received %zu, dropped %zu; all processed %.1f ms after the last was sent "
+              "(5000 = gave up); largest backlog %zu messages\n",
+              events.size(), node.messagesReceived(), events.size() - node.messagesReceived(), lag_ms, max_backlog);
+  std::printf("  global -> status latency over %zu messages: median %.1f ms, p99 %.1f ms, max %.1f ms\n",
+              latency_ms.size(), percentile(latency_ms, 0.5), percentile(latency_ms, 0.99),
+              latency_ms.empty() ? NAN : *std::max_element(latency_ms.begin(), latency_ms.end()));
+  std::printf("  after the first valid estimate (%zu messages): median %.1f ms, p99 %.1f ms\n", steady_ms.size(),
+              percentile(steady_ms, 0.5), percentile(steady_ms, 0.99));
+  std::printf("  final: %s, all trusted %s\n", estimate.status.c_str(), estimate.allTrusted() ? "yes" : "no");
+  return 0;
+}
