@@ -12,7 +12,8 @@ if(OBSCAL_WITH_ROS)
   # catkin_pkg (a pyenv python3 on PATH does not).
   set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used by catkin's CMake helpers")
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used by catkin's CMake helpers")
-  set(OBSCAL_ROS_COMPONENTS roscpp rosbag tf2 tf2_ros tf2_msgs nav_msgs geometry_msgs sensor_msgs diagnostic_msgs)
+  set(OBSCAL_ROS_COMPONENTS roscpp rosbag tf2 tf2_ros tf2_msgs nav_msgs geometry_msgs sensor_msgs diagnostic_msgs
+                            std_msgs topic_tools)
   foreach(component ${OBSCAL_ROS_COMPONENTS})
     find_package(${component} QUIET)
     if(NOT ${component}_FOUND)

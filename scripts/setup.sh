@@ -11,6 +11,7 @@ packages=(
   liblcm-dev liblcm-bin libglib2.0-dev
   ros-core-dev librosbag-dev libtf2-ros-dev libtf2-eigen-dev
   libnav-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libtf2-msgs-dev libdiagnostic-msgs-dev
+  libstd-msgs-dev libtopic-tools-dev
   python3-catkin-pkg iproute2 util-linux
 )
 

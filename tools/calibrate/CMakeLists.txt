@@ -1,15 +1,21 @@
 # obscal_calibrate -- the offline calibration tool (files or ROS 1 bags in, YAML/JSON/launch out).
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# The options of the offline tool and their mapping to CalibratorOptions, shared with the ROS node
+# so that both interpret every option identically.
+add_library(obscal_calibrate_config src/calibrate_config.cpp src/yaml_config.cpp)
+add_library(obscal::calibrate_config ALIAS obscal_calibrate_config)
+target_include_directories(obscal_calibrate_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(obscal_calibrate_config PUBLIC obscal::calib CLI11::CLI11 PRIVATE yaml-cpp)
+obscal_set_warnings(obscal_calibrate_config)
+
 add_executable(obscal_calibrate
   src/main.cpp
-  src/calibrate_config.cpp
-  src/yaml_config.cpp
   src/input_streams.cpp
   src/replay.cpp
   src/input_document.cpp
   src/summary.cpp)
-target_link_libraries(obscal_calibrate PRIVATE obscal::calib obscal::io obscal::output CLI11::CLI11 yaml-cpp)
+target_link_libraries(obscal_calibrate PRIVATE obscal::calibrate_config obscal::io obscal::output)
 if(OBSCAL_WITH_ROS)
   target_link_libraries(obscal_calibrate PRIVATE obscal::io_ros)
   target_compile_definitions(obscal_calibrate PRIVATE OBSCAL_HAVE_ROS)

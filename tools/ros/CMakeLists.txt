@@ -1,27 +1,19 @@
 # obscal_ros_node -- the ROS 1 node: a thin adapter over obscal::Calibrator (docs/ros.md).
-find_package(topic_tools REQUIRED)  # ShapeShifter: subscribe without knowing the message type
-find_package(std_msgs REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)
-find_package(yaml-cpp REQUIRED)
-
-# The offline tool's option -> CalibratorOptions mapping is compiled in, so that both tools interpret
-# every option identically (its header pulls in CLI11, its YAML reader yaml-cpp).
-set(OBSCAL_CALIBRATE_SRC ${PROJECT_SOURCE_DIR}/tools/calibrate/src)
+# topic_tools (ShapeShifter: subscribe without knowing the message type) and std_msgs are found by
+# cmake/ObscalDependencies.cmake.
 add_executable(obscal_ros_node
   src/main.cpp
   src/node_parameters.cpp
   src/tf_chain_sampler.cpp
   src/stream_converter.cpp
   src/diagnostics.cpp
-  src/calibration_node.cpp
-  ${OBSCAL_CALIBRATE_SRC}/calibrate_config.cpp
-  ${OBSCAL_CALIBRATE_SRC}/yaml_config.cpp)
-target_include_directories(obscal_ros_node PRIVATE src ${OBSCAL_CALIBRATE_SRC})
+  src/calibration_node.cpp)
+target_include_directories(obscal_ros_node PRIVATE src)
 target_include_directories(obscal_ros_node SYSTEM PRIVATE
   ${roscpp_INCLUDE_DIRS} ${tf2_INCLUDE_DIRS} ${tf2_ros_INCLUDE_DIRS} ${tf2_msgs_INCLUDE_DIRS}
   ${topic_tools_INCLUDE_DIRS} ${std_msgs_INCLUDE_DIRS} ${nav_msgs_INCLUDE_DIRS} ${geometry_msgs_INCLUDE_DIRS}
   ${sensor_msgs_INCLUDE_DIRS} ${diagnostic_msgs_INCLUDE_DIRS})
-target_link_libraries(obscal_ros_node PRIVATE obscal::calib obscal::io_ros obscal::output CLI11::CLI11 yaml-cpp
+target_link_libraries(obscal_ros_node PRIVATE obscal::calibrate_config obscal::io_ros obscal::output
   ${roscpp_LIBRARIES} ${tf2_LIBRARIES} ${tf2_ros_LIBRARIES} ${topic_tools_LIBRARIES} ${GeographicLib_LIBRARIES})
 obscal_set_warnings(obscal_ros_node)
 

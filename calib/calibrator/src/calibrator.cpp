@@ -603,6 +603,7 @@ MeasurementStatus Calibrator::addGlobalPosition(Timestamp t_c_ns, const Eigen::V
 
 CalibrationEstimate Calibrator::estimate() { return impl_->estimate(); }
 const MeasurementCounts& Calibrator::counts() const { return impl_->counts; }
+bool Calibrator::initialised() const { return impl_->initialised; }
 const CalibratorOptions& Calibrator::options() const { return impl_->options; }
 
 }  // namespace obscal

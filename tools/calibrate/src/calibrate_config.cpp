@@ -8,6 +8,39 @@
 
 namespace obscal::tools {
 
+void addCalibrationOptions(CLI::App& app, CalibrationSettings& c) {
+  auto* calib = "Calibration";
+  app.add_option("--initial-extrinsic", c.initial_extrinsic,
+                 "prior T_body_sensor as 'x y z qx qy qz qw' (default identity); unobservable directions stay here")
+      ->expected(7)->group(calib);
+  app.add_option("--initial-time-offset", c.initial_time_offset_s, "prior time offset in s (t_body = t_sensor + offset)")
+      ->group(calib);
+  app.add_option("--time-offset-search", c.time_offset_search, "time-offset search range 'min max' in s")
+      ->expected(2)->capture_default_str()->group(calib);
+  app.add_flag("--wide-time-offset-search", c.wide_time_offset_search,
+               "search time offsets in [-600, 600] s (clocks minutes apart)")->group(calib);
+  app.add_flag("--no-initialisation", c.no_initialisation,
+               "start from the prior instead of cross-correlation, hand-eye and least squares")->group(calib);
+  app.add_option("--local-rotation-noise", c.local_rotation_noise, "odometry rotation noise, rad/sqrt(s)")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  app.add_option("--local-translation-noise", c.local_translation_noise, "odometry translation noise, m/sqrt(s)")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  app.add_option("--global-rotation-noise", c.global_rotation_noise,
+                 "global rotation noise in rad (used when a message has no usable covariance)")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  app.add_option("--global-translation-noise", c.global_translation_noise,
+                 "global position noise in m (used when a message has no usable covariance)")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  app.add_option("--rotation-tolerance-deg", c.rotation_tolerance_deg, "trust tolerance of the extrinsic rotation")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  app.add_option("--translation-tolerance-m", c.translation_tolerance_m, "trust tolerance of the extrinsic translation")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  app.add_option("--time-offset-tolerance-s", c.time_offset_tolerance_s, "trust tolerance of the time offset")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  app.add_option("--window", c.window, "sliding-window length in keyframes")
+      ->check(CLI::Range(4, 100000))->capture_default_str()->group(calib);
+}
+
 void addOptions(CLI::App& app, CalibrateConfig& c) {
   app.config_formatter(std::make_shared<YamlConfig>());
   app.set_config("--config", "", "YAML file of options (keys: the long option names)");
@@ -39,36 +72,7 @@ void addOptions(CLI::App& app, CalibrateConfig& c) {
   app.add_flag("--skip-invalid", c.skip_invalid, "skip (and count) invalid lines or messages instead of stopping")
       ->group(inputs);
 
-  auto* calib = "Calibration";
-  app.add_option("--initial-extrinsic", c.initial_extrinsic,
-                 "prior T_body_sensor as 'x y z qx qy qz qw' (default identity); unobservable directions stay here")
-      ->expected(7)->group(calib);
-  app.add_option("--initial-time-offset", c.initial_time_offset_s, "prior time offset in s (t_body = t_sensor + offset)")
-      ->group(calib);
-  app.add_option("--time-offset-search", c.time_offset_search, "time-offset search range 'min max' in s")
-      ->expected(2)->capture_default_str()->group(calib);
-  app.add_flag("--wide-time-offset-search", c.wide_time_offset_search,
-               "search time offsets in [-600, 600] s (clocks minutes apart)")->group(calib);
-  app.add_flag("--no-initialisation", c.no_initialisation,
-               "start from the prior instead of cross-correlation, hand-eye and least squares")->group(calib);
-  app.add_option("--local-rotation-noise", c.local_rotation_noise, "odometry rotation noise, rad/sqrt(s)")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--local-translation-noise", c.local_translation_noise, "odometry translation noise, m/sqrt(s)")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--global-rotation-noise", c.global_rotation_noise,
-                 "global rotation noise in rad (used when a message has no usable covariance)")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--global-translation-noise", c.global_translation_noise,
-                 "global position noise in m (used when a message has no usable covariance)")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--rotation-tolerance-deg", c.rotation_tolerance_deg, "trust tolerance of the extrinsic rotation")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--translation-tolerance-m", c.translation_tolerance_m, "trust tolerance of the extrinsic translation")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--time-offset-tolerance-s", c.time_offset_tolerance_s, "trust tolerance of the time offset")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--window", c.window, "sliding-window length in keyframes")
-      ->check(CLI::Range(4, 100000))->capture_default_str()->group(calib);
+  addCalibrationOptions(app, c.calibration);
 
   auto* outputs = "Outputs";
   app.add_option("--output,-o", c.output, "result file (default obscal_result.yaml, or .json with --json)")
@@ -96,13 +100,20 @@ void validate(const CalibrateConfig& c) {
       throw InvalidArgument("give exactly one of --global FILE (poses) and --global-position FILE (positions)");
     }
   }
-  if (c.time_offset_search.size() != 2 || !(c.time_offset_search[0] < c.time_offset_search[1])) {
-    throw InvalidArgument("--time-offset-search needs 'min max' with min < max");
-  }
+  validate(c.calibration);
   if (c.quiet && c.verbose) throw InvalidArgument("--quiet and --verbose exclude each other");
 }
 
-CalibratorOptions toCalibratorOptions(const CalibrateConfig& c, bool position_sensor) {
+void validate(const CalibrationSettings& c) {
+  if (c.time_offset_search.size() != 2 || !(c.time_offset_search[0] < c.time_offset_search[1])) {
+    throw InvalidArgument("--time-offset-search needs 'min max' with min < max");
+  }
+  if (!c.initial_extrinsic.empty() && c.initial_extrinsic.size() != 7) {
+    throw InvalidArgument("--initial-extrinsic needs 7 numbers: x y z qx qy qz qw");
+  }
+}
+
+CalibratorOptions toCalibratorOptions(const CalibrationSettings& c, bool position_sensor) {
   CalibratorOptions o;
   o.global_kind = position_sensor ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
   if (!c.initial_extrinsic.empty()) {

@@ -1,5 +1,7 @@
 // The configuration of obscal_calibrate: every command-line option (and YAML config key, same
-// names) and its translation into the calibrator's options.
+// names) and its translation into the calibrator's options. The calibration options
+// (CalibrationSettings) are shared with obscal_lcm_live and obscal_ros_node, so that every tool
+// reads the same names with the same meaning.
 #pragma once
 
 #include <string>
@@ -10,6 +12,19 @@
 #include "obscal/calib/calibrator_options.h"
 
 namespace obscal::tools {
+
+// Options of the calibration itself (group "Calibration" of every tool).
+struct CalibrationSettings {
+  std::vector<double> initial_extrinsic;  // x y z qx qy qz qw (body <- sensor)
+  double initial_time_offset_s = 0.0;
+  std::vector<double> time_offset_search{-5.0, 5.0};
+  bool wide_time_offset_search = false;  // [-600 s, 600 s] for clocks minutes apart
+  bool no_initialisation = false;
+  double local_rotation_noise = 1e-3, local_translation_noise = 2e-3;
+  double global_rotation_noise = 2e-3, global_translation_noise = 5e-3;
+  double rotation_tolerance_deg = 0.5, translation_tolerance_m = 0.02, time_offset_tolerance_s = 0.002;
+  int window = 100;
+};
 
 struct CalibrateConfig {
   // Inputs: files...
@@ -23,16 +38,7 @@ struct CalibrateConfig {
   bool use_record_time = false;
   bool skip_invalid = false;
 
-  // Calibration.
-  std::vector<double> initial_extrinsic;  // x y z qx qy qz qw (body <- sensor)
-  double initial_time_offset_s = 0.0;
-  std::vector<double> time_offset_search{-5.0, 5.0};
-  bool wide_time_offset_search = false;  // [-600 s, 600 s] for clocks minutes apart
-  bool no_initialisation = false;
-  double local_rotation_noise = 1e-3, local_translation_noise = 2e-3;
-  double global_rotation_noise = 2e-3, global_translation_noise = 5e-3;
-  double rotation_tolerance_deg = 0.5, translation_tolerance_m = 0.02, time_offset_tolerance_s = 0.002;
-  int window = 100;
+  CalibrationSettings calibration;
 
   // Outputs.
   std::string output;  // default obscal_result.yaml, or .json with --json
@@ -42,13 +48,16 @@ struct CalibrateConfig {
   bool quiet = false, verbose = false;
 };
 
-// Registers every option on `app` (with the YAML config-file reader).
-void addOptions(CLI::App& app, CalibrateConfig& config);
+// Registers the calibration options on `app` (group "Calibration").
+void addCalibrationOptions(CLI::App& app, CalibrationSettings& settings);
+// Checks what CLI11 cannot express; throws InvalidArgument naming the option at fault.
+void validate(const CalibrationSettings& settings);
+// The calibrator's options; `position_sensor` when the global stream has positions only.
+CalibratorOptions toCalibratorOptions(const CalibrationSettings& settings, bool position_sensor);
 
+// Registers every option of obscal_calibrate on `app` (with the YAML config-file reader).
+void addOptions(CLI::App& app, CalibrateConfig& config);
 // Checks combinations CLI11 cannot express; throws InvalidArgument naming the options at fault.
 void validate(const CalibrateConfig& config);
-
-// The calibrator's options; `position_sensor` when the global stream has positions only.
-CalibratorOptions toCalibratorOptions(const CalibrateConfig& config, bool position_sensor);
 
 }  // namespace obscal::tools

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     validate(config);
     if (!config.quiet) std::cout << "# effective configuration\n" << app.config_to_str(true, false) << "\n";
     const LoadedInput input = loadInput(config);
-    CalibratorOptions options = toCalibratorOptions(config, input.position_sensor);
+    CalibratorOptions options = toCalibratorOptions(config.calibration, input.position_sensor);
     checkOverlap(input, options.time_offset_search_min_s, options.time_offset_search_max_s);
 
     Calibrator calibrator(options);

@@ -30,36 +30,7 @@ void addOptions(CLI::App& app, LiveConfig& c) {
                  "finish as on SIGINT once no message arrived for this many seconds (0: never; for log replay)")
       ->check(CLI::NonNegativeNumber)->capture_default_str()->group(lcm);
 
-  auto* calib = "Calibration";
-  app.add_option("--initial-extrinsic", c.initial_extrinsic,
-                 "prior T_body_sensor as 'x y z qx qy qz qw' (default identity); unobservable directions stay here")
-      ->expected(7)->group(calib);
-  app.add_option("--initial-time-offset", c.initial_time_offset_s, "prior time offset in s (t_body = t_sensor + offset)")
-      ->group(calib);
-  app.add_option("--time-offset-search", c.time_offset_search, "time-offset search range 'min max' in s")
-      ->expected(2)->capture_default_str()->group(calib);
-  app.add_flag("--wide-time-offset-search", c.wide_time_offset_search,
-               "search time offsets in [-600, 600] s (clocks minutes apart)")->group(calib);
-  app.add_flag("--no-initialisation", c.no_initialisation,
-               "start from the prior instead of cross-correlation, hand-eye and least squares")->group(calib);
-  app.add_option("--local-rotation-noise", c.local_rotation_noise, "odometry rotation noise, rad/sqrt(s)")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--local-translation-noise", c.local_translation_noise, "odometry translation noise, m/sqrt(s)")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--global-rotation-noise", c.global_rotation_noise,
-                 "global rotation noise in rad (used when a message has no covariance)")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--global-translation-noise", c.global_translation_noise,
-                 "global position noise in m (used when a message has no covariance)")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--rotation-tolerance-deg", c.rotation_tolerance_deg, "trust tolerance of the extrinsic rotation")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--translation-tolerance-m", c.translation_tolerance_m, "trust tolerance of the extrinsic translation")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--time-offset-tolerance-s", c.time_offset_tolerance_s, "trust tolerance of the time offset")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--window", c.window, "sliding-window length in keyframes")
-      ->check(CLI::Range(4, 100000))->capture_default_str()->group(calib);
+  addCalibrationOptions(app, c.calibration);
 
   auto* outputs = "Outputs";
   app.add_option("--output,-o", c.output, "result file written on SIGINT/SIGTERM (default obscal_result.yaml, "
@@ -70,9 +41,7 @@ void addOptions(CLI::App& app, LiveConfig& c) {
 }
 
 void validate(const LiveConfig& c) {
-  if (c.time_offset_search.size() != 2 || !(c.time_offset_search[0] < c.time_offset_search[1])) {
-    throw InvalidArgument("--time-offset-search needs 'min max' with min < max");
-  }
+  validate(c.calibration);
   if (c.quiet && c.verbose) throw InvalidArgument("--quiet and --verbose exclude each other");
   const std::string& global = c.global_kind == "position" ? c.live.global_position_channel : c.live.global_channel;
   if (c.live.local_channel.empty() || global.empty()) throw InvalidArgument("channel names must not be empty");
@@ -83,30 +52,7 @@ void validate(const LiveConfig& c) {
 }
 
 CalibratorOptions toCalibratorOptions(const LiveConfig& c) {
-  CalibratorOptions o;
-  o.global_kind = c.global_kind == "position" ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
-  if (!c.initial_extrinsic.empty()) {
-    const auto& e = c.initial_extrinsic;
-    const Eigen::Quaterniond q(e[6], e[3], e[4], e[5]);
-    try {
-      o.prior_T_bc = SE3(SO3::fromQuaternion(q, 1e-3), Eigen::Vector3d(e[0], e[1], e[2]));
-    } catch (const InvalidArgument& error) {
-      throw InvalidArgument(std::string("--initial-extrinsic: ") + error.what());
-    }
-  }
-  o.prior_tau_bc_s = c.initial_time_offset_s;
-  o.initialise_from_data = !c.no_initialisation;
-  o.time_offset_search_min_s = c.wide_time_offset_search ? -600.0 : c.time_offset_search[0];
-  o.time_offset_search_max_s = c.wide_time_offset_search ? 600.0 : c.time_offset_search[1];
-  o.local_rotation_noise_rad_per_sqrt_s = c.local_rotation_noise;
-  o.local_translation_noise_m_per_sqrt_s = c.local_translation_noise;
-  o.global_rotation_noise_rad = c.global_rotation_noise;
-  o.global_translation_noise_m = c.global_translation_noise;
-  o.tolerances.rotation_rad = c.rotation_tolerance_deg * M_PI / 180.0;
-  o.tolerances.translation_m = c.translation_tolerance_m;
-  o.tolerances.time_s = c.time_offset_tolerance_s;
-  o.window_keyframes = static_cast<std::size_t>(c.window);
-  return o;
+  return toCalibratorOptions(c.calibration, c.global_kind == "position");
 }
 
 }  // namespace obscal::tools

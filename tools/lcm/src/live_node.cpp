@@ -245,15 +245,15 @@ void LiveNode::publish(bool trust_changed) {
 
 LiveNode::Clock::time_point LiveNode::nextDue() const {
   Clock::time_point next = next_status_;
-  if (dirty_ && calibrator_.counts().keyframes > 0) next = std::min(next, next_estimate_);
+  if (dirty_ && calibrator_.initialised()) next = std::min(next, next_estimate_);
   return next;
 }
 
 void LiveNode::schedule(Clock::time_point now) {
   // Calibrator::estimate() forces the initialisation; asked before the calibrator has gathered its
-  // initialisation_duration_s of overlapping data (it then makes keyframes) it would initialise from
-  // a fraction of a second and fall back to the prior. So the node waits for the first keyframe.
-  const bool initialised = calibrator_.counts().keyframes > 0;
+  // initialisation_duration_s of overlapping data it would initialise from a fraction of a second
+  // and fall back to the prior. So the node waits until the calibrator has initialised itself.
+  const bool initialised = calibrator_.initialised();
   if (!initialised && (local_.received + global_.received) > 0) {
     estimate_.status = "waiting for data: the calibrator initialises after " +
                        std::to_string(calibrator_.options().initialisation_duration_s) +

@@ -47,7 +47,7 @@ CalibrationNode::CalibrationNode(ros::NodeHandle& nh, ros::NodeHandle& private_n
               parameters_.calibrate.use_record_time) {
   // The calibrator's options are validated now (pose-sensor variant), so a bad value fails at start
   // and not at the first global message.
-  Calibrator check(tools::toCalibratorOptions(parameters_.calibrate, false));
+  Calibrator check(tools::toCalibratorOptions(parameters_.calibrate.calibration, false));
   local_sub_ = nh.subscribe(local_.topic(), kQueueSize, &CalibrationNode::onLocal, this);
   global_sub_ = nh.subscribe(global_.topic(), kQueueSize, &CalibrationNode::onGlobal, this);
   tf_static_sub_ = nh.subscribe("/tf_static", 100, &CalibrationNode::onTfStatic, this);
@@ -76,7 +76,7 @@ void CalibrationNode::onGlobal(const topic_tools::ShapeShifter::ConstPtr& messag
   try {
     const std::vector<Sample> samples = global_.convert(*message, ros::Time::now());
     if (!calibrator_) {
-      calibrator_ = std::make_unique<Calibrator>(tools::toCalibratorOptions(parameters_.calibrate, global_.isPositionStream()));
+      calibrator_ = std::make_unique<Calibrator>(tools::toCalibratorOptions(parameters_.calibrate.calibration, global_.isPositionStream()));
       ROS_INFO("obscal_ros_node: global stream %s is %s (%s); calibrating", global_.topic().c_str(),
                global_.isPositionStream() ? "positions" : "poses", global_.type().c_str());
       for (const Sample& s : held_local_) calibrator_->addLocalPose(s.t_ns, s.T);
@@ -121,8 +121,8 @@ void CalibrationNode::onTimer(const ros::WallTimerEvent&) {
   new_data_ = false;
   // estimate() initialises the calibrator with whatever data it holds; asked too early it would
   // initialise from a few seconds of data instead of options.initialisation_duration_s. Until the
-  // calibrator has initialised itself (its first keyframe), only the waiting state is reported.
-  if (calibrator_->counts().keyframes == 0) {
+  // calibrator has initialised itself, only the waiting state is reported.
+  if (!calibrator_->initialised()) {
     CalibrationEstimate waiting;
     waiting.status = "waiting for data: the calibrator initialises after initialisation_duration_s (" +
                      std::to_string(calibrator_->options().initialisation_duration_s) + " s) of overlapping data";

@@ -39,19 +39,19 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
   read(nh, "global_child_frame", c.global_child_frame, known);
   read(nh, "use_record_time", c.use_record_time, known);
 
-  read(nh, "initial_extrinsic", c.initial_extrinsic, known);
-  read(nh, "initial_time_offset", c.initial_time_offset_s, known);
-  read(nh, "time_offset_search", c.time_offset_search, known);
-  read(nh, "wide_time_offset_search", c.wide_time_offset_search, known);
-  read(nh, "no_initialisation", c.no_initialisation, known);
-  readPositive(nh, "local_rotation_noise", c.local_rotation_noise, known);
-  readPositive(nh, "local_translation_noise", c.local_translation_noise, known);
-  readPositive(nh, "global_rotation_noise", c.global_rotation_noise, known);
-  readPositive(nh, "global_translation_noise", c.global_translation_noise, known);
-  readPositive(nh, "rotation_tolerance_deg", c.rotation_tolerance_deg, known);
-  readPositive(nh, "translation_tolerance_m", c.translation_tolerance_m, known);
-  readPositive(nh, "time_offset_tolerance_s", c.time_offset_tolerance_s, known);
-  read(nh, "window", c.window, known);
+  read(nh, "initial_extrinsic", c.calibration.initial_extrinsic, known);
+  read(nh, "initial_time_offset", c.calibration.initial_time_offset_s, known);
+  read(nh, "time_offset_search", c.calibration.time_offset_search, known);
+  read(nh, "wide_time_offset_search", c.calibration.wide_time_offset_search, known);
+  read(nh, "no_initialisation", c.calibration.no_initialisation, known);
+  readPositive(nh, "local_rotation_noise", c.calibration.local_rotation_noise, known);
+  readPositive(nh, "local_translation_noise", c.calibration.local_translation_noise, known);
+  readPositive(nh, "global_rotation_noise", c.calibration.global_rotation_noise, known);
+  readPositive(nh, "global_translation_noise", c.calibration.global_translation_noise, known);
+  readPositive(nh, "rotation_tolerance_deg", c.calibration.rotation_tolerance_deg, known);
+  readPositive(nh, "translation_tolerance_m", c.calibration.translation_tolerance_m, known);
+  readPositive(nh, "time_offset_tolerance_s", c.calibration.time_offset_tolerance_s, known);
+  read(nh, "window", c.calibration.window, known);
 
   read(nh, "json", c.json, known);
   read(nh, "body_frame", c.body_frame, known);
@@ -63,13 +63,13 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
   if (c.local_topic.empty() || c.global_topic.empty()) {
     throw InvalidArgument("parameters ~local_topic and ~global_topic are required");
   }
-  if (c.time_offset_search.size() != 2 || !(c.time_offset_search[0] < c.time_offset_search[1])) {
+  if (c.calibration.time_offset_search.size() != 2 || !(c.calibration.time_offset_search[0] < c.calibration.time_offset_search[1])) {
     throw InvalidArgument("parameter ~time_offset_search needs [min, max] with min < max");
   }
-  if (!c.initial_extrinsic.empty() && c.initial_extrinsic.size() != 7) {
+  if (!c.calibration.initial_extrinsic.empty() && c.calibration.initial_extrinsic.size() != 7) {
     throw InvalidArgument("parameter ~initial_extrinsic needs [x, y, z, qx, qy, qz, qw]");
   }
-  if (c.window < 4) throw InvalidArgument("parameter ~window must be >= 4");
+  if (c.calibration.window < 4) throw InvalidArgument("parameter ~window must be >= 4");
   if (c.body_frame.empty() || c.sensor_frame.empty() || c.body_frame == c.sensor_frame) {
     throw InvalidArgument("parameters ~body_frame and ~sensor_frame must be two different, non-empty frame names");
   }

@@ -61,6 +61,10 @@ class Calibrator {
                                       const Eigen::Matrix3d* covariance = nullptr);
 
   CalibrationEstimate estimate();
+  // True once the calibrator has initialised itself from the data (after
+  // options.initialisation_duration_s of overlap). estimate() before that forces initialisation
+  // on whatever data it holds; live tools wait for this instead.
+  bool initialised() const;
   const MeasurementCounts& counts() const;
   const CalibratorOptions& options() const;
 
