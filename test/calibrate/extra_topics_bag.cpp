@@ -9,40 +9,18 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include "obscal/core/errors.h"
+#include "obscal/io/ros_message_conversion.h"
 
 namespace obscal::test {
 namespace {
 
-ros::Time rosTime(Timestamp t_ns) {
-  ros::Time t;
-  t.fromNSec(static_cast<std::uint64_t>(t_ns));
-  return t;
-}
-
-geometry_msgs::Pose poseMessage(const SE3& T) {
-  geometry_msgs::Pose pose;
-  const Eigen::Quaterniond q = T.rotation().quaternion();
-  pose.position.x = T.translation().x();
-  pose.position.y = T.translation().y();
-  pose.position.z = T.translation().z();
-  pose.orientation.x = q.x();
-  pose.orientation.y = q.y();
-  pose.orientation.z = q.z();
-  pose.orientation.w = q.w();
-  return pose;
-}
-
 geometry_msgs::TransformStamped transformMessage(const StampedPose& p, const std::string& parent,
                                                  const std::string& child) {
   geometry_msgs::TransformStamped msg;
-  msg.header.stamp = rosTime(p.t_ns);
+  msg.header.stamp = io::rosTime(p.t_ns);
   msg.header.frame_id = parent;
   msg.child_frame_id = child;
-  const geometry_msgs::Pose pose = poseMessage(p.T_ab);
-  msg.transform.translation.x = pose.position.x;
-  msg.transform.translation.y = pose.position.y;
-  msg.transform.translation.z = pose.position.z;
-  msg.transform.rotation = pose.orientation;
+  msg.transform = io::transformToRos(p.T_ab);
   return msg;
 }
 
@@ -62,9 +40,9 @@ void appendExtraTopics(const std::string& bag_path, const std::vector<StampedPos
   openOrThrow(bag, bag_path, rosbag::bagmode::Append);
   for (const StampedPose& p : local) {
     geometry_msgs::PoseStamped pose;
-    pose.header.stamp = rosTime(p.t_ns);
+    pose.header.stamp = io::rosTime(p.t_ns);
     pose.header.frame_id = topics.tf_parent;
-    pose.pose = poseMessage(p.T_ab);
+    pose.pose = io::poseToRos(p.T_ab);
     bag.write(topics.pose_stamped, pose.header.stamp, pose);
 
     geometry_msgs::PoseWithCovarianceStamped with_covariance;
@@ -81,7 +59,7 @@ void appendExtraTopics(const std::string& bag_path, const std::vector<StampedPos
   }
   for (const simulation::GlobalPositionSample& p : positions) {
     geometry_msgs::PointStamped point;
-    point.header.stamp = rosTime(p.t_c_ns);
+    point.header.stamp = io::rosTime(p.t_c_ns);
     point.header.frame_id = "world";
     point.point.x = p.r_ca_a.x();
     point.point.y = p.r_ca_a.y();
@@ -97,7 +75,7 @@ void appendNoFixTopic(const std::string& bag_path, const std::string& topic,
   openOrThrow(bag, bag_path, rosbag::bagmode::Append);
   for (const simulation::GlobalPositionSample& p : positions) {
     sensor_msgs::NavSatFix fix;
-    fix.header.stamp = rosTime(p.t_c_ns);
+    fix.header.stamp = io::rosTime(p.t_c_ns);
     fix.header.frame_id = "gps";
     fix.status.status = sensor_msgs::NavSatStatus::STATUS_NO_FIX;
     fix.position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;

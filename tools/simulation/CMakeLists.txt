@@ -29,7 +29,7 @@ if(OBSCAL_WITH_ROS)
     ${rosbag_INCLUDE_DIRS} ${nav_msgs_INCLUDE_DIRS} ${geometry_msgs_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS}
     ${GeographicLib_INCLUDE_DIRS})
   target_link_libraries(obscal_simulation_ros PUBLIC obscal::simulation
-    PRIVATE ${rosbag_LIBRARIES} ${GeographicLib_LIBRARIES})
+    PRIVATE obscal::io_ros ${rosbag_LIBRARIES} ${GeographicLib_LIBRARIES})
   obscal_set_warnings(obscal_simulation_ros)
 endif()
 

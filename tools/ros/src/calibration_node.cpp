@@ -7,6 +7,7 @@
 #include "diagnostics.h"
 #include "obscal/core/errors.h"
 #include "obscal/io/atomic_file.h"
+#include "obscal/io/ros_message_conversion.h"
 
 namespace obscal::ros_node {
 namespace {
@@ -154,15 +155,7 @@ void CalibrationNode::publish(const CalibrationEstimate& estimate) {
     t.header.stamp = ros::Time::now();
     t.header.frame_id = parameters_.calibrate.body_frame;
     t.child_frame_id = parameters_.calibrate.sensor_frame;
-    const Eigen::Quaterniond q = estimate.T_bc.rotation().quaternion();
-    const Eigen::Vector3d& r = estimate.T_bc.translation();
-    t.transform.translation.x = r.x();
-    t.transform.translation.y = r.y();
-    t.transform.translation.z = r.z();
-    t.transform.rotation.x = q.x();
-    t.transform.rotation.y = q.y();
-    t.transform.rotation.z = q.z();
-    t.transform.rotation.w = q.w();
+    t.transform = io::transformToRos(estimate.T_bc);
     static_broadcaster_.sendTransform(t);
     published_T_bc_ = estimate.T_bc;
     ROS_INFO("obscal_ros_node: trusted extrinsic published on /tf_static (%s -> %s)", t.header.frame_id.c_str(),

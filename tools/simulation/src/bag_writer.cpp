@@ -11,33 +11,11 @@
 
 #include "obscal/core/errors.h"
 #include "obscal/io/atomic_file.h"
+#include "obscal/io/ros_message_conversion.h"
 
 namespace obscal {
 namespace simulation {
 namespace {
-
-ros::Time rosTime(Timestamp t_ns) {
-  if (t_ns <= 0) {
-    throw InvalidArgument("bag stamp " + std::to_string(t_ns) +
-                          " ns is not representable in ROS 1 (must be > 0; raise MotionOptions.start_time_ns)");
-  }
-  ros::Time t;
-  t.fromNSec(static_cast<std::uint64_t>(t_ns));
-  return t;
-}
-
-geometry_msgs::Pose poseMessage(const SE3& T) {
-  geometry_msgs::Pose pose;
-  const Eigen::Quaterniond q = T.rotation().quaternion();
-  pose.position.x = T.translation().x();
-  pose.position.y = T.translation().y();
-  pose.position.z = T.translation().z();
-  pose.orientation.x = q.x();
-  pose.orientation.y = q.y();
-  pose.orientation.z = q.z();
-  pose.orientation.w = q.w();
-  return pose;
-}
 
 geometry_msgs::Vector3 vectorMessage(const Eigen::Vector3d& v) {
   geometry_msgs::Vector3 m;
@@ -57,10 +35,10 @@ void writeLocalPoses(rosbag::Bag& bag, const Scenario& scenario, const Simulated
   for (const StampedPose& sample : data.local_poses) {
     const KinematicState truth = data.motion.stateAt(sample.t_ns);
     nav_msgs::Odometry msg;
-    msg.header.stamp = rosTime(sample.t_ns);
+    msg.header.stamp = io::rosTime(sample.t_ns);
     msg.header.frame_id = topics.world_frame;
     msg.child_frame_id = topics.body_frame;
-    msg.pose.pose = poseMessage(sample.T_ab);
+    msg.pose.pose = io::poseToRos(sample.T_ab);
     // ROS orders the 6x6 covariance (x, y, z, rot x, rot y, rot z).
     for (int i = 0; i < 3; ++i) {
       msg.pose.covariance[static_cast<std::size_t>(7 * i)] = noise.position_m[i] * noise.position_m[i];
@@ -75,9 +53,9 @@ void writeLocalPoses(rosbag::Bag& bag, const Scenario& scenario, const Simulated
 void writeGlobalPoses(rosbag::Bag& bag, const SimulatedData& data, const BagTopics& topics) {
   for (const GlobalPoseSample& sample : data.global_poses) {
     geometry_msgs::PoseStamped msg;
-    msg.header.stamp = rosTime(sample.t_c_ns);
+    msg.header.stamp = io::rosTime(sample.t_c_ns);
     msg.header.frame_id = topics.world_frame;
-    msg.pose = poseMessage(sample.T_ac);
+    msg.pose = io::poseToRos(sample.T_ac);
     bag.write(topics.global_pose_topic, msg.header.stamp, msg);
   }
 }
@@ -94,7 +72,7 @@ void writeGlobalPositions(rosbag::Bag& bag, const Scenario& scenario, const Simu
   const GeographicLib::LocalCartesian enu(origin.latitude_deg, origin.longitude_deg, origin.altitude_m);
   for (const GlobalPositionSample& sample : data.global_positions) {
     sensor_msgs::NavSatFix msg;
-    msg.header.stamp = rosTime(sample.t_c_ns);
+    msg.header.stamp = io::rosTime(sample.t_c_ns);
     msg.header.frame_id = topics.sensor_frame;
     msg.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
     msg.status.service = sensor_msgs::NavSatStatus::SERVICE_GPS;
@@ -111,7 +89,7 @@ void writeImu(rosbag::Bag& bag, const Scenario& scenario, const SimulatedData& d
   const double sigma_accel = scenario.imu.noise.accelerometer_noise_density / std::sqrt(dt);
   for (const ImuSample& sample : data.imu) {
     sensor_msgs::Imu msg;
-    msg.header.stamp = rosTime(sample.t_ns);
+    msg.header.stamp = io::rosTime(sample.t_ns);
     msg.header.frame_id = topics.body_frame;
     msg.orientation.w = 1.0;
     msg.orientation_covariance[0] = -1.0;  // ROS convention: no orientation estimate

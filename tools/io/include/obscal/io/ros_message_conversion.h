@@ -1,5 +1,6 @@
-// ROS 1 message -> obscal conversions shared by the bag reader (bag_reader.cpp) and the ROS node
-// (tools/ros), so that a message means the same in a bag and on a live topic. ROS adapter: include
+// Conversions between ROS 1 messages and obscal types, shared by the bag reader (bag_reader.cpp),
+// the bag writer of the simulator, the ROS node (tools/ros) and the tests, so that a message means
+// the same in a bag and on a live topic. ROS adapter: include
 // only from targets built with ROS (it includes ROS message headers); header-only, so that each
 // includer uses its own ROS include directories.
 //
@@ -20,6 +21,7 @@
 #include <GeographicLib/LocalCartesian.hpp>
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Transform.h>
+#include <ros/time.h>
 #include <sensor_msgs/NavSatFix.h>
 
 #include "obscal/core/errors.h"
@@ -29,6 +31,40 @@
 #include "obscal/models/global_pose.h"  // validateCovariance
 
 namespace obscal::io {
+
+// obscal -> ROS: a timestamp (ROS 1 stamps are unsigned: throws InvalidArgument for t_ns <= 0),
+// a pose and a transform (quaternion x y z w as Eigen and ROS store it).
+inline ros::Time rosTime(Timestamp t_ns) {
+  if (t_ns <= 0) {
+    throw InvalidArgument("stamp " + std::to_string(t_ns) + " ns is not representable in ROS 1 (must be > 0)");
+  }
+  ros::Time t;
+  t.fromNSec(static_cast<std::uint64_t>(t_ns));
+  return t;
+}
+
+inline geometry_msgs::Pose poseToRos(const SE3& T) {
+  geometry_msgs::Pose pose;
+  const Eigen::Quaterniond q = T.rotation().quaternion();
+  pose.position.x = T.translation().x();
+  pose.position.y = T.translation().y();
+  pose.position.z = T.translation().z();
+  pose.orientation.x = q.x();
+  pose.orientation.y = q.y();
+  pose.orientation.z = q.z();
+  pose.orientation.w = q.w();
+  return pose;
+}
+
+inline geometry_msgs::Transform transformToRos(const SE3& T) {
+  const geometry_msgs::Pose pose = poseToRos(T);
+  geometry_msgs::Transform t;
+  t.translation.x = pose.position.x;
+  t.translation.y = pose.position.y;
+  t.translation.z = pose.position.z;
+  t.rotation = pose.orientation;
+  return t;
+}
 
 // Pose from ROS position + quaternion; nullopt (with `why`) when non-finite or not a unit quaternion.
 inline std::optional<SE3> poseFromRos(double x, double y, double z, double qx, double qy, double qz, double qw,
