@@ -1,7 +1,5 @@
 // End-to-end tests of the obscal_degeneracy executable: exit codes, the named unobservable
 // direction, the JSON schema of docs/degeneracy.md, and runs on real data (EuRoC, TUM, a ROS bag).
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -12,25 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "analytic_motions.h"
+#include "run_command.h"
 
 namespace obscal::test {
 namespace {
 
-struct ToolRun {
-  int exit_code = -1;
-  std::string out;
-};
-
-ToolRun runTool(const std::string& arguments) {
-  const std::string command = std::string(OBSCAL_DEGENERACY_EXE) + " " + arguments + " 2>&1";
-  ToolRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  while (pipe != nullptr && std::fgets(buffer, sizeof(buffer), pipe) != nullptr) run.out += buffer;
-  const int status = pipe != nullptr ? pclose(pipe) : -1;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+ToolRun runTool(const std::string& arguments) { return runCommand(OBSCAL_DEGENERACY_EXE, arguments); }
 
 nlohmann::json runJson(const std::string& arguments, int expected_exit) {
   const ToolRun run = runTool(arguments + " --json");
