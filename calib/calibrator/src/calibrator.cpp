@@ -227,7 +227,10 @@ struct Calibrator::Impl {
 
   // --- keyframes ---
   void processPending(bool flush) {
-    const Timestamp margin = flush ? 0 : fromSeconds(0.05);
+    // A keyframe waits until the local stream covers its twist window on both sides: a window cut
+    // short at the newest local sample would centre the difference quotient off the keyframe and
+    // turn the body velocity by omega * (the shift).
+    const Timestamp margin = flush ? 0 : fromSeconds(kTwistHalfWindow + 0.01);
     while (!pending.empty()) {
       const GlobalSample& s = pending.front();
       const Timestamp t_k = s.t_c_ns + fromSeconds(tau_ref);
