@@ -1,5 +1,6 @@
 // Global pose and global position models: analytic Jacobians against central differences through
 // the project's perturbations, and the first-order time shift against exact motion.
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -124,6 +125,7 @@ TEST(MeasurementCovarianceTest, RejectsInvalidCovariances) {
   EXPECT_THROW(globalPoseCovariance(0.0, 0.01), InvalidArgument);
   EXPECT_THROW(globalPoseCovariance(0.01, -1.0), InvalidArgument);
   EXPECT_THROW(globalPoseCovariance(std::nan(""), 0.01), InvalidArgument);
+  EXPECT_THROW(globalPoseCovariance(0.01, std::numeric_limits<double>::infinity()), InvalidArgument);
   EXPECT_NO_THROW(validateCovariance(globalPoseCovariance(0.01, 0.02), "pose"));
   Eigen::Matrix3d not_pd = Eigen::Matrix3d::Identity();
   not_pd(2, 2) = 0.0;

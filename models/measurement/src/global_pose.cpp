@@ -8,6 +8,7 @@
 
 #include "obscal/core/errors.h"
 #include "obscal/core/skew.h"
+#include "pose_covariance.h"
 #include "time_shift.h"
 
 namespace obscal {
@@ -61,16 +62,7 @@ void validateCovariance(const Eigen::MatrixXd& covariance, const char* what) {
 }
 
 Matrix6d globalPoseCovariance(double sigma_rotation_rad, double sigma_position_m) {
-  if (!(sigma_rotation_rad > 0.0) || !(sigma_position_m > 0.0)) {
-    std::ostringstream msg;
-    msg << "globalPoseCovariance: standard deviations must be positive (rotation " << sigma_rotation_rad
-        << " rad, position " << sigma_position_m << " m)";
-    throw InvalidArgument(msg.str());
-  }
-  Vector6d variances;
-  variances << Eigen::Vector3d::Constant(sigma_rotation_rad * sigma_rotation_rad),
-      Eigen::Vector3d::Constant(sigma_position_m * sigma_position_m);
-  return variances.asDiagonal();
+  return detail::isotropicPoseCovariance(sigma_rotation_rad, sigma_position_m, "globalPoseCovariance");
 }
 
 }  // namespace obscal

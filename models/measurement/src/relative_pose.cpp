@@ -1,8 +1,7 @@
 #include "obscal/models/relative_pose.h"
 
-#include <sstream>
-
 #include "obscal/core/errors.h"
+#include "pose_covariance.h"
 
 namespace obscal {
 
@@ -30,17 +29,7 @@ Vector6d relativePoseError(const SE3& measured, const SE3& predicted, Matrix6d* 
 }
 
 Matrix6d relativePoseCovariance(double sigma_rotation_rad, double sigma_position_m) {
-  if (!(sigma_rotation_rad > 0.0) || !(sigma_position_m > 0.0)) {
-    std::ostringstream msg;
-    msg << "relativePoseCovariance: standard deviations must be positive (rotation " << sigma_rotation_rad
-        << " rad, position " << sigma_position_m << " m)";
-    throw InvalidArgument(msg.str());
-  }
-  Vector6d variances;
-  variances << Eigen::Vector3d::Constant(sigma_rotation_rad * sigma_rotation_rad),
-      Eigen::Vector3d::Constant(sigma_position_m * sigma_position_m);
-  validateCovariance(variances.asDiagonal().toDenseMatrix(), "relativePoseCovariance");
-  return variances.asDiagonal();
+  return detail::isotropicPoseCovariance(sigma_rotation_rad, sigma_position_m, "relativePoseCovariance");
 }
 
 Matrix6d relativePoseCovariance(const Matrix6d& covariance) {
