@@ -47,6 +47,12 @@ TEST(RealDataTest, EurocV102EstimateAgainstGroundTruthIsNearIdentity) {
   // guards the present behaviour against regressions; it does not claim the 1 deg expectation.
   EXPECT_LT(T_bc.rotation().Log().norm() * 180.0 / M_PI, 1.5);
   EXPECT_LT(T_bc.translation().norm(), 0.05);
+  // What keeps this from being a confident wrong answer: the two halves of the flight disagree by
+  // ~67 reported sigma in rotation, so the split-half check refuses to trust it.
+  EXPECT_FALSE(r.at("parameters").at("extrinsic_rotation").at("trusted").get<bool>());
+  EXPECT_NE(r.at("parameters").at("extrinsic_rotation").at("reason").get<std::string>().find("two halves"),
+            std::string::npos);
+  EXPECT_EQ(exit_code, 3);
   EXPECT_LT(std::abs(r.at("timeshift_sensor_body").get<double>()), 0.002);
 }
 

@@ -49,15 +49,24 @@ std::vector<InputCase> inputCases() {
                 " --local-child-frame " + kTopics.tf_child;
        }},
       {"OdometryAndNavSatFix", [](const SimulatedDataSet& d) { return bagArguments(d, "/odom", "/gps/fix"); }, true},
+      // PointStamped and position files carry no covariance: the user states the GPS noise (2 cm). With
+      // the default 5 mm the split-half check rightly refuses to trust the lever arm
+      // (SplitHalfCheckTest.FlagsAnUnderstatedNoise).
       {"OdometryAndPointStamped",
-       [](const SimulatedDataSet& d) { return bagArguments(d, "/odom", kTopics.point_stamped); }, true},
+       [](const SimulatedDataSet& d) {
+         return bagArguments(d, "/odom", kTopics.point_stamped) + " --global-translation-noise 0.02";
+       },
+       true},
       {"TumFiles", [](const SimulatedDataSet& d) { return "--local " + d.local_tum + " --global " + d.global_tum; }},
       {"EurocFiles",
        [](const SimulatedDataSet& d) { return "--local " + d.local_euroc + " --global " + d.global_euroc; }},
       {"HandEyeFiles",
        [](const SimulatedDataSet& d) { return "--local " + d.local_hand_eye + " --global " + d.global_hand_eye; }},
       {"TumAndPositionFile",
-       [](const SimulatedDataSet& d) { return "--local " + d.local_tum + " --global-position " + d.positions; }, true},
+       [](const SimulatedDataSet& d) {
+         return "--local " + d.local_tum + " --global-position " + d.positions + " --global-translation-noise 0.02";
+       },
+       true},
   };
 }
 
@@ -103,6 +112,29 @@ TEST_P(SimulatedInputTest, RecoversTheTruthAndTrustsIt) {
 
 INSTANTIATE_TEST_SUITE_P(EveryInputType, SimulatedInputTest, ::testing::ValuesIn(inputCases()),
                          [](const ::testing::TestParamInfo<InputCase>& instance) { return instance.param.name; });
+
+TEST(SplitHalfCheckTest, FlagsAnUnderstatedNoise) {
+  // GPS positions of 2 cm noise calibrated with the default 5 mm: each half looks four times more
+  // precise than it is, the halves disagree by ~9 of those sigmas, and the lever arm is not trusted.
+  const SimulatedDataSet& d = generalMotionDataSet();
+  const std::string output = processDirectory() + "understated_noise.json";
+  const ToolRun run = runCalibrate("--local " + d.local_tum + " --global-position " + d.positions + " --json -q -o " + output);
+  ASSERT_EQ(run.exit_code, 3) << run.out;
+  const nlohmann::json result = readJson(output);
+  const nlohmann::json& translation = result.at("parameters").at("extrinsic_translation");
+  EXPECT_FALSE(translation.at("trusted").get<bool>());
+  EXPECT_NE(translation.at("reason").get<std::string>().find("two halves of the recording disagree"), std::string::npos);
+  EXPECT_NE(result.at("consistency_check").get<std::string>().find("split-half distances"), std::string::npos);
+}
+
+TEST(SplitHalfCheckTest, CanBeSwitchedOff) {
+  const SimulatedDataSet& d = generalMotionDataSet();
+  const std::string output = processDirectory() + "no_check.json";
+  const ToolRun run = runCalibrate("--local " + d.local_tum + " --global-position " + d.positions +
+                                   " --no-consistency-check --json -q -o " + output);
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_EQ(readJson(output).at("consistency_check"), "not checked: --no-consistency-check");
+}
 
 }  // namespace
 }  // namespace obscal::test

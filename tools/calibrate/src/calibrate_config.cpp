@@ -73,6 +73,9 @@ void addOptions(CLI::App& app, CalibrateConfig& c) {
       ->group(inputs);
 
   addCalibrationOptions(app, c.calibration);
+  app.add_flag("--no-consistency-check", c.no_consistency_check,
+               "skip calibrating each half of the recording to check that the data agree with themselves")
+      ->group("Calibration");
 
   auto* outputs = "Outputs";
   app.add_option("--output,-o", c.output, "result file (default obscal_result.yaml, or .json with --json)")

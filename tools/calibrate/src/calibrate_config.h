@@ -39,6 +39,7 @@ struct CalibrateConfig {
   bool skip_invalid = false;
 
   CalibrationSettings calibration;
+  bool no_consistency_check = false;  // skip the split-half check (consistency_check.h)
 
   // Outputs.
   std::string output;  // default obscal_result.yaml, or .json with --json

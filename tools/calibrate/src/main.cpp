@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "calibrate_config.h"
+#include "consistency_check.h"
 #include "input_document.h"
 #include "input_streams.h"
 #include "obscal/calib/calibrator.h"
@@ -58,9 +59,12 @@ int main(int argc, char** argv) {
 
     Calibrator calibrator(options);
     replay(input, calibrator, !config.quiet && isatty(STDERR_FILENO));
-    const CalibrationEstimate estimate = calibrator.estimate();
+    CalibrationEstimate estimate = calibrator.estimate();
+    std::string consistency = "not checked: --no-consistency-check";
+    if (!config.no_consistency_check) consistency = checkSplitHalfConsistency(input, options, estimate).note;
 
     output::Document document = output::calibrationDocument(estimate, input.position_sensor);
+    document["consistency_check"] = consistency;
     document["input"] = inputDocument(input);
     const std::string output_path = config.output.empty() ? (config.json ? "obscal_result.json" : "obscal_result.yaml")
                                                      : config.output;
@@ -73,7 +77,11 @@ int main(int argc, char** argv) {
       std::cerr << "obscal_calibrate: " << e.what() << "\n";
       return kExitWriteFailure;
     }
-    if (!config.quiet) std::cout << humanSummary(estimate, input, config.verbose) << "result written to " << output_path << "\n";
+    if (!config.quiet) {
+      std::cout << humanSummary(estimate, input, config.verbose);
+      if (config.verbose) std::cout << "consistency check: " << consistency << "\n";
+      std::cout << "result written to " << output_path << "\n";
+    }
     return estimate.allTrusted() ? kExitTrusted : kExitUntrusted;
   } catch (const InvalidArgument& e) {
     std::cerr << "obscal_calibrate: " << e.what() << "\n";
