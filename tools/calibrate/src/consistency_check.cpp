@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 
 #include "obscal/calib/calibrator.h"
+#include "obscal/core/errors.h"
 #include "replay.h"
 
 namespace obscal::tools {
@@ -80,7 +81,7 @@ ConsistencyResult checkSplitHalfConsistency(const LoadedInput& input, const Cali
   try {
     halves[0] = calibrateSlice(slice(input, begin, middle, margin), options);
     halves[1] = calibrateSlice(slice(input, middle, end, margin), options);
-  } catch (const InvalidArgument& e) {
+  } catch (const Error& e) {  // a half too degenerate or too short for the calibrator
     result.note = std::string("not checked: a half could not be calibrated (") + e.what() + ")";
     return result;
   }

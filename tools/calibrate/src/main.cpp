@@ -3,7 +3,7 @@
 //
 // Exit codes: 0 every parameter trusted; 3 finished, but some parameter is unobservable or
 // untrusted (or no estimate could be formed from the data); 2 bad input or usage; 1 an output could
-// not be written.
+// not be written, or the calibration failed for a reason other than its input.
 #include <unistd.h>
 
 #include <cstdio>
@@ -86,5 +86,8 @@ int main(int argc, char** argv) {
   } catch (const InvalidArgument& e) {
     std::cerr << "obscal_calibrate: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const Error& e) {  // not the input's fault: reported, never a crash
+    std::cerr << "obscal_calibrate: calibration failed: " << e.what() << "\n";
+    return kExitWriteFailure;
   }
 }
