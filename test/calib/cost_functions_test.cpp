@@ -109,6 +109,39 @@ TEST(CostFunctionsTest, RelativePoseCostJacobiansMatchCentralDifferences) {
   }
 }
 
+TEST(CostFunctionsTest, RelativePoseInFrameCostJacobiansMatchCentralDifferences) {
+  const std::vector<Eigen::Vector3d> frames = {Eigen::Vector3d::Zero(), Eigen::Vector3d(0.02, -0.01, 0.03),
+                                               Eigen::Vector3d(0.4, 0.9, -0.3)};
+  for (const Poses& p : cases()) {
+    for (const Eigen::Vector3d& eps : frames) {
+      const SE3 measured = (p.T_i.inverse() * p.T_j).plus(Vector6d::Constant(0.01));
+      const RelativePoseInFrameCost cost(measured, someCovariance());
+      const auto x_i = parametersOf(p.T_i), x_j = parametersOf(p.T_j);
+      const std::vector<const double*> blocks = {x_i.data(), x_j.data(), eps.data()};
+      EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 0, true), numericPoseJacobian(cost, blocks, 0), 1e-6);
+      EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 1, true), numericPoseJacobian(cost, blocks, 1), 1e-6);
+      EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 2, false), numericLeverJacobian(cost, blocks, 2), 1e-6);
+    }
+  }
+}
+
+// With eps = 0 the in-frame increment is the plain one.
+TEST(CostFunctionsTest, RelativePoseInFrameCostAtZeroFrameIsRelativePoseCost) {
+  for (const Poses& p : cases()) {
+    const SE3 measured = (p.T_i.inverse() * p.T_j).plus(Vector6d::Constant(0.01));
+    const RelativePoseCost plain(measured, someCovariance());
+    const RelativePoseInFrameCost in_frame(measured, someCovariance());
+    const auto x_i = parametersOf(p.T_i), x_j = parametersOf(p.T_j);
+    const Eigen::Vector3d eps = Eigen::Vector3d::Zero();
+    const std::vector<const double*> blocks2 = {x_i.data(), x_j.data()};
+    const std::vector<const double*> blocks3 = {x_i.data(), x_j.data(), eps.data()};
+    Vector6d r2, r3;
+    plain.Evaluate(blocks2.data(), r2.data(), nullptr);
+    in_frame.Evaluate(blocks3.data(), r3.data(), nullptr);
+    EXPECT_LT((r2 - r3).norm(), 1e-12);
+  }
+}
+
 TEST(CostFunctionsTest, GlobalPoseCostJacobiansMatchCentralDifferences) {
   for (const Poses& p : cases()) {
     const SE3 measured = (p.T_i * p.T_bc).plus(Vector6d::Constant(-0.02));

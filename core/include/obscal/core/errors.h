@@ -35,4 +35,10 @@ class OutOfRange : public Error {
   using Error::Error;
 };
 
+// A numerical computation produced no usable result (non-finite residuals, a failed solve).
+class NumericalFailure : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace obscal

@@ -37,6 +37,21 @@ class RelativePoseCost final : public ceres::SizedCostFunction<6, 7, 7> {
   Matrix6d sqrt_information_;
 };
 
+// Odometry increment whose translation is resolved in a frame turned by a constant, unknown
+// rotation eps against the odometry's attitude (a VIO whose positions and attitude disagree, a
+// wheel-odometry frame not aligned with the body): y' = (C_m, Exp(eps) r_m), e = y' [-] (T_i^-1 T_j).
+// The rotation part is that of RelativePoseCost; de_r/deps = -(Exp(eps) r_m)^x J_l(eps).
+// Blocks: T_ab_i (7), T_ab_j (7), eps (3, Euclidean, rad).
+class RelativePoseInFrameCost final : public ceres::SizedCostFunction<6, 7, 7, 3> {
+ public:
+  RelativePoseInFrameCost(const SE3& T_ij_measured, const Matrix6d& covariance);
+  bool Evaluate(const double* const* parameters, double* residuals, double** jacobians) const override;
+
+ private:
+  SE3 measured_;
+  Matrix6d sqrt_information_;
+};
+
 // Global pose at stamp t_c against keyframe k (body time t_k): e = globalPoseError(y_meas,
 // predictGlobalPose(T_ab_k, twist_k, dt, T_bc)) with dt = (t_c - t_k) + tau_bc.
 // Blocks: T_ab_k (7), T_bc (7), tau_bc (1).
