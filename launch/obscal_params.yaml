@@ -31,13 +31,15 @@ time_offset_search: [-5.0, 5.0]
 wide_time_offset_search: false
 # Start from the priors instead of cross-correlation, hand-eye and least squares.
 no_initialisation: false
-# Odometry noise as a random walk: rad/sqrt(s) and m/sqrt(s).
-local_rotation_noise: 0.001
-local_translation_noise: 0.002
+# Noise levels: left unset, they are estimated from the data at initialisation (recommended).
+# Setting any of them fixes all four (those not set at 0.001, 0.002, 0.002, 0.005).
+# Odometry noise as a random walk (it also absorbs slow drift between the streams): rad/sqrt(s), m/sqrt(s).
+# local_rotation_noise: 0.001
+# local_translation_noise: 0.002
 # Global noise in rad and m, used for messages without a usable covariance (PoseStamped,
 # TransformStamped, an all-zero covariance).
-global_rotation_noise: 0.002
-global_translation_noise: 0.005
+# global_rotation_noise: 0.002
+# global_translation_noise: 0.005
 # Trust tolerances: a parameter block is trusted (and the extrinsic published on /tf_static) only
 # when the motion determines it and every posterior standard deviation is below these.
 rotation_tolerance_deg: 0.5

@@ -6,5 +6,8 @@ obscal_engine_library(calib
   src/calibration_pin.cpp
   src/cost_functions.cpp
   src/factor.cpp
+  src/consistency_check.cpp
   src/marginalization.cpp
+  src/measurement_log.cpp
+  src/noise_levels.cpp
   PUBLIC obscal::models obscal::initialization obscal::observability Ceres::ceres)

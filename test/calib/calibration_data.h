@@ -57,6 +57,7 @@ inline simulation::SimulatedData simulateCase(const CalibrationCase& c) {
 // Options matching the simulated noise: the drift itself, or for white pose noise of sigma on both
 // ends of an increment of duration 1/global_rate the random walk of the same increment variance,
 // sqrt(2) sigma sqrt(global_rate) per sqrt(second) (an approximation: see docs/calibrator.md).
+// The calibrator's options with the simulation's true noise levels, fixed.
 inline CalibratorOptions optionsFor(const CalibrationCase& c) {
   CalibratorOptions o;
   o.global_kind = c.position_sensor ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
@@ -66,6 +67,7 @@ inline CalibratorOptions optionsFor(const CalibrationCase& c) {
                                                              : std::sqrt(2.0 * c.global_rate_hz) * c.local_position_sigma_m;
   o.global_rotation_noise_rad = c.global_rotation_sigma_rad;
   o.global_translation_noise_m = c.global_position_sigma_m;
+  o.estimate_noise_from_data = false;  // the true levels, as a user who knows them would fix them
   return o;
 }
 

@@ -40,19 +40,20 @@ TEST(RealDataTest, EurocV102EstimateAgainstGroundTruthIsNearIdentity) {
   ASSERT_FALSE(r.is_null());
   ASSERT_TRUE(r.at("valid").get<bool>());
   const SE3 T_bc = extrinsicOf(r);
-  // Open problem, not met: SOURCES.md says well under 1 deg, and a hand-eye fit of relative rotations
-  // gives 0.12-0.31 deg, but the calibrator returns 1.29 deg (trusted, reported sigma ~0.01 deg).
-  // The VIO's world alignment drifts by up to 4 deg over the flight, which the random-walk odometry
-  // model with default noise does not describe (docs/calibrator.md, "Known limitations"). This bound
-  // guards the present behaviour against regressions; it does not claim the 1 deg expectation.
-  EXPECT_LT(T_bc.rotation().Log().norm() * 180.0 / M_PI, 1.5);
+  // A relative-motion hand-eye fit of these files gives 0.17-0.35 deg (increments of 0.5-2 s); the
+  // issue's bar is 0.3 deg. The VIO's translation directions disagree with its rotations by ~1.5 deg,
+  // which the calibrator detects and models (docs/calibrator.md, "Odometry translation frame").
+  const Eigen::Vector3d dphi = T_bc.rotation().Log();
+  EXPECT_LT(dphi.norm() * 180.0 / M_PI, 0.3);
   EXPECT_LT(T_bc.translation().norm(), 0.05);
-  // What keeps this from being a confident wrong answer: the two halves of the flight disagree by
-  // ~67 reported sigma in rotation, so the split-half check refuses to trust it.
-  EXPECT_FALSE(r.at("parameters").at("extrinsic_rotation").at("trusted").get<bool>());
-  EXPECT_NE(r.at("parameters").at("extrinsic_rotation").at("reason").get<std::string>().find("two halves"),
-            std::string::npos);
-  EXPECT_EQ(exit_code, 3);
+  // Trusted only with a sigma that covers the error: within 3 reported sigma per axis.
+  const nlohmann::json& rotation = r.at("parameters").at("extrinsic_rotation");
+  if (rotation.at("trusted").get<bool>()) {
+    for (int axis = 0; axis < 3; ++axis) {
+      EXPECT_LT(std::abs(dphi(axis)), 3.0 * rotation.at("stddev")[axis].get<double>()) << "axis " << axis;
+    }
+  }
+  EXPECT_EQ(r.at("noise_levels").at("source"), "estimated from the data");
   EXPECT_LT(std::abs(r.at("timeshift_sensor_body").get<double>()), 0.002);
 }
 

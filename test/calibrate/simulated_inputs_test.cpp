@@ -114,17 +114,36 @@ INSTANTIATE_TEST_SUITE_P(EveryInputType, SimulatedInputTest, ::testing::ValuesIn
                          [](const ::testing::TestParamInfo<InputCase>& instance) { return instance.param.name; });
 
 TEST(SplitHalfCheckTest, FlagsAnUnderstatedNoise) {
-  // GPS positions of 2 cm noise calibrated with the default 5 mm: each half looks four times more
-  // precise than it is, the halves disagree by ~9 of those sigmas, and the lever arm is not trusted.
+  // GPS positions of 2 cm noise calibrated with a noise fixed at 5 mm: each half looks four times
+  // more precise than it is, the halves disagree by ~9 of those sigmas, and the lever arm is not trusted.
   const SimulatedDataSet& d = generalMotionDataSet();
   const std::string output = processDirectory() + "understated_noise.json";
-  const ToolRun run = runCalibrate("--local " + d.local_tum + " --global-position " + d.positions + " --json -q -o " + output);
+  const ToolRun run = runCalibrate("--local " + d.local_tum + " --global-position " + d.positions +
+                                   " --global-translation-noise 0.005 --json -q -o " + output);
   ASSERT_EQ(run.exit_code, 3) << run.out;
   const nlohmann::json result = readJson(output);
   const nlohmann::json& translation = result.at("parameters").at("extrinsic_translation");
   EXPECT_FALSE(translation.at("trusted").get<bool>());
   EXPECT_NE(translation.at("reason").get<std::string>().find("two halves of the recording disagree"), std::string::npos);
   EXPECT_NE(result.at("consistency_check").get<std::string>().find("split-half distances"), std::string::npos);
+}
+
+// The same data without any noise option: the levels come from the data (2 cm GPS noise in the
+// simulation), so the lever arm is trusted and recovered, and the halves agree.
+TEST(SplitHalfCheckTest, NoiseEstimatedFromTheDataPassesIt) {
+  const SimulatedDataSet& d = generalMotionDataSet();
+  const std::string output = processDirectory() + "estimated_noise.json";
+  const ToolRun run = runCalibrate("--local " + d.local_tum + " --global-position " + d.positions + " --json -q -o " + output);
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const nlohmann::json result = readJson(output);
+  EXPECT_EQ(result.at("noise_levels").at("source"), "estimated from the data");
+  EXPECT_NEAR(result.at("noise_levels").at("global_translation_m").get<double>(), 0.02, 0.005);
+  const nlohmann::json& translation = result.at("parameters").at("extrinsic_translation");
+  EXPECT_TRUE(translation.at("trusted").get<bool>()) << translation.at("reason");
+  const SE3 T_bc = extrinsicOf(result);
+  for (int axis = 0; axis < 3; ++axis) {
+    expectRecovered(translation, axis, T_bc.translation()(axis) - d.scenario.extrinsic.T_bc.translation()(axis), "lever arm");
+  }
 }
 
 TEST(SplitHalfCheckTest, CanBeSwitchedOff) {

@@ -13,7 +13,6 @@ add_executable(obscal_calibrate
   src/main.cpp
   src/input_streams.cpp
   src/replay.cpp
-  src/consistency_check.cpp
   src/input_document.cpp
   src/summary.cpp)
 target_link_libraries(obscal_calibrate PRIVATE obscal::calibrate_config obscal::io obscal::output)

@@ -16,6 +16,8 @@
 #include "factor.h"
 #include "marginalization.h"
 #include "obscal/calib/calibration_gate.h"
+#include "obscal/calib/consistency_check.h"
+#include "obscal/calib/measurement_log.h"
 #include "obscal/calib/cost_functions.h"
 #include "obscal/core/ceres_manifolds.h"
 #include "obscal/core/errors.h"
@@ -35,7 +37,7 @@ struct GlobalSample {
   Timestamp t_c_ns = 0;
   SE3 T_ac;                 // pose sensor
   Eigen::Vector3d r_ca_a;   // position sensor
-  Eigen::MatrixXd covariance;
+  Eigen::MatrixXd covariance;  // empty: none given, the noise level in use applies
 };
 
 struct Keyframe {
@@ -61,6 +63,9 @@ void validateOptions(const CalibratorOptions& o) {
   positive(o.tolerances.time_s, "tolerances.time_s");
   positive(o.initialisation_duration_s, "initialisation_duration_s");
   positive(o.max_local_gap_s, "max_local_gap_s");
+  if (!(o.min_keyframe_spacing_s >= 0.0) || !std::isfinite(o.min_keyframe_spacing_s)) {
+    throw InvalidArgument("CalibratorOptions.min_keyframe_spacing_s must be zero (automatic) or positive");
+  }
   if (!(o.time_offset_search_min_s < o.time_offset_search_max_s)) {
     throw InvalidArgument("CalibratorOptions: time_offset_search_min_s must be below time_offset_search_max_s");
   }
@@ -73,6 +78,8 @@ void validateOptions(const CalibratorOptions& o) {
 struct Calibrator::Impl {
   explicit Impl(const CalibratorOptions& o) : options(o) {
     toParameters(o.prior_T_bc, T_bc.data());
+    noise = {o.local_rotation_noise_rad_per_sqrt_s, o.local_translation_noise_m_per_sqrt_s, o.global_rotation_noise_rad,
+             o.global_translation_noise_m};
     toParameters(o.prior_T_bc, prior_T_bc.data());
     lever = o.prior_T_bc.translation();
     tau[0] = o.prior_tau_bc_s;
@@ -154,6 +161,9 @@ struct Calibrator::Impl {
     SO3 C_bc = options.prior_T_bc.rotation();
     std::ostringstream notes;
     AlignmentEstimate alignment;
+    // The translation frame can only be told from the extrinsic rotation when the rotations alone
+    // determine the latter (hand-eye: rotation about two axes).
+    bool rotation_from_hand_eye = false;
     if (positionSensor()) {
       std::vector<StampedPosition> positions;
       for (const GlobalSample& s : pending) positions.push_back({s.t_c_ns, s.r_ca_a});
@@ -176,6 +186,7 @@ struct Calibrator::Impl {
         const RotationEstimate r = estimateExtrinsicRotation(local_traj, global_traj, tau_init);
         if (r.ok) {
           C_bc = r.C_bc;
+          rotation_from_hand_eye = true;
           notes << "; rotation: hand-eye";
         } else if (const auto from_paths = rotationFromPathAlignment(local_traj, tau_init)) {
           C_bc = *from_paths;
@@ -185,6 +196,17 @@ struct Calibrator::Impl {
         }
       }
       alignment = estimateAlignmentAndTranslation(local_traj, global_traj, tau_init, C_bc);
+      if (options.odometry_translation_frame == CalibratorOptions::TranslationFrame::kEstimated) {
+        translation_frame_free = true;
+      } else if (alignment.ok && rotation_from_hand_eye &&
+                 options.odometry_translation_frame == CalibratorOptions::TranslationFrame::kAuto) {
+        if (const auto angle = translationFrameDisagreement(local_traj, SE3(C_bc, alignment.T_bc.translation()), tau_init);
+            angle && *angle > 0.5 * options.tolerances.rotation_rad) {
+          translation_frame_free = true;
+          notes << "; the odometry's translation directions disagree with its rotations by " << *angle * 180.0 / M_PI
+                << " deg: its translation frame is estimated, the extrinsic rotation rests on the rotations";
+        }
+      }
     }
     if (!alignment.ok) {
       status = "initialisation refused: " + alignment.reason + " (" + notes.str() + ")";
@@ -200,9 +222,52 @@ struct Calibrator::Impl {
                                                              : options.prior_T_bc.translation());
       toParameters(T_bc_init, T_bc.data());
     }
+    keyframe_spacing = options.min_keyframe_spacing_s > 0.0 ? fromSeconds(options.min_keyframe_spacing_s)
+                                                              : std::max(medianPeriod(local), medianPeriod(pending));
+    if (options.estimate_noise_from_data) notes << "; " << estimateNoise();
     initialised = true;
     status = "initialised (" + notes.str() + ")";
     return true;
+  }
+
+  template <typename Samples>
+  static Timestamp medianPeriod(const Samples& samples) {
+    std::vector<Timestamp> periods;
+    for (std::size_t k = 1; k < samples.size(); ++k) periods.push_back(stampOf(samples[k]) - stampOf(samples[k - 1]));
+    if (periods.empty()) return 0;
+    std::nth_element(periods.begin(), periods.begin() + static_cast<std::ptrdiff_t>(periods.size() / 2), periods.end());
+    return periods[periods.size() / 2];
+  }
+  static Timestamp stampOf(const StampedPose& p) { return p.t_ns; }
+  static Timestamp stampOf(const GlobalSample& s) { return s.t_c_ns; }
+
+  // Replaces the configured noise levels by those of the buffered data (noise_levels.h), on the
+  // keyframes the buffer will give, at the initial extrinsic and time offset. Returns a note.
+  std::string estimateNoise() {
+    std::vector<NoiseSample> samples;
+    for (const GlobalSample& s : pending) {
+      const Timestamp t_b = s.t_c_ns + fromSeconds(tau_ref);
+      if (t_b < local.front().t_ns || t_b > local.back().t_ns || inLocalGap(t_b)) continue;
+      if (!samples.empty() && s.t_c_ns - samples.back().t_ns < keyframe_spacing) continue;
+      samples.push_back({s.t_c_ns, localPoseAt(t_b), s.T_ac, s.r_ca_a});
+    }
+    if (samples.size() < kMinimumNoiseSamples) {
+      return "noise levels: as configured (" + std::to_string(samples.size()) + " samples are too few to estimate them)";
+    }
+    const NoiseLevels given = noise;
+    noise = positionSensor() ? estimatePositionNoiseLevels(samples, T_ao, lever, given)
+                             : estimatePoseNoiseLevels(samples, se3FromParameters(T_bc.data()));
+    noise_estimated = true;
+    std::ostringstream note;
+    note << "noise levels from the data: local " << noise.local_rotation_rad_per_sqrt_s << " rad/sqrt(s), "
+         << noise.local_translation_m_per_sqrt_s << " m/sqrt(s); global " << noise.global_rotation_rad << " rad, "
+         << noise.global_translation_m << " m";
+    return note.str();
+  }
+
+  Eigen::MatrixXd defaultGlobalCovariance() const {
+    if (positionSensor()) return Eigen::Matrix3d::Identity() * std::pow(noise.global_translation_m, 2);
+    return globalPoseCovariance(noise.global_rotation_rad, noise.global_translation_m);
   }
 
   // When hand-eye fails (too little rotation), the odometry frame is aligned to the world by the
@@ -225,6 +290,38 @@ struct Calibrator::Impl {
     return SO3::fromMatrix(R);
   }
 
+  // Angle of the rotation that best turns the odometry's body-frame translation increments onto
+  // those of the global sensor's body poses (T_ac T_bc^-1) over ~0.5 s steps: zero for consistent
+  // data. A VIO whose positions and attitude disagree shows here (EuRoC V1_02: 1.5 deg against
+  // 0.2 deg from its rotations). nullopt when the increments do not span two directions.
+  std::optional<double> translationFrameDisagreement(const Trajectory& local_traj, const SE3& T_bc_init,
+                                                     double tau_bc_s) const {
+    const Timestamp step = fromSeconds(0.5);
+    const SE3 T_cb = T_bc_init.inverse();
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    std::optional<std::pair<SE3, SE3>> previous;  // (T_ob, T_ab) at the previous step
+    Timestamp previous_t = 0;
+    for (const GlobalSample& s : pending) {
+      if (previous && s.t_c_ns - previous_t < step) continue;
+      const Timestamp t_b = s.t_c_ns + fromSeconds(tau_bc_s);
+      if (!local_traj.contains(t_b)) continue;
+      const SE3 T_ob = local_traj.poseAt(t_b);
+      const SE3 T_ab = s.T_ac * T_cb;
+      if (previous) {
+        const Eigen::Vector3d d_odometry = (previous->first.inverse() * T_ob).translation();
+        const Eigen::Vector3d d_global = (previous->second.inverse() * T_ab).translation();
+        M += d_odometry * d_global.transpose();
+      }
+      previous = std::make_pair(T_ob, T_ab);
+      previous_t = s.t_c_ns;
+    }
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    if (!(svd.singularValues()(1) > 0.05 * svd.singularValues()(0))) return std::nullopt;
+    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+    D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
+    return SO3::fromMatrix(svd.matrixU() * D * svd.matrixV().transpose()).Log().norm();
+  }
+
   // --- keyframes ---
   void processPending(bool flush) {
     // A keyframe waits until the local stream covers its twist window on both sides: a window cut
@@ -236,6 +333,11 @@ struct Calibrator::Impl {
       const Timestamp t_k = s.t_c_ns + fromSeconds(tau_ref);
       if (t_k < local.front().t_ns || (!window.empty() && t_k <= window.back()->t_k_ns)) {
         ++counts.rejected_outside_local_span;
+        pending.pop_front();
+        continue;
+      }
+      if (!window.empty() && t_k - window.back()->t_k_ns < keyframe_spacing) {
+        ++counts.skipped_between_keyframes;
         pending.pop_front();
         continue;
       }
@@ -274,16 +376,22 @@ struct Calibrator::Impl {
       toParameters(se3FromParameters(prev.pose.data()) * increment, kf->pose.data());
       const double dt = toSeconds(t_k - prev.t_k_ns);
       Vector6d variances;
-      variances << Eigen::Vector3d::Constant(std::pow(options.local_rotation_noise_rad_per_sqrt_s, 2) * dt + 1e-12),
-          Eigen::Vector3d::Constant(std::pow(options.local_translation_noise_m_per_sqrt_s, 2) * dt + 1e-12);
-      kf->odometry.cost = std::make_shared<RelativePoseCost>(increment, variances.asDiagonal().toDenseMatrix());
+      variances << Eigen::Vector3d::Constant(std::pow(noise.local_rotation_rad_per_sqrt_s, 2) * dt + 1e-12),
+          Eigen::Vector3d::Constant(std::pow(noise.local_translation_m_per_sqrt_s, 2) * dt + 1e-12);
       kf->odometry.blocks = {{window.back()->pose.data(), 7, 6, &kSe3Manifold}, poseBlock(*kf)};
+      if (translation_frame_free) {
+        kf->odometry.cost = std::make_shared<RelativePoseInFrameCost>(increment, variances.asDiagonal().toDenseMatrix());
+        kf->odometry.blocks.push_back({translation_frame, 3, 3, nullptr});
+      } else {
+        kf->odometry.cost = std::make_shared<RelativePoseCost>(increment, variances.asDiagonal().toDenseMatrix());
+      }
     }
     const std::vector<detail::Block> calib = calibrationBlocks();
+    const Eigen::MatrixXd covariance = s.covariance.size() > 0 ? s.covariance : defaultGlobalCovariance();
     if (positionSensor()) {
-      kf->global.cost = std::make_shared<GlobalPositionCost>(s.r_ca_a, s.covariance, here->second, s.t_c_ns, t_k);
+      kf->global.cost = std::make_shared<GlobalPositionCost>(s.r_ca_a, covariance, here->second, s.t_c_ns, t_k);
     } else {
-      kf->global.cost = std::make_shared<GlobalPoseCost>(s.T_ac, s.covariance, here->second, s.t_c_ns, t_k);
+      kf->global.cost = std::make_shared<GlobalPoseCost>(s.T_ac, covariance, here->second, s.t_c_ns, t_k);
     }
     kf->global.blocks = {poseBlock(*kf), calib[0], calib[1]};
     kf->global.robust = true;
@@ -350,6 +458,9 @@ struct Calibrator::Impl {
       ids.push_back(problem.AddResidualBlock(f.cost.get(), loss, blocks));
     }
     for (const auto& kf : window) problem.SetManifold(kf->pose.data(), const_cast<Se3Manifold*>(&kSe3Manifold));
+    // The time offset never leaves the search range the user gave.
+    problem.SetParameterLowerBound(tau, 0, options.time_offset_search_min_s);
+    problem.SetParameterUpperBound(tau, 0, options.time_offset_search_max_s);
     if (!positionSensor()) problem.SetManifold(T_bc.data(), const_cast<Se3Manifold*>(&kSe3Manifold));
     if (with_pins && !held.empty()) {
       std::vector<detail::Block> calib = calibrationBlocks();
@@ -381,8 +492,30 @@ struct Calibrator::Impl {
     solver_options.function_tolerance = 1e-10;
     ceres::Solver::Summary summary;
     ceres::Solve(solver_options, &problem, &summary);
+    // A long window from a poor start may need more than the usual iterations: continue (up to
+    // kExtraIterationRounds more rounds) before calling it unconverged.
+    for (int round = 0; round < kExtraIterationRounds && summary.termination_type == ceres::NO_CONVERGENCE; ++round) {
+      ceres::Solve(solver_options, &problem, &summary);
+    }
     normaliseQuaternions();
+    last_solve = SolveOutcome{};
+    if (!summary.IsSolutionUsable() || !std::isfinite(summary.final_cost)) {
+      last_solve.failed = true;
+      last_solve.reason = "the solver failed: " + summary.message;
+    } else if (summary.termination_type == ceres::NO_CONVERGENCE) {
+      last_solve.converged = false;
+      last_solve.reason = "the solver did not converge in " + std::to_string(iterations * (1 + kExtraIterationRounds)) +
+                          " iterations";
+    }
   }
+
+  static constexpr int kExtraIterationRounds = 4;
+
+  struct SolveOutcome {
+    bool failed = false;     // no usable solution: the estimate is invalid
+    bool converged = true;   // usable, but stopped at the iteration limit: nothing is trusted
+    std::string reason;
+  };
 
   void normaliseQuaternions() {
     auto normalise = [](double* q) { Eigen::Map<Eigen::Vector4d>(q).normalize(); };
@@ -400,9 +533,13 @@ struct Calibrator::Impl {
     ceres::Problem::EvaluateOptions evaluate;
     evaluate.residual_blocks = buildProblem(problem, false);
     for (const auto& kf : window) evaluate.parameter_blocks.push_back(kf->pose.data());
+    if (translation_frame_free) evaluate.parameter_blocks.push_back(translation_frame);  // a nuisance, eliminated
     for (const detail::Block& b : calibrationBlocks()) evaluate.parameter_blocks.push_back(b.data);
     ceres::CRSMatrix crs;
-    problem.Evaluate(evaluate, nullptr, nullptr, nullptr, &crs);
+    double cost = 0.0;
+    if (!problem.Evaluate(evaluate, &cost, nullptr, nullptr, &crs) || !std::isfinite(cost)) {
+      throw NumericalFailure("the calibration's information could not be evaluated (non-finite residuals)");
+    }
 
     std::vector<Eigen::Triplet<double>> triplets;
     for (int row = 0; row < crs.num_rows; ++row) {
@@ -473,7 +610,37 @@ struct Calibrator::Impl {
     return true;
   }
 
-  CalibrationEstimate estimate() {
+  // The split-half check replays the whole log twice; live tools ask for estimates often, so a
+  // check is reused until the data have grown by a quarter (its rejections carried over), unless
+  // a fresh one is asked for.
+  void applyConsistencyCheck(CalibrationEstimate& out, ConsistencyRefresh refresh) {
+    if (!options.consistency_check) {
+      out.consistency.note = "not checked: switched off";
+      return;
+    }
+    const bool stale = !last_check || log.global.size() >= last_check_size + last_check_size / 4;
+    if (refresh == ConsistencyRefresh::kFresh || stale) {
+      CalibratorOptions used = options;
+      used.odometry_translation_frame = translation_frame_free ? CalibratorOptions::TranslationFrame::kEstimated
+                                                               : CalibratorOptions::TranslationFrame::kSameAsAttitude;
+      checkSplitHalfConsistency(log, used, out);
+      last_check = out;
+      last_check_size = log.global.size();
+      return;
+    }
+    out.consistency = last_check->consistency;
+    for (ParameterReport& p : out.parameters) {
+      for (const ParameterReport& q : last_check->parameters) {
+        if (q.name == p.name && p.trusted && !q.trusted && q.reason.find("two halves") != std::string::npos) {
+          p.trusted = false;
+          p.reason = q.reason;
+          p.advice = q.advice;
+        }
+      }
+    }
+  }
+
+  CalibrationEstimate estimate(ConsistencyRefresh refresh) {
     CalibrationEstimate out;
     if (!initialised && !tryInitialise(true)) {
       out.status = status;
@@ -486,28 +653,47 @@ struct Calibrator::Impl {
       out.counts = counts;
       return out;
     }
-    const GateResult result = solveGated();
+    GateResult result;
+    try {
+      result = solveGated();
+    } catch (const NumericalFailure& e) {
+      out.status = e.what();
+      out.counts = counts;
+      return out;
+    }
+    out.counts = counts;
+    out.noise = noise;
+    out.noise_estimated = noise_estimated;
+    if (last_solve.failed) {
+      out.status = last_solve.reason;
+      return out;
+    }
     out.valid = true;
     out.status = status;
     out.T_bc = positionSensor() ? SE3(SO3(), lever) : se3FromParameters(T_bc.data());
     out.tau_bc_s = tau[0];
     out.covariance = result.covariance;
     out.parameters = result.parameters;
-    out.counts = counts;
+    if (!last_solve.converged) {
+      for (ParameterReport& p : out.parameters) {
+        p.trusted = false;
+        p.reason = last_solve.reason + (p.reason.empty() ? "" : "; " + p.reason);
+      }
+    }
+    applyConsistencyCheck(out, refresh);
     return out;
   }
 
-  // Common checks of a global measurement: fills `use` with the covariance to use, or returns the
+  // Common checks of a global measurement and its covariance (empty: none given); returns the
   // reason to reject it.
-  std::optional<std::string> checkGlobal(Timestamp t_c_ns, const Eigen::MatrixXd* covariance,
-                                         const Eigen::MatrixXd& fallback, Eigen::MatrixXd& use) {
+  std::optional<std::string> checkGlobal(Timestamp t_c_ns, const Eigen::MatrixXd& covariance) {
     if (t_c_ns <= last_global_ns) {
       ++counts.rejected_out_of_order;
       return "global stamp " + std::to_string(t_c_ns) + " ns is not after the previous one";
     }
-    use = covariance ? *covariance : fallback;
+    if (covariance.size() == 0) return std::nullopt;
     try {
-      validateCovariance(use, "global measurement covariance");
+      validateCovariance(covariance, "global measurement covariance");
     } catch (const InvalidArgument& e) {
       ++counts.rejected_bad_covariance;
       return std::string(e.what());
@@ -535,11 +721,23 @@ struct Calibrator::Impl {
   Eigen::VectorXd held_scale;
   std::shared_ptr<detail::CalibrationPinCost> pin;
   Timestamp last_global_ns = std::numeric_limits<Timestamp>::min();
+  NoiseLevels noise;  // the levels in use: configured, then estimated at initialisation
+  bool noise_estimated = false;
+  Timestamp keyframe_spacing = 0;
+  SolveOutcome last_solve;
+  MeasurementLog log;  // every accepted measurement, for the consistency check
+  std::optional<CalibrationEstimate> last_check;
+  std::size_t last_check_size = 0;
+  // The odometry's translation frame against its attitude (RelativePoseInFrameCost), estimated
+  // when the initial data show the two disagree.
+  bool translation_frame_free = false;
+  double translation_frame[3] = {0.0, 0.0, 0.0};
 };
 
 Calibrator::Calibrator(const CalibratorOptions& options) : impl_(nullptr) {
   validateOptions(options);
   impl_ = std::make_unique<Impl>(options);
+  impl_->log.position_sensor = options.global_kind == GlobalSensorKind::kPosition;
 }
 
 Calibrator::~Calibrator() = default;
@@ -555,6 +753,7 @@ MeasurementStatus Calibrator::addLocalPose(Timestamp t_ns, const SE3& T_ob) {
     return {false, "local pose stamp " + std::to_string(t_ns) + " ns is not after the previous one"};
   }
   s.local.push_back({t_ns, T_ob});
+  if (s.options.consistency_check) s.log.local.push_back({t_ns, T_ob});
   ++s.counts.local_accepted;
   if (s.initialised) s.processPending(false);
   return {true, {}};
@@ -568,13 +767,10 @@ MeasurementStatus Calibrator::addGlobalPose(Timestamp t_c_ns, const SE3& T_ac, c
     return {false, "global pose is not finite"};
   }
   const Eigen::MatrixXd given = covariance ? Eigen::MatrixXd(*covariance) : Eigen::MatrixXd();
-  Eigen::MatrixXd use;
-  if (auto why = s.checkGlobal(t_c_ns, covariance ? &given : nullptr,
-                             globalPoseCovariance(s.options.global_rotation_noise_rad, s.options.global_translation_noise_m), use)) {
-    return {false, *why};
-  }
+  if (auto why = s.checkGlobal(t_c_ns, given)) return {false, *why};
   s.last_global_ns = t_c_ns;
-  s.pending.push_back({t_c_ns, T_ac, Eigen::Vector3d::Zero(), use});
+  s.pending.push_back({t_c_ns, T_ac, Eigen::Vector3d::Zero(), given});
+  if (s.options.consistency_check) s.log.global.push_back({t_c_ns, T_ac, Eigen::Vector3d::Zero(), given});
   ++s.counts.global_accepted;
   if (!s.initialised) s.tryInitialise(false);
   if (s.initialised) s.processPending(false);
@@ -590,21 +786,17 @@ MeasurementStatus Calibrator::addGlobalPosition(Timestamp t_c_ns, const Eigen::V
     return {false, "global position is not finite"};
   }
   const Eigen::MatrixXd given = covariance ? Eigen::MatrixXd(*covariance) : Eigen::MatrixXd();
-  const double sigma = s.options.global_translation_noise_m;
-  Eigen::MatrixXd use;
-  if (auto why = s.checkGlobal(t_c_ns, covariance ? &given : nullptr,
-                             Eigen::Matrix3d::Identity() * sigma * sigma, use)) {
-    return {false, *why};
-  }
+  if (auto why = s.checkGlobal(t_c_ns, given)) return {false, *why};
   s.last_global_ns = t_c_ns;
-  s.pending.push_back({t_c_ns, SE3(), r_ca_a, use});
+  s.pending.push_back({t_c_ns, SE3(), r_ca_a, given});
+  if (s.options.consistency_check) s.log.global.push_back({t_c_ns, SE3(), r_ca_a, given});
   ++s.counts.global_accepted;
   if (!s.initialised) s.tryInitialise(false);
   if (s.initialised) s.processPending(false);
   return {true, {}};
 }
 
-CalibrationEstimate Calibrator::estimate() { return impl_->estimate(); }
+CalibrationEstimate Calibrator::estimate(ConsistencyRefresh refresh) { return impl_->estimate(refresh); }
 const MeasurementCounts& Calibrator::counts() const { return impl_->counts; }
 bool Calibrator::initialised() const { return impl_->initialised; }
 const CalibratorOptions& Calibrator::options() const { return impl_->options; }

@@ -21,16 +21,21 @@ void addCalibrationOptions(CLI::App& app, CalibrationSettings& c) {
                "search time offsets in [-600, 600] s (clocks minutes apart)")->group(calib);
   app.add_flag("--no-initialisation", c.no_initialisation,
                "start from the prior instead of cross-correlation, hand-eye and least squares")->group(calib);
-  app.add_option("--local-rotation-noise", c.local_rotation_noise, "odometry rotation noise, rad/sqrt(s)")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
-  app.add_option("--local-translation-noise", c.local_translation_noise, "odometry translation noise, m/sqrt(s)")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+  // The noise levels are estimated from the data unless one of them is given; then all four are
+  // fixed (the ones not given at the engine's defaults).
+  app.add_option("--local-rotation-noise", c.local_rotation_noise,
+                 "odometry rotation noise (random walk, also the slow drift between the streams), rad/sqrt(s); "
+                 "default: estimated from the data")
+      ->check(CLI::PositiveNumber)->group(calib);
+  app.add_option("--local-translation-noise", c.local_translation_noise,
+                 "odometry translation noise (random walk), m/sqrt(s); default: estimated from the data")
+      ->check(CLI::PositiveNumber)->group(calib);
   app.add_option("--global-rotation-noise", c.global_rotation_noise,
-                 "global rotation noise in rad (used when a message has no usable covariance)")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+                 "global rotation noise in rad (when a message has no usable covariance); default: estimated")
+      ->check(CLI::PositiveNumber)->group(calib);
   app.add_option("--global-translation-noise", c.global_translation_noise,
-                 "global position noise in m (used when a message has no usable covariance)")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
+                 "global position noise in m (when a message has no usable covariance); default: estimated")
+      ->check(CLI::PositiveNumber)->group(calib);
   app.add_option("--rotation-tolerance-deg", c.rotation_tolerance_deg, "trust tolerance of the extrinsic rotation")
       ->check(CLI::PositiveNumber)->capture_default_str()->group(calib);
   app.add_option("--translation-tolerance-m", c.translation_tolerance_m, "trust tolerance of the extrinsic translation")
@@ -132,10 +137,12 @@ CalibratorOptions toCalibratorOptions(const CalibrationSettings& c, bool positio
   o.initialise_from_data = !c.no_initialisation;
   o.time_offset_search_min_s = c.wide_time_offset_search ? -600.0 : c.time_offset_search[0];
   o.time_offset_search_max_s = c.wide_time_offset_search ? 600.0 : c.time_offset_search[1];
-  o.local_rotation_noise_rad_per_sqrt_s = c.local_rotation_noise;
-  o.local_translation_noise_m_per_sqrt_s = c.local_translation_noise;
-  o.global_rotation_noise_rad = c.global_rotation_noise;
-  o.global_translation_noise_m = c.global_translation_noise;
+  o.estimate_noise_from_data = !c.local_rotation_noise && !c.local_translation_noise && !c.global_rotation_noise &&
+                               !c.global_translation_noise;
+  o.local_rotation_noise_rad_per_sqrt_s = c.local_rotation_noise.value_or(o.local_rotation_noise_rad_per_sqrt_s);
+  o.local_translation_noise_m_per_sqrt_s = c.local_translation_noise.value_or(o.local_translation_noise_m_per_sqrt_s);
+  o.global_rotation_noise_rad = c.global_rotation_noise.value_or(o.global_rotation_noise_rad);
+  o.global_translation_noise_m = c.global_translation_noise.value_or(o.global_translation_noise_m);
   o.tolerances.rotation_rad = c.rotation_tolerance_deg * M_PI / 180.0;
   o.tolerances.translation_m = c.translation_tolerance_m;
   o.tolerances.time_s = c.time_offset_tolerance_s;

@@ -4,6 +4,7 @@
 // reads the same names with the same meaning.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,9 @@ struct CalibrationSettings {
   std::vector<double> time_offset_search{-5.0, 5.0};
   bool wide_time_offset_search = false;  // [-600 s, 600 s] for clocks minutes apart
   bool no_initialisation = false;
-  double local_rotation_noise = 1e-3, local_translation_noise = 2e-3;
-  double global_rotation_noise = 2e-3, global_translation_noise = 5e-3;
+  // Unset: estimated from the data (CalibratorOptions::estimate_noise_from_data).
+  std::optional<double> local_rotation_noise, local_translation_noise;
+  std::optional<double> global_rotation_noise, global_translation_noise;
   double rotation_tolerance_deg = 0.5, translation_tolerance_m = 0.02, time_offset_tolerance_s = 0.002;
   int window = 100;
 };

@@ -12,7 +12,6 @@
 #include <CLI/CLI.hpp>
 
 #include "calibrate_config.h"
-#include "consistency_check.h"
 #include "input_document.h"
 #include "input_streams.h"
 #include "obscal/calib/calibrator.h"
@@ -55,13 +54,14 @@ int main(int argc, char** argv) {
     if (!config.quiet) std::cout << "# effective configuration\n" << app.config_to_str(true, false) << "\n";
     const LoadedInput input = loadInput(config);
     CalibratorOptions options = toCalibratorOptions(config.calibration, input.position_sensor);
+    options.consistency_check = !config.no_consistency_check;
     checkOverlap(input, options.time_offset_search_min_s, options.time_offset_search_max_s);
 
     Calibrator calibrator(options);
     replay(input, calibrator, !config.quiet && isatty(STDERR_FILENO));
-    CalibrationEstimate estimate = calibrator.estimate();
-    std::string consistency = "not checked: --no-consistency-check";
-    if (!config.no_consistency_check) consistency = checkSplitHalfConsistency(input, options, estimate).note;
+    const CalibrationEstimate estimate = calibrator.estimate(ConsistencyRefresh::kFresh);
+    const std::string consistency =
+        config.no_consistency_check ? "not checked: --no-consistency-check" : estimate.consistency.note;
 
     output::Document document = output::calibrationDocument(estimate, input.position_sensor);
     document["consistency_check"] = consistency;

@@ -1,7 +1,7 @@
 #include "replay.h"
 
 #include <cstdio>
-#include <limits>
+#include "obscal/calib/measurement_log.h"
 
 namespace obscal::tools {
 namespace {
@@ -33,29 +33,24 @@ class ProgressBar {
 }  // namespace
 
 void replay(const LoadedInput& in, Calibrator& calibrator, bool show_progress) {
-  const std::size_t n_local = in.local.size();
-  const std::size_t n_global = in.position_sensor ? in.global_positions.size() : in.global_poses.size();
-  ProgressBar progress(n_local + n_global, show_progress);
-  const auto globalStamp = [&](std::size_t j) {
-    return in.position_sensor ? in.global_positions[j].t_ns : in.global_poses[j].t_ns;
-  };
-  std::size_t i = 0, j = 0;
-  while (i < n_local || j < n_global) {
-    const Timestamp t_global = j < n_global ? globalStamp(j) : std::numeric_limits<Timestamp>::max();
-    if (i < n_local && in.local[i].t_ns <= t_global) {
-      calibrator.addLocalPose(in.local[i].t_ns, in.local[i].T_ab);
-      ++i;
-    } else if (in.position_sensor) {
+  MeasurementLog log;
+  log.position_sensor = in.position_sensor;
+  log.local = in.local;
+  if (in.position_sensor) {
+    for (std::size_t j = 0; j < in.global_positions.size(); ++j) {
       const auto& cov = in.global_position_covariances[j];
-      calibrator.addGlobalPosition(in.global_positions[j].t_ns, in.global_positions[j].r, cov ? &*cov : nullptr);
-      ++j;
-    } else {
-      const auto& cov = in.global_pose_covariances[j];
-      calibrator.addGlobalPose(in.global_poses[j].t_ns, in.global_poses[j].T_ab, cov ? &*cov : nullptr);
-      ++j;
+      log.global.push_back({in.global_positions[j].t_ns, SE3(), in.global_positions[j].r,
+                            cov ? Eigen::MatrixXd(*cov) : Eigen::MatrixXd()});
     }
-    progress.update(i + j);
+  } else {
+    for (std::size_t j = 0; j < in.global_poses.size(); ++j) {
+      const auto& cov = in.global_pose_covariances[j];
+      log.global.push_back({in.global_poses[j].t_ns, in.global_poses[j].T_ab, Eigen::Vector3d::Zero(),
+                            cov ? Eigen::MatrixXd(*cov) : Eigen::MatrixXd()});
+    }
   }
+  ProgressBar progress(log.local.size() + log.global.size(), show_progress);
+  obscal::replay(log, calibrator, [&](std::size_t done, std::size_t) { progress.update(done); });
 }
 
 }  // namespace obscal::tools

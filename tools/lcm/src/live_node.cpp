@@ -209,8 +209,8 @@ void LiveNode::processGlobal(const Raw& raw) {
   record(global_, status, before);
 }
 
-void LiveNode::estimateNow() {
-  estimate_ = calibrator_.estimate();
+void LiveNode::estimateNow(ConsistencyRefresh refresh) {
+  estimate_ = calibrator_.estimate(refresh);
   dirty_ = false;
 }
 
@@ -260,7 +260,7 @@ void LiveNode::schedule(Clock::time_point now) {
                        " s of overlapping local and global data";
   }
   if (initialised && dirty_ && now >= next_estimate_) {
-    estimateNow();
+    estimateNow(ConsistencyRefresh::kIfStale);
     next_estimate_ = now + estimate_period_;
     if (trustOf(estimate_) != published_trust_) publish(true);
   }
@@ -279,7 +279,7 @@ std::chrono::milliseconds LiveNode::tick(Clock::time_point /*now*/) {
 CalibrationEstimate LiveNode::finish() {
   stopWorker(true);
   if (worker_error_) std::rethrow_exception(worker_error_);
-  estimateNow();
+  estimateNow(ConsistencyRefresh::kFresh);  // the final verdict, as the offline tool's
   publish(false);
   return estimate_;
 }

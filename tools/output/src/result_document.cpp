@@ -92,8 +92,15 @@ Document calibrationDocument(const CalibrationEstimate& e, bool position_sensor)
                                    {"advice", p.advice}};
     }
   }
+  doc["noise_levels"] = {{"source", e.noise_estimated ? "estimated from the data" : "configured"},
+                         {"local_rotation_rad_per_sqrt_s", e.noise.local_rotation_rad_per_sqrt_s},
+                         {"local_translation_m_per_sqrt_s", e.noise.local_translation_m_per_sqrt_s},
+                         {"global_rotation_rad", e.noise.global_rotation_rad},
+                         {"global_translation_m", e.noise.global_translation_m}};
+  doc["consistency_check"] = e.consistency.note;
   const MeasurementCounts& c = e.counts;
   doc["calibrator_counts"] = {{"local_accepted", c.local_accepted},
+                              {"skipped_between_keyframes", c.skipped_between_keyframes},
                               {"global_accepted", c.global_accepted},
                               {"keyframes", c.keyframes},
                               {"marginalized", c.marginalized},

@@ -177,7 +177,7 @@ CalibrationEstimate CalibrationNode::finish() {
   timer_.stop();
   CalibrationEstimate estimate;
   if (calibrator_) {
-    estimate = calibrator_->estimate();
+    estimate = calibrator_->estimate(ConsistencyRefresh::kFresh);  // the final verdict, as the offline tool's
   } else {
     estimate.status = "waiting for data: no global message received on " + global_.topic();
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "obscal/core/errors.h"
 
@@ -23,6 +24,16 @@ void readPositive(const ros::NodeHandle& nh, const std::string& name, double& va
   if (!(value > 0.0) || !std::isfinite(value)) {
     throw InvalidArgument("parameter ~" + name + " must be a number > 0, got " + std::to_string(value));
   }
+}
+
+// A noise level is optional: absent, the calibrator estimates it from the data.
+void readPositive(const ros::NodeHandle& nh, const std::string& name, std::optional<double>& value,
+                  std::vector<std::string>& known) {
+  known.push_back(name);
+  if (!nh.hasParam(name)) return;
+  double given = 0.0;
+  readPositive(nh, name, given, known);
+  value = given;
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 
+#include "obscal/calib/noise_levels.h"
 #include "obscal/core/se3.h"
 #include "obscal/observability/observability_analysis.h"  // Verdict, verdictName
 
@@ -44,8 +45,23 @@ struct MeasurementCounts {
   std::size_t rejected_bad_covariance = 0;
   std::size_t rejected_outside_local_span = 0;  // global samples with no local data at their body time
   std::size_t rejected_in_local_gap = 0;        // global samples in a gap of the local stream
+  std::size_t skipped_between_keyframes = 0;  // closer to the previous keyframe than the spacing
   std::size_t keyframes = 0;
   std::size_t marginalized = 0;
+};
+
+// One half of the split-half consistency check (consistency_check.h).
+struct HalfEstimate {
+  SE3 T_bc;
+  double tau_bc_s = 0.0;
+  Eigen::MatrixXd covariance;  // as CalibrationEstimate::covariance
+};
+
+struct ConsistencyResult {
+  bool checked = false;  // false when not asked for, or a half could not be calibrated on its own
+  std::string note;      // why it was not checked, or the distances per block
+  int blocks_rejected = 0;
+  HalfEstimate halves[2];  // when checked
 };
 
 struct CalibrationEstimate {
@@ -58,6 +74,10 @@ struct CalibrationEstimate {
   Eigen::MatrixXd covariance;
   std::vector<ParameterReport> parameters;
   MeasurementCounts counts;
+  // The noise levels the factors used (estimated from the data, or as configured) and how.
+  NoiseLevels noise;
+  bool noise_estimated = false;
+  ConsistencyResult consistency;
   bool allTrusted() const;
 };
 

@@ -26,7 +26,11 @@
 //   estimate() solves the window, computes the calibration's marginal information and applies the
 //   observability gate (calibration_gate.h): structurally unobservable directions are then held at
 //   the prior by a stiff constraint and the window re-solved; the estimate carries the covariance
-//   and the per-block verdicts.
+//   and the per-block verdicts. Noise levels are estimated from the data at initialisation
+//   (noise_levels.h) unless fixed, keyframes are at least the slower stream's sample period apart,
+//   the time offset stays inside the search range, a failed solve gives an invalid estimate and
+//   one stopped at the iteration limit trusts nothing, and the split-half consistency check runs on
+//   the calibrator's own log of the measurements (consistency_check.h).
 #pragma once
 
 #include <memory>
@@ -47,6 +51,10 @@ struct MeasurementStatus {
   std::string reason;  // empty when accepted
 };
 
+// Whether estimate() runs the split-half consistency check afresh (kFresh: for a final result) or
+// reuses the last one until the data have grown by a quarter (kIfStale: for frequent live updates).
+enum class ConsistencyRefresh { kIfStale, kFresh };
+
 class Calibrator {
  public:
   explicit Calibrator(const CalibratorOptions& options);
@@ -60,7 +68,9 @@ class Calibrator {
   MeasurementStatus addGlobalPosition(Timestamp t_c_ns, const Eigen::Vector3d& r_ca_a,
                                       const Eigen::Matrix3d* covariance = nullptr);
 
-  CalibrationEstimate estimate();
+  // With options.consistency_check, the estimate also passes the split-half check
+  // (consistency_check.h): blocks whose halves disagree are untrusted, in every front end alike.
+  CalibrationEstimate estimate(ConsistencyRefresh refresh = ConsistencyRefresh::kIfStale);
   // True once the calibrator has initialised itself from the data (after
   // options.initialisation_duration_s of overlap). estimate() before that forces initialisation
   // on whatever data it holds; live tools wait for this instead.

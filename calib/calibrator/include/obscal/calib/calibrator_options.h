@@ -24,12 +24,34 @@ struct CalibratorOptions {
   // Seconds of overlapping data gathered before initialising.
   double initialisation_duration_s = 10.0;
 
-  // Local odometry noise as a random walk: sigma of the increment grows with sqrt(dt).
+  // Local odometry noise as a random walk: sigma of the increment grows with sqrt(dt). It also
+  // stands for any slow drift of the two sensors' worlds against each other.
   double local_rotation_noise_rad_per_sqrt_s = 1e-3;
   double local_translation_noise_m_per_sqrt_s = 2e-3;
   // Default global noise, used when a measurement comes without a covariance.
   double global_rotation_noise_rad = 2e-3;
   double global_translation_noise_m = 5e-3;
+  // When true, the four levels above are only starting values: at initialisation they are
+  // replaced by the levels estimated from the buffered data (noise_levels.h). Tools set it false
+  // when the user gives any noise level.
+  bool estimate_noise_from_data = true;
+
+  // The odometry's translation frame against its attitude: kAuto estimates it (a constant
+  // rotation, RelativePoseInFrameCost) when the initial data show that the odometry's translation
+  // directions disagree with its rotations by more than half the rotation tolerance, judged only
+  // when hand-eye found the initial rotation (rotation about two axes); then the extrinsic
+  // rotation rests on the rotations alone.
+  enum class TranslationFrame { kAuto, kSameAsAttitude, kEstimated };
+  TranslationFrame odometry_translation_frame = TranslationFrame::kAuto;
+
+  // Run the split-half consistency check (consistency_check.h) in estimate().
+  bool consistency_check = true;
+
+  // Keyframes are at least this far apart; 0 selects the longer median sample period of the two
+  // streams, so that two keyframes never share the same local samples (interpolating a slow local
+  // stream at a fast global rate would make consecutive residuals correlated, and the covariance
+  // optimistic). Global samples closer to the previous keyframe are skipped (counted).
+  double min_keyframe_spacing_s = 0.0;
 
   // Huber loss on the whitened global residuals (in standard deviations).
   double robust_loss_scale = 3.0;

@@ -104,7 +104,7 @@ class LiveNode {
   void record(StreamCounts& stream, const MeasurementStatus& status, const MeasurementCounts& before);
   void schedule(Clock::time_point now);
   Clock::time_point nextDue() const;
-  void estimateNow();
+  void estimateNow(ConsistencyRefresh refresh);
   void publish(bool trust_changed);
   void stopWorker(bool drain);
 

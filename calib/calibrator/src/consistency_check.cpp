@@ -1,4 +1,4 @@
-#include "consistency_check.h"
+#include "obscal/calib/consistency_check.h"
 
 #include <cmath>
 #include <sstream>
@@ -7,39 +7,9 @@
 
 #include "obscal/calib/calibrator.h"
 #include "obscal/core/errors.h"
-#include "replay.h"
 
-namespace obscal::tools {
+namespace obscal {
 namespace {
-
-// The part of the input whose global samples fall in [begin, end); the local stream keeps a
-// margin of the time-offset search range around it so that every global sample can be placed.
-LoadedInput slice(const LoadedInput& in, Timestamp begin, Timestamp end, Timestamp margin) {
-  LoadedInput out;
-  out.position_sensor = in.position_sensor;
-  for (const StampedPose& p : in.local) {
-    if (p.t_ns >= begin - margin && p.t_ns < end + margin) out.local.push_back(p);
-  }
-  for (std::size_t k = 0; k < in.global_poses.size(); ++k) {
-    if (in.global_poses[k].t_ns >= begin && in.global_poses[k].t_ns < end) {
-      out.global_poses.push_back(in.global_poses[k]);
-      out.global_pose_covariances.push_back(in.global_pose_covariances[k]);
-    }
-  }
-  for (std::size_t k = 0; k < in.global_positions.size(); ++k) {
-    if (in.global_positions[k].t_ns >= begin && in.global_positions[k].t_ns < end) {
-      out.global_positions.push_back(in.global_positions[k]);
-      out.global_position_covariances.push_back(in.global_position_covariances[k]);
-    }
-  }
-  return out;
-}
-
-CalibrationEstimate calibrateSlice(const LoadedInput& part, const CalibratorOptions& options) {
-  Calibrator calibrator(options);
-  replay(part, calibrator, false);
-  return calibrator.estimate();
-}
 
 const ParameterReport* findBlock(const CalibrationEstimate& e, const std::string& name) {
   for (const ParameterReport& p : e.parameters) {
@@ -63,39 +33,55 @@ Eigen::VectorXd blockValue(const CalibrationEstimate& e, const std::string& name
 
 double chiSquare999(int dof) { return dof == 3 ? 16.27 : 10.83; }
 
+CalibrationEstimate calibrateHalf(const MeasurementLog& part, const CalibratorOptions& options) {
+  Calibrator calibrator(options);
+  replay(part, calibrator);
+  return calibrator.estimate();
+}
+
 }  // namespace
 
-ConsistencyResult checkSplitHalfConsistency(const LoadedInput& input, const CalibratorOptions& options,
-                                            CalibrationEstimate& estimate) {
-  ConsistencyResult result;
-  if (!estimate.valid) {
+void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOptions& options,
+                               CalibrationEstimate& estimate) {
+  ConsistencyResult& result = estimate.consistency;
+  result = ConsistencyResult{};
+  if (!estimate.valid || log.global.size() < 2) {
     result.note = "not checked: no estimate";
-    return result;
+    return;
   }
-  const Timestamp begin = input.global_summary.first_ns;
-  const Timestamp end = input.global_summary.last_ns + 1;
+  CalibratorOptions half_options = options;
+  half_options.consistency_check = false;
+  half_options.estimate_noise_from_data = false;
+  half_options.local_rotation_noise_rad_per_sqrt_s = estimate.noise.local_rotation_rad_per_sqrt_s;
+  half_options.local_translation_noise_m_per_sqrt_s = estimate.noise.local_translation_m_per_sqrt_s;
+  half_options.global_rotation_noise_rad = estimate.noise.global_rotation_rad;
+  half_options.global_translation_noise_m = estimate.noise.global_translation_m;
+
+  const Timestamp begin = log.global.front().t_c_ns;
+  const Timestamp end = log.global.back().t_c_ns + 1;
   const Timestamp middle = begin + (end - begin) / 2;
   const Timestamp margin = fromSeconds(std::max(std::abs(options.time_offset_search_min_s),
                                                 std::abs(options.time_offset_search_max_s)) + 1.0);
   CalibrationEstimate halves[2];
   try {
-    halves[0] = calibrateSlice(slice(input, begin, middle, margin), options);
-    halves[1] = calibrateSlice(slice(input, middle, end, margin), options);
+    halves[0] = calibrateHalf(slice(log, begin, middle, margin), half_options);
+    halves[1] = calibrateHalf(slice(log, middle, end, margin), half_options);
   } catch (const Error& e) {  // a half too degenerate or too short for the calibrator
     result.note = std::string("not checked: a half could not be calibrated (") + e.what() + ")";
-    return result;
+    return;
   }
   if (!halves[0].valid || !halves[1].valid) {
     result.note = "not checked: a half is too short to calibrate on its own";
-    return result;
+    return;
   }
   result.checked = true;
+  for (int k = 0; k < 2; ++k) result.halves[k] = {halves[k].T_bc, halves[k].tau_bc_s, halves[k].covariance};
   std::ostringstream summary;
   for (ParameterReport& p : estimate.parameters) {
     const ParameterReport* a = findBlock(halves[0], p.name);
     const ParameterReport* b = findBlock(halves[1], p.name);
     if (!p.trusted || !a || !b || !a->stddev.allFinite() || !b->stddev.allFinite()) continue;
-    const auto [offset, size] = blockRange(p.name, input.position_sensor);
+    const auto [offset, size] = blockRange(p.name, log.position_sensor);
     const Eigen::VectorXd d = blockValue(halves[0], p.name, estimate) - blockValue(halves[1], p.name, estimate);
     const Eigen::MatrixXd S = halves[0].covariance.block(offset, offset, size, size) +
                               halves[1].covariance.block(offset, offset, size, size);
@@ -108,13 +94,11 @@ ConsistencyResult checkSplitHalfConsistency(const LoadedInput& input, const Cali
              << "uncertainty: the noise model does not describe the data";
       p.trusted = false;
       p.reason = reason.str();
-      p.advice = "raise the noise settings (--local-rotation-noise, --local-translation-noise, --global-*-noise) "
-                 "to the sensors' real drift and noise, and check the data for drift or jumps";
+      p.advice = "check the data for drift, jumps or a changing time offset; record longer or repeat the recording";
       ++result.blocks_rejected;
     }
   }
   result.note = "split-half distances: " + summary.str();
-  return result;
 }
 
-}  // namespace obscal::tools
+}  // namespace obscal

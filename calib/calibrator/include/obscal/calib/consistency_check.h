@@ -1,0 +1,29 @@
+// The split-half consistency check: do the data agree with themselves? (DESIGN.md section 9)
+//
+// The reported covariance is only as honest as the noise model. When the model misses an error
+// (odometry that drifts more than modelled, a global sensor whose world frame wanders), two halves
+// of the recording give estimates that differ by far more than their covariances allow, although
+// each is "precise". The check calibrates the first and the second half of the global stream's span
+// separately, with the full run's noise levels and odometry model, and, per parameter block that
+// is trusted in the full estimate and determined in both halves, computes the Mahalanobis distance
+// of the difference, d^T (P_first + P_second)^-1 d. Above the 99.9 % chi-square quantile of the
+// block's dimension (16.27 for 3, 10.83 for 1) the block is marked untrusted, and the reason gives
+// the difference and the distance. A block the halves cannot determine is not judged.
+// It runs inside the engine (Calibrator::estimate), so every front end reaches the same verdict.
+#pragma once
+
+#include <string>
+
+#include "obscal/calib/calibration_result.h"
+#include "obscal/calib/calibrator_options.h"
+#include "obscal/calib/measurement_log.h"
+
+namespace obscal {
+
+// Runs the check on `log` and marks the inconsistent blocks of `estimate` untrusted (reason and
+// advice set); `estimate.consistency` receives the outcome. `options` are the full run's, with the
+// noise levels it used.
+void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOptions& options,
+                               CalibrationEstimate& estimate);
+
+}  // namespace obscal

@@ -1,0 +1,44 @@
+// The measurements a calibrator accepted, in arrival order per stream, and their replay.
+//
+// The engine keeps this log so that it can check the data against themselves (the split-half
+// consistency check, consistency_check.h) whichever front end fed it: the offline tool, the LCM
+// tool and the ROS node then reach one verdict on the same data. Memory: about 120 bytes per local
+// pose and 150 per global sample (1 h of 200 Hz odometry and 100 Hz global poses: ~140 MB).
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "obscal/core/se3.h"
+#include "obscal/core/time.h"
+#include "obscal/core/trajectory.h"
+
+namespace obscal {
+
+class Calibrator;
+
+struct LoggedGlobal {
+  Timestamp t_c_ns = 0;
+  SE3 T_ac;                                          // pose sensor
+  Eigen::Vector3d r_ca_a = Eigen::Vector3d::Zero();  // position sensor
+  Eigen::MatrixXd covariance;                        // empty: none was given
+};
+
+struct MeasurementLog {
+  bool position_sensor = false;
+  std::vector<StampedPose> local;     // T_ob
+  std::vector<LoggedGlobal> global;
+};
+
+// Feeds the log to `calibrator` in time order (a local pose before a global sample of the same
+// stamp), as a live system receives them. `progress(done, total)` is called after each measurement.
+void replay(const MeasurementLog& log, Calibrator& calibrator,
+            const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+// The part of the log whose global samples fall in [begin, end); the local stream keeps `margin`
+// on both sides so that every global sample can be placed at its body time.
+MeasurementLog slice(const MeasurementLog& log, Timestamp begin, Timestamp end, Timestamp margin);
+
+}  // namespace obscal

@@ -1,0 +1,45 @@
+#include "obscal/calib/measurement_log.h"
+
+#include <limits>
+
+#include "obscal/calib/calibrator.h"
+
+namespace obscal {
+
+void replay(const MeasurementLog& log, Calibrator& calibrator,
+            const std::function<void(std::size_t, std::size_t)>& progress) {
+  const std::size_t total = log.local.size() + log.global.size();
+  std::size_t i = 0, j = 0;
+  while (i < log.local.size() || j < log.global.size()) {
+    const Timestamp t_global = j < log.global.size() ? log.global[j].t_c_ns : std::numeric_limits<Timestamp>::max();
+    if (i < log.local.size() && log.local[i].t_ns <= t_global) {
+      calibrator.addLocalPose(log.local[i].t_ns, log.local[i].T_ab);
+      ++i;
+    } else {
+      const LoggedGlobal& g = log.global[j];
+      if (log.position_sensor) {
+        const Eigen::Matrix3d covariance = g.covariance.size() == 9 ? Eigen::Matrix3d(g.covariance) : Eigen::Matrix3d();
+        calibrator.addGlobalPosition(g.t_c_ns, g.r_ca_a, g.covariance.size() == 9 ? &covariance : nullptr);
+      } else {
+        const Matrix6d covariance = g.covariance.size() == 36 ? Matrix6d(g.covariance) : Matrix6d();
+        calibrator.addGlobalPose(g.t_c_ns, g.T_ac, g.covariance.size() == 36 ? &covariance : nullptr);
+      }
+      ++j;
+    }
+    if (progress) progress(i + j, total);
+  }
+}
+
+MeasurementLog slice(const MeasurementLog& log, Timestamp begin, Timestamp end, Timestamp margin) {
+  MeasurementLog out;
+  out.position_sensor = log.position_sensor;
+  for (const StampedPose& p : log.local) {
+    if (p.t_ns >= begin - margin && p.t_ns < end + margin) out.local.push_back(p);
+  }
+  for (const LoggedGlobal& g : log.global) {
+    if (g.t_c_ns >= begin && g.t_c_ns < end) out.global.push_back(g);
+  }
+  return out;
+}
+
+}  // namespace obscal
