@@ -9,7 +9,8 @@
 namespace obscal::detail {
 namespace {
 
-constexpr double kInvalid = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
 // Finer levels search this many lags either side of the doubled coarse peak: a box-averaged
 // level's correlation is the finer one smoothed over about one coarse step, so its peak moves by
 // less than that.
@@ -18,7 +19,8 @@ constexpr std::int64_t kRefineHalfWidth = 3;
 std::int64_t floorDiv2(std::int64_t v) { return v >= 0 ? v / 2 : -((-v + 1) / 2); }
 
 // Halves the rate: sample m averages samples 2m and 2m+1 of the finer level (both grids shift by
-// half a fine step, so lags keep their meaning: a lag L here is lag 2L below).
+// half a fine step, so lags keep their meaning: a lag L here is lag 2L below). A missing (NaN)
+// parent makes the average missing.
 GridSignal decimate(const GridSignal& s) {
   GridSignal out;
   const std::int64_t begin = s.first;
@@ -31,56 +33,78 @@ GridSignal decimate(const GridSignal& s) {
   return out;
 }
 
-// NCC of x and y at one lag, over their overlap; kInvalid if the overlap is shorter than min_count.
+// Removes the mean of the present samples so the running sums of squares do not lose precision.
+GridSignal centred(GridSignal s) {
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (double v : s.values) {
+    if (!std::isnan(v)) {
+      sum += v;
+      ++count;
+    }
+  }
+  const double mean = count > 0 ? sum / static_cast<double>(count) : 0.0;
+  for (double& v : s.values) v -= mean;
+  return s;
+}
+
+struct Correlation {
+  double ncc = kNaN;  // NaN: overlap shorter than the minimum, or a constant signal over it
+  double overlap_s = 0.0;
+  bool valid() const { return !std::isnan(ncc); }
+};
+
+// Fisher's z of the correlation times sqrt(overlap): ranks shifts by how unlikely their
+// correlation is by chance, so short overlaps do not win with chance correlations.
+double evidence(double ncc, double overlap_s) {
+  if (std::isnan(ncc) || ncc <= -1.0) return kMinusInfinity;
+  return std::atanh(std::min(ncc, 1.0 - 1e-12)) * std::sqrt(overlap_s);
+}
+
+double evidence(const Correlation& c) { return c.valid() ? evidence(c.ncc, c.overlap_s) : kMinusInfinity; }
+
+// NCC of x and y at one lag over the pairs present in both, with the means and variances of those
+// pairs only.
 class Correlator {
  public:
-  Correlator(const GridSignal& x, const GridSignal& y, std::int64_t min_count) : x_(x), y_(y), min_count_(min_count) {
-    prefix(x_.values, &sx_, &sxx_);
-    prefix(y_.values, &sy_, &syy_);
-  }
+  Correlator(const GridSignal& x, const GridSignal& y, double spacing_s, double min_overlap_s)
+      : x_(x), y_(y), spacing_s_(spacing_s),
+        min_count_(std::max<std::int64_t>(2, static_cast<std::int64_t>(std::ceil(min_overlap_s / spacing_s)))) {}
 
-  double at(std::int64_t lag) const {
+  Correlation at(std::int64_t lag) const {
     const std::int64_t x_end = x_.first + static_cast<std::int64_t>(x_.values.size());
     const std::int64_t y_end = y_.first + static_cast<std::int64_t>(y_.values.size());
     const std::int64_t j0 = std::max(y_.first, x_.first - lag);
     const std::int64_t j1 = std::min(y_end, x_end - lag);
-    const std::int64_t n = j1 - j0;
-    if (n < std::max<std::int64_t>(min_count_, 2)) return kInvalid;
-    const std::size_t ya = static_cast<std::size_t>(j0 - y_.first), yb = static_cast<std::size_t>(j1 - y_.first);
-    const std::size_t xa = static_cast<std::size_t>(j0 + lag - x_.first), xb = xa + static_cast<std::size_t>(n);
-    double sxy = 0.0;
-    for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) sxy += x_.values[xa + k] * y_.values[ya + k];
+    if (j1 - j0 < min_count_) return {};
+    double sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
+    std::int64_t n = 0;
+    const double* xv = x_.values.data() + (j0 + lag - x_.first);
+    const double* yv = y_.values.data() + (j0 - y_.first);
+    for (std::int64_t k = 0; k < j1 - j0; ++k) {
+      const double a = xv[k], b = yv[k];
+      if (std::isnan(a) || std::isnan(b)) continue;
+      sx += a;
+      sy += b;
+      sxx += a * a;
+      syy += b * b;
+      sxy += a * b;
+      ++n;
+    }
+    if (n < min_count_) return {};
     const double dn = static_cast<double>(n);
-    const double mx = (sx_[xb] - sx_[xa]) / dn, my = (sy_[yb] - sy_[ya]) / dn;
-    const double vx = (sxx_[xb] - sxx_[xa]) / dn - mx * mx;
-    const double vy = (syy_[yb] - syy_[ya]) / dn - my * my;
-    if (vx <= 0.0 || vy <= 0.0) return kInvalid;
-    return (sxy / dn - mx * my) / std::sqrt(vx * vy);
+    const double mx = sx / dn, my = sy / dn;
+    const double vx = sxx / dn - mx * mx, vy = syy / dn - my * my;
+    if (!(vx > 0.0) || !(vy > 0.0)) return {};
+    return {std::clamp((sxy / dn - mx * my) / std::sqrt(vx * vy), -1.0, 1.0), dn * spacing_s_};
   }
 
  private:
-  static void prefix(const std::vector<double>& v, std::vector<double>* s, std::vector<double>* ss) {
-    s->assign(v.size() + 1, 0.0);
-    ss->assign(v.size() + 1, 0.0);
-    for (std::size_t k = 0; k < v.size(); ++k) {
-      (*s)[k + 1] = (*s)[k] + v[k];
-      (*ss)[k + 1] = (*ss)[k] + v[k] * v[k];
-    }
-  }
   const GridSignal& x_;
   const GridSignal& y_;
+  double spacing_s_;
   std::int64_t min_count_;
-  std::vector<double> sx_, sxx_, sy_, syy_;
 };
-
-// Removes the common mean so the running sums of squares do not lose precision.
-GridSignal centred(GridSignal s) {
-  double mean = 0.0;
-  for (double v : s.values) mean += v;
-  mean /= static_cast<double>(std::max<std::size_t>(s.values.size(), 1));
-  for (double& v : s.values) v -= mean;
-  return s;
-}
 
 std::string seconds(double s) {
   std::ostringstream o;
@@ -101,80 +125,80 @@ LagSearchResult searchLag(const GridSignal& x_in, const GridSignal& y_in, const 
     xs.push_back(decimate(xs.back()));
     ys.push_back(decimate(ys.back()));
   }
-  auto minCount = [&](int level) {
-    return static_cast<std::int64_t>(std::ceil(settings.min_overlap_s / (h0 * std::ldexp(1.0, level))));
+  auto correlator = [&](int level) {
+    return Correlator(xs[static_cast<std::size_t>(level)], ys[static_cast<std::size_t>(level)],
+                      h0 * std::ldexp(1.0, level), settings.min_overlap_s);
   };
+  const double coarse_scale = std::ldexp(1.0, levels);  // finest lags per coarse lag
 
-  // Exhaustive search at the coarsest level.
+  // Exhaustive search at the coarsest level, the peak chosen by evidence.
   const std::int64_t coarse_max_lag = settings.max_lag >> levels;
-  const double coarse_h = h0 * std::ldexp(1.0, levels);
-  const Correlator coarse(xs[static_cast<std::size_t>(levels)], ys[static_cast<std::size_t>(levels)], minCount(levels));
-  std::vector<double> ncc(static_cast<std::size_t>(coarse_max_lag + 1));
+  result.coarse_spacing_s = h0 * coarse_scale;
+  const Correlator coarse = correlator(levels);
+  std::vector<Correlation> curve(static_cast<std::size_t>(coarse_max_lag + 1));
+  std::vector<double> z(curve.size(), kMinusInfinity);
   std::int64_t best = -1;
   for (std::int64_t lag = 0; lag <= coarse_max_lag; ++lag) {
-    ncc[static_cast<std::size_t>(lag)] = coarse.at(lag);
-    if (!std::isnan(ncc[static_cast<std::size_t>(lag)]) &&
-        (best < 0 || ncc[static_cast<std::size_t>(lag)] > ncc[static_cast<std::size_t>(best)])) {
-      best = lag;
-    }
+    const std::size_t k = static_cast<std::size_t>(lag);
+    curve[k] = coarse.at(lag);
+    z[k] = evidence(curve[k]);
+    if (!curve[k].valid()) continue;
+    result.coarse_curve.push_back({static_cast<double>(lag) * coarse_scale, curve[k].ncc, curve[k].overlap_s});
+    if (best < 0 || z[k] > z[static_cast<std::size_t>(best)]) best = lag;
   }
   if (best < 0) {
+    result.refusal = TimeOffsetRefusal::kOverlapTooShort;
     result.reason = "overlap too short: no offset in the search range overlaps the streams by at least " +
-                    seconds(settings.min_overlap_s);
+                    seconds(settings.min_overlap_s) + " of samples present in both";
     return result;
   }
-  const double best_ncc = ncc[static_cast<std::size_t>(best)];
-  if (best == 0 || best == coarse_max_lag) {
-    result.reason = "peak at the edge of the search range (offset " + seconds(static_cast<double>(best) * coarse_h) +
-                    " from min_s): the true offset may lie outside it";
-    return result;
-  }
-  if (best_ncc < settings.min_correlation) {
-    std::ostringstream o;
-    o << "correlation too low: best normalised correlation " << best_ncc << " < min_correlation "
-      << settings.min_correlation;
-    result.reason = o.str();
-    return result;
-  }
-  // The peak's region: the lags around it whose correlation stays within the margin of the best.
-  // Any lag outside it that also comes within the margin belongs to a separate peak (a dip below
-  // best - margin lies between them), so tau is ambiguous. Noise wiggles on the main lobe stay
-  // inside the region.
-  const double floor_value = best_ncc - settings.min_peak_margin;
+  const Correlation best_c = curve[static_cast<std::size_t>(best)];
+  result.peak = LagPoint{static_cast<double>(best) * coarse_scale, best_c.ncc, best_c.overlap_s};
+
+  // The peak's lobe: outwards from the best while the evidence stays above the floor (that of
+  // NCC best - margin at the best's overlap) or keeps falling. A local maximum outside it is a
+  // separate peak; one above the floor rivals the best (a dip below the floor lies between them).
+  const double floor_z = evidence(best_c.ncc - settings.min_peak_margin, best_c.overlap_s);
+  auto zAt = [&](std::int64_t lag) {
+    return lag < 0 || lag > coarse_max_lag ? kMinusInfinity : z[static_cast<std::size_t>(lag)];
+  };
   std::int64_t lo = best, hi = best;
-  auto value = [&](std::int64_t lag) { return ncc[static_cast<std::size_t>(lag)]; };
-  while (lo > 0 && !std::isnan(value(lo - 1)) && value(lo - 1) > floor_value) --lo;
-  while (hi < coarse_max_lag && !std::isnan(value(hi + 1)) && value(hi + 1) > floor_value) ++hi;
+  while (lo > 0 && zAt(lo - 1) > kMinusInfinity && (zAt(lo - 1) > floor_z || zAt(lo - 1) <= zAt(lo))) --lo;
+  while (hi < coarse_max_lag && zAt(hi + 1) > kMinusInfinity && (zAt(hi + 1) > floor_z || zAt(hi + 1) <= zAt(hi))) {
+    ++hi;
+  }
   std::int64_t rival = -1;
   for (std::int64_t lag = 0; lag <= coarse_max_lag; ++lag) {
-    if ((lag < lo || lag > hi) && !std::isnan(value(lag)) && (rival < 0 || value(lag) > value(rival))) rival = lag;
+    if (lag >= lo && lag <= hi) continue;
+    const double v = zAt(lag);
+    if (v == kMinusInfinity || v < zAt(lag - 1) || v < zAt(lag + 1)) continue;
+    if (rival < 0 || v > zAt(rival)) rival = lag;
   }
-  if (rival >= 0 && value(rival) > floor_value) {
-    std::ostringstream o;
-    o << "peak ambiguous: a separate peak " << seconds(static_cast<double>(rival - best) * coarse_h)
-      << " from the best has correlation " << value(rival) << " vs " << best_ncc << " (margin < "
-      << settings.min_peak_margin << "; periodic motion?)";
-    result.reason = o.str();
-    return result;
+  if (rival >= 0) {
+    const Correlation& r = curve[static_cast<std::size_t>(rival)];
+    result.runner_up = LagPoint{static_cast<double>(rival) * coarse_scale, r.ncc, r.overlap_s};
   }
 
-  // Refinement level by level around the doubled peak.
-  double best_value = best_ncc;
+  // Refinement level by level around the doubled peak, by NCC (the overlap barely changes over
+  // a few lags, so the evidence would pick the same lag).
+  const std::int64_t coarse_best = best;
+  Correlation best_value = best_c;
   for (int level = levels - 1; level >= 0; --level) {
     const std::int64_t max_lag = settings.max_lag >> level;
-    const Correlator fine(xs[static_cast<std::size_t>(level)], ys[static_cast<std::size_t>(level)], minCount(level));
+    const Correlator fine = correlator(level);
     const std::int64_t centre = 2 * best;
     std::int64_t next = -1;
-    double next_value = 0.0;
+    Correlation next_value;
     for (std::int64_t lag = std::max<std::int64_t>(0, centre - kRefineHalfWidth);
          lag <= std::min(max_lag, centre + kRefineHalfWidth); ++lag) {
-      const double v = fine.at(lag);
-      if (!std::isnan(v) && (next < 0 || v > next_value)) {
+      const Correlation v = fine.at(lag);
+      if (v.valid() && (next < 0 || v.ncc > next_value.ncc)) {
         next = lag;
         next_value = v;
       }
     }
     if (next < 0) {
+      result.refusal = TimeOffsetRefusal::kOverlapTooShort;
       result.reason = "overlap too short at the finer levels of the search";
       return result;
     }
@@ -182,17 +206,44 @@ LagSearchResult searchLag(const GridSignal& x_in, const GridSignal& y_in, const 
     best_value = next_value;
   }
 
-  // Sub-sample peak: vertex of the parabola through the peak and its neighbours.
-  const Correlator finest(xs[0], ys[0], minCount(0));
-  const double left = finest.at(best - 1), right = finest.at(best + 1);
-  double offset = 0.0;
-  if (!std::isnan(left) && !std::isnan(right)) {
-    const double curvature = left - 2.0 * best_value + right;
-    if (curvature < 0.0) offset = std::clamp(0.5 * (left - right) / curvature, -0.5, 0.5);
+  // A peak at a bound is reported as such before the other refusals: the correlation there says nothing about the
+  // offset outside the range.
+  if (best == 0 || best == settings.max_lag) {
+    result.peak = LagPoint{static_cast<double>(best), best_value.ncc, best_value.overlap_s};
+    result.bound = best == 0 ? LagBound::kFirst : LagBound::kLast;
+    result.refusal = TimeOffsetRefusal::kPeakAtBound;
+    result.reason = "peak at the edge of the search range (offset " + seconds(static_cast<double>(best) * h0) +
+                    " from its start): the true offset may lie outside it";
+    return result;
   }
-  result.ok = true;
-  result.lag = static_cast<double>(best) + offset;
-  result.correlation = best_value;
+  // Sub-sample peak: vertex of the parabola through the peak and its neighbours.
+  const Correlator finest = correlator(0);
+  const Correlation left = finest.at(best - 1), right = finest.at(best + 1);
+  double offset = 0.0;
+  if (left.valid() && right.valid()) {
+    const double curvature = left.ncc - 2.0 * best_value.ncc + right.ncc;
+    if (curvature < 0.0) offset = std::clamp(0.5 * (left.ncc - right.ncc) / curvature, -0.5, 0.5);
+  }
+  result.peak = LagPoint{static_cast<double>(best) + offset, best_value.ncc, best_value.overlap_s};
+
+  if (best_c.ncc < settings.min_correlation) {
+    std::ostringstream o;
+    o << "correlation too low: best normalised correlation (coarse level) " << best_c.ncc << " (over " << best_c.overlap_s
+      << " s) < min_correlation " << settings.min_correlation;
+    result.refusal = TimeOffsetRefusal::kCorrelationTooLow;
+    result.reason = o.str();
+    return result;
+  }
+  if (rival >= 0 && zAt(rival) > floor_z) {
+    std::ostringstream o;
+    o << "peak ambiguous: a separate peak " << seconds(static_cast<double>(rival - coarse_best) * result.coarse_spacing_s)
+      << " from the best has correlation " << result.runner_up->ncc << " over " << result.runner_up->overlap_s
+      << " s vs " << best_c.ncc << " over " << best_c.overlap_s << " s (margin < " << settings.min_peak_margin
+      << " at equal overlap; periodic motion?)";
+    result.refusal = TimeOffsetRefusal::kPeakAmbiguous;
+    result.reason = o.str();
+    return result;
+  }
   return result;
 }
 

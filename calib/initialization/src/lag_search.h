@@ -1,15 +1,19 @@
-// Coarse-to-fine search for the integer-grid lag maximising the normalised cross-correlation of two
-// uniformly sampled signals (used by time_offset.cpp; see time_offset.h for the method).
+// Coarse-to-fine search for the integer-grid lag best aligning two uniformly sampled signals with
+// missing samples (used by time_offset.cpp; see time_offset.h for the method and the rules).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "obscal/initialization/time_offset.h"
+
 namespace obscal::detail {
 
-// Samples values[k] at grid index first + k (spacing and origin known to the caller).
+// Samples values[k] at grid index first + k (spacing and origin known to the caller); NaN marks a
+// missing sample (its window touched a gap).
 struct GridSignal {
   std::int64_t first = 0;
   std::vector<double> values;
@@ -19,16 +23,28 @@ struct LagSearchSettings {
   double spacing_s = 0.0;       // finest grid spacing h0
   std::int64_t max_lag = 0;     // lags 0..max_lag at the finest level
   std::size_t max_coarse_lags = 0;
-  double min_overlap_s = 0.0;   // per lag
+  double min_overlap_s = 0.0;   // per lag, counting pairs present in both signals
   double min_correlation = 0.0;
   double min_peak_margin = 0.0;
 };
 
+// A lag with its correlation; lag in finest-grid samples (a coarse lag L of level l is L 2^l).
+struct LagPoint {
+  double lag = 0.0;
+  double ncc = 0.0;
+  double overlap_s = 0.0;
+};
+
+enum class LagBound { kNone, kFirst, kLast };
+
 struct LagSearchResult {
-  bool ok = false;
-  double lag = 0.0;  // in finest-grid samples, sub-sample by parabolic interpolation
-  double correlation = 0.0;
-  std::string reason;  // refusal; lag values in the text are in seconds relative to lag 0
+  TimeOffsetRefusal refusal = TimeOffsetRefusal::kNone;
+  std::string reason;                 // refusal; lag values in the text are in seconds relative to lag 0
+  std::optional<LagPoint> peak;       // refined, sub-sample lag (set unless no lag had enough overlap)
+  std::optional<LagPoint> runner_up;  // strongest separate coarse peak
+  LagBound bound = LagBound::kNone;   // the peak is at lag 0 or max_lag
+  std::vector<LagPoint> coarse_curve;  // lags with enough overlap, increasing
+  double coarse_spacing_s = 0.0;
 };
 
 // x[i] is paired with y[j] at lag L when i = j + L.

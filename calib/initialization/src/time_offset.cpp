@@ -4,27 +4,37 @@
 #include <cmath>
 #include <functional>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "lag_search.h"
 #include "obscal/core/errors.h"
+#include "time_arithmetic.h"
 
 namespace obscal {
 namespace {
 
-using Signal = std::function<double(Timestamp)>;
+// The signal over the window [from, to], both inside one gap-free run of the stream.
+using WindowedSignal = std::function<double(Timestamp from, Timestamp to)>;
+
+// A gap-free stretch of stamps.
+struct Run {
+  Timestamp begin;
+  Timestamp end;
+};
 
 struct Stream {
   const char* name;  // for messages, e.g. "|omega_b|"
-  Timestamp start_ns;
-  Timestamp end_ns;
   double median_period_s;
-  Signal value;
+  std::vector<Run> runs;  // gap-free stretches at least one window long, in time order
+  Timestamp usable_begin_ns;  // first and last time a window fits: runs.front().begin + w/2, ...
+  Timestamp usable_end_ns;
+  WindowedSignal value;
 };
 
-double medianPeriod(std::vector<Timestamp> stamps) {
+double medianPeriod(const std::vector<Timestamp>& stamps) {
   std::vector<double> periods;
-  for (std::size_t k = 1; k < stamps.size(); ++k) periods.push_back(toSeconds(stamps[k] - stamps[k - 1]));
+  for (std::size_t k = 1; k < stamps.size(); ++k) periods.push_back(detail::secondsBetween(stamps[k], stamps[k - 1]));
   std::nth_element(periods.begin(), periods.begin() + static_cast<std::ptrdiff_t>(periods.size() / 2), periods.end());
   return periods[periods.size() / 2];
 }
@@ -35,11 +45,35 @@ std::vector<Timestamp> stampsOf(const Trajectory& trajectory) {
   return stamps;
 }
 
+// Splits the stamps at gaps (steps longer than max_gap_s) and keeps the runs at least window_s long.
+std::vector<Run> gapFreeRuns(const std::vector<Timestamp>& stamps, double max_gap_s, double window_s) {
+  std::vector<Run> runs;
+  std::size_t first = 0;
+  for (std::size_t k = 1; k <= stamps.size(); ++k) {
+    if (k < stamps.size() && detail::secondsBetween(stamps[k], stamps[k - 1]) <= max_gap_s) continue;
+    if (detail::secondsBetween(stamps[k - 1], stamps[first]) >= window_s) runs.push_back({stamps[first], stamps[k - 1]});
+    first = k;
+  }
+  return runs;
+}
+
+Stream makeStream(const char* name, const std::vector<Timestamp>& stamps, double window_s, WindowedSignal value) {
+  Stream s{name, medianPeriod(stamps), {}, 0, 0, std::move(value)};
+  s.runs = gapFreeRuns(stamps, kGapPeriods * s.median_period_s, window_s);
+  if (!s.runs.empty()) {
+    s.usable_begin_ns = detail::addSeconds(s.runs.front().begin, 0.5 * window_s);
+    s.usable_end_ns = detail::addSeconds(s.runs.back().end, -0.5 * window_s);
+  }
+  return s;
+}
+
 void validate(const TimeOffsetSearch& s) {
   auto finite = [](double v) { return std::isfinite(v); };
   if (!finite(s.min_s) || !finite(s.max_s) || s.min_s >= s.max_s) {
     std::ostringstream o;
-    o << "TimeOffsetSearch: need finite min_s < max_s, got [" << s.min_s << ", " << s.max_s << "]";
+    o << "TimeOffsetSearch: need finite bounds min_s < max_s (an infinite range cannot be searched; give the "
+         "range the clocks can differ by), got ["
+      << s.min_s << ", " << s.max_s << "]";
     throw InvalidArgument(o.str());
   }
   if (!finite(s.resolution_s) || s.resolution_s < 0.0) {
@@ -49,42 +83,54 @@ void validate(const TimeOffsetSearch& s) {
   if (s.max_coarse_lags < 16) {
     throw InvalidArgument("TimeOffsetSearch: max_coarse_lags must be >= 16, got " + std::to_string(s.max_coarse_lags));
   }
-  if (!finite(s.min_overlap_s) || s.min_overlap_s <= 0.0 || !finite(s.min_overlap_fraction) ||
-      s.min_overlap_fraction < 0.0 || s.min_overlap_fraction > 1.0 || !finite(s.min_signal_std) ||
-      s.min_signal_std < 0.0 || !finite(s.flatness_window_s) || s.flatness_window_s < 0.0 ||
-      !finite(s.min_correlation) || !finite(s.min_peak_margin) || s.min_peak_margin < 0.0) {
+  if (!finite(s.min_overlap_s) || s.min_overlap_s <= 0.0 || !finite(s.rate_window_s) || s.rate_window_s < 0.0 ||
+      !finite(s.min_signal_std) || s.min_signal_std < 0.0 || !finite(s.flatness_window_s) ||
+      s.flatness_window_s < 0.0 || !finite(s.min_correlation) || !finite(s.min_peak_margin) ||
+      s.min_peak_margin < 0.0) {
     throw InvalidArgument(
-        "TimeOffsetSearch: thresholds must be finite, min_overlap_s > 0, min_overlap_fraction in [0, 1], "
-        "min_signal_std, flatness_window_s and min_peak_margin >= 0");
+        "TimeOffsetSearch: thresholds must be finite, min_overlap_s > 0, rate_window_s, min_signal_std, "
+        "flatness_window_s and min_peak_margin >= 0");
   }
 }
 
-// Samples a stream at origin_ns + offset_s + i h for every i whose time lies in the stream's span.
-detail::GridSignal sample(const Stream& stream, Timestamp origin_ns, double offset_s, double h) {
+// Samples a stream at origin + offset_s + i h for i in [first, last]; NaN where the window
+// [t - w/2, t + w/2] does not fit inside one gap-free run.
+detail::GridSignal sample(const Stream& stream, Timestamp origin_ns, double offset_s, double h, std::int64_t first,
+                          std::int64_t last, double window_s) {
   detail::GridSignal g;
-  const double from = toSeconds(stream.start_ns - origin_ns) - offset_s;
-  const double to = toSeconds(stream.end_ns - origin_ns) - offset_s;
-  g.first = static_cast<std::int64_t>(std::ceil(from / h));
-  const std::int64_t last = static_cast<std::int64_t>(std::floor(to / h));
-  for (std::int64_t i = g.first; i <= last; ++i) {
-    // Rounding to nanoseconds may step just outside the span at its ends.
-    const Timestamp t = std::clamp(origin_ns + fromSeconds(offset_s + static_cast<double>(i) * h), stream.start_ns,
-                                   stream.end_ns);
-    g.values.push_back(stream.value(t));
+  g.first = first;
+  g.values.reserve(static_cast<std::size_t>(last - first + 1));
+  std::size_t run = 0;
+  for (std::int64_t i = first; i <= last; ++i) {
+    // Rounding to nanoseconds may step just outside the usable span at its ends.
+    const Timestamp t = std::clamp(detail::addSeconds(origin_ns, offset_s + static_cast<double>(i) * h),
+                                   stream.usable_begin_ns, stream.usable_end_ns);
+    const Timestamp from = detail::addSeconds(t, -0.5 * window_s), to = detail::addSeconds(t, 0.5 * window_s);
+    while (run < stream.runs.size() && stream.runs[run].end < to) ++run;
+    const bool inside = run < stream.runs.size() && stream.runs[run].begin <= from;
+    g.values.push_back(inside ? stream.value(from, to) : std::numeric_limits<double>::quiet_NaN());
   }
   return g;
 }
 
-// Standard deviation after a moving average over `window` samples, so white sensor noise does not
-// pass for excitation.
+// Standard deviation after a moving average over `window` samples (windows with a missing sample
+// skipped), so white sensor noise does not pass for excitation.
 double smoothedStd(const std::vector<double>& v, std::size_t window) {
   window = std::max<std::size_t>(1, std::min(window, v.size()));
   std::vector<double> prefix(v.size() + 1, 0.0);
-  for (std::size_t k = 0; k < v.size(); ++k) prefix[k + 1] = prefix[k] + v[k];
+  std::vector<std::size_t> present(v.size() + 1, 0);
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const bool ok = !std::isnan(v[k]);
+    prefix[k + 1] = prefix[k] + (ok ? v[k] : 0.0);
+    present[k + 1] = present[k] + (ok ? 1 : 0);
+  }
   std::vector<double> smooth;
   for (std::size_t k = 0; k + window <= v.size(); ++k) {
-    smooth.push_back((prefix[k + window] - prefix[k]) / static_cast<double>(window));
+    if (present[k + window] - present[k] == window) {
+      smooth.push_back((prefix[k + window] - prefix[k]) / static_cast<double>(window));
+    }
   }
+  if (smooth.size() < 2) return 0.0;
   double mean = 0.0, sq = 0.0;
   for (double s : smooth) mean += s;
   mean /= static_cast<double>(smooth.size());
@@ -92,50 +138,94 @@ double smoothedStd(const std::vector<double>& v, std::size_t window) {
   return std::sqrt(sq / static_cast<double>(smooth.size()));
 }
 
-// Longest overlap of [b0 - tau, b1 - tau] with [c0, c1] for tau in [min_s, max_s]. The overlap is
-// concave and piecewise linear in tau, so its maximum is at a breakpoint or an end of the range.
-double maxOverlap(const Stream& b, const Stream& c, double min_s, double max_s) {
-  auto overlap = [&](double tau) {
-    const double hi = std::min(toSeconds(c.end_ns), toSeconds(b.end_ns) - tau);
-    const double lo = std::max(toSeconds(c.start_ns), toSeconds(b.start_ns) - tau);
-    return hi - lo;
-  };
-  double best = std::max(overlap(min_s), overlap(max_s));
-  for (double tau : {toSeconds(b.start_ns - c.start_ns), toSeconds(b.end_ns - c.end_ns),
-                     toSeconds(b.end_ns - c.start_ns), toSeconds(b.start_ns - c.end_ns)}) {
-    if (tau > min_s && tau < max_s) best = std::max(best, overlap(tau));
+// Spans in seconds relative to a common origin: body [b0, b1], global [c0, c1].
+struct Spans {
+  double b0, b1, c0, c1;
+  // Overlap of [b0 - tau, b1 - tau] with [c0, c1].
+  double overlap(double tau) const { return std::min(c1, b1 - tau) - std::max(c0, b0 - tau); }
+  // Longest overlap for tau in [lo, hi]: the overlap is concave and piecewise linear in tau, so its
+  // maximum is at a breakpoint or an end of the range.
+  double maxOverlap(double lo, double hi) const {
+    double best = std::max(overlap(lo), overlap(hi));
+    for (double tau : {b0 - c0, b1 - c1, b1 - c0, b0 - c1}) {
+      if (tau > lo && tau < hi) best = std::max(best, overlap(tau));
+    }
+    return best;
   }
-  return best;
+};
+
+CorrelationPoint atTau(const detail::LagPoint& p, double lo, double h, const TimeOffsetSearch& search) {
+  return {std::clamp(lo + p.lag * h, search.min_s, search.max_s), p.ncc, p.overlap_s};
 }
 
-TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSearch& search) {
+TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSearch& search, double window_s) {
   TimeOffsetEstimate out;
   const double h = search.resolution_s > 0.0 ? search.resolution_s : std::min(b.median_period_s, c.median_period_s);
   out.resolution_s = h;
+  const double m = search.min_overlap_s;
 
-  const double span_b = toSeconds(b.end_ns - b.start_ns), span_c = toSeconds(c.end_ns - c.start_ns);
-  const double min_overlap = std::max(search.min_overlap_s, search.min_overlap_fraction * std::min(span_b, span_c));
-  const double reachable = maxOverlap(b, c, search.min_s, search.max_s);
-  if (reachable < min_overlap) {
+  if (b.runs.empty() || c.runs.empty()) {
+    out.refusal = TimeOffsetRefusal::kOverlapTooShort;
+    out.reason = std::string("overlap too short: ") + (b.runs.empty() ? b.name : c.name) +
+                 " has no stretch without gaps as long as the " + std::to_string(window_s) + " s signal window";
+    return out;
+  }
+  const Timestamp origin = c.usable_begin_ns;
+  const Spans spans{detail::secondsBetween(b.usable_begin_ns, origin), detail::secondsBetween(b.usable_end_ns, origin),
+                    0.0, detail::secondsBetween(c.usable_end_ns, origin)};
+  // The shifts at which the usable spans overlap by at least m, within the user's range.
+  const double lo = std::max(search.min_s, spans.b0 - spans.c1 + m);
+  const double hi = std::min(search.max_s, spans.b1 - spans.c0 - m);
+  if (!(lo < hi)) {
     std::ostringstream o;
     o << "overlap too short: for tau_bc in [" << search.min_s << ", " << search.max_s << "] s the streams overlap "
-      << "by at most " << std::max(reachable, 0.0) << " s, need " << min_overlap
-      << " s (max of min_overlap_s and min_overlap_fraction of the shorter span)";
+      << "by at most " << std::max(spans.maxOverlap(search.min_s, search.max_s), 0.0) << " s, need "
+      << m << " s (min_overlap_s)";
+    out.refusal = TimeOffsetRefusal::kOverlapTooShort;
+    out.reason = o.str();
+    return out;
+  }
+  const auto max_lag = static_cast<std::int64_t>(std::floor((hi - lo) / h));
+  if (max_lag < 2) {
+    std::ostringstream o;
+    o << "peak at the edge of the search range: the shifts [" << lo << ", " << hi << "] s with enough overlap span "
+      << "fewer than 2 grid steps of " << h << " s, so no peak inside can be told apart";
+    out.refusal = TimeOffsetRefusal::kPeakAtBound;
     out.reason = o.str();
     return out;
   }
 
-  // Body grid shifted by min_s: body sample i + L pairs with global sample i at tau = min_s + L h.
-  const detail::GridSignal x = sample(b, c.start_ns, search.min_s, h);
-  const detail::GridSignal y = sample(c, c.start_ns, 0.0, h);
-  const std::size_t window = static_cast<std::size_t>(std::llround(search.flatness_window_s / h));
+  // Grids over only what some shift in [lo, hi] can pair: global times [max(c0, b0 - hi),
+  // min(c1, b1 - lo)] on origin + j h, body times [max(b0, c0 + lo), min(b1, c1 + hi)] on
+  // origin + lo + i h, so body sample i + L pairs with global sample j = i at tau = lo + L h.
+  const auto firstIndex = [&](double from) { return static_cast<std::int64_t>(std::ceil(from / h)); };
+  const auto lastIndex = [&](double to) { return static_cast<std::int64_t>(std::floor(to / h)); };
+  const std::int64_t j0 = firstIndex(std::max(spans.c0, spans.b0 - hi));
+  const std::int64_t j1 = lastIndex(std::min(spans.c1, spans.b1 - lo));
+  const std::int64_t i0 = firstIndex(std::max(spans.b0, spans.c0 + lo) - lo);
+  const std::int64_t i1 = lastIndex(std::min(spans.b1, spans.c1 + hi) - lo);
+  const double body_samples = static_cast<double>(i1 - i0 + 1), global_samples = static_cast<double>(j1 - j0 + 1);
+  if (std::max(body_samples, global_samples) > static_cast<double>(kMaxGridSamples)) {
+    std::ostringstream o;
+    o << "search too large: the grid of spacing " << h << " s over the usable overlap needs "
+      << std::max(body_samples, global_samples) << " samples > kMaxGridSamples " << kMaxGridSamples
+      << " (usable spans " << spans.b1 - spans.b0 << " s of " << b.name << " and " << spans.c1 - spans.c0 << " s of "
+      << c.name << "; check the stamps for a stray value, or narrow the search range / coarsen resolution_s)";
+    out.refusal = TimeOffsetRefusal::kSearchTooLarge;
+    out.reason = o.str();
+    return out;
+  }
+  const detail::GridSignal x = sample(b, origin, lo, h, i0, i1, window_s);
+  const detail::GridSignal y = sample(c, origin, 0.0, h, j0, j1, window_s);
+  const std::size_t flatness = static_cast<std::size_t>(std::llround(search.flatness_window_s / h));
   for (const auto& [stream, signal] : {std::pair{&b, &x}, std::pair{&c, &y}}) {
-    const double std_dev = signal->values.size() >= 2 ? smoothedStd(signal->values, window) : 0.0;
+    const double std_dev = smoothedStd(signal->values, flatness);
     if (std_dev < search.min_signal_std) {
       std::ostringstream o;
       o << "signal too flat: std of " << stream->name << " (after a " << search.flatness_window_s
         << " s moving average) is " << std_dev << " < min_signal_std " << search.min_signal_std
         << " (constant or no motion does not fix the time offset)";
+      out.refusal = TimeOffsetRefusal::kSignalTooFlat;
       out.reason = o.str();
       return out;
     }
@@ -143,24 +233,50 @@ TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSe
 
   detail::LagSearchSettings settings;
   settings.spacing_s = h;
-  settings.max_lag = static_cast<std::int64_t>(std::floor((search.max_s - search.min_s) / h));
+  settings.max_lag = max_lag;
   settings.max_coarse_lags = search.max_coarse_lags;
-  settings.min_overlap_s = min_overlap;
+  settings.min_overlap_s = m;
   settings.min_correlation = search.min_correlation;
   settings.min_peak_margin = search.min_peak_margin;
   const detail::LagSearchResult lag = detail::searchLag(x, y, settings);
-  out.correlation = lag.correlation;
-  if (!lag.ok) {
+  out.coarse_resolution_s = lag.coarse_spacing_s;
+  for (const detail::LagPoint& p : lag.coarse_curve) out.coarse_curve.push_back(atTau(p, lo, h, search));
+  if (lag.peak) out.peak = atTau(*lag.peak, lo, h, search);
+  if (lag.runner_up) out.runner_up = atTau(*lag.runner_up, lo, h, search);
+  out.correlation = lag.peak ? lag.peak->ncc : 0.0;
+  out.refusal = lag.refusal;
+  if (lag.refusal == TimeOffsetRefusal::kPeakAtBound) {
+    const bool first = lag.bound == detail::LagBound::kFirst;
+    const bool user_bound = first ? lo == search.min_s : hi == search.max_s;
+    out.peak_bound = !user_bound ? SearchBound::kNone : first ? SearchBound::kLower : SearchBound::kUpper;
+    out.tau_bc_s = out.peak->tau_bc_s;
+    std::ostringstream o;
+    o << std::setprecision(8) << "peak at the edge of the search range: the correlation (" << out.correlation
+      << ") is highest at tau_bc = " << out.tau_bc_s << " s, "
+      << (user_bound ? std::string(first ? "the lower bound min_s" : "the upper bound max_s")
+                     : std::string(first ? "the smallest" : "the largest") + " shift with " + std::to_string(m) +
+                           " s of overlap")
+      << "; the true offset may lie outside [" << search.min_s << ", " << search.max_s << "] s";
+    out.reason = o.str();
+    return out;
+  }
+  if (lag.refusal != TimeOffsetRefusal::kNone) {
     out.reason = lag.reason;
     return out;
   }
   out.ok = true;
-  out.tau_bc_s = search.min_s + lag.lag * h;
+  out.tau_bc_s = out.peak->tau_bc_s;
   std::ostringstream o;
-  o << std::setprecision(6) << "tau_bc = " << out.tau_bc_s << " s from " << b.name << " vs " << c.name
-    << ", correlation " << out.correlation << ", grid " << h << " s";
+  o << std::setprecision(9) << "tau_bc = " << out.tau_bc_s << " s from " << b.name << " vs " << c.name
+    << std::setprecision(4) << ", correlation " << out.correlation << " over " << out.peak->overlap_s << " s, grid "
+    << h << " s";
+  if (out.runner_up) o << "; runner-up " << out.runner_up->ncc << " at " << out.runner_up->tau_bc_s << " s";
   out.reason = o.str();
   return out;
+}
+
+double signalWindow(const TimeOffsetSearch& search, double period_b, double period_c) {
+  return std::max(search.rate_window_s, 2.0 * std::max(period_b, period_c));
 }
 
 }  // namespace
@@ -168,11 +284,18 @@ TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSe
 TimeOffsetEstimate estimateTimeOffsetFromRotationRates(const Trajectory& local_T_ob, const Trajectory& global_T_ac,
                                                        const TimeOffsetSearch& search) {
   validate(search);
-  const Stream b{"|omega_b|", local_T_ob.startTime(), local_T_ob.endTime(), medianPeriod(stampsOf(local_T_ob)),
-                 [&](Timestamp t) { return local_T_ob.angularVelocityBody(t).norm(); }};
-  const Stream c{"|omega_c|", global_T_ac.startTime(), global_T_ac.endTime(), medianPeriod(stampsOf(global_T_ac)),
-                 [&](Timestamp t) { return global_T_ac.angularVelocityBody(t).norm(); }};
-  return estimate(b, c, search);
+  const std::vector<Timestamp> stamps_b = stampsOf(local_T_ob), stamps_c = stampsOf(global_T_ac);
+  const double window_s = signalWindow(search, medianPeriod(stamps_b), medianPeriod(stamps_c));
+  // |Log(C(from)^T C(to))| / (to - from): the mean rate magnitude over the window.
+  const auto rate = [](const Trajectory& T) {
+    return [&T](Timestamp from, Timestamp to) {
+      return (T.poseAt(from).rotation().inverse() * T.poseAt(to).rotation()).Log().norm() /
+             detail::secondsBetween(to, from);
+    };
+  };
+  const Stream b = makeStream("|omega_b|", stamps_b, window_s, rate(local_T_ob));
+  const Stream c = makeStream("|omega_c|", stamps_c, window_s, rate(global_T_ac));
+  return estimate(b, c, search, window_s);
 }
 
 TimeOffsetEstimate estimateTimeOffsetFromSpeeds(const Trajectory& local_T_ob,
@@ -183,15 +306,21 @@ TimeOffsetEstimate estimateTimeOffsetFromSpeeds(const Trajectory& local_T_ob,
     throw InvalidArgument("estimateTimeOffsetFromSpeeds: needs at least 2 positions, got " +
                           std::to_string(global_r_ca_a.size()));
   }
-  // A position-only trajectory gives the speed through the same (C^1 Hermite) differentiation.
+  // A position-only trajectory interpolates the positions the same way as the poses.
   std::vector<StampedPose> poses;
   for (const StampedPosition& p : global_r_ca_a) poses.push_back({p.t_ns, SE3(SO3::Identity(), p.r)});
   const Trajectory positions(std::move(poses));
-  const Stream b{"|v_bo_o|", local_T_ob.startTime(), local_T_ob.endTime(), medianPeriod(stampsOf(local_T_ob)),
-                 [&](Timestamp t) { return local_T_ob.linearVelocityWorld(t).norm(); }};
-  const Stream c{"|v_ca_a|", positions.startTime(), positions.endTime(), medianPeriod(stampsOf(positions)),
-                 [&](Timestamp t) { return positions.linearVelocityWorld(t).norm(); }};
-  return estimate(b, c, search);
+  const std::vector<Timestamp> stamps_b = stampsOf(local_T_ob), stamps_c = stampsOf(positions);
+  const double window_s = signalWindow(search, medianPeriod(stamps_b), medianPeriod(stamps_c));
+  // |r(to) - r(from)| / (to - from): the mean speed over the window (a lower bound on it).
+  const auto speed = [](const Trajectory& T) {
+    return [&T](Timestamp from, Timestamp to) {
+      return (T.poseAt(to).translation() - T.poseAt(from).translation()).norm() / detail::secondsBetween(to, from);
+    };
+  };
+  const Stream b = makeStream("|v_bo_o|", stamps_b, window_s, speed(local_T_ob));
+  const Stream c = makeStream("|v_ca_a|", stamps_c, window_s, speed(positions));
+  return estimate(b, c, search, window_s);
 }
 
 }  // namespace obscal
