@@ -114,6 +114,13 @@ std::string seconds(double s) {
 
 }  // namespace
 
+std::optional<LagPoint> correlationAt(const GridSignal& x, const GridSignal& y, std::int64_t lag, double spacing_s,
+                                      double min_overlap_s) {
+  const Correlation c = Correlator(centred(x), centred(y), spacing_s, min_overlap_s).at(lag);
+  if (!c.valid()) return std::nullopt;
+  return LagPoint{static_cast<double>(lag), c.ncc, c.overlap_s};
+}
+
 LagSearchResult searchLag(const GridSignal& x_in, const GridSignal& y_in, const LagSearchSettings& settings) {
   LagSearchResult result;
   const double h0 = settings.spacing_s;

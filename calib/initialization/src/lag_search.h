@@ -47,6 +47,11 @@ struct LagSearchResult {
   double coarse_spacing_s = 0.0;
 };
 
+// NCC of x and y at one lag (x[i] with y[i - lag]) over the pairs present in both, with their
+// overlap in seconds; nullopt if the overlap is shorter than min_overlap_s or a signal is constant.
+std::optional<LagPoint> correlationAt(const GridSignal& x, const GridSignal& y, std::int64_t lag, double spacing_s,
+                                      double min_overlap_s);
+
 // x[i] is paired with y[j] at lag L when i = j + L.
 LagSearchResult searchLag(const GridSignal& x, const GridSignal& y, const LagSearchSettings& settings);
 

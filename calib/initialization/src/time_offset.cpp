@@ -5,6 +5,7 @@
 #include <functional>
 #include <iomanip>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "lag_search.h"
@@ -94,23 +95,63 @@ void validate(const TimeOffsetSearch& s) {
 }
 
 // Samples a stream at origin + offset_s + i h for i in [first, last]; NaN where the window
-// [t - w/2, t + w/2] does not fit inside one gap-free run.
+// [t - w/2, t + w/2] does not fit inside one gap-free run (so also outside the usable span).
 detail::GridSignal sample(const Stream& stream, Timestamp origin_ns, double offset_s, double h, std::int64_t first,
                           std::int64_t last, double window_s) {
   detail::GridSignal g;
   g.first = first;
-  g.values.reserve(static_cast<std::size_t>(last - first + 1));
+  g.values.reserve(static_cast<std::size_t>(std::max<std::int64_t>(0, last - first + 1)));
   std::size_t run = 0;
   for (std::int64_t i = first; i <= last; ++i) {
-    // Rounding to nanoseconds may step just outside the usable span at its ends.
-    const Timestamp t = std::clamp(detail::addSeconds(origin_ns, offset_s + static_cast<double>(i) * h),
-                                   stream.usable_begin_ns, stream.usable_end_ns);
+    const Timestamp t = detail::addSeconds(origin_ns, offset_s + static_cast<double>(i) * h);
     const Timestamp from = detail::addSeconds(t, -0.5 * window_s), to = detail::addSeconds(t, 0.5 * window_s);
     while (run < stream.runs.size() && stream.runs[run].end < to) ++run;
     const bool inside = run < stream.runs.size() && stream.runs[run].begin <= from;
     g.values.push_back(inside ? stream.value(from, to) : std::numeric_limits<double>::quiet_NaN());
   }
   return g;
+}
+
+// Refines tau off the grid: the body signal is resampled at exactly origin + tau + j h and
+// correlated with the global grid y. Each step keeps the best of tau - d, tau, tau + d and halves
+// d, from h/2 down to h/128, then a parabola through the last three gives the vertex. A 3-point
+// parabola on grid lags is biased by a few % of h where the peak is not a parabola (0.8 ms at
+// 33 Hz); at h/128 that bias is negligible. tau stays in [lo, hi].
+std::optional<detail::LagPoint> refineOffGrid(const Stream& b, Timestamp origin, const detail::GridSignal& y, double h,
+                                              double window_s, double min_overlap_s, double tau, double lo, double hi) {
+  const std::int64_t j_end = y.first + static_cast<std::int64_t>(y.values.size()) - 1;
+  auto at = [&](double t) -> std::optional<detail::LagPoint> {
+    const detail::GridSignal x = sample(b, origin, t, h, y.first, j_end, window_s);
+    auto p = detail::correlationAt(x, y, 0, h, min_overlap_s);
+    if (p) p->lag = t;
+    return p;
+  };
+  auto better = [](const std::optional<detail::LagPoint>& a, const std::optional<detail::LagPoint>& c) {
+    return a && (!c || a->ncc > c->ncc);
+  };
+  std::optional<detail::LagPoint> best = at(tau);
+  if (!best) return std::nullopt;
+  double d = 0.5 * h;
+  std::optional<detail::LagPoint> left, right;
+  for (int step = 0; step < 7; ++step, d *= 0.5) {
+    left = at(std::max(lo, best->lag - d));
+    right = at(std::min(hi, best->lag + d));
+    if (better(left, best) && !better(right, left)) {
+      best = left;
+    } else if (better(right, best)) {
+      best = right;
+    }
+  }
+  left = at(std::max(lo, best->lag - d));
+  right = at(std::min(hi, best->lag + d));
+  if (left && right && best->lag - d >= lo && best->lag + d <= hi) {
+    const double curvature = left->ncc - 2.0 * best->ncc + right->ncc;
+    if (curvature < 0.0) {
+      const double vertex = best->lag + d * std::clamp(0.5 * (left->ncc - right->ncc) / curvature, -1.0, 1.0);
+      if (const auto v = at(vertex)) best = v;
+    }
+  }
+  return best;
 }
 
 // Standard deviation after a moving average over `window` samples (windows with a missing sample
@@ -185,8 +226,9 @@ TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSe
     out.reason = o.str();
     return out;
   }
-  const auto max_lag = static_cast<std::int64_t>(std::floor((hi - lo) / h));
-  if (max_lag < 2) {
+  // Counts in double first: with a tiny resolution_s they may not fit in an integer.
+  const double lag_count = std::floor((hi - lo) / h);
+  if (lag_count < 2.0) {
     std::ostringstream o;
     o << "peak at the edge of the search range: the shifts [" << lo << ", " << hi << "] s with enough overlap span "
       << "fewer than 2 grid steps of " << h << " s, so no peak inside can be told apart";
@@ -194,29 +236,27 @@ TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSe
     out.reason = o.str();
     return out;
   }
-
   // Grids over only what some shift in [lo, hi] can pair: global times [max(c0, b0 - hi),
   // min(c1, b1 - lo)] on origin + j h, body times [max(b0, c0 + lo), min(b1, c1 + hi)] on
   // origin + lo + i h, so body sample i + L pairs with global sample j = i at tau = lo + L h.
-  const auto firstIndex = [&](double from) { return static_cast<std::int64_t>(std::ceil(from / h)); };
-  const auto lastIndex = [&](double to) { return static_cast<std::int64_t>(std::floor(to / h)); };
-  const std::int64_t j0 = firstIndex(std::max(spans.c0, spans.b0 - hi));
-  const std::int64_t j1 = lastIndex(std::min(spans.c1, spans.b1 - lo));
-  const std::int64_t i0 = firstIndex(std::max(spans.b0, spans.c0 + lo) - lo);
-  const std::int64_t i1 = lastIndex(std::min(spans.b1, spans.c1 + hi) - lo);
-  const double body_samples = static_cast<double>(i1 - i0 + 1), global_samples = static_cast<double>(j1 - j0 + 1);
-  if (std::max(body_samples, global_samples) > static_cast<double>(kMaxGridSamples)) {
+  const double j0 = std::ceil(std::max(spans.c0, spans.b0 - hi) / h);
+  const double j1 = std::floor(std::min(spans.c1, spans.b1 - lo) / h);
+  const double i0 = std::ceil((std::max(spans.b0, spans.c0 + lo) - lo) / h);
+  const double i1 = std::floor((std::min(spans.b1, spans.c1 + hi) - lo) / h);
+  const double samples = std::max({i1 - i0 + 1.0, j1 - j0 + 1.0, lag_count});
+  if (!(samples <= static_cast<double>(kMaxGridSamples))) {
     std::ostringstream o;
-    o << "search too large: the grid of spacing " << h << " s over the usable overlap needs "
-      << std::max(body_samples, global_samples) << " samples > kMaxGridSamples " << kMaxGridSamples
-      << " (usable spans " << spans.b1 - spans.b0 << " s of " << b.name << " and " << spans.c1 - spans.c0 << " s of "
-      << c.name << "; check the stamps for a stray value, or narrow the search range / coarsen resolution_s)";
+    o << "search too large: the grid of spacing " << h << " s over the usable overlap needs " << samples
+      << " samples (or lags) > kMaxGridSamples " << kMaxGridSamples << " (usable spans " << spans.b1 - spans.b0
+      << " s of " << b.name << " and " << spans.c1 - spans.c0 << " s of " << c.name
+      << "; check the stamps for a stray value, or narrow the search range / coarsen resolution_s)";
     out.refusal = TimeOffsetRefusal::kSearchTooLarge;
     out.reason = o.str();
     return out;
   }
-  const detail::GridSignal x = sample(b, origin, lo, h, i0, i1, window_s);
-  const detail::GridSignal y = sample(c, origin, 0.0, h, j0, j1, window_s);
+  const auto index = [](double v) { return static_cast<std::int64_t>(v); };
+  const detail::GridSignal x = sample(b, origin, lo, h, index(i0), index(i1), window_s);
+  const detail::GridSignal y = sample(c, origin, 0.0, h, index(j0), index(j1), window_s);
   const std::size_t flatness = static_cast<std::size_t>(std::llround(search.flatness_window_s / h));
   for (const auto& [stream, signal] : {std::pair{&b, &x}, std::pair{&c, &y}}) {
     const double std_dev = smoothedStd(signal->values, flatness);
@@ -233,7 +273,7 @@ TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSe
 
   detail::LagSearchSettings settings;
   settings.spacing_s = h;
-  settings.max_lag = max_lag;
+  settings.max_lag = index(lag_count);
   settings.max_coarse_lags = search.max_coarse_lags;
   settings.min_overlap_s = m;
   settings.min_correlation = search.min_correlation;
@@ -263,6 +303,10 @@ TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSe
   if (lag.refusal != TimeOffsetRefusal::kNone) {
     out.reason = lag.reason;
     return out;
+  }
+  if (const auto refined = refineOffGrid(b, origin, y, h, window_s, m, out.peak->tau_bc_s, lo, lo + lag_count * h)) {
+    out.peak = CorrelationPoint{std::clamp(refined->lag, search.min_s, search.max_s), refined->ncc, refined->overlap_s};
+    out.correlation = refined->ncc;
   }
   out.ok = true;
   out.tau_bc_s = out.peak->tau_bc_s;

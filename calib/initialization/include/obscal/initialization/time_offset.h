@@ -28,8 +28,10 @@
 //   shifted so that every candidate tau = lo + k h is an integer lag. A pyramid halves the rate per
 //   level by averaging pairs (a sample is missing if either parent is). The coarsest level with at
 //   most max_coarse_lags lags is searched exhaustively; each finer level searches +-3 lags around
-//   the doubled peak; at the finest level a parabola through the peak and its neighbours gives the
-//   sub-sample offset.
+//   the doubled peak; at the finest level a parabola through the peak and its neighbours gives a
+//   sub-sample offset, which is then refined off the grid (the body signal resampled at the exact
+//   shifted times, steps h/2 ... h/128, a final parabola): a 3-point parabola on grid lags alone is
+//   biased by a few % of h where the peak is not a parabola (0.8 ms at 33 Hz).
 //   At every lag the normalised cross-correlation (NCC, Pearson) is computed over the pairs present
 //   at that lag only, with that overlap's own means and variances. Shifts with short overlaps give
 //   high NCC by chance, so the peak is chosen by the evidence z = atanh(NCC) sqrt(overlap_s) (Fisher's
