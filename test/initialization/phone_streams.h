@@ -40,8 +40,8 @@ struct PhoneCase {
   bool irregular = true;           // periods uniform in [0.6, 1.4] / rate_hz, plus gaps
   double gap_probability = 0.003;  // per step: a gap of 0.3 to 1.0 s
   double duplicate_fraction = 0.13;
-  double rotation_noise_rad = 3e-4;
-  double position_noise_m = 1e-3;
+  double rotation_noise_rad = 5e-3;
+  double position_noise_m = 2e-3;
   Timestamp epoch_ns = kEpochNs;  // stamps are epoch + seconds on each clock
   SE3 T_ao = SE3(SO3::Exp(Eigen::Vector3d(0.1, -0.2, 1.3)), Eigen::Vector3d(10.0, -4.0, 1.5));
   SE3 T_bc = SE3(SO3::Exp(Eigen::Vector3d(0.3, -1.2, 2.0)), Eigen::Vector3d(0.12, -0.25, 0.4));
@@ -63,7 +63,7 @@ class HandHeldMotion {
       for (auto& axis : *terms) {
         for (Term& t : axis) {
           t.amplitude = rotation ? 0.05 + 0.3 * uniform(rng) : 0.1 + 0.9 * uniform(rng);
-          t.frequency = rotation ? 0.15 + 1.35 * uniform(rng) : 0.05 + 0.55 * uniform(rng);
+          t.frequency = rotation ? 0.3 + 5.7 * uniform(rng) : 0.05 + 0.55 * uniform(rng);
           t.phase = 2.0 * M_PI * uniform(rng);
         }
       }
@@ -91,7 +91,7 @@ inline PhoneStreams makePhoneStreams(const PhoneCase& c, unsigned seed) {
   std::mt19937 rng(seed * 7919u + 1u);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::normal_distribution<double> unit(0.0, 1.0);
-  auto noise = [&](double sigma) { return Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * sigma; };
+  auto noise = [&](double sigma) -> Eigen::Vector3d { return Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * sigma; };
   const double period = 1.0 / c.rate_hz;
 
   // Stamps on a stream's own clock, in seconds since the epoch.

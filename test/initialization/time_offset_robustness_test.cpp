@@ -4,7 +4,9 @@
 // rest; infinite bounds; stamps near the end of the int64 nanosecond range.
 //
 // Tolerances: the phone case must land within 5 ms (the requirement; the estimate has
-// 0.05 ms of error here; the old code missed by up to 16 ms or refused). Irregular stamps must not
+// 0.05 ms of error here; the old code, which required an overlap of half the shorter span (70 s,
+// more than the 66 s shared), refused ("correlation too low") or, searching +-600 s, returned a
+// chance peak: 21.06 s at NCC 0.52 for seed 1). Irregular stamps must not
 // move the estimate by more than 0.25 ms from the same motion sampled regularly, noise-free, and the
 // regular one must be within 0.25 ms of the truth (measured: 0.05 ms and 0.005 ms; the old code,
 // interpolating across gaps, moved it by 2-4 ms and its grid parabola was 0.8 ms off).
@@ -101,7 +103,7 @@ TEST(TimeOffsetRobustnessTest, PeakAtBoundIsReportedAndStaysInRange) {
     TimeOffsetSearch search;
     SearchBound bound;
   };
-  for (const Case& c : {Case{range(100.0, 107.6), SearchBound::kUpper}, Case{range(107.9, 115.0), SearchBound::kLower}}) {
+  for (const Case& c : {Case{range(100.0, 107.0), SearchBound::kUpper}, Case{range(108.5, 115.0), SearchBound::kLower}}) {
     const TimeOffsetEstimate e = estimateTimeOffsetFromRotationRates(p.local, p.global, c.search);
     EXPECT_FALSE(e.ok) << e.reason;
     EXPECT_EQ(e.refusal, TimeOffsetRefusal::kPeakAtBound) << e.reason;
@@ -110,12 +112,13 @@ TEST(TimeOffsetRobustnessTest, PeakAtBoundIsReportedAndStaysInRange) {
     EXPECT_GE(e.tau_bc_s, c.search.min_s);
     EXPECT_LE(e.tau_bc_s, c.search.max_s);
     const double bound = c.bound == SearchBound::kLower ? c.search.min_s : c.search.max_s;
-    EXPECT_NEAR(e.tau_bc_s, bound, 2.0 * e.resolution_s) << e.reason;
+    EXPECT_DOUBLE_EQ(e.tau_bc_s, bound) << e.reason;
+    // The correlation is highest beyond the bound, near the truth, and the curve shows it.
+    ASSERT_TRUE(e.peak.has_value());
+    EXPECT_NEAR(e.peak->tau_bc_s, phone.tau_bc_s, 0.05) << e.reason;
     ASSERT_FALSE(e.coarse_curve.empty());
-    for (const CorrelationPoint& point : e.coarse_curve) {
-      EXPECT_GE(point.tau_bc_s, c.search.min_s);
-      EXPECT_LE(point.tau_bc_s, c.search.max_s);
-    }
+    EXPECT_TRUE(c.bound == SearchBound::kLower ? e.coarse_curve.front().tau_bc_s < c.search.min_s
+                                               : e.coarse_curve.back().tau_bc_s > c.search.max_s);
   }
 }
 
@@ -138,8 +141,10 @@ TEST(TimeOffsetRobustnessTest, ReportsCurvePeakAndRunnerUp) {
     if (e.coarse_curve[k].ncc > best->ncc) best = &e.coarse_curve[k];
   }
   EXPECT_NEAR(best->tau_bc_s, phone.tau_bc_s, e.coarse_resolution_s);
-  EXPECT_GE(e.coarse_curve.front().tau_bc_s, search.min_s);
-  EXPECT_LE(e.coarse_curve.back().tau_bc_s, search.max_s);
+  // It spans every shift at which the streams overlap by min_overlap_s: local [0, 140] s and global
+  // [74, 214] s of body time overlap by 5 s for tau in [-101.3, 168.7] s.
+  EXPECT_LT(e.coarse_curve.front().tau_bc_s, -99.0);
+  EXPECT_GT(e.coarse_curve.back().tau_bc_s, 166.0);
 }
 
 // A valid stream plus one line stamped 1.0 s while the rest is at 1.7e9 s: the old code built a grid

@@ -195,9 +195,7 @@ struct Spans {
   }
 };
 
-CorrelationPoint atTau(const detail::LagPoint& p, double lo, double h, const TimeOffsetSearch& search) {
-  return {std::clamp(lo + p.lag * h, search.min_s, search.max_s), p.ncc, p.overlap_s};
-}
+CorrelationPoint atTau(const detail::LagPoint& p, double lo, double h) { return {lo + p.lag * h, p.ncc, p.overlap_s}; }
 
 TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSearch& search, double window_s) {
   TimeOffsetEstimate out;
@@ -214,10 +212,12 @@ TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSe
   const Timestamp origin = c.usable_begin_ns;
   const Spans spans{detail::secondsBetween(b.usable_begin_ns, origin), detail::secondsBetween(b.usable_end_ns, origin),
                     0.0, detail::secondsBetween(c.usable_end_ns, origin)};
-  // The shifts at which the usable spans overlap by at least m, within the user's range.
-  const double lo = std::max(search.min_s, spans.b0 - spans.c1 + m);
-  const double hi = std::min(search.max_s, spans.b1 - spans.c0 - m);
-  if (!(lo < hi)) {
+  // The shifts searched: the user's range widened by the guard band (so a correlation still rising
+  // beyond a bound is seen as such), cut to where the usable spans overlap by at least m.
+  const double guard = std::max(kBoundGuardMin_s, kBoundGuardFraction * (search.max_s - search.min_s));
+  const double lo = std::max(search.min_s - guard, spans.b0 - spans.c1 + m);
+  const double hi = std::min(search.max_s + guard, spans.b1 - spans.c0 - m);
+  if (!(lo < hi) || lo >= search.max_s || hi <= search.min_s) {
     std::ostringstream o;
     o << "overlap too short: for tau_bc in [" << search.min_s << ", " << search.max_s << "] s the streams overlap "
       << "by at most " << std::max(spans.maxOverlap(search.min_s, search.max_s), 0.0) << " s, need "
@@ -280,33 +280,40 @@ TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSe
   settings.min_peak_margin = search.min_peak_margin;
   const detail::LagSearchResult lag = detail::searchLag(x, y, settings);
   out.coarse_resolution_s = lag.coarse_spacing_s;
-  for (const detail::LagPoint& p : lag.coarse_curve) out.coarse_curve.push_back(atTau(p, lo, h, search));
-  if (lag.peak) out.peak = atTau(*lag.peak, lo, h, search);
-  if (lag.runner_up) out.runner_up = atTau(*lag.runner_up, lo, h, search);
+  for (const detail::LagPoint& p : lag.coarse_curve) out.coarse_curve.push_back(atTau(p, lo, h));
+  if (lag.peak) out.peak = atTau(*lag.peak, lo, h);
+  if (lag.runner_up) out.runner_up = atTau(*lag.runner_up, lo, h);
   out.correlation = lag.peak ? lag.peak->ncc : 0.0;
   out.refusal = lag.refusal;
-  if (lag.refusal == TimeOffsetRefusal::kPeakAtBound) {
-    const bool first = lag.bound == detail::LagBound::kFirst;
-    const bool user_bound = first ? lo == search.min_s : hi == search.max_s;
-    out.peak_bound = !user_bound ? SearchBound::kNone : first ? SearchBound::kLower : SearchBound::kUpper;
-    out.tau_bc_s = out.peak->tau_bc_s;
+  if (lag.refusal == TimeOffsetRefusal::kNone) {
+    if (const auto refined = refineOffGrid(b, origin, y, h, window_s, m, out.peak->tau_bc_s, lo, lo + lag_count * h)) {
+      out.peak = CorrelationPoint{refined->lag, refined->ncc, refined->overlap_s};
+      out.correlation = refined->ncc;
+    }
+  }
+  // A peak beyond a user bound (in the guard band), or at an edge of the searched shifts, is no
+  // estimate: the offset is reported at the bound, never outside [min_s, max_s].
+  const bool beyond = out.peak && (out.peak->tau_bc_s < search.min_s || out.peak->tau_bc_s > search.max_s);
+  if (beyond || lag.refusal == TimeOffsetRefusal::kPeakAtBound) {
+    const bool lower = beyond ? out.peak->tau_bc_s < search.min_s : lag.bound == detail::LagBound::kFirst;
+    out.refusal = TimeOffsetRefusal::kPeakAtBound;
+    out.peak_bound = beyond ? (lower ? SearchBound::kLower : SearchBound::kUpper) : SearchBound::kNone;
+    out.tau_bc_s = std::clamp(out.peak->tau_bc_s, search.min_s, search.max_s);
     std::ostringstream o;
-    o << std::setprecision(8) << "peak at the edge of the search range: the correlation (" << out.correlation
-      << ") is highest at tau_bc = " << out.tau_bc_s << " s, "
-      << (user_bound ? std::string(first ? "the lower bound min_s" : "the upper bound max_s")
-                     : std::string(first ? "the smallest" : "the largest") + " shift with " + std::to_string(m) +
-                           " s of overlap")
-      << "; the true offset may lie outside [" << search.min_s << ", " << search.max_s << "] s";
+    o << std::setprecision(8) << "peak at the edge of the search range: the correlation is highest ("
+      << out.correlation << ") at tau_bc = " << out.peak->tau_bc_s << " s, "
+      << (beyond ? std::string(lower ? "below the lower bound min_s " : "above the upper bound max_s ") +
+                       std::to_string(lower ? search.min_s : search.max_s) + " s"
+                 : std::string(lower ? "the smallest" : "the largest") + " shift with " + std::to_string(m) +
+                       " s of overlap")
+      << "; the true offset may lie outside [" << search.min_s << ", " << search.max_s << "] s (estimate held at "
+      << out.tau_bc_s << " s)";
     out.reason = o.str();
     return out;
   }
   if (lag.refusal != TimeOffsetRefusal::kNone) {
     out.reason = lag.reason;
     return out;
-  }
-  if (const auto refined = refineOffGrid(b, origin, y, h, window_s, m, out.peak->tau_bc_s, lo, lo + lag_count * h)) {
-    out.peak = CorrelationPoint{std::clamp(refined->lag, search.min_s, search.max_s), refined->ncc, refined->overlap_s};
-    out.correlation = refined->ncc;
   }
   out.ok = true;
   out.tau_bc_s = out.peak->tau_bc_s;

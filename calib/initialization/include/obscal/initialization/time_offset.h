@@ -20,8 +20,8 @@
 //   stamps (Trajectory's rule): a caller with duplicated stamps keeps the first sample of each stamp.
 //
 // Method
-//   The search range is first cut to the shifts at which the usable spans overlap by at least
-//   min_overlap_s, and the grids cover only the part of each stream that such a shift can pair with
+//   The search range, widened by a guard band beyond each bound (kBoundGuardMin_s), is first cut
+//   to the shifts at which the usable spans overlap by at least min_overlap_s, and the grids cover only the part of each stream that such a shift can pair with
 //   the other: their size follows the usable overlap, not the streams' spans. If a grid would still
 //   exceed kMaxGridSamples the search is refused (kSearchTooLarge) instead of allocating it.
 //   Grid spacing h = resolution_s (default: the shorter median sample period); the body grid is
@@ -51,17 +51,20 @@
 //   kPeakAmbiguous "peak ambiguous: ...": at the coarse level, a separate peak (outside the best
 //      peak's region, the lags around it whose evidence stays above that of NCC best - min_peak_margin
 //      at the best's overlap) comes above that floor (periodic motion fixes tau only modulo the period).
-//   kPeakAtBound "peak at the edge of the search range ...": the correlation is highest at a bound of
-//      the (overlap-cut) range, so the true offset probably lies outside it. tau_bc_s is then that
-//      bound and peak_bound says which user bound (kNone: the edge came from the overlap limit).
+//   kPeakAtBound "peak at the edge of the search range ...": the correlation is highest beyond a
+//      bound (in the guard band, see kBoundGuardMin_s) or at an edge of the searched shifts, so the
+//      true offset probably lies outside [min_s, max_s]. tau_bc_s is then held at the nearest point
+//      of [min_s, max_s], peak says where the correlation is highest, and peak_bound says which user
+//      bound it lies beyond (kNone: the edge came from the overlap limit inside the range).
 //   kSearchTooLarge "search too large: ...": a grid would exceed kMaxGridSamples.
 // Weak cases (ok = true but the estimate is less precise): slowly varying signals (the correlation
 //   peak is broad), speeds when the lever arm is long and the rotation fast (|v_c| = |v_b + C_ob
 //   (omega x r_cb_b)| differs from |v_b| by |omega| |r_cb_b|), low-rate global streams.
 //
-// Guarantee: whenever a value is returned in tau_bc_s (ok, or kPeakAtBound), it lies in
-//   [min_s, max_s]. Stamps anywhere in the int64 range and any finite bounds are handled without
-//   integer overflow.
+// Guarantee: when ok or kPeakAtBound, tau_bc_s lies in [min_s, max_s]; the other refusals leave it
+//   0, which is no value (a caller must use neither it nor a prior outside the range as the
+//   offset). Stamps anywhere in the int64 range and any finite bounds are handled without integer
+//   overflow.
 //
 // Errors: throws InvalidArgument for non-finite bounds (e.g. -inf..inf: give the range you mean),
 //   min_s >= max_s, non-finite or out-of-range thresholds, a negative resolution, fewer than 2
@@ -93,6 +96,11 @@ struct TimeOffsetSearch {
 
 // A step between consecutive stamps longer than this many median sample periods is a gap.
 constexpr double kGapPeriods = 5.0;
+// The shifts searched extend beyond each user bound by max(kBoundGuardMin_s, kBoundGuardFraction
+// of the range width): a correlation peak there is reported as a peak at that bound, not replaced
+// by the best side lobe inside the range.
+constexpr double kBoundGuardMin_s = 2.0;
+constexpr double kBoundGuardFraction = 0.1;
 // Largest grid (samples per stream at the finest level) the search allocates: 4 Mi doubles, 32 MiB,
 // e.g. 9.7 h at 120 Hz of usable overlap.
 constexpr std::size_t kMaxGridSamples = std::size_t{1} << 22;
@@ -126,14 +134,17 @@ struct TimeOffsetEstimate {
 
   // For reports (plots of the searched correlation). Filled whenever the search ran, including
   // the refusals kCorrelationTooLow, kPeakAmbiguous and kPeakAtBound.
-  // The exhaustively searched coarse level, in increasing tau: every shift with at least
-  // min_overlap_s of overlap (shifts with less are left out), spaced coarse_resolution_s.
+  // The exhaustively searched coarse level, in increasing tau, spaced coarse_resolution_s: every
+  // shift with at least min_overlap_s of overlap (shifts with less are left out). It spans the
+  // guard band too, so it may extend up to max(kBoundGuardMin_s, kBoundGuardFraction (max_s -
+  // min_s)) beyond each bound: a plot shows whether the correlation still rises beyond a bound.
   std::vector<CorrelationPoint> coarse_curve;
   double coarse_resolution_s = 0.0;
-  std::optional<CorrelationPoint> peak;       // the chosen peak: refined tau, its NCC and overlap
+  // Where the correlation is highest: the refined tau (ok), or the coarse/grid peak (refusals); it
+  // lies outside [min_s, max_s] only with kPeakAtBound, while tau_bc_s never does.
+  std::optional<CorrelationPoint> peak;
   std::optional<CorrelationPoint> runner_up;  // the strongest separate coarse peak (by evidence), if any
-  // Which user bound the peak lies at (kPeakAtBound), else kNone. A peak inside the range is never
-  // flagged; the estimate never leaves [min_s, max_s].
+  // Which user bound the peak lies beyond (kPeakAtBound), else kNone.
   SearchBound peak_bound = SearchBound::kNone;
 };
 
