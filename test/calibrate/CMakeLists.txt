@@ -16,4 +16,12 @@ if(OBSCAL_WITH_ROS)
     OBSCAL_CALIBRATE_EXE="$<TARGET_FILE:obscal_calibrate>"
     OBSCAL_SIMULATE_EXE="$<TARGET_FILE:obscal_simulate>"
     OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
+
+  # The time offset through obscal_calibrate on simulated phone streams (TUM files); the stream
+  # generator is the initialization tests'.
+  obscal_add_test(time_offset_cli_test
+    SOURCES process_directory.cpp time_offset_cli_test.cpp
+    LIBS obscal::core nlohmann_json::nlohmann_json)
+  add_dependencies(time_offset_cli_test obscal_calibrate)
+  target_compile_definitions(time_offset_cli_test PRIVATE OBSCAL_CALIBRATE_EXE="$<TARGET_FILE:obscal_calibrate>")
 endif()
