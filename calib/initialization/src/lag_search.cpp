@@ -15,6 +15,8 @@ constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
 // level's correlation is the finer one smoothed over about one coarse step, so its peak moves by
 // less than that.
 constexpr std::int64_t kRefineHalfWidth = 3;
+// See the ambiguity rule in searchLag.
+constexpr double kComparableOverlap = 0.5;
 
 std::int64_t floorDiv2(std::int64_t v) { return v >= 0 ? v / 2 : -((-v + 1) / 2); }
 
@@ -174,12 +176,21 @@ LagSearchResult searchLag(const GridSignal& x_in, const GridSignal& y_in, const 
   while (hi < coarse_max_lag && zAt(hi + 1) > kMinusInfinity && (zAt(hi + 1) > floor_z || zAt(hi + 1) <= zAt(hi))) {
     ++hi;
   }
-  std::int64_t rival = -1;
+  // The runner-up is the strongest separate peak by evidence. A separate peak makes the best
+  // ambiguous if its evidence comes above the floor, or, when its overlap is comparable (at least
+  // kComparableOverlap of the best's), if its NCC comes within the margin: comparable overlaps
+  // compare by NCC as they are (periodic motion repeats it), while the NCC of a much shorter
+  // overlap is mostly chance and only its evidence counts.
+  std::int64_t rival = -1, ambiguous = -1;
   for (std::int64_t lag = 0; lag <= coarse_max_lag; ++lag) {
     if (lag >= lo && lag <= hi) continue;
     const double v = zAt(lag);
     if (v == kMinusInfinity || v < zAt(lag - 1) || v < zAt(lag + 1)) continue;
     if (rival < 0 || v > zAt(rival)) rival = lag;
+    const Correlation& c = curve[static_cast<std::size_t>(lag)];
+    const bool rivals = v > floor_z || (c.overlap_s >= kComparableOverlap * best_c.overlap_s &&
+                                        c.ncc > best_c.ncc - settings.min_peak_margin);
+    if (rivals && (ambiguous < 0 || c.ncc > curve[static_cast<std::size_t>(ambiguous)].ncc)) ambiguous = lag;
   }
   if (rival >= 0) {
     const Correlation& r = curve[static_cast<std::size_t>(rival)];
@@ -241,12 +252,12 @@ LagSearchResult searchLag(const GridSignal& x_in, const GridSignal& y_in, const 
     result.reason = o.str();
     return result;
   }
-  if (rival >= 0 && zAt(rival) > floor_z) {
+  if (ambiguous >= 0) {
+    const Correlation& a = curve[static_cast<std::size_t>(ambiguous)];
     std::ostringstream o;
-    o << "peak ambiguous: a separate peak " << seconds(static_cast<double>(rival - coarse_best) * result.coarse_spacing_s)
-      << " from the best has correlation " << result.runner_up->ncc << " over " << result.runner_up->overlap_s
-      << " s vs " << best_c.ncc << " over " << best_c.overlap_s << " s (margin < " << settings.min_peak_margin
-      << " at equal overlap; periodic motion?)";
+    o << "peak ambiguous: a separate peak " << seconds(static_cast<double>(ambiguous - coarse_best) * result.coarse_spacing_s)
+      << " from the best has correlation " << a.ncc << " over " << a.overlap_s << " s vs " << best_c.ncc << " over "
+      << best_c.overlap_s << " s (margin < " << settings.min_peak_margin << "; periodic motion?)";
     result.refusal = TimeOffsetRefusal::kPeakAmbiguous;
     result.reason = o.str();
     return result;

@@ -38,7 +38,7 @@
 //   z, proportional to the significance of the correlation over the overlap) rather than by the NCC
 //   alone: a chance 0.8 over 5 s does not beat 0.99 over 60 s, and no fixed fraction of a stream's
 //   span is required, so a true shift with a partial overlap is not excluded. At equal overlap
-//   the choice, the peak region and the ambiguity test below reduce to plain NCC comparisons.
+//   the choice and the ambiguity test below reduce to plain NCC comparisons.
 //
 // Refusals (ok = false, refusal says which, reason names the quantity, its value and the threshold):
 //   kSignalTooFlat "signal too flat: std of |omega_b| (...) is X < min_signal_std": constant-rate
@@ -49,8 +49,10 @@
 //      prior outside the range.
 //   kCorrelationTooLow "correlation too low: ...": the best NCC is below min_correlation.
 //   kPeakAmbiguous "peak ambiguous: ...": at the coarse level, a separate peak (outside the best
-//      peak's region, the lags around it whose evidence stays above that of NCC best - min_peak_margin
-//      at the best's overlap) comes above that floor (periodic motion fixes tau only modulo the period).
+//      peak's lobe) rivals the best: its evidence comes above that of NCC best - min_peak_margin at
+//      the best's overlap, or its overlap is at least half the best's and its NCC comes within
+//      min_peak_margin of the best (periodic motion fixes tau only modulo the period). A separate
+//      peak over a much shorter overlap counts by its evidence only: its NCC is mostly chance.
 //   kPeakAtBound "peak at the edge of the search range ...": the correlation is highest beyond a
 //      bound (in the guard band, see kBoundGuardMin_s) or at an edge of the searched shifts, so the
 //      true offset probably lies outside [min_s, max_s]. tau_bc_s is then held at the nearest point
