@@ -147,6 +147,37 @@ TEST(TimeOffsetRobustnessTest, ReportsCurvePeakAndRunnerUp) {
   EXPECT_GT(e.coarse_curve.back().tau_bc_s, 166.0);
 }
 
+// What a streaming caller holds when the raw stamps first overlap by 10 s (the calibrator's
+// trigger): local body times [0, 10.6] s, global [100, 118.4] s, so no shift near the truth overlaps
+// them at all. A search must refuse (and say whether more data can help), not return a chance peak:
+// the old code returned chance peaks there (9.84 s at NCC 0.55 in the default phone case).
+TEST(TimeOffsetRobustnessTest, FirstSecondsOfAStreamAreNoEstimate) {
+  PhoneCase phone;
+  phone.local_duration_s = 180.0;
+  phone.global_first_body_s = 100.0;
+  phone.global_duration_s = 66.0;
+  for (unsigned seed : {11u, 12u, 13u}) {
+    const test::PhoneStreams raw = test::makePhoneStreams(phone, seed);
+    auto head = [](const std::vector<StampedPose>& poses, double seconds) {
+      std::vector<StampedPose> out;
+      for (const StampedPose& p : test::keepFirstOfEachStamp(poses)) {
+        if (toSeconds(p.t_ns - poses.front().t_ns) <= seconds) out.push_back(p);
+      }
+      return Trajectory(out);
+    };
+    const Trajectory local = head(raw.local, 10.6), global = head(raw.global, 18.4);
+    const TimeOffsetEstimate narrow = estimateTimeOffsetFromRotationRates(local, global, range(100.0, 115.0));
+    EXPECT_FALSE(narrow.ok) << narrow.reason;
+    EXPECT_EQ(narrow.refusal, TimeOffsetRefusal::kOverlapTooShort) << narrow.reason;
+    const TimeOffsetEstimate wide = estimateTimeOffsetFromRotationRates(local, global, range(-600.0, 600.0));
+    EXPECT_FALSE(wide.ok) << wide.reason;
+    EXPECT_TRUE(wide.refusal == TimeOffsetRefusal::kEvidenceTooWeak ||
+                wide.refusal == TimeOffsetRefusal::kPeakAmbiguous)
+        << wide.reason;
+    std::cout << "[ measured ] seed " << seed << ": " << wide.reason << "\n";
+  }
+}
+
 // A valid stream plus one line stamped 1.0 s while the rest is at 1.7e9 s: the old code built a grid
 // over the whole span (8 GB, or std::bad_alloc). The stray stamp is not part of the usable span.
 TEST(TimeOffsetRobustnessTest, StrayStampDoesNotGrowTheGrid) {

@@ -17,6 +17,10 @@ constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
 constexpr std::int64_t kRefineHalfWidth = 3;
 // See the ambiguity rule in searchLag.
 constexpr double kComparableOverlap = 0.5;
+// Significance test (see searchLag): autocorrelations summed up to at most this time, and the
+// margin above the expected maximum of the chance significance over the independent shifts.
+constexpr double kMaxCorrelationTime_s = 10.0;
+constexpr double kSignificanceMargin = 2.0;
 
 std::int64_t floorDiv2(std::int64_t v) { return v >= 0 ? v / 2 : -((-v + 1) / 2); }
 
@@ -107,6 +111,31 @@ class Correlator {
   double spacing_s_;
   std::int64_t min_count_;
 };
+
+// Lag-k autocorrelation of a centred signal over the pairs present, relative to its variance.
+double autocorrelation(const std::vector<double>& v, std::size_t k) {
+  double sum = 0.0, sq = 0.0;
+  for (std::size_t i = 0; i + k < v.size(); ++i) {
+    if (std::isnan(v[i]) || std::isnan(v[i + k])) continue;
+    sum += v[i] * v[i + k];
+    sq += 0.5 * (v[i] * v[i] + v[i + k] * v[i + k]);
+  }
+  return sq > 0.0 ? sum / sq : 0.0;
+}
+
+// Seconds per independent sample of the NCC of x and y (Bartlett's formula for the variance of a
+// correlation of two autocorrelated series): h (1 + 2 sum_k rho_x(k) rho_y(k)), summed while the
+// product stays positive (noise beyond the first zero would only add noise to the sum).
+double independenceTime(const GridSignal& x, const GridSignal& y, double h) {
+  double sum = 0.0;
+  const std::size_t max_k = static_cast<std::size_t>(kMaxCorrelationTime_s / h);
+  for (std::size_t k = 1; k <= max_k; ++k) {
+    const double product = autocorrelation(x.values, k) * autocorrelation(y.values, k);
+    if (!(product > 0.0)) break;
+    sum += product;
+  }
+  return h * (1.0 + 2.0 * sum);
+}
 
 std::string seconds(double s) {
   std::ostringstream o;
@@ -259,6 +288,25 @@ LagSearchResult searchLag(const GridSignal& x_in, const GridSignal& y_in, const 
       << " from the best has correlation " << a.ncc << " over " << a.overlap_s << " s vs " << best_c.ncc << " over "
       << best_c.overlap_s << " s (margin < " << settings.min_peak_margin << "; periodic motion?)";
     result.refusal = TimeOffsetRefusal::kPeakAmbiguous;
+    result.reason = o.str();
+    return result;
+  }
+  // Significance: with n independent samples in the overlap (overlap / t, t from the signals'
+  // autocorrelation), atanh(NCC) sqrt(n - 3) of unrelated signals is standard normal; over the
+  // range / t independent shifts its maximum is about sqrt(2 ln(range / t)). A peak less than
+  // kSignificanceMargin above that could be chance: too few data (e.g. a streaming caller that has
+  // seen only seconds of overlap at any shift) must not pass for an estimate.
+  const double t = independenceTime(xs.back(), ys.back(), result.coarse_spacing_s);
+  const double significance =
+      std::atanh(std::min(best_c.ncc, 1.0 - 1e-12)) * std::sqrt(std::max(0.0, best_c.overlap_s / t - 3.0));
+  const double range_s = static_cast<double>(settings.max_lag) * h0;
+  const double required = std::sqrt(2.0 * std::log(std::max(2.0, range_s / t))) + kSignificanceMargin;
+  if (significance < required) {
+    std::ostringstream o;
+    o << "evidence too weak: correlation " << best_c.ncc << " over " << best_c.overlap_s << " s (one independent "
+      << "sample per " << t << " s) has significance " << significance << " < " << required
+      << ", which chance reaches over a " << range_s << " s search: more overlapping data are needed";
+    result.refusal = TimeOffsetRefusal::kEvidenceTooWeak;
     result.reason = o.str();
     return result;
   }

@@ -58,6 +58,11 @@
 //      true offset probably lies outside [min_s, max_s]. tau_bc_s is then held at the nearest point
 //      of [min_s, max_s], peak says where the correlation is highest, and peak_bound says which user
 //      bound it lies beyond (kNone: the edge came from the overlap limit inside the range).
+//   kEvidenceTooWeak "evidence too weak: ...": the peak's significance atanh(NCC) sqrt(n - 3), with
+//      n = overlap / (the signals' independence time, from their autocorrelation, Bartlett), is
+//      less than 2 above sqrt(2 ln(range / independence time)), the largest significance chance
+//      reaches over the independent shifts of the range. Typical of a streaming caller with only
+//      seconds of overlap at any shift (a chance 0.53 over 6 s): wait for more data.
 //   kSearchTooLarge "search too large: ...": a grid would exceed kMaxGridSamples.
 // Weak cases (ok = true but the estimate is less precise): slowly varying signals (the correlation
 //   peak is broad), speeds when the lever arm is long and the rotation fast (|v_c| = |v_b + C_ob
@@ -114,6 +119,7 @@ enum class TimeOffsetRefusal {
   kCorrelationTooLow,
   kPeakAmbiguous,
   kPeakAtBound,
+  kEvidenceTooWeak,
   kSearchTooLarge,
 };
 
