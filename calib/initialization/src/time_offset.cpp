@@ -58,8 +58,9 @@ std::vector<Run> gapFreeRuns(const std::vector<Timestamp>& stamps, double max_ga
   return runs;
 }
 
-Stream makeStream(const char* name, const std::vector<Timestamp>& stamps, double window_s, WindowedSignal value) {
-  Stream s{name, medianPeriod(stamps), {}, 0, 0, std::move(value)};
+Stream makeStream(const char* name, const std::vector<Timestamp>& stamps, double median_period_s, double window_s,
+                  WindowedSignal value) {
+  Stream s{name, median_period_s, {}, 0, 0, std::move(value)};
   s.runs = gapFreeRuns(stamps, kGapPeriods * s.median_period_s, window_s);
   if (!s.runs.empty()) {
     s.usable_begin_ns = detail::addSeconds(s.runs.front().begin, 0.5 * window_s);
@@ -301,12 +302,14 @@ TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSe
     out.tau_bc_s = std::clamp(out.peak->tau_bc_s, search.min_s, search.max_s);
     std::ostringstream o;
     o << std::setprecision(8) << "peak at the edge of the search range: the correlation is highest ("
-      << out.correlation << ") at tau_bc = " << out.peak->tau_bc_s << " s, "
-      << (beyond ? std::string(lower ? "below the lower bound min_s " : "above the upper bound max_s ") +
-                       std::to_string(lower ? search.min_s : search.max_s) + " s"
-                 : std::string(lower ? "the smallest" : "the largest") + " shift with " + std::to_string(m) +
-                       " s of overlap")
-      << "; the true offset may lie outside [" << search.min_s << ", " << search.max_s << "] s (estimate held at "
+      << out.correlation << ") at tau_bc = " << out.peak->tau_bc_s << " s, ";
+    if (beyond) {
+      o << (lower ? "below the lower bound min_s " : "above the upper bound max_s ")
+        << (lower ? search.min_s : search.max_s) << " s";
+    } else {
+      o << (lower ? "the smallest" : "the largest") << " shift with " << m << " s of overlap";
+    }
+    o << "; the true offset may lie outside [" << search.min_s << ", " << search.max_s << "] s (estimate held at "
       << out.tau_bc_s << " s)";
     out.reason = o.str();
     return out;
@@ -336,7 +339,8 @@ TimeOffsetEstimate estimateTimeOffsetFromRotationRates(const Trajectory& local_T
                                                        const TimeOffsetSearch& search) {
   validate(search);
   const std::vector<Timestamp> stamps_b = stampsOf(local_T_ob), stamps_c = stampsOf(global_T_ac);
-  const double window_s = signalWindow(search, medianPeriod(stamps_b), medianPeriod(stamps_c));
+  const double period_b = medianPeriod(stamps_b), period_c = medianPeriod(stamps_c);
+  const double window_s = signalWindow(search, period_b, period_c);
   // |Log(C(from)^T C(to))| / (to - from): the mean rate magnitude over the window.
   const auto rate = [](const Trajectory& T) {
     return [&T](Timestamp from, Timestamp to) {
@@ -344,8 +348,8 @@ TimeOffsetEstimate estimateTimeOffsetFromRotationRates(const Trajectory& local_T
              detail::secondsBetween(to, from);
     };
   };
-  const Stream b = makeStream("|omega_b|", stamps_b, window_s, rate(local_T_ob));
-  const Stream c = makeStream("|omega_c|", stamps_c, window_s, rate(global_T_ac));
+  const Stream b = makeStream("|omega_b|", stamps_b, period_b, window_s, rate(local_T_ob));
+  const Stream c = makeStream("|omega_c|", stamps_c, period_c, window_s, rate(global_T_ac));
   return estimate(b, c, search, window_s);
 }
 
@@ -362,15 +366,16 @@ TimeOffsetEstimate estimateTimeOffsetFromSpeeds(const Trajectory& local_T_ob,
   for (const StampedPosition& p : global_r_ca_a) poses.push_back({p.t_ns, SE3(SO3::Identity(), p.r)});
   const Trajectory positions(std::move(poses));
   const std::vector<Timestamp> stamps_b = stampsOf(local_T_ob), stamps_c = stampsOf(positions);
-  const double window_s = signalWindow(search, medianPeriod(stamps_b), medianPeriod(stamps_c));
+  const double period_b = medianPeriod(stamps_b), period_c = medianPeriod(stamps_c);
+  const double window_s = signalWindow(search, period_b, period_c);
   // |r(to) - r(from)| / (to - from): the mean speed over the window (a lower bound on it).
   const auto speed = [](const Trajectory& T) {
     return [&T](Timestamp from, Timestamp to) {
       return (T.poseAt(to).translation() - T.poseAt(from).translation()).norm() / detail::secondsBetween(to, from);
     };
   };
-  const Stream b = makeStream("|v_bo_o|", stamps_b, window_s, speed(local_T_ob));
-  const Stream c = makeStream("|v_ca_a|", stamps_c, window_s, speed(positions));
+  const Stream b = makeStream("|v_bo_o|", stamps_b, period_b, window_s, speed(local_T_ob));
+  const Stream c = makeStream("|v_ca_a|", stamps_c, period_c, window_s, speed(positions));
   return estimate(b, c, search, window_s);
 }
 
