@@ -4,9 +4,9 @@
 // rest; infinite bounds; stamps near the end of the int64 nanosecond range.
 //
 // Tolerances: the phone case must land within 5 ms (the requirement; the estimate has
-// 0.05 ms of error here; the old code, which required an overlap of half the shorter span (70 s,
-// more than the 66 s shared), refused ("correlation too low") or, searching +-600 s, returned a
-// chance peak: 21.06 s at NCC 0.52 for seed 1). Irregular stamps must not
+// 0.1-0.3 ms of error here; the old code, which required an overlap of half the shorter span (70 s,
+// more than the 66 s shared), returned a chance peak (103.22 s at NCC 0.44 for seed 1 in
+// [100, 115]) or refused ("correlation too low", or "peak ambiguous" for +-600 s)). Irregular stamps must not
 // move the estimate by more than 0.25 ms from the same motion sampled regularly, noise-free, and the
 // regular one must be within 0.25 ms of the truth (measured: 0.05 ms and 0.005 ms; the old code,
 // interpolating across gaps, moved it by 2-4 ms and its grid parabola was 0.8 ms off).
