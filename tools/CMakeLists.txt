@@ -2,6 +2,7 @@ add_subdirectory(io)          # obscal::io (file readers) and obscal::io_ros (ba
 add_subdirectory(simulation)  # obscal::simulation and obscal_simulate
 add_subdirectory(degeneracy)  # obscal_degeneracy
 add_subdirectory(output)      # obscal::output (result document shared by the tools)
+add_subdirectory(report)      # obscal::report (the HTML calibration report, docs/report.md)
 add_subdirectory(calibrate)   # obscal_calibrate
 if(OBSCAL_WITH_ROS)
   add_subdirectory(samples)   # the bundled sample bag, simulated at build time
