@@ -5,3 +5,10 @@ add_library(obscal::report ALIAS obscal_report)
 target_include_directories(obscal_report PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(obscal_report PUBLIC Eigen3::Eigen PRIVATE obscal::io)
 obscal_set_warnings(obscal_report)
+
+# The calibrator's result as report data (parameter rows, counts, block covariances): shared by the
+# calibration tools, kept apart so that obscal::report itself depends on nothing of the engine.
+add_library(obscal_report_estimate src/estimate_report.cpp)
+add_library(obscal::report_estimate ALIAS obscal_report_estimate)
+target_link_libraries(obscal_report_estimate PUBLIC obscal::report obscal::calib)
+obscal_set_warnings(obscal_report_estimate)

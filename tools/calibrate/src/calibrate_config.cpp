@@ -83,6 +83,8 @@ void addOptions(CLI::App& app, CalibrateConfig& c) {
   app.add_flag("--json", c.json, "write the result as JSON instead of YAML")->group(outputs);
   app.add_option("--launch", c.launch, "also write a ROS launch file with a static transform of the trusted result")
       ->group(outputs);
+  app.add_option("--report", c.report, "also write the HTML report (FILE.html, self-contained; docs/report.md)")
+      ->group(outputs);
   app.add_option("--body-frame", c.body_frame, "parent frame name in the launch file")->capture_default_str()->group(outputs);
   app.add_option("--sensor-frame", c.sensor_frame, "child frame name in the launch file")->capture_default_str()->group(outputs);
   app.add_flag("--quiet,-q", c.quiet, "print only errors")->group(outputs);

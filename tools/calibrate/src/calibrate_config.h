@@ -45,6 +45,7 @@ struct CalibrateConfig {
   std::string output;  // default obscal_result.yaml, or .json with --json
   bool json = false;
   std::string launch;
+  std::string report;  // HTML report (docs/report.md), or empty
   std::string body_frame = "body", sensor_frame = "sensor";
   bool quiet = false, verbose = false;
 };

@@ -90,6 +90,8 @@ ConsistencyResult checkSplitHalfConsistency(const LoadedInput& input, const Cali
     return result;
   }
   result.checked = true;
+  result.halves = {halves[0], halves[1]};
+  result.begin_ns = begin, result.middle_ns = middle, result.end_ns = end;
   std::ostringstream summary;
   for (ParameterReport& p : estimate.parameters) {
     const ParameterReport* a = findBlock(halves[0], p.name);
@@ -101,6 +103,7 @@ ConsistencyResult checkSplitHalfConsistency(const LoadedInput& input, const Cali
                               halves[1].covariance.block(offset, offset, size, size);
     const double distance = d.dot(S.ldlt().solve(d));
     summary << p.name << " " << std::sqrt(distance) << " sigma; ";
+    result.distances_sigma.emplace_back(p.name, std::sqrt(distance));
     if (!(distance <= chiSquare999(size))) {
       std::ostringstream reason;
       reason << "the two halves of the recording disagree by " << std::sqrt(distance)

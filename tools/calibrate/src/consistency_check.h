@@ -11,6 +11,10 @@
 // the distance. A block the halves cannot determine is not judged.
 #pragma once
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "input_streams.h"
 #include "obscal/calib/calibration_result.h"
 #include "obscal/calib/calibrator_options.h"
@@ -21,6 +25,11 @@ struct ConsistencyResult {
   bool checked = false;    // false when a half could not be calibrated (too short, not initialised)
   std::string note;        // why it was not checked, or a one-line summary
   int blocks_rejected = 0;
+  // For the report: the halves' estimates (when calibrated), the split times, and per judged block
+  // the Mahalanobis distance in standard deviations.
+  std::vector<CalibrationEstimate> halves;
+  Timestamp begin_ns = 0, middle_ns = 0, end_ns = 0;
+  std::vector<std::pair<std::string, double>> distances_sigma;
 };
 
 // Runs the check and marks inconsistent blocks of `estimate` untrusted (reason and advice set).

@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -19,7 +20,9 @@
 #include "obscal/core/errors.h"
 #include "obscal/io/atomic_file.h"
 #include "obscal/output/result_document.h"
+#include "obscal/report/html_report.h"
 #include "replay.h"
+#include "report_adapter.h"
 #include "summary.h"
 
 namespace {
@@ -61,7 +64,13 @@ int main(int argc, char** argv) {
     replay(input, calibrator, !config.quiet && isatty(STDERR_FILENO));
     CalibrationEstimate estimate = calibrator.estimate();
     std::string consistency = "not checked: --no-consistency-check";
-    if (!config.no_consistency_check) consistency = checkSplitHalfConsistency(input, options, estimate).note;
+    ConsistencyResult check;
+    if (!config.no_consistency_check) consistency = (check = checkSplitHalfConsistency(input, options, estimate)).note;
+
+    std::optional<report::ReportData> report_data;
+    if (!config.report.empty()) {
+      report_data = calibrationReport(input, options, estimate, config.no_consistency_check ? nullptr : &check, consistency);
+    }
 
     output::Document document = output::calibrationDocument(estimate, input.position_sensor);
     document["consistency_check"] = consistency;
@@ -73,6 +82,7 @@ int main(int argc, char** argv) {
       if (!config.launch.empty()) {
         io::writeTextFileAtomically(config.launch, output::renderLaunch(estimate, config.body_frame, config.sensor_frame));
       }
+      if (report_data) report::writeHtmlReport(config.report, *report_data);
     } catch (const Error& e) {
       std::cerr << "obscal_calibrate: " << e.what() << "\n";
       return kExitWriteFailure;

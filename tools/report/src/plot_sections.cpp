@@ -61,7 +61,7 @@ std::string trajectoriesSection(const TrajectorySection& section) {
     zs.insert(zs.end(), z.begin(), z.end());
     ts.insert(ts.end(), track.t_s.begin(), track.t_s.end());
   }
-  SvgPlot top("plot-top-view", "Top view", fitAxis(xs, "x [m]"), fitAxis(ys, "y [m]"), 720, 420);
+  SvgPlot top("plot-top-view", "Top view", fitAxis(xs, "x [m]"), fitAxis(ys, "y [m]"), 600, 420);
   top.equalAspect();
   SvgPlot height("plot-height", "Height over time", fitAxis(ts, "time [s]"), fitAxis(zs, "z [m]"));
   for (std::size_t k = 0; k < section.tracks.size(); ++k) {

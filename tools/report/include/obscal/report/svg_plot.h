@@ -45,7 +45,7 @@ class SvgPlot {
   static constexpr double kMarginTop = 26.0;
   static constexpr double kMarginBottom = 40.0;
 
-  SvgPlot(std::string id, std::string title, Axis x, Axis y, double width = 720.0, double height = 240.0);
+  SvgPlot(std::string id, std::string title, Axis x, Axis y, double width = 600.0, double height = 240.0);
 
   // Widens one axis so that one data unit has the same length in x and y (top views).
   void equalAspect();
