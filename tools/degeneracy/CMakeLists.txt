@@ -5,8 +5,9 @@ add_executable(obscal_degeneracy
   src/main.cpp
   src/pose_input.cpp
   src/report_json.cpp
-  src/report_text.cpp)
-target_link_libraries(obscal_degeneracy PRIVATE obscal::observability obscal::io CLI11::CLI11
+  src/report_text.cpp
+  src/report_html.cpp)
+target_link_libraries(obscal_degeneracy PRIVATE obscal::observability obscal::io obscal::report CLI11::CLI11
                                                 nlohmann_json::nlohmann_json)
 if(OBSCAL_WITH_ROS)
   target_link_libraries(obscal_degeneracy PRIVATE obscal::io_ros)

@@ -1,6 +1,6 @@
 # obscal::report -- the self-contained HTML calibration report (docs/report.md). ROS-free and
 # LCM-free: the tools fill ReportData, this library renders and writes it.
-add_library(obscal_report src/html_escape.cpp src/svg_plot.cpp src/plot_sections.cpp src/html_report.cpp)
+add_library(obscal_report src/html_escape.cpp src/display_units.cpp src/svg_plot.cpp src/plot_sections.cpp src/html_report.cpp)
 add_library(obscal::report ALIAS obscal_report)
 target_include_directories(obscal_report PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(obscal_report PUBLIC Eigen3::Eigen PRIVATE obscal::io)

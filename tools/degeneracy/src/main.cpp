@@ -1,7 +1,7 @@
 // obscal_degeneracy: which calibration parameters a trajectory cannot determine, why, and what
 // motion would fix it. Usage and JSON schema: docs/degeneracy.md.
 // Exit codes: 0 every calibration parameter observable (whole input); 3 some are not; 2 bad input or
-// usage (the reason is printed).
+// usage (the reason is printed); 1 the --report file could not be written.
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -13,12 +13,15 @@
 #include "obscal/observability/degeneracy_check.h"
 #include "pose_input.h"
 #include "report_json.h"
+#include "obscal/report/html_report.h"
+#include "report_html.h"
 #include "report_text.h"
 
 namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 constexpr int kExitObservable = 0;
+constexpr int kExitWriteFailure = 1;  // the --report file could not be written
 constexpr int kExitBadInput = 2;
 constexpr int kExitUnobservable = 3;
 // Configuration C analyses at most this many camera frames per window (the frame stride grows).
@@ -50,6 +53,7 @@ int main(int argc, char** argv) {
   double data_precision = obscal::RankCriterion().data_precision;
   int landmarks = obscal::VinsSceneOptions().landmark_count;
   bool json = false;
+  std::string report_path;
 
   app.add_option("--config", configuration, "A: odometry + global pose, B: odometry + GPS, C: IMU + camera")
       ->capture_default_str();
@@ -74,6 +78,7 @@ int main(int argc, char** argv) {
   app.add_option("--data-precision", data_precision, "relative precision of the input (structural rank level)")
       ->capture_default_str();
   app.add_flag("--json", json, "print the JSON report (docs/degeneracy.md) instead of text");
+  app.add_option("--report", report_path, "also write the HTML report (FILE.html, self-contained; docs/report.md)");
   trajectory->excludes(bag);
 
   try {
@@ -130,6 +135,15 @@ int main(int argc, char** argv) {
       for (const auto& w : obscal::splitIntoWindows(loaded.samples, window_s)) windows.push_back(check(w));
     }
 
+    if (!report_path.empty()) {
+      try {
+        obscal::report::writeHtmlReport(
+            report_path, obscal::degeneracy::degeneracyReport(run, options, loaded.samples, overall, windows));
+      } catch (const obscal::Error& e) {
+        std::cerr << "obscal_degeneracy: " << e.what() << "\n";
+        return kExitWriteFailure;
+      }
+    }
     if (json) {
       std::cout << obscal::degeneracy::runJson(run, options, overall, windows).dump(2) << "\n";
     } else {

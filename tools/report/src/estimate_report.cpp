@@ -6,8 +6,6 @@
 namespace obscal::report {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-
 Eigen::VectorXd blockValue(const CalibrationEstimate& e, const std::string& block) {
   if (block == "extrinsic_rotation") return e.T_bc.rotation().Log();
   if (block == "extrinsic_translation") return e.T_bc.translation();
@@ -28,18 +26,6 @@ std::vector<double> toDisplay(const Eigen::VectorXd& v, double scale) {
 }
 
 }  // namespace
-
-std::string displayUnit(const std::string& block) {
-  if (block == "extrinsic_rotation") return "deg";
-  if (block == "extrinsic_translation") return "cm";
-  return "ms";
-}
-
-double displayScale(const std::string& block) {
-  if (block == "extrinsic_rotation") return kRadToDeg;
-  if (block == "extrinsic_translation") return 100.0;
-  return 1e3;
-}
 
 void setEstimate(ReportData& report, const CalibrationEstimate& estimate) {
   report.status = estimate.status;

@@ -11,7 +11,7 @@
 //   blockEstimate(label, estimate, block, position_sensor) is the block's value and marginal
 //     covariance (display units) from the estimate's covariance, in calibration_result.h's order
 //     (rotation, translation, time offset; a position sensor has no rotation block).
-//   displayUnit / displayScale give the unit and the factor from SI for a block name.
+//   Units: display_units.h.
 #pragma once
 
 #include <string>
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "obscal/calib/calibration_result.h"
+#include "obscal/report/display_units.h"
 #include "obscal/report/report_data.h"
 
 namespace obscal::report {
@@ -27,7 +28,5 @@ void setEstimate(ReportData& report, const CalibrationEstimate& estimate);
 std::vector<std::pair<std::string, std::string>> countRows(const MeasurementCounts& counts);
 BlockEstimate blockEstimate(const std::string& label, const CalibrationEstimate& estimate, const std::string& block,
                             bool position_sensor);
-std::string displayUnit(const std::string& block);
-double displayScale(const std::string& block);
 
 }  // namespace obscal::report
