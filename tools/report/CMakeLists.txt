@@ -12,3 +12,9 @@ add_library(obscal_report_estimate src/estimate_report.cpp)
 add_library(obscal::report_estimate ALIAS obscal_report_estimate)
 target_link_libraries(obscal_report_estimate PUBLIC obscal::report obscal::calib)
 obscal_set_warnings(obscal_report_estimate)
+
+# The report of the live tools at shutdown (estimate and input document only).
+add_library(obscal_report_live src/live_report.cpp)
+add_library(obscal::report_live ALIAS obscal_report_live)
+target_link_libraries(obscal_report_live PUBLIC obscal::report_estimate obscal::output)
+obscal_set_warnings(obscal_report_live)

@@ -36,6 +36,8 @@ void addOptions(CLI::App& app, LiveConfig& c) {
   app.add_option("--output,-o", c.output, "result file written on SIGINT/SIGTERM (default obscal_result.yaml, "
                                           "or .json with --json)")->group(outputs);
   app.add_flag("--json", c.json, "write the result as JSON instead of YAML")->group(outputs);
+  app.add_option("--report", c.report, "also write the HTML report (FILE.html) at shutdown; docs/report.md")
+      ->group(outputs);
   app.add_flag("--quiet,-q", c.quiet, "print only errors")->group(outputs);
   app.add_flag("--verbose,-v", c.verbose, "print every status as it is published")->group(outputs);
 }

@@ -25,6 +25,7 @@ struct LiveConfig {
 
   // Outputs.
   std::string output;
+  std::string report;  // HTML report written at shutdown (docs/report.md), or empty
   bool json = false;
   bool quiet = false, verbose = false;
 };

@@ -1,6 +1,7 @@
 // obscal_lcm_live: live calibration of the extrinsic and time offset from LCM streams. Subscribes to
 // a local odometry channel and a global pose or position channel, publishes calibration_status_t,
-// and writes the result file (obscal_calibrate's schema) atomically on SIGINT or SIGTERM.
+// and writes the result file (obscal_calibrate's schema), and with --report the HTML report,
+// atomically on SIGINT or SIGTERM.
 //
 // Exit codes: 0 every parameter trusted; 3 finished, but some parameter is unobservable or
 // untrusted (or no estimate could be formed); 2 bad usage or LCM could not start; 1 the result file
@@ -16,6 +17,8 @@
 #include "obscal/io/atomic_file.h"
 #include "obscal/lcm/live_node.h"
 #include "obscal/output/result_document.h"
+#include "obscal/report/html_report.h"
+#include "obscal/report/live_report.h"
 
 namespace {
 
@@ -95,6 +98,12 @@ int main(int argc, char** argv) {
                                                    : config.output;
     try {
       io::writeTextFileAtomically(path, config.json ? output::renderJson(document) : output::renderYaml(document));
+      if (!config.report.empty()) {
+        const std::string& global = node.positionSensor() ? config.live.global_position_channel : config.live.global_channel;
+        report::writeHtmlReport(config.report, report::liveReport("obscal_lcm_live",
+                                                                  "obscal_lcm_live: " + config.live.local_channel + " vs " + global,
+                                                                  estimate, document["input"]));
+      }
     } catch (const Error& e) {
       std::cerr << "obscal_lcm_live: " << e.what() << "\n";
       return kExitFailure;

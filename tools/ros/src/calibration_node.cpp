@@ -8,6 +8,8 @@
 #include "obscal/core/errors.h"
 #include "obscal/io/atomic_file.h"
 #include "obscal/io/ros_message_conversion.h"
+#include "obscal/report/html_report.h"
+#include "obscal/report/live_report.h"
 
 namespace obscal::ros_node {
 namespace {
@@ -185,6 +187,12 @@ CalibrationEstimate CalibrationNode::finish() {
   const std::string path = resultPath(parameters_);
   io::writeTextFileAtomically(path, parameters_.calibrate.json ? output::renderJson(doc) : output::renderYaml(doc));
   ROS_INFO("obscal_ros_node: result written to %s", path.c_str());
+  if (!parameters_.report_path.empty()) {
+    report::writeHtmlReport(parameters_.report_path,
+                            report::liveReport("obscal_ros_node", "obscal_ros_node: " + local_.topic() + " vs " + global_.topic(),
+                                               estimate, doc.at("input")));
+    ROS_INFO("obscal_ros_node: report written to %s", parameters_.report_path.c_str());
+  }
   return estimate;
 }
 

@@ -12,7 +12,7 @@
 // (diagnostic_msgs/DiagnosticArray, diagnostics.h) and, only once every extrinsic block is trusted,
 // the extrinsic on /tf_static (~body_frame -> ~sensor_frame; for a position sensor the rotation is
 // identity: only the lever arm is estimated). finish() makes the final estimate and writes the result
-// file atomically.
+// file (and, with ~report_path, the HTML report) atomically.
 #pragma once
 
 #include <cstddef>

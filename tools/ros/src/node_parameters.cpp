@@ -57,6 +57,7 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
   read(nh, "body_frame", c.body_frame, known);
   read(nh, "sensor_frame", c.sensor_frame, known);
   read(nh, "result_path", p.result_path, known);
+  read(nh, "report_path", p.report_path, known);
   readPositive(nh, "estimate_period_s", p.estimate_period_s, known);
   read(nh, "publish_tf", p.publish_tf, known);
 

@@ -3,7 +3,7 @@
 // Names are obscal_calibrate's long option names (docs/calibrate.md) with underscores instead of
 // dashes (`--rotation-tolerance-deg` -> `~rotation_tolerance_deg`), and they map to the
 // calibrator's options through the same function (tools/calibrate/src/calibrate_config.cpp), so a
-// value means the same in the offline tool and the node. Node-only parameters: ~result_path,
+// value means the same in the offline tool and the node. Node-only parameters: ~result_path, ~report_path,
 // ~estimate_period_s, ~publish_tf. docs/ros.md lists them all.
 #pragma once
 
@@ -22,6 +22,7 @@ struct NodeParameters {
   // option, body_frame/sensor_frame (tf parent/child) and json. File inputs do not apply.
   tools::CalibrateConfig calibrate;
   std::string result_path;        // written atomically on shutdown; empty: obscal_result.yaml/.json
+  std::string report_path;        // HTML report written atomically on shutdown (docs/report.md); empty: none
   double estimate_period_s = 2.0;  // wall-clock period of estimate() while data arrive
   bool publish_tf = true;          // broadcast the trusted extrinsic on /tf_static
 };
