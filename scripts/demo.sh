@@ -16,9 +16,11 @@ echo
 echo "== obscal_calibrate on $sample/simulation.bag"
 status=0
 ./build/bin/obscal_calibrate --bag "$sample/simulation.bag" --local-topic /odom --global-topic /global/pose \
-  --output "$sample/result.yaml" --launch "$sample/result.launch" > "$sample/summary.txt" || status=$?
+  --output "$sample/result.yaml" --launch "$sample/result.launch" --report "$sample/report.html" \
+  > "$sample/summary.txt" || status=$?
 sed -n '/^input/,$p' "$sample/summary.txt"
 echo
 echo "exit code $status (0: every parameter trusted, 3: some parameter untrusted, 2: bad input)"
 echo "full result: $sample/result.yaml; launch snippet (publishes only trusted values): $sample/result.launch"
+echo "report (open in a browser; self-contained, no script): $sample/report.html"
 [ "$status" -eq 0 ] || [ "$status" -eq 3 ]

@@ -13,6 +13,7 @@ packages=(
   libnav-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libtf2-msgs-dev libdiagnostic-msgs-dev
   libstd-msgs-dev libtopic-tools-dev
   python3-catkin-pkg iproute2 util-linux
+  chromium
 )
 
 missing=()

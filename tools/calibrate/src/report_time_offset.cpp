@@ -1,6 +1,8 @@
 #include "report_time_offset.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "obscal/core/errors.h"
 
@@ -15,10 +17,19 @@ std::optional<TimeOffsetEstimate> searchTimeOffset(const LoadedInput& input, con
   TimeOffsetSearch search;
   search.min_s = options.time_offset_search_min_s;
   search.max_s = options.time_offset_search_max_s;
+  // The calibrator initialises once initialisation_duration_s of the streams overlap, from what it
+  // holds then: both streams up to that stamp.
+  const Timestamp first_global = input.position_sensor ? input.global_positions.front().t_ns : input.global_poses.front().t_ns;
+  const Timestamp end = std::max(input.local.front().t_ns, first_global) + fromSeconds(options.initialisation_duration_s);
+  std::vector<StampedPose> local_part, global_part;
+  std::vector<StampedPosition> positions_part;
+  for (const StampedPose& p : input.local) if (p.t_ns <= end) local_part.push_back(p);
+  for (const StampedPose& p : input.global_poses) if (p.t_ns <= end) global_part.push_back(p);
+  for (const StampedPosition& p : input.global_positions) if (p.t_ns <= end) positions_part.push_back(p);
   try {
-    const Trajectory local(input.local);
-    if (input.position_sensor) return estimateTimeOffsetFromSpeeds(local, input.global_positions, search);
-    return estimateTimeOffsetFromRotationRates(local, Trajectory(input.global_poses), search);
+    const Trajectory local(local_part);
+    if (input.position_sensor) return estimateTimeOffsetFromSpeeds(local, positions_part, search);
+    return estimateTimeOffsetFromRotationRates(local, Trajectory(global_part), search);
   } catch (const Error& e) {
     why_not = std::string("the time-offset search failed: ") + e.what();
     return std::nullopt;
@@ -33,7 +44,7 @@ std::optional<report::CorrelationCurve> timeOffsetCurve(const TimeOffsetEstimate
   std::snprintf(peak, sizeof(peak), "tau_bc = %.4g ms, NCC %.3g", 1e3 * search.tau_bc_s, search.correlation);
   why_not = std::string("the time-offset search (") + (position_sensor ? "speed" : "rotation-rate") +
             " cross-correlation, calib/initialization) does not expose its correlation curve yet. Its result on the "
-            "whole recording: " + (search.ok ? "accepted, " : "refused, ") + peak + " (" + search.reason + ")";
+            "calibrator's initialisation data (the first seconds of overlap): " + (search.ok ? "accepted, " : "refused, ") + peak + " (" + search.reason + ")";
   return std::nullopt;
 }
 

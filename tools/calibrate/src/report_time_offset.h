@@ -1,8 +1,9 @@
 // The report's time-offset search section for obscal_calibrate.
 //
 // The calibrator initialises tau_bc by the normalised cross-correlation of rotation rates (speeds
-// for a position sensor) in calib/initialization/time_offset.h. This runs that same search on the
-// whole recording with the calibrator's search range and turns its result into the report's
+// for a position sensor) in calib/initialization/time_offset.h. This runs that same search, with the
+// calibrator's search range, on the data the calibrator initialises from (both streams up to
+// initialisation_duration_s after the later stream starts; an approximation of its buffer) and turns its result into the report's
 // correlation curve. TimeOffsetEstimate does not carry the curve (NCC against tau, runner-up peak)
 // yet, so today the section is "not available" and the reason states the search's peak and
 // decision; timeOffsetCurve is the one place that converts a TimeOffsetEstimate into a
