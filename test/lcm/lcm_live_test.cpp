@@ -268,6 +268,37 @@ TEST(LcmMulticastTest, SurvivesAnUnpacedBurstWithGarbage) {
   }
 }
 
+// The HTML report at shutdown: the parameters and the counts the live tool has, and "not available"
+// for what it does not keep (docs/report.md).
+TEST(LcmLogReplayTest, WritesTheReportAtShutdownWithWhatItHas) {
+  TempDir dir;
+  const LcmCase truth;
+  const std::vector<ReplayEvent> events = buildEvents(truth);
+  writeLog(dir / "run.lcmlog", events);
+  const int rc = runScript(dir / "run.sh", "timeout -k 2 40 " +
+                                               liveCommand("file://" + (dir / "run.lcmlog") + "?speed=0",
+                                                           dir / "result.json",
+                                                           "--idle-timeout 1 --report '" + (dir / "report.html") + "'") +
+                                               "\n");
+  EXPECT_EQ(rc, 0);
+  std::ifstream in(dir / "report.html");
+  std::stringstream html;
+  html << in.rdbuf();
+  const std::string page = html.str();
+  ASSERT_FALSE(page.empty()) << "no report written";
+  EXPECT_NE(page.find("<div id=\"verdict\" class=\"verdict ok\"><strong>Every parameter is trusted.</strong>"),
+            std::string::npos);
+  for (const char* block : {"extrinsic_rotation", "extrinsic_translation", "time_offset"}) {
+    EXPECT_NE(page.find(std::string("<tr><td>") + block + "</td>"), std::string::npos) << block;
+  }
+  for (const char* id : {"trajectories", "residuals", "time-offset", "observability", "consistency"}) {
+    EXPECT_NE(page.find(std::string("<section id=\"") + id + "\" class=\"unavailable\">"), std::string::npos) << id;
+  }
+  EXPECT_EQ(page.find("<svg"), std::string::npos);  // nothing to plot, nothing faked
+  EXPECT_NE(page.find("<tr><th>messages</th><td>" + std::to_string(countWhere(events, false)) + "</td></tr>"),
+            std::string::npos);
+}
+
 TEST(LcmLiveCliTest, ExitCodesForHelpBadUsageAndBadUrl) {
   EXPECT_EQ(std::system((std::string(OBSCAL_LCM_LIVE_EXE) + " --help >/dev/null").c_str()), 0);
   EXPECT_EQ(WEXITSTATUS(std::system((std::string(OBSCAL_LCM_LIVE_EXE) + " --no-such-option 2>/dev/null").c_str())), 2);
