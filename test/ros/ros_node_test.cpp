@@ -16,7 +16,9 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -227,7 +229,8 @@ TEST_F(RosNodeTest, GeneralMotionPublishesTrustedExtrinsic) {
   const std::string pose_result = dir_ + "/general_pose.yaml", gps_result = dir_ + "/general_gps.json";
   auto pose_node = startNode("obscal_pose", {"_local_topic:=/odom", "_global_topic:=/global/pose",
                                              "_body_frame:=base_link", "_sensor_frame:=mocap",
-                                             "_result_path:=" + pose_result});
+                                             "_result_path:=" + pose_result,
+                                             "_report_path:=" + dir_ + "/general_pose.html"});
   auto gps_node = startNode("obscal_gps", {"_local_topic:=/odom", "_global_topic:=/gps/fix", "_sensor_frame:=gps",
                                            "_global_translation_noise:=0.02", "_json:=true",
                                            "_result_path:=" + gps_result});
@@ -276,6 +279,12 @@ TEST_F(RosNodeTest, GeneralMotionPublishesTrustedExtrinsic) {
   EXPECT_LT((Eigen::Vector3d(t[0], t[1], t[2]) - truth.r_bc).norm(), 0.02);
   EXPECT_EQ(pose["input"]["local"]["type"].as<std::string>(), "nav_msgs/Odometry");
   EXPECT_EQ(pose["input"]["global"]["messages"].as<int>(), 600) << "every global message of the bag arrived";
+  // ~report_path: the HTML report at shutdown, with the parameters and counts the node has.
+  std::ifstream report_file(dir_ + "/general_pose.html");
+  const std::string report((std::istreambuf_iterator<char>(report_file)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("<strong>Every parameter is trusted.</strong>"), std::string::npos) << pose_node->log();
+  EXPECT_NE(report.find("<tr><th>messages</th><td>600</td></tr>"), std::string::npos);
+  EXPECT_NE(report.find("<section id=\"residuals\" class=\"unavailable\">"), std::string::npos);
 
   // The exit code and the file agree on trust (the GPS time offset's std is close to its tolerance).
   const int gps_code = gps_node->stop(15s);
