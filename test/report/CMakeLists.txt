@@ -15,4 +15,11 @@ if(OBSCAL_WITH_ROS)
     OBSCAL_CALIBRATE_EXE="$<TARGET_FILE:obscal_calibrate>"
     OBSCAL_DEGENERACY_EXE="$<TARGET_FILE:obscal_degeneracy>"
     OBSCAL_SAMPLE_DIR="${CMAKE_BINARY_DIR}/samples/planar")
+
+  obscal_add_test(report_cli_test SOURCES report_cli_test.cpp LIBS obscal::core)
+  add_dependencies(report_cli_test obscal_calibrate obscal_degeneracy obscal_sample_data)
+  target_compile_definitions(report_cli_test PRIVATE
+    OBSCAL_CALIBRATE_EXE="$<TARGET_FILE:obscal_calibrate>"
+    OBSCAL_DEGENERACY_EXE="$<TARGET_FILE:obscal_degeneracy>"
+    OBSCAL_SAMPLE_DIR="${CMAKE_BINARY_DIR}/samples/planar")
 endif()

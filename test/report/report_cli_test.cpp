@@ -1,0 +1,102 @@
+// obscal_calibrate --report and obscal_degeneracy --report on the bundled sample's TUM files: a
+// position sensor's report, a skipped consistency check, an unwritable report path, determinism.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "html_checks.h"
+#include "run_command.h"
+
+namespace obscal::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kExitWriteFailure = 1;
+constexpr int kExitUntrusted = 3;
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class ReportCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = (fs::temp_directory_path() / ("obscal_report_cli_" + std::to_string(getpid()))).string() + "/";
+    fs::create_directories(dir_);
+    sample_ = OBSCAL_SAMPLE_DIR;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string poses() const {
+    return "--local '" + sample_ + "/local_poses.tum' --global '" + sample_ + "/global_poses.tum' -q -o '" + dir_ +
+           "r.yaml'";
+  }
+  std::string dir_, sample_;
+};
+
+TEST_F(ReportCliTest, PositionSensorReportHasOnlyAPositionResidualAndNoRotationBlock) {
+  // The global sensor's positions alone, as a GPS would give them ('t x y z', seconds).
+  std::ifstream tum(sample_ + "/global_poses.tum");
+  std::ofstream gps(dir_ + "gps.txt");
+  for (std::string line; std::getline(tum, line);) {
+    std::istringstream fields(line);
+    std::string t, x, y, z;
+    if (line.empty() || line[0] == '#' || !(fields >> t >> x >> y >> z)) continue;
+    gps << t << " " << x << " " << y << " " << z << "\n";
+  }
+  gps.close();
+  const ToolRun run = runCommand(OBSCAL_CALIBRATE_EXE, "--local '" + sample_ + "/local_poses.tum' --global-position '" +
+                                                           dir_ + "gps.txt' -q -o '" + dir_ + "r.yaml' --report '" +
+                                                           dir_ + "gps.html'");
+  ASSERT_EQ(run.exit_code, kExitUntrusted) << run.out;  // planar: the lever arm's height
+  const std::string html = readAll(dir_ + "gps.html");
+  std::vector<std::string> ids;
+  for (const PlotBox& p : plots(html)) ids.push_back(p.id);
+  EXPECT_NE(std::find(ids.begin(), ids.end(), "plot-residual-0"), ids.end());
+  EXPECT_EQ(std::find(ids.begin(), ids.end(), "plot-residual-1"), ids.end());
+  EXPECT_NE(html.find("<title>Residual: position</title>"), std::string::npos);
+  EXPECT_EQ(html.find("<tr><td>extrinsic_rotation</td>"), std::string::npos);
+  EXPECT_NE(html.find("<strong>extrinsic_translation</strong>: unobservable"), std::string::npos);
+  EXPECT_NE(html.find("speed cross-correlation"), std::string::npos);
+}
+
+TEST_F(ReportCliTest, SkippedConsistencyCheckSaysSo) {
+  const ToolRun run = runCommand(OBSCAL_CALIBRATE_EXE, poses() + " --no-consistency-check --report '" + dir_ + "a.html'");
+  ASSERT_EQ(run.exit_code, kExitUntrusted) << run.out;
+  const std::string html = readAll(dir_ + "a.html");
+  EXPECT_NE(html.find("<section id=\"consistency\" class=\"unavailable\">\n<h2>Consistency check (split halves)</h2>\n"
+                      "<p>Not available: not checked: --no-consistency-check</p>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<section id=\"residuals\">"), std::string::npos);
+}
+
+TEST_F(ReportCliTest, TheSameInputGivesTheSameReport) {
+  ASSERT_EQ(runCommand(OBSCAL_CALIBRATE_EXE, poses() + " --report '" + dir_ + "1.html'").exit_code, kExitUntrusted);
+  ASSERT_EQ(runCommand(OBSCAL_CALIBRATE_EXE, poses() + " --report '" + dir_ + "2.html'").exit_code, kExitUntrusted);
+  const std::string first = readAll(dir_ + "1.html");
+  EXPECT_GT(first.size(), 10000u);
+  EXPECT_EQ(first, readAll(dir_ + "2.html"));
+}
+
+TEST_F(ReportCliTest, AnUnwritableReportExitsOneAndLeavesNoFile) {
+  const std::string path = dir_ + "no/such/dir/r.html";
+  const ToolRun calibrate = runCommand(OBSCAL_CALIBRATE_EXE, poses() + " --report '" + path + "'");
+  EXPECT_EQ(calibrate.exit_code, kExitWriteFailure) << calibrate.out;
+  EXPECT_NE(calibrate.out.find("r.html"), std::string::npos) << calibrate.out;
+  const ToolRun degeneracy = runCommand(OBSCAL_DEGENERACY_EXE, "--trajectory '" + sample_ + "/local_poses.tum' --report '" +
+                                                                  path + "'");
+  EXPECT_EQ(degeneracy.exit_code, kExitWriteFailure) << degeneracy.out;
+  EXPECT_FALSE(fs::exists(path));
+  // Nothing but the result file and no temporary file is left in the directory.
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(dir_)) files += entry.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 1u);
+}
+
+}  // namespace
+}  // namespace obscal::test
