@@ -41,17 +41,29 @@ class ReportBrowserTest : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = (std::filesystem::temp_directory_path() / ("obscal_report_browser_" + std::to_string(getpid()))).string() + "/";
     std::filesystem::create_directories(dir_);
-    const std::string sample = OBSCAL_SAMPLE_DIR;
-    const auto start = std::chrono::steady_clock::now();
-    demo_ = runCommand(OBSCAL_CALIBRATE_EXE, "--bag '" + sample + "/simulation.bag' --local-topic /odom --global-topic "
-                                             "/global/pose -q -o '" + dir_ + "result.yaml' --report '" + dir_ + "demo.html'");
-    demo_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    degeneracy_ = runCommand(OBSCAL_DEGENERACY_EXE, "--config A --trajectory '" + sample +
-                                                    "/local_poses.tum' --window 10 --report '" + dir_ + "degeneracy.html'");
     std::ofstream(dir_ + "hostile.html") << report::renderHtmlReport(sampleReport());
     // The negative control: a page that does log to the console.
     std::ofstream(dir_ + "noisy.html") << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"></head><body>"
                                           "<script>console.error('report test control')</script></body></html>";
+  }
+  // The demo's report, made on first use (ctest runs each test in a process of its own).
+  static const ToolRun& demo() {
+    if (demo_.exit_code == -1) {
+      const auto start = std::chrono::steady_clock::now();
+      demo_ = runCommand(OBSCAL_CALIBRATE_EXE, "--bag '" + std::string(OBSCAL_SAMPLE_DIR) +
+                                                   "/simulation.bag' --local-topic /odom --global-topic /global/pose -q "
+                                                   "-o '" + dir_ + "result.yaml' --report '" + dir_ + "demo.html'");
+      demo_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    return demo_;
+  }
+  static const ToolRun& degeneracy() {
+    if (degeneracy_.exit_code == -1) {
+      degeneracy_ = runCommand(OBSCAL_DEGENERACY_EXE, "--config A --trajectory '" + std::string(OBSCAL_SAMPLE_DIR) +
+                                                          "/local_poses.tum' --window 10 --report '" + dir_ +
+                                                          "degeneracy.html'");
+    }
+    return degeneracy_;
   }
   static void TearDownTestSuite() {
     if (!std::getenv("OBSCAL_KEEP_TEST_DIR")) std::filesystem::remove_all(dir_);
@@ -78,7 +90,7 @@ TEST_F(ReportBrowserTest, TheConsoleCheckSeesAPageThatLogs) {
 
 TEST_F(ReportBrowserTest, DemoReportLoadsWithEverySectionAndPlotAndNoConsoleMessage) {
   REQUIRE_CHROMIUM();
-  ASSERT_EQ(demo_.exit_code, kExitUntrusted) << demo_.out;
+  ASSERT_EQ(demo().exit_code, kExitUntrusted) << demo().out;
   const std::string html = readWhole(dir_ + "demo.html");
   std::cout << "demo report: " << html.size() << " bytes, obscal_calibrate with the report " << demo_seconds_ << " s\n";
   const auto start = std::chrono::steady_clock::now();
@@ -111,7 +123,7 @@ TEST_F(ReportBrowserTest, DemoReportLoadsWithEverySectionAndPlotAndNoConsoleMess
 
 TEST_F(ReportBrowserTest, TheFirstScreenShowsTheUnobservableBlockAndItsReason) {
   REQUIRE_CHROMIUM();
-  ASSERT_EQ(demo_.exit_code, kExitUntrusted) << demo_.out;
+  ASSERT_EQ(demo().exit_code, kExitUntrusted) << demo().out;
   const ChromiumRun run = runChromium("--dump-dom " + url("demo.html"), dir_);
   ASSERT_EQ(run.exit_code, 0) << run.log;
   const std::size_t header = run.out.find("<header id=\"summary\">");
@@ -147,7 +159,7 @@ TEST_F(ReportBrowserTest, TheFirstScreenShowsTheUnobservableBlockAndItsReason) {
 
 TEST_F(ReportBrowserTest, DegeneracyReportLoadsAndNamesTheWeakBlockFirst) {
   REQUIRE_CHROMIUM();
-  ASSERT_EQ(degeneracy_.exit_code, kExitUntrusted) << degeneracy_.out;
+  ASSERT_EQ(degeneracy().exit_code, kExitUntrusted) << degeneracy().out;
   const ChromiumRun run = runChromium("--dump-dom " + url("degeneracy.html"), dir_);
   ASSERT_EQ(run.exit_code, 0) << run.log;
   EXPECT_TRUE(consoleMessages(run.log).empty()) << run.log;
