@@ -49,7 +49,7 @@ TEST(HtmlReportTest, OutliersAndMotionBandsAreMarked) {
   for (const PlotBox& box : plots(html)) {
     if (box.id.rfind("plot-residual-", 0) == 0) {
       EXPECT_EQ(count(box.body, "<circle class=\"marker\""), 4u) << box.id;  // k % 300 == 150 of 1200
-      EXPECT_NE(box.body.find("outlier (4)"), std::string::npos);
+      EXPECT_NE(box.body.find(">outlier</text>"), std::string::npos);
     }
     if (box.id.rfind("plot-observability-", 0) == 0) {
       EXPECT_EQ(count(box.body, "<rect class=\"band\""), 3u + 6u) << box.id;  // planar x3, unknown class x6
@@ -87,7 +87,7 @@ TEST(HtmlReportTest, TheUntrustedBlockAndItsReasonComeFirst) {
   ASSERT_NE(verdict, std::string::npos);
   const std::size_t end = html.find("</div>", verdict);
   const std::string box = html.substr(verdict, end - verdict);
-  EXPECT_NE(box.find("<strong>extrinsic_translation</strong>: unobservable"), std::string::npos) << box;
+  EXPECT_NE(box.find("<strong>extrinsic_translation</strong>: unobservable, not trusted"), std::string::npos) << box;
   EXPECT_NE(box.find("planar motion plain"), std::string::npos);
   EXPECT_NE(box.find("rotate about a second axis plain"), std::string::npos);
   EXPECT_EQ(box.find("extrinsic_rotation"), std::string::npos);  // trusted blocks are not listed

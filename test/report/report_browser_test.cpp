@@ -131,7 +131,7 @@ TEST_F(ReportBrowserTest, TheFirstScreenShowsTheUnobservableBlockAndItsReason) {
   ASSERT_NE(header, std::string::npos);
   ASSERT_LT(header_end, run.out.find("<section"));
   const std::string first = run.out.substr(header, header_end - header);
-  EXPECT_NE(first.find("<strong>extrinsic_translation</strong>: unobservable"), std::string::npos) << first;
+  EXPECT_NE(first.find("<strong>extrinsic_translation</strong>: unobservable, not trusted"), std::string::npos) << first;
   EXPECT_NE(first.find("shift together along the rotation axis"), std::string::npos) << first;
   EXPECT_NE(first.find("rotate about a second axis"), std::string::npos) << first;
 

@@ -61,7 +61,7 @@ TEST_F(ReportCliTest, PositionSensorReportHasOnlyAPositionResidualAndNoRotationB
   EXPECT_EQ(std::find(ids.begin(), ids.end(), "plot-residual-1"), ids.end());
   EXPECT_NE(html.find("<title>Residual: position</title>"), std::string::npos);
   EXPECT_EQ(html.find("<tr><td>extrinsic_rotation</td>"), std::string::npos);
-  EXPECT_NE(html.find("<strong>extrinsic_translation</strong>: unobservable"), std::string::npos);
+  EXPECT_NE(html.find("<strong>extrinsic_translation</strong>: unobservable, not trusted"), std::string::npos);
   EXPECT_NE(html.find("speed cross-correlation"), std::string::npos);
 }
 

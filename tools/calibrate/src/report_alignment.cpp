@@ -49,28 +49,36 @@ std::vector<bool> outliers(const std::vector<Sample>& samples) {
   return out;
 }
 
-// At most kMaxPlotPoints points: per bucket the sample with the largest value; outliers always kept.
+// At most kMaxPlotPoints line points (per bucket the largest value) and kMaxOutlierMarkers outliers
+// (all of them, or the largest of each run of consecutive outliers when there are more).
 report::ResidualSeries thinned(const std::string& label, const std::string& unit, const std::vector<double>& t,
                                const std::vector<double>& v, const std::vector<bool>& outlier) {
+  std::vector<std::size_t> outliers;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (outlier[k]) outliers.push_back(k);
+  }
+  std::vector<std::size_t> keep;
+  const std::size_t run = std::max<std::size_t>(1, (outliers.size() + kMaxOutlierMarkers - 1) / kMaxOutlierMarkers);
+  for (std::size_t start = 0; start < outliers.size(); start += run) {
+    std::size_t best = outliers[start];
+    for (std::size_t j = start; j < std::min(outliers.size(), start + run); ++j) {
+      if (v[outliers[j]] > v[best]) best = outliers[j];
+    }
+    keep.push_back(best);
+  }
+  const std::size_t bucket = std::max<std::size_t>(1, (v.size() + kMaxPlotPoints - 1) / kMaxPlotPoints);
+  for (std::size_t start = 0; start < v.size(); start += bucket) {
+    std::optional<std::size_t> largest;  // the bucket's largest non-outlier value
+    for (std::size_t k = start; k < std::min(v.size(), start + bucket); ++k) {
+      if (!outlier[k] && (!largest || v[k] > v[*largest])) largest = k;
+    }
+    if (largest) keep.push_back(*largest);
+  }
+  std::sort(keep.begin(), keep.end());
   report::ResidualSeries s;
   s.label = label;
   s.unit = unit;
-  const std::size_t bucket = std::max<std::size_t>(1, (v.size() + kMaxPlotPoints - 1) / kMaxPlotPoints);
-  for (std::size_t start = 0; start < v.size(); start += bucket) {
-    const std::size_t end = std::min(v.size(), start + bucket);
-    std::vector<std::size_t> keep;
-    std::optional<std::size_t> largest;  // the bucket's largest non-outlier value
-    for (std::size_t k = start; k < end; ++k) {
-      if (outlier[k]) {
-        keep.push_back(k);
-      } else if (!largest || v[k] > v[*largest]) {
-        largest = k;
-      }
-    }
-    if (largest) keep.push_back(*largest);
-    std::sort(keep.begin(), keep.end());
-    for (std::size_t k : keep) s.t_s.push_back(t[k]), s.value.push_back(v[k]), s.outlier.push_back(outlier[k]);
-  }
+  for (std::size_t k : keep) s.t_s.push_back(t[k]), s.value.push_back(v[k]), s.outlier.push_back(outlier[k]);
   return s;
 }
 

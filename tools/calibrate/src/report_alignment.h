@@ -13,7 +13,8 @@
 //   calibrator absorbs in its keyframe states), exceeds the 99.9 % chi-square quantile of its
 //   dimension; such samples are the ones the calibrator's Huber loss all but ignores.
 //   Plotted series are thinned to at most kMaxPlotPoints points (residuals keep each bucket's
-//   largest value, so spikes stay visible; outliers are all kept).
+//   largest value, so spikes stay visible) and kMaxOutlierMarkers outlier markers (beyond that, the
+//   largest of each run of consecutive outliers); the outlier count in the text is the full count.
 // Result: empty (with `why_not`) when there is no estimate or the alignment is refused.
 #pragma once
 
@@ -29,6 +30,7 @@
 namespace obscal::tools {
 
 constexpr std::size_t kMaxPlotPoints = 2000;
+constexpr std::size_t kMaxOutlierMarkers = 500;
 
 struct AlignedView {
   SE3 T_ao;  // world <- odometry frame

@@ -62,7 +62,7 @@ std::string verdictBox(const ReportData& data) {
   std::string untrusted;
   for (const ParameterRow& p : data.parameters) {
     if (p.trusted || p.verdict == "not_applicable") continue;
-    untrusted += "<li><strong>" + escapeHtml(p.name) + "</strong>: " + escapeHtml(p.verdict) +
+    untrusted += "<li><strong>" + escapeHtml(p.name) + "</strong>: " + escapeHtml(p.verdict) + ", not trusted" +
                  "<span class=\"reason\">" + escapeHtml(p.reason) + "</span>";
     if (!p.unobservable_directions.empty()) {
       untrusted += "<span class=\"reason\">held at its prior along " + directionList(p.unobservable_directions) +

@@ -85,7 +85,7 @@ std::string residualsSection(const ResidualSection& section) {
     SvgPlot plot("plot-residual-" + std::to_string(k), "Residual: " + s.label, fitAxis(s.t_s, "time [s]"),
                  fitAxis(s.value, s.label + " [" + s.unit + "]", true));
     plot.line(s.t_s, s.value, color(0), s.label + " residual");
-    plot.markers(ox, oy, kOutlierColor, "outlier (" + std::to_string(ox.size()) + ")");
+    plot.markers(ox, oy, kOutlierColor, "outlier");
     out += plot.render();
   }
   return out + "</div>\n";
