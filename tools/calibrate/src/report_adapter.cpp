@@ -19,6 +19,13 @@ std::string seconds(double v) {
   return buffer;
 }
 
+// A stamp in seconds with millisecond digits (epoch stamps need more than 6 significant digits).
+std::string stamp(Timestamp t_ns) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof(buffer), "%.3f", toSeconds(t_ns));
+  return buffer;
+}
+
 // Median rate, gaps longer than kGapS (count and longest) of a stamp sequence.
 void addTiming(std::vector<Timestamp> stamps, report::InputStreamSummary& out) {
   if (stamps.size() < 2) return;
@@ -43,7 +50,7 @@ report::InputStreamSummary streamSummary(const StreamSummary& s, const std::vect
                {"rejected: invalid", std::to_string(s.report.invalid_lines)},
                {"rejected: duplicate stamps", std::to_string(s.report.duplicate_stamps)},
                {"reordered", std::to_string(s.report.out_of_order)},
-               {"span [s]", seconds(toSeconds(s.first_ns)) + " .. " + seconds(toSeconds(s.last_ns))},
+               {"span [s]", stamp(s.first_ns) + " .. " + stamp(s.last_ns)},
                {"duration [s]", seconds(toSeconds(s.last_ns - s.first_ns))}};
   if (s.skipped_no_fix > 0) out.facts.emplace_back("rejected: no fix", std::to_string(s.skipped_no_fix));
   addTiming(stamps, out);
