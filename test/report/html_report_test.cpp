@@ -113,6 +113,15 @@ TEST(HtmlReportTest, MissingSectionsSayWhyInsteadOfShowingPlots) {
   EXPECT_EQ(std::find(ids.begin(), ids.end(), "plot-consistency-1"), ids.end());
 }
 
+TEST(HtmlReportTest, NumbersAreWrittenPlainly) {
+  report::ReportData data = sampleReport("plain");
+  data.parameters[1].unobservable_directions = {Eigen::Vector3d(-0.0, -0.0, 1.0)};
+  data.parameters[1].stddev = {0.0833, 0.0826, std::numeric_limits<double>::infinity()};
+  const std::string html = report::renderHtmlReport(data);
+  EXPECT_NE(html.find("held at its prior along (0, 0, 1) (body frame)"), std::string::npos);
+  EXPECT_NE(html.find("<td>(0.0833, 0.0826, inf) cm</td>"), std::string::npos);
+}
+
 TEST(HtmlReportTest, NoEstimateSaysSoFirst) {
   report::ReportData data;
   data.title = "t";

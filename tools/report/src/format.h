@@ -8,10 +8,11 @@
 
 namespace obscal::report::detail {
 
-// %.*g with `digits` significant digits; "inf" / "-inf" / "nan" for non-finite values.
+// %.*g with `digits` significant digits ("0" for both zeros); "inf" / "-inf" / "nan" for non-finite values.
 inline std::string number(double v, int digits = 4) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (v == 0.0) return "0";  // also -0
   char buffer[40];
   std::snprintf(buffer, sizeof(buffer), "%.*g", digits, v);
   return buffer;
