@@ -4,6 +4,7 @@ add_library(obscal_report src/html_escape.cpp src/display_units.cpp src/svg_plot
 add_library(obscal::report ALIAS obscal_report)
 target_include_directories(obscal_report PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(obscal_report PUBLIC Eigen3::Eigen PRIVATE obscal::io)
+target_compile_definitions(obscal_report PRIVATE OBSCAL_VERSION_STRING="${PROJECT_VERSION}")
 obscal_set_warnings(obscal_report)
 
 # The calibrator's result as report data (parameter rows, counts, block covariances): shared by the

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "obscal/report/html_report.h"
 #include "obscal/report/estimate_report.h"
 #include "report_alignment.h"
 #include "report_observability.h"
@@ -117,7 +118,7 @@ report::ReportData calibrationReport(const LoadedInput& input, const CalibratorO
   report::ReportData data;
   data.title = title(input);
   data.tool = "obscal_calibrate";
-  data.version = "0.1.0";
+  data.version = report::obscalVersion();
   report::setEstimate(data, estimate);
   const Timestamp t0 = input.global_summary.first_ns;
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "obscal/report/html_report.h"
 #include "obscal/report/display_units.h"
 
 namespace obscal::degeneracy {
@@ -62,7 +63,7 @@ report::ReportData degeneracyReport(const RunDescription& run, const DegeneracyO
   report::ReportData data;
   data.title = "obscal_degeneracy: " + run.source;
   data.tool = "obscal_degeneracy";
-  data.version = "0.1.0";
+  data.version = report::obscalVersion();
   data.status = "configuration " + sensorConfigurationName(options.configuration) + ": " +
                 sensorConfigurationDescription(options.configuration) + "; " + std::to_string(run.poses) + " poses";
   data.valid = true;

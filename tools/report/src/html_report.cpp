@@ -148,6 +148,8 @@ std::string renderHtmlReport(const ReportData& data) {
   return html;
 }
 
+std::string obscalVersion() { return OBSCAL_VERSION_STRING; }
+
 void writeHtmlReport(const std::string& path, const ReportData& data) {
   io::writeTextFileAtomically(path, renderHtmlReport(data));
 }

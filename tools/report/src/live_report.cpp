@@ -1,6 +1,7 @@
 #include "obscal/report/live_report.h"
 
 #include "obscal/report/estimate_report.h"
+#include "obscal/report/html_report.h"
 
 namespace obscal::report {
 namespace {
@@ -25,7 +26,7 @@ ReportData liveReport(const std::string& tool, const std::string& title, const C
   ReportData data;
   data.title = title;
   data.tool = tool;
-  data.version = "0.1.0";
+  data.version = report::obscalVersion();
   setEstimate(data, estimate);
   const std::string no_history = tool + " streams the measurements into the calibrator and keeps no history of them";
   data.trajectories_unavailable = no_history + " (run obscal_calibrate on a recording for the aligned trajectories)";

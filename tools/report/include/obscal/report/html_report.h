@@ -31,6 +31,9 @@ namespace obscal::report {
 
 std::string renderHtmlReport(const ReportData& data);
 
+// The obscal version the report names (the CMake project version).
+std::string obscalVersion();
+
 void writeHtmlReport(const std::string& path, const ReportData& data);
 
 }  // namespace obscal::report
