@@ -2,6 +2,7 @@
 // position sensor's report, a skipped consistency check, an unwritable report path, determinism.
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -73,6 +74,33 @@ TEST_F(ReportCliTest, SkippedConsistencyCheckSaysSo) {
                       "<p>Not available: not checked: --no-consistency-check</p>"),
             std::string::npos);
   EXPECT_NE(html.find("<section id=\"residuals\">"), std::string::npos);
+}
+
+TEST_F(ReportCliTest, GlobalSamplesInALocalGapAreLeftOutAsTheCalibratorRejectsThem) {
+  // The local odometry with 2 s missing (seconds 20-22 of the 60 s sample).
+  std::ifstream tum(sample_ + "/local_poses.tum");
+  std::ofstream gapped(dir_ + "local_gap.tum");
+  double first = -1.0;
+  for (std::string line; std::getline(tum, line);) {
+    std::istringstream fields(line);
+    double t = 0.0;
+    if (line.empty() || line[0] == '#' || !(fields >> t)) continue;
+    if (first < 0.0) first = t;
+    if (t - first < 20.0 || t - first > 22.0) gapped << line << "\n";
+  }
+  gapped.close();
+  const ToolRun run = runCommand(OBSCAL_CALIBRATE_EXE, "--local '" + dir_ + "local_gap.tum' --global '" + sample_ +
+                                                           "/global_poses.tum' -q -o '" + dir_ + "r.yaml' --report '" +
+                                                           dir_ + "gap.html'");
+  ASSERT_EQ(run.exit_code, kExitUntrusted) << run.out;
+  std::smatch counted;
+  const std::string result = readAll(dir_ + "r.yaml");
+  ASSERT_TRUE(std::regex_search(result, counted, std::regex("rejected_in_local_gap: ([0-9]+)"))) << result;
+  EXPECT_GT(std::stoi(counted[1]), 30);  // 2 s of 20 Hz
+  const std::string html = readAll(dir_ + "gap.html");
+  EXPECT_NE(html.find("samples outside the local stream&#39;s span and " + counted[1].str() + " in a gap of it"),
+            std::string::npos);
+  EXPECT_NE(html.find("<tr><th>gaps &gt; 0.5 s</th><td>1</td></tr>"), std::string::npos);
 }
 
 TEST_F(ReportCliTest, TheSameInputGivesTheSameReport) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <optional>
 
 #include "obscal/core/errors.h"
@@ -128,9 +129,21 @@ std::optional<AlignedView> alignedView(const LoadedInput& input, const Calibrato
   const Matrix6d default_pose_cov =
       globalPoseCovariance(options.global_rotation_noise_rad, options.global_translation_noise_m);
   const std::size_t n = input.position_sensor ? input.global_positions.size() : input.global_poses.size();
+  const Timestamp max_gap = fromSeconds(options.max_local_gap_s);
+  std::size_t in_gap = 0, outside = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const Timestamp t_c = input.position_sensor ? input.global_positions[k].t_ns : input.global_poses[k].t_ns;
-    if (!local.contains(t_c + shift)) continue;
+    if (!local.contains(t_c + shift)) {
+      ++outside;
+      continue;
+    }
+    // As the calibrator: a sample in a gap of the local stream is rejected, not interpolated across.
+    const auto after = std::lower_bound(input.local.begin(), input.local.end(), t_c + shift,
+                                        [](const StampedPose& p, Timestamp t) { return p.t_ns < t; });
+    if (after != input.local.begin() && after != input.local.end() && after->t_ns - std::prev(after)->t_ns > max_gap) {
+      ++in_gap;
+      continue;
+    }
     const SE3 T_ab = view.T_ao.compose(local.poseAt(t_c + shift));
     Sample s;
     s.t_c_ns = t_c;
@@ -185,7 +198,9 @@ std::optional<AlignedView> alignedView(const LoadedInput& input, const Calibrato
       " global samples against the local trajectory at the estimate (T_bc, tau_bc), aligned to the world once for "
       "the whole recording (" + std::string(input.position_sensor ? "models/global_position.h" : "models/global_pose.h") +
       "). Slow trends are odometry drift relative to the global sensor; the calibrator absorbs it in its keyframe "
-      "states. No camera in this calibration: no reprojection residual.";
+      "states. Not shown: " + std::to_string(outside) + " samples outside the local stream's span and " +
+      std::to_string(in_gap) + " in a gap of it (rejected by the calibrator as well). No camera in this "
+      "calibration: no reprojection residual.";
   view.residuals.outlier_rule = std::to_string(outlier_count) +
                                 " outliers: whitened residual, detrended by a moving median over +-2.5 s, beyond the "
                                 "99.9 % chi-square quantile (the calibrator's Huber loss gives them little weight).";
