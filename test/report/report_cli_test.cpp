@@ -2,6 +2,7 @@
 // position sensor's report, a skipped consistency check, an unwritable report path, determinism.
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <regex>
 #include <sstream>
 
@@ -101,6 +102,40 @@ TEST_F(ReportCliTest, GlobalSamplesInALocalGapAreLeftOutAsTheCalibratorRejectsTh
   EXPECT_NE(html.find("samples outside the local stream&#39;s span and " + counted[1].str() + " in a gap of it"),
             std::string::npos);
   EXPECT_NE(html.find("<tr><th>gaps &gt; 0.5 s</th><td>1</td></tr>"), std::string::npos);
+}
+
+TEST_F(ReportCliTest, SpikesInTheGlobalStreamAreMarkedAsOutliers) {
+  // Three global poses moved by 50 cm (100 sigma of the default noise) in x.
+  std::ifstream tum(sample_ + "/global_poses.tum");
+  std::ofstream spiky(dir_ + "spiky.tum");
+  int n = 0;
+  for (std::string line; std::getline(tum, line);) {
+    std::istringstream fields(line);
+    std::string t;
+    double x = 0.0;
+    if (line.empty() || line[0] == '#' || !(fields >> t >> x)) continue;
+    std::string rest;
+    std::getline(fields, rest);
+    ++n;
+    if (n == 300 || n == 600 || n == 900) x += 0.5;
+    spiky << t << " " << std::setprecision(17) << x << rest << "\n";
+  }
+  spiky.close();
+  const ToolRun run = runCommand(OBSCAL_CALIBRATE_EXE, "--local '" + sample_ + "/local_poses.tum' --global '" + dir_ +
+                                                           "spiky.tum' -q -o '" + dir_ + "r.yaml' --report '" + dir_ +
+                                                           "spiky.html'");
+  ASSERT_EQ(run.exit_code, kExitUntrusted) << run.out;
+  const std::string html = readAll(dir_ + "spiky.html");
+  EXPECT_NE(html.find("3 outliers: "), std::string::npos);
+  for (const PlotBox& box : plots(html)) {
+    if (box.id != "plot-residual-1") continue;  // position
+    EXPECT_EQ(count(box.body, "<circle class=\"marker\""), 3u);
+    // The spikes are the largest residuals (50 cm against millimetres): their markers are at the top.
+    const std::regex circle("<circle class=\"marker\" cx=\"[-0-9.]+\" cy=\"([-0-9.]+)\"");
+    for (auto it = std::sregex_iterator(box.body.begin(), box.body.end(), circle); it != std::sregex_iterator(); ++it) {
+      EXPECT_LT(std::stod((*it)[1]), box.top + 0.1 * (box.bottom - box.top));
+    }
+  }
 }
 
 TEST_F(ReportCliTest, TheSameInputGivesTheSameReport) {
