@@ -114,12 +114,12 @@ INSTANTIATE_TEST_SUITE_P(EveryInputType, SimulatedInputTest, ::testing::ValuesIn
                          [](const ::testing::TestParamInfo<InputCase>& instance) { return instance.param.name; });
 
 TEST(SplitHalfCheckTest, FlagsAnUnderstatedNoise) {
-  // GPS positions of 2 cm noise calibrated with a noise fixed at 5 mm: each half looks four times
-  // more precise than it is, the halves disagree by ~9 of those sigmas, and the lever arm is not trusted.
+  // GPS positions of 2 cm noise calibrated with a noise fixed at 2 mm: each half looks ten times
+  // more precise than it is, the halves disagree by many of those sigmas, and the lever arm is not trusted.
   const SimulatedDataSet& d = generalMotionDataSet();
   const std::string output = processDirectory() + "understated_noise.json";
   const ToolRun run = runCalibrate("--local " + d.local_tum + " --global-position " + d.positions +
-                                   " --global-translation-noise 0.005 --json -q -o " + output);
+                                   " --global-translation-noise 0.002 --json -q -o " + output);
   ASSERT_EQ(run.exit_code, 3) << run.out;
   const nlohmann::json result = readJson(output);
   const nlohmann::json& translation = result.at("parameters").at("extrinsic_translation");

@@ -66,8 +66,14 @@ void validateOptions(const CalibratorOptions& o) {
   if (!(o.min_keyframe_spacing_s >= 0.0) || !std::isfinite(o.min_keyframe_spacing_s)) {
     throw InvalidArgument("CalibratorOptions.min_keyframe_spacing_s must be zero (automatic) or positive");
   }
-  if (!(o.time_offset_search_min_s < o.time_offset_search_max_s)) {
-    throw InvalidArgument("CalibratorOptions: time_offset_search_min_s must be below time_offset_search_max_s");
+  if (!(o.time_offset_search_min_s < o.time_offset_search_max_s) || !std::isfinite(o.time_offset_search_min_s) ||
+      !std::isfinite(o.time_offset_search_max_s)) {
+    throw InvalidArgument("CalibratorOptions: time_offset_search_min_s must be below time_offset_search_max_s, both finite");
+  }
+  if (!(o.prior_tau_bc_s >= o.time_offset_search_min_s && o.prior_tau_bc_s <= o.time_offset_search_max_s)) {
+    throw InvalidArgument("CalibratorOptions.prior_tau_bc_s (" + std::to_string(o.prior_tau_bc_s) +
+                          " s) must lie in the time-offset search range [" + std::to_string(o.time_offset_search_min_s) +
+                          ", " + std::to_string(o.time_offset_search_max_s) + "] s");
   }
   if (o.window_keyframes < 4) throw InvalidArgument("CalibratorOptions.window_keyframes must be at least 4");
   if (o.max_iterations < 1) throw InvalidArgument("CalibratorOptions.max_iterations must be at least 1");
@@ -149,13 +155,15 @@ struct Calibrator::Impl {
       status = "waiting for data: need local and global measurements";
       return false;
     }
-    const Timestamp overlap_begin = std::max(local.front().t_ns, pending.front().t_c_ns);
-    const Timestamp overlap_end = std::min(local.back().t_ns, pending.back().t_c_ns);
-    const double overlap_s = toSeconds(overlap_end - overlap_begin);
+    const double overlap_s = bestShiftOverlap();
     if (!force && overlap_s < options.initialisation_duration_s) {
-      status = "waiting for data: " + std::to_string(overlap_s) + " s of overlapping data so far";
+      status = "waiting for data: " + std::to_string(overlap_s) +
+               " s of data overlap at the best time offset in the search range so far";
       return false;
     }
+    // A refused search is retried once the global data have grown by a quarter (a search costs up
+    // to a few hundred ms), until estimate() forces the initialisation.
+    if (!force && pending.size() < next_initialisation_size) return false;
     const Trajectory local_traj(std::vector<StampedPose>(local.begin(), local.end()));
     double tau_init = options.prior_tau_bc_s;
     SO3 C_bc = options.prior_T_bc.rotation();
@@ -170,8 +178,9 @@ struct Calibrator::Impl {
       if (options.initialise_from_data) {
         const TimeOffsetEstimate t = estimateTimeOffsetFromSpeeds(
             local_traj, positions, {options.time_offset_search_min_s, options.time_offset_search_max_s});
-        if (t.ok) tau_init = t.tau_bc_s;
-        notes << "time offset: " << (t.ok ? "from speed correlation" : "prior (" + t.reason + ")");
+        time_offset_search = t;
+        if (!force && mayResolveWithMoreData(t)) return false;
+        tau_init = initialOffset(t, notes, "speed");
       }
       alignment = estimateAlignmentAndLeverArm(local_traj, positions, tau_init);
     } else {
@@ -181,8 +190,9 @@ struct Calibrator::Impl {
       if (options.initialise_from_data) {
         const TimeOffsetEstimate t = estimateTimeOffsetFromRotationRates(
             local_traj, global_traj, {options.time_offset_search_min_s, options.time_offset_search_max_s});
-        if (t.ok) tau_init = t.tau_bc_s;
-        notes << "time offset: " << (t.ok ? "from rotation-rate correlation" : "prior (" + t.reason + ")");
+        time_offset_search = t;
+        if (!force && mayResolveWithMoreData(t)) return false;
+        tau_init = initialOffset(t, notes, "rotation-rate");
         const RotationEstimate r = estimateExtrinsicRotation(local_traj, global_traj, tau_init);
         if (r.ok) {
           C_bc = r.C_bc;
@@ -228,6 +238,57 @@ struct Calibrator::Impl {
     initialised = true;
     status = "initialised (" + notes.str() + ")";
     return true;
+  }
+
+  // The longest overlap of the two buffered spans over time offsets in the search range: the
+  // overlap is piecewise linear in tau, so its maximum lies at a range bound or where an end of
+  // one span meets the same end of the other.
+  double bestShiftOverlap() const {
+    const double l0 = toSeconds(local.front().t_ns), l1 = toSeconds(local.back().t_ns);
+    const double g0 = toSeconds(pending.front().t_c_ns), g1 = toSeconds(pending.back().t_c_ns);
+    const double lo = options.time_offset_search_min_s, hi = options.time_offset_search_max_s;
+    double best = -std::numeric_limits<double>::infinity();
+    for (double tau : {lo, hi, l0 - g0, l1 - g1}) {
+      tau = std::clamp(tau, lo, hi);
+      best = std::max(best, std::min(l1, g1 + tau) - std::max(l0, g0 + tau));
+    }
+    return best;
+  }
+
+  // Refusals that more data can lift (a short or ambiguous correlation); waits for a quarter more.
+  // The evidence test counts one independent sample per correlation time of the signals, which for
+  // smooth motion is several seconds and grows with the data: past kWeakEvidenceOverlaps times the
+  // initialisation duration, a unique peak of correlation at least kWeakEvidenceMinCorrelation is
+  // taken (acceptWeakEvidence) and the solve refines it.
+  static constexpr double kWeakEvidenceOverlaps = 1.5;
+  bool mayResolveWithMoreData(const TimeOffsetEstimate& t) {
+    const bool waitable = t.refusal == TimeOffsetRefusal::kOverlapTooShort ||
+                          (t.refusal == TimeOffsetRefusal::kEvidenceTooWeak && !acceptWeakEvidence(t)) ||
+                          t.refusal == TimeOffsetRefusal::kPeakAmbiguous;
+    if (!waitable) return false;
+    next_initialisation_size = pending.size() + pending.size() / 4;
+    status = "waiting for data: the time-offset search needs more (" + t.reason + ")";
+    return true;
+  }
+
+  static constexpr double kWeakEvidenceMinCorrelation = 0.9;
+  bool acceptWeakEvidence(const TimeOffsetEstimate& t) const {
+    return t.refusal == TimeOffsetRefusal::kEvidenceTooWeak && t.peak && t.peak->ncc >= kWeakEvidenceMinCorrelation &&
+           bestShiftOverlap() >= kWeakEvidenceOverlaps * options.initialisation_duration_s;
+  }
+
+  // The initial offset from a search: its estimate, a weak but unique peak (see above), or the prior.
+  double initialOffset(const TimeOffsetEstimate& t, std::ostream& notes, const char* signal) const {
+    if (t.ok) {
+      notes << "time offset: from " << signal << " correlation";
+      return t.tau_bc_s;
+    }
+    if (acceptWeakEvidence(t)) {
+      notes << "time offset: from " << signal << " correlation, weak evidence (" << t.reason << ")";
+      return std::clamp(t.peak->tau_bc_s, options.time_offset_search_min_s, options.time_offset_search_max_s);
+    }
+    notes << "time offset: prior (" << t.reason << ")";
+    return options.prior_tau_bc_s;
   }
 
   template <typename Samples>
@@ -293,12 +354,14 @@ struct Calibrator::Impl {
   // Angle of the rotation that best turns the odometry's body-frame translation increments onto
   // those of the global sensor's body poses (T_ac T_bc^-1) over ~0.5 s steps: zero for consistent
   // data. A VIO whose positions and attitude disagree shows here (EuRoC V1_02: 1.5 deg against
-  // 0.2 deg from its rotations). nullopt when the increments do not span two directions.
+  // 0.2 deg from its rotations). Robust: pairs more than 3 median residuals off the first fit (gross
+  // outliers of either stream) are left out of the second. nullopt when the increments do not span
+  // two directions.
   std::optional<double> translationFrameDisagreement(const Trajectory& local_traj, const SE3& T_bc_init,
                                                      double tau_bc_s) const {
     const Timestamp step = fromSeconds(0.5);
     const SE3 T_cb = T_bc_init.inverse();
-    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pairs;  // (odometry, global) increments
     std::optional<std::pair<SE3, SE3>> previous;  // (T_ob, T_ab) at the previous step
     Timestamp previous_t = 0;
     for (const GlobalSample& s : pending) {
@@ -308,18 +371,32 @@ struct Calibrator::Impl {
       const SE3 T_ob = local_traj.poseAt(t_b);
       const SE3 T_ab = s.T_ac * T_cb;
       if (previous) {
-        const Eigen::Vector3d d_odometry = (previous->first.inverse() * T_ob).translation();
-        const Eigen::Vector3d d_global = (previous->second.inverse() * T_ab).translation();
-        M += d_odometry * d_global.transpose();
+        pairs.emplace_back((previous->first.inverse() * T_ob).translation(), (previous->second.inverse() * T_ab).translation());
       }
       previous = std::make_pair(T_ob, T_ab);
       previous_t = s.t_c_ns;
     }
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    if (!(svd.singularValues()(1) > 0.05 * svd.singularValues()(0))) return std::nullopt;
-    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-    D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
-    return SO3::fromMatrix(svd.matrixU() * D * svd.matrixV().transpose()).Log().norm();
+    if (pairs.size() < 3) return std::nullopt;
+    std::vector<bool> used(pairs.size(), true);
+    std::optional<Eigen::Matrix3d> R;
+    for (int pass = 0; pass < 2; ++pass) {
+      Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+      for (std::size_t k = 0; k < pairs.size(); ++k) {
+        if (used[k]) M += pairs[k].first * pairs[k].second.transpose();
+      }
+      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      if (!(svd.singularValues()(1) > 0.05 * svd.singularValues()(0))) return std::nullopt;
+      Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+      D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
+      R = svd.matrixU() * D * svd.matrixV().transpose();
+      std::vector<double> residuals;
+      for (const auto& [d_odometry, d_global] : pairs) residuals.push_back((d_odometry - *R * d_global).norm());
+      std::vector<double> sorted = residuals;
+      std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+      const double median = sorted[sorted.size() / 2];
+      for (std::size_t k = 0; k < pairs.size(); ++k) used[k] = residuals[k] <= 3.0 * median;
+    }
+    return SO3::fromMatrix(*R).Log().norm();
   }
 
   // --- keyframes ---
@@ -492,24 +569,28 @@ struct Calibrator::Impl {
     solver_options.function_tolerance = 1e-10;
     ceres::Solver::Summary summary;
     ceres::Solve(solver_options, &problem, &summary);
-    // A long window from a poor start may need more than the usual iterations: continue (up to
-    // kExtraIterationRounds more rounds) before calling it unconverged.
-    for (int round = 0; round < kExtraIterationRounds && summary.termination_type == ceres::NO_CONVERGENCE; ++round) {
-      ceres::Solve(solver_options, &problem, &summary);
-    }
     normaliseQuaternions();
     last_solve = SolveOutcome{};
     if (!summary.IsSolutionUsable() || !std::isfinite(summary.final_cost)) {
       last_solve.failed = true;
       last_solve.reason = "the solver failed: " + summary.message;
-    } else if (summary.termination_type == ceres::NO_CONVERGENCE) {
+    } else if (summary.termination_type == ceres::NO_CONVERGENCE && !stalled(summary)) {
       last_solve.converged = false;
-      last_solve.reason = "the solver did not converge in " + std::to_string(iterations * (1 + kExtraIterationRounds)) +
-                          " iterations";
+      last_solve.reason = "the solver did not converge in " + std::to_string(iterations) + " iterations";
     }
   }
 
-  static constexpr int kExtraIterationRounds = 4;
+  // At the iteration limit, a solve whose last step changed the cost by less than this fraction is
+  // creeping along a flat valley, not still descending: its estimate is usable (EuRoC V1_02's final
+  // solve changes its rotation by 0.001 deg over 80 more iterations).
+  static constexpr double kStalledCostChange = 1e-6;
+
+  static bool stalled(const ceres::Solver::Summary& summary) {
+    for (auto it = summary.iterations.rbegin(); it != summary.iterations.rend(); ++it) {
+      if (it->step_is_successful) return std::abs(it->cost_change) <= kStalledCostChange * std::max(it->cost, 1e-300);
+    }
+    return false;
+  }
 
   struct SolveOutcome {
     bool failed = false;     // no usable solution: the estimate is invalid
@@ -662,6 +743,7 @@ struct Calibrator::Impl {
       return out;
     }
     out.counts = counts;
+    out.time_offset_search = time_offset_search;
     out.noise = noise;
     out.noise_estimated = noise_estimated;
     if (last_solve.failed) {
@@ -725,6 +807,8 @@ struct Calibrator::Impl {
   bool noise_estimated = false;
   Timestamp keyframe_spacing = 0;
   SolveOutcome last_solve;
+  std::size_t next_initialisation_size = 0;
+  std::optional<TimeOffsetEstimate> time_offset_search;  // of the initialisation, for the report
   MeasurementLog log;  // every accepted measurement, for the consistency check
   std::optional<CalibrationEstimate> last_check;
   std::size_t last_check_size = 0;

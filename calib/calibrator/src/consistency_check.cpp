@@ -75,7 +75,8 @@ void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOption
     return;
   }
   result.checked = true;
-  for (int k = 0; k < 2; ++k) result.halves[k] = {halves[k].T_bc, halves[k].tau_bc_s, halves[k].covariance};
+  result.halves = {halves[0], halves[1]};
+  result.begin_ns = begin, result.middle_ns = middle, result.end_ns = end;
   std::ostringstream summary;
   for (ParameterReport& p : estimate.parameters) {
     const ParameterReport* a = findBlock(halves[0], p.name);
@@ -87,6 +88,8 @@ void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOption
                               halves[1].covariance.block(offset, offset, size, size);
     const double distance = d.dot(S.ldlt().solve(d));
     summary << p.name << " " << std::sqrt(distance) << " sigma; ";
+    result.distances_sigma.emplace_back(p.name, std::sqrt(distance));
+    result.distances_sigma.emplace_back(p.name, std::sqrt(distance));
     if (!(distance <= chiSquare999(size))) {
       std::ostringstream reason;
       reason << "the two halves of the recording disagree by " << std::sqrt(distance)

@@ -88,6 +88,8 @@ void addOptions(CLI::App& app, CalibrateConfig& c) {
   app.add_flag("--json", c.json, "write the result as JSON instead of YAML")->group(outputs);
   app.add_option("--launch", c.launch, "also write a ROS launch file with a static transform of the trusted result")
       ->group(outputs);
+  app.add_option("--report", c.report, "also write the HTML report (FILE.html, self-contained; docs/report.md)")
+      ->group(outputs);
   app.add_option("--body-frame", c.body_frame, "parent frame name in the launch file")->capture_default_str()->group(outputs);
   app.add_option("--sensor-frame", c.sensor_frame, "child frame name in the launch file")->capture_default_str()->group(outputs);
   app.add_flag("--quiet,-q", c.quiet, "print only errors")->group(outputs);
@@ -119,6 +121,14 @@ void validate(const CalibrationSettings& c) {
   if (!c.initial_extrinsic.empty() && c.initial_extrinsic.size() != 7) {
     throw InvalidArgument("--initial-extrinsic needs 7 numbers: x y z qx qy qz qw");
   }
+  // The estimate never leaves the search range, so the prior must lie in it.
+  const double lo = c.wide_time_offset_search ? -600.0 : c.time_offset_search[0];
+  const double hi = c.wide_time_offset_search ? 600.0 : c.time_offset_search[1];
+  if (c.initial_time_offset_s && !(*c.initial_time_offset_s >= lo && *c.initial_time_offset_s <= hi)) {
+    throw InvalidArgument("--initial-time-offset " + std::to_string(*c.initial_time_offset_s) +
+                          " s lies outside the time-offset search range [" + std::to_string(lo) + ", " +
+                          std::to_string(hi) + "] s: give a --time-offset-search range that contains it");
+  }
 }
 
 CalibratorOptions toCalibratorOptions(const CalibrationSettings& c, bool position_sensor) {
@@ -133,10 +143,12 @@ CalibratorOptions toCalibratorOptions(const CalibrationSettings& c, bool positio
       throw InvalidArgument(std::string("--initial-extrinsic: ") + error.what());
     }
   }
-  o.prior_tau_bc_s = c.initial_time_offset_s;
-  o.initialise_from_data = !c.no_initialisation;
   o.time_offset_search_min_s = c.wide_time_offset_search ? -600.0 : c.time_offset_search[0];
   o.time_offset_search_max_s = c.wide_time_offset_search ? 600.0 : c.time_offset_search[1];
+  const bool zero_in_range = o.time_offset_search_min_s <= 0.0 && 0.0 <= o.time_offset_search_max_s;
+  o.prior_tau_bc_s = c.initial_time_offset_s.value_or(
+      zero_in_range ? 0.0 : 0.5 * (o.time_offset_search_min_s + o.time_offset_search_max_s));
+  o.initialise_from_data = !c.no_initialisation;
   o.estimate_noise_from_data = !c.local_rotation_noise && !c.local_translation_noise && !c.global_rotation_noise &&
                                !c.global_translation_noise;
   o.local_rotation_noise_rad_per_sqrt_s = c.local_rotation_noise.value_or(o.local_rotation_noise_rad_per_sqrt_s);

@@ -17,7 +17,8 @@ namespace obscal::tools {
 // Options of the calibration itself (group "Calibration" of every tool).
 struct CalibrationSettings {
   std::vector<double> initial_extrinsic;  // x y z qx qy qz qw (body <- sensor)
-  double initial_time_offset_s = 0.0;
+  // Unset: 0, or the middle of the search range when 0 lies outside it.
+  std::optional<double> initial_time_offset_s;
   std::vector<double> time_offset_search{-5.0, 5.0};
   bool wide_time_offset_search = false;  // [-600 s, 600 s] for clocks minutes apart
   bool no_initialisation = false;
@@ -47,6 +48,7 @@ struct CalibrateConfig {
   std::string output;  // default obscal_result.yaml, or .json with --json
   bool json = false;
   std::string launch;
+  std::string report;  // HTML report (docs/report.md), or empty
   std::string body_frame = "body", sensor_frame = "sensor";
   bool quiet = false, verbose = false;
 };

@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -18,7 +19,9 @@
 #include "obscal/core/errors.h"
 #include "obscal/io/atomic_file.h"
 #include "obscal/output/result_document.h"
+#include "obscal/report/html_report.h"
 #include "replay.h"
+#include "report_adapter.h"
 #include "summary.h"
 
 namespace {
@@ -63,6 +66,12 @@ int main(int argc, char** argv) {
     const std::string consistency =
         config.no_consistency_check ? "not checked: --no-consistency-check" : estimate.consistency.note;
 
+    std::optional<report::ReportData> report_data;
+    if (!config.report.empty()) {
+      report_data = calibrationReport(input, options, estimate, config.no_consistency_check ? nullptr : &estimate.consistency,
+                                      consistency);
+    }
+
     output::Document document = output::calibrationDocument(estimate, input.position_sensor);
     document["consistency_check"] = consistency;
     document["input"] = inputDocument(input);
@@ -73,6 +82,7 @@ int main(int argc, char** argv) {
       if (!config.launch.empty()) {
         io::writeTextFileAtomically(config.launch, output::renderLaunch(estimate, config.body_frame, config.sensor_frame));
       }
+      if (report_data) report::writeHtmlReport(config.report, *report_data);
     } catch (const Error& e) {
       std::cerr << "obscal_calibrate: " << e.what() << "\n";
       return kExitWriteFailure;

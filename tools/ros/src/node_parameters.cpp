@@ -51,7 +51,13 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
   read(nh, "use_record_time", c.use_record_time, known);
 
   read(nh, "initial_extrinsic", c.calibration.initial_extrinsic, known);
-  read(nh, "initial_time_offset", c.calibration.initial_time_offset_s, known);
+  if (nh.hasParam("initial_time_offset")) {
+    double offset = 0.0;
+    read(nh, "initial_time_offset", offset, known);
+    c.calibration.initial_time_offset_s = offset;
+  } else {
+    known.push_back("initial_time_offset");
+  }
   read(nh, "time_offset_search", c.calibration.time_offset_search, known);
   read(nh, "wide_time_offset_search", c.calibration.wide_time_offset_search, known);
   read(nh, "no_initialisation", c.calibration.no_initialisation, known);
@@ -68,6 +74,7 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
   read(nh, "body_frame", c.body_frame, known);
   read(nh, "sensor_frame", c.sensor_frame, known);
   read(nh, "result_path", p.result_path, known);
+  read(nh, "report_path", p.report_path, known);
   readPositive(nh, "estimate_period_s", p.estimate_period_s, known);
   read(nh, "publish_tf", p.publish_tf, known);
 

@@ -15,13 +15,17 @@
 
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "obscal/calib/noise_levels.h"
 #include "obscal/core/se3.h"
+#include "obscal/core/time.h"
+#include "obscal/initialization/time_offset.h"
 #include "obscal/observability/observability_analysis.h"  // Verdict, verdictName
 
 namespace obscal {
@@ -50,18 +54,18 @@ struct MeasurementCounts {
   std::size_t marginalized = 0;
 };
 
-// One half of the split-half consistency check (consistency_check.h).
-struct HalfEstimate {
-  SE3 T_bc;
-  double tau_bc_s = 0.0;
-  Eigen::MatrixXd covariance;  // as CalibrationEstimate::covariance
-};
+struct CalibrationEstimate;
 
+// The outcome of the split-half consistency check (consistency_check.h).
 struct ConsistencyResult {
   bool checked = false;  // false when not asked for, or a half could not be calibrated on its own
   std::string note;      // why it was not checked, or the distances per block
   int blocks_rejected = 0;
-  HalfEstimate halves[2];  // when checked
+  // When checked: the halves' estimates (first, second), the split times of the global stream,
+  // and per judged block the Mahalanobis distance of the halves in standard deviations.
+  std::vector<CalibrationEstimate> halves;
+  Timestamp begin_ns = 0, middle_ns = 0, end_ns = 0;
+  std::vector<std::pair<std::string, double>> distances_sigma;
 };
 
 struct CalibrationEstimate {
@@ -78,6 +82,8 @@ struct CalibrationEstimate {
   NoiseLevels noise;
   bool noise_estimated = false;
   ConsistencyResult consistency;
+  // The initialisation's time-offset search (correlation curve, peak, runner-up), when it ran.
+  std::optional<TimeOffsetEstimate> time_offset_search;
   bool allTrusted() const;
 };
 

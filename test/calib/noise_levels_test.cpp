@@ -1,0 +1,110 @@
+// Noise levels from the data (noise_levels.h): synthetic streams with known white noise on the
+// global sensor and a known random walk between the streams must give those levels back.
+#include "obscal/calib/noise_levels.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "obscal/core/errors.h"
+
+namespace obscal {
+namespace {
+
+struct TrueLevels {
+  double walk_rotation, walk_translation, white_rotation, white_translation;
+};
+
+Eigen::Vector3d gaussian(std::mt19937& rng, double sigma) {
+  std::normal_distribution<double> n(0.0, sigma);
+  return {n(rng), n(rng), n(rng)};
+}
+
+// A body turning and moving on a smooth curve, seen by odometry whose increments carry the random
+// walk and by a global sensor (extrinsic T_bc) with white noise; 10 Hz for 120 s.
+std::vector<NoiseSample> simulate(const TrueLevels& truth, const SE3& T_bc, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  const double dt = 0.1;
+  std::vector<NoiseSample> samples;
+  SE3 T_ob;  // odometry: the true body motion, corrupted by the walk
+  SE3 previous_true;
+  for (int k = 0; k < 1200; ++k) {
+    const double t = k * dt;
+    const Eigen::Vector3d phi(0.3 * std::sin(0.5 * t), 0.2 * std::cos(0.3 * t), 0.8 * t);
+    const SE3 T_ab(SO3::Exp(phi), Eigen::Vector3d(3.0 * std::cos(0.2 * t), 2.0 * std::sin(0.3 * t), 0.5 * std::sin(t)));
+    if (k > 0) {
+      SE3::Tangent walk;
+      walk << gaussian(rng, truth.walk_rotation * std::sqrt(dt)), gaussian(rng, truth.walk_translation * std::sqrt(dt));
+      T_ob = T_ob * (previous_true.inverse() * T_ab).plus(walk);
+    } else {
+      T_ob = T_ab;
+    }
+    previous_true = T_ab;
+    SE3::Tangent white;
+    white << gaussian(rng, truth.white_rotation), gaussian(rng, truth.white_translation);
+    const SE3 T_ac = T_ab * T_bc;
+    const SE3 measured(SO3::Exp(white.head<3>()) * T_ac.rotation(), T_ac.translation() + white.tail<3>());
+    samples.push_back({static_cast<Timestamp>(k) * 100'000'000, T_ob, measured, measured.translation()});
+  }
+  return samples;
+}
+
+TEST(NoiseLevelsTest, StructureLineRecoversInterceptAndSlope) {
+  const std::vector<double> h = {0.1, 0.2, 0.4, 0.8, 1.6};
+  std::vector<double> s;
+  for (double x : h) s.push_back(2e-6 + 3e-5 * x);
+  const Eigen::Vector2d ab = fitStructureLine(h, s);
+  EXPECT_NEAR(ab.x(), 2e-6, 1e-12);
+  EXPECT_NEAR(ab.y(), 3e-5, 1e-11);
+}
+
+TEST(NoiseLevelsTest, StructureLineNeverGoesNegative) {
+  // A falling variogram (no walk at all, noisy variances) gives a zero slope, not a negative one.
+  const Eigen::Vector2d ab = fitStructureLine({0.1, 0.2, 0.4, 0.8}, {4e-6, 3.9e-6, 3.7e-6, 3.5e-6});
+  EXPECT_GE(ab.x(), 0.0);
+  EXPECT_EQ(ab.y(), 0.0);
+}
+
+class NoiseLevelsRecoveryTest : public ::testing::TestWithParam<TrueLevels> {};
+
+TEST_P(NoiseLevelsRecoveryTest, RecoversTheSimulatedLevels) {
+  const TrueLevels truth = GetParam();
+  const SE3 T_bc(SO3::Exp(Eigen::Vector3d(0.1, -0.2, 0.3)), Eigen::Vector3d(0.05, -0.02, 0.1));
+  const NoiseLevels levels = estimatePoseNoiseLevels(simulate(truth, T_bc, 42), T_bc);
+  // 1200 samples: each level within 25 % (the variogram's robust variances scatter by ~5-10 %).
+  EXPECT_NEAR(levels.local_rotation_rad_per_sqrt_s, truth.walk_rotation, 0.25 * truth.walk_rotation);
+  EXPECT_NEAR(levels.global_rotation_rad, truth.white_rotation, 0.25 * truth.white_rotation);
+  // The global rotation noise also turns the body-frame translation increments (by the distance
+  // travelled over the horizon, and the lever arm), which the variogram reads as more walk and more
+  // white translation noise: both translation levels come out high (cautious), never low.
+  EXPECT_GT(levels.local_translation_m_per_sqrt_s, 0.8 * truth.walk_translation);
+  EXPECT_LT(levels.local_translation_m_per_sqrt_s, 1.5 * truth.walk_translation);
+  EXPECT_GT(levels.global_translation_m, 0.8 * truth.white_translation);
+  EXPECT_LT(levels.global_translation_m, 1.4 * truth.white_translation);
+}
+
+INSTANTIATE_TEST_SUITE_P(Levels, NoiseLevelsRecoveryTest,
+                         ::testing::Values(TrueLevels{0.01, 0.02, 0.002, 0.005},   // VIO-like drift
+                                           TrueLevels{0.002, 0.005, 0.004, 0.01}));  // mostly white
+
+TEST(NoiseLevelsTest, OutliersDoNotInflateTheLevels) {
+  const TrueLevels truth{0.01, 0.02, 0.002, 0.005};
+  std::vector<NoiseSample> samples = simulate(truth, SE3(), 7);
+  for (std::size_t k = 0; k < samples.size(); k += 20) {  // 5 % gross outliers: 20 deg, 1 m
+    samples[k].T_ac = SE3(SO3::Exp(Eigen::Vector3d(0.35, 0.0, 0.0)) * samples[k].T_ac.rotation(),
+                          samples[k].T_ac.translation() + Eigen::Vector3d(1.0, 0.0, 0.0));
+  }
+  const NoiseLevels levels = estimatePoseNoiseLevels(samples, SE3());
+  EXPECT_LT(levels.global_rotation_rad, 1.5 * truth.white_rotation);
+  EXPECT_LT(levels.local_rotation_rad_per_sqrt_s, 1.5 * truth.walk_rotation);
+}
+
+TEST(NoiseLevelsTest, TooFewSamplesAreRefused) {
+  std::vector<NoiseSample> samples(kMinimumNoiseSamples - 1);
+  for (std::size_t k = 0; k < samples.size(); ++k) samples[k].t_ns = static_cast<Timestamp>(k);
+  EXPECT_THROW(estimatePoseNoiseLevels(samples, SE3()), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace obscal
