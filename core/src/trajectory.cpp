@@ -23,6 +23,12 @@ Trajectory::Trajectory(std::vector<StampedPose> poses) : poses_(std::move(poses)
           << " ns) does not follow pose " << k - 1 << " (t = " << poses_[k - 1].t_ns << " ns)";
       throw InvalidArgument(msg.str());
     }
+    if (!isPlausibleStamp(poses_[k].t_ns) || !isPlausibleStamp(poses_[k - 1].t_ns)) {
+      std::ostringstream msg;
+      msg << "Trajectory: stamp of pose " << k << " (" << poses_[k].t_ns << " ns) or of pose " << k - 1 << " ("
+          << poses_[k - 1].t_ns << " ns) is beyond +-" << kMaxPlausibleStampNs << " ns";
+      throw InvalidArgument(msg.str());
+    }
   }
 
   const std::size_t n = poses_.size();
@@ -61,6 +67,7 @@ Trajectory::Segment Trajectory::locate(Timestamp t_ns) const {
   std::size_t right = std::min<std::size_t>(static_cast<std::size_t>(it - poses_.begin()), poses_.size() - 1);
   const std::size_t i = right - 1;
   const Timestamp dt = poses_[i + 1].t_ns - poses_[i].t_ns;
+  // t_ns lies in [t_i, t_i+1] and the knots' stamps are plausible (constructor): no overflow.
   return {i, static_cast<double>(t_ns - poses_[i].t_ns) / static_cast<double>(dt), toSeconds(dt)};
 }
 

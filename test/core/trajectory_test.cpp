@@ -2,6 +2,8 @@
 #include "obscal/core/trajectory.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -113,6 +115,37 @@ TEST(TrajectoryTest, RejectsUnsortedOrTooFewPoses) {
   EXPECT_THROW(Trajectory({{0, SE3()}}), InvalidArgument);
   EXPECT_THROW(Trajectory({{0, SE3()}, {5, SE3()}, {5, SE3()}}), InvalidArgument);
   EXPECT_THROW(Trajectory({{10, SE3()}, {5, SE3()}}), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace obscal
+
+namespace obscal {
+namespace {
+
+TEST(TimeArithmeticTest, FromSecondsSaturatesInsteadOfOverflowing) {
+  EXPECT_EQ(fromSeconds(1.5), 1'500'000'000);
+  EXPECT_GT(fromSeconds(std::numeric_limits<double>::infinity()), 9'000'000'000'000'000'000LL);
+  EXPECT_LT(fromSeconds(-1e300), -9'000'000'000'000'000'000LL);
+  EXPECT_EQ(fromSeconds(std::numeric_limits<double>::quiet_NaN()), 0);
+  EXPECT_EQ(saturatingAdd(INT64_MAX - 1, 5), INT64_MAX);
+  EXPECT_EQ(saturatingSub(INT64_MIN + 1, 5), INT64_MIN);
+  EXPECT_EQ(saturatingSub(5, INT64_MIN), INT64_MAX);
+  EXPECT_EQ(saturatingAdd(-3, 5), 2);
+  EXPECT_TRUE(isPlausibleStamp(fromSeconds(1.7e9)));
+  EXPECT_FALSE(isPlausibleStamp(fromSeconds(4.4e9)));
+  EXPECT_FALSE(isPlausibleStamp(fromSeconds(-4.4e9)));
+}
+
+TEST(TrajectoryBoundsTest, StampsWhoseDifferenceWouldOverflowAreRefused) {
+  // -9e9 s and +9e9 s: their difference (1.8e19 ns) does not fit in int64.
+  std::vector<StampedPose> poses = {{fromSeconds(-9e9), SE3()}, {fromSeconds(9e9), SE3()}};
+  try {
+    Trajectory trajectory(poses);
+    FAIL() << "implausible stamps accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("beyond"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

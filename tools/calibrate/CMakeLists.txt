@@ -6,7 +6,7 @@ find_package(CLI11 CONFIG REQUIRED)
 add_library(obscal_calibrate_config src/calibrate_config.cpp src/yaml_config.cpp)
 add_library(obscal::calibrate_config ALIAS obscal_calibrate_config)
 target_include_directories(obscal_calibrate_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(obscal_calibrate_config PUBLIC obscal::calib CLI11::CLI11 PRIVATE yaml-cpp)
+target_link_libraries(obscal_calibrate_config PUBLIC obscal::calib CLI11::CLI11 PRIVATE yaml-cpp obscal::io)
 obscal_set_warnings(obscal_calibrate_config)
 
 add_executable(obscal_calibrate

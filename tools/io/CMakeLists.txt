@@ -2,6 +2,7 @@
 # rosbag reader (ROS adapter).
 add_library(obscal_io
   src/atomic_file.cpp
+  src/printable_text.cpp
   src/decimal.cpp
   src/text_table.cpp
   src/pose_files.cpp
@@ -13,12 +14,12 @@ target_link_libraries(obscal_io PUBLIC obscal::core)
 obscal_set_warnings(obscal_io)
 
 if(OBSCAL_WITH_ROS)
-  add_library(obscal_io_ros src/bag_reader.cpp)
+  add_library(obscal_io_ros src/bag_reader.cpp src/bag_validation.cpp)
   add_library(obscal::io_ros ALIAS obscal_io_ros)
   target_include_directories(obscal_io_ros SYSTEM PRIVATE
     ${rosbag_INCLUDE_DIRS} ${tf2_INCLUDE_DIRS} ${tf2_msgs_INCLUDE_DIRS} ${nav_msgs_INCLUDE_DIRS}
     ${geometry_msgs_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS})
   target_link_libraries(obscal_io_ros PUBLIC obscal::io obscal::models
-    PRIVATE ${rosbag_LIBRARIES} ${tf2_LIBRARIES} ${GeographicLib_LIBRARIES})
+    PRIVATE ${rosbag_LIBRARIES} ${tf2_LIBRARIES} ${GeographicLib_LIBRARIES} bz2 roslz4)
   obscal_set_warnings(obscal_io_ros)
 endif()

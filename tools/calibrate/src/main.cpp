@@ -4,6 +4,7 @@
 // Exit codes: 0 every parameter trusted; 3 finished, but some parameter is unobservable or
 // untrusted (or no estimate could be formed from the data); 2 bad input or usage; 1 an output could
 // not be written, or the calibration failed for a reason other than its input.
+#include "obscal/io/guarded_main.h"
 #include <unistd.h>
 
 #include <cstdio>
@@ -31,7 +32,7 @@ constexpr int kExitUntrusted = 3;
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int runTool(int argc, char** argv) {
   using namespace obscal;
   using namespace obscal::tools;
   CLI::App app{
@@ -90,4 +91,8 @@ int main(int argc, char** argv) {
     std::cerr << "obscal_calibrate: calibration failed: " << e.what() << "\n";
     return kExitWriteFailure;
   }
+}
+
+int main(int argc, char** argv) {
+  return obscal::io::guardedMain("obscal_calibrate", [&] { return runTool(argc, argv); });
 }

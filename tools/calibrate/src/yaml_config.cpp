@@ -4,6 +4,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "obscal/io/printable_text.h"
+
 namespace obscal::tools {
 
 std::vector<CLI::ConfigItem> YamlConfig::from_config(std::istream& input) const {
@@ -18,14 +20,25 @@ std::vector<CLI::ConfigItem> YamlConfig::from_config(std::istream& input) const 
   if (!root.IsMap()) throw CLI::ConversionError("config file must be a YAML map of option names to values");
   for (const auto& entry : root) {
     CLI::ConfigItem item;
-    item.name = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) {
+      throw CLI::ConversionError("config file: line " + std::to_string(entry.first.Mark().line + 1) +
+                                 ": a key must be an option name, not a list or a map");
+    }
+    item.name = entry.first.Scalar();
     const YAML::Node& value = entry.second;
     if (value.IsSequence()) {
-      for (const auto& element : value) item.inputs.push_back(element.as<std::string>());
+      for (const auto& element : value) {
+        if (!element.IsScalar()) {
+          throw CLI::ConversionError("config key '" + io::printableText(item.name) + "' (line " +
+                                     std::to_string(element.Mark().line + 1) +
+                                     "): list elements must be scalars, not lists or maps");
+        }
+        item.inputs.push_back(element.Scalar());
+      }
     } else if (value.IsScalar()) {
-      item.inputs.push_back(value.as<std::string>());
+      item.inputs.push_back(value.Scalar());
     } else {
-      throw CLI::ConversionError("config key '" + item.name + "' must be a scalar or a list");
+      throw CLI::ConversionError("config key '" + io::printableText(item.name) + "' must be a scalar or a list");
     }
     parsed.push_back(item);
   }

@@ -2,6 +2,7 @@
 // motion would fix it. Usage and JSON schema: docs/degeneracy.md.
 // Exit codes: 0 every calibration parameter observable (whole input); 3 some are not; 2 bad input or
 // usage (the reason is printed).
+#include "obscal/io/guarded_main.h"
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -38,7 +39,7 @@ obscal::SE3 parseExtrinsic(const std::string& text) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int runTool(int argc, char** argv) {
   CLI::App app{"obscal_degeneracy: checks which extrinsic / time-offset parameters a trajectory can determine"};
   obscal::degeneracy::PoseInput input;
   std::string configuration = "A";
@@ -131,7 +132,9 @@ int main(int argc, char** argv) {
     }
 
     if (json) {
-      std::cout << obscal::degeneracy::runJson(run, options, overall, windows).dump(2) << "\n";
+      std::cout << obscal::degeneracy::runJson(run, options, overall, windows)
+                         .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+                  << "\n";
     } else {
       std::cout << "obscal_degeneracy: " << obscal::sensorConfigurationDescription(options.configuration) << ", "
                 << run.source << " (" << run.format << ", " << run.poses << " poses)\n";
@@ -151,4 +154,8 @@ int main(int argc, char** argv) {
     std::cerr << "obscal_degeneracy: error: " << e.what() << "\n";
     return kExitBadInput;
   }
+}
+
+int main(int argc, char** argv) {
+  return obscal::io::guardedMain("obscal_degeneracy", [&] { return runTool(argc, argv); });
 }

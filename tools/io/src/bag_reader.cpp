@@ -19,6 +19,7 @@
 #include <tf2/exceptions.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include "obscal/io/bag_validation.h"
 #include "obscal/io/ros_message_conversion.h"
 #include "sample_sequence.h"
 
@@ -39,6 +40,7 @@ std::string joined(const std::vector<std::string>& items) {
 
 // Opens a bag, translating rosbag's exceptions into InputError.
 std::unique_ptr<rosbag::Bag> openBag(const std::string& path) {
+  validateBagStructure(path);  // librosbag trusts its input: refuse a corrupted file first
   auto bag = std::make_unique<rosbag::Bag>();
   try {
     bag->open(path, rosbag::bagmode::Read);

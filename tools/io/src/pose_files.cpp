@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "obscal/io/decimal.h"
+#include "obscal/io/printable_text.h"
 #include "obscal/io/text_table.h"
 #include "sample_sequence.h"
 
@@ -47,6 +48,24 @@ PoseFileFormat detect(const std::string& path, const TextTable& table) {
                        " comma-separated fields (EuRoC: t[ns],px,py,pz,qw,qx,qy,qz,...; hand-eye: t,x,y,z,qx,qy,qz,qw)");
 }
 
+// A stamp in seconds (or integer nanoseconds) within the plausible range (core/time.h), or the reason
+// it is not one.
+std::optional<Timestamp> parseStamp(const std::string& field, bool in_ns, std::string& why) {
+  const auto t = in_ns ? parseNanoseconds(field) : parseSecondsAsNanoseconds(field);
+  if (t && isPlausibleStamp(*t)) return t;
+  const auto as_double = parseFiniteDouble(field);
+  if (!as_double) {
+    why = "timestamp " + quotedField(field) + " is not a number (expected " +
+          (in_ns ? "integer nanoseconds" : "seconds, e.g. 1403636579.763555") + ")";
+  } else if (!in_ns && std::abs(*as_double) > 1e11) {
+    why = "timestamp " + quotedField(field) + " is too large for seconds: this format's stamps are in seconds, " +
+          "and this looks like nanoseconds (divide by 1e9, or use the EuRoC CSV format)";
+  } else {
+    why = "timestamp " + quotedField(field) + " is outside the plausible range of +-4.3e9 s";
+  }
+  return std::nullopt;
+}
+
 struct FieldLayout {
   std::size_t min_fields;
   bool stamp_in_ns;
@@ -67,21 +86,23 @@ std::optional<StampedPose> parsePose(const TextLine& line, const FieldLayout& la
     why = "expected at least " + std::to_string(layout.min_fields) + " fields, found " + std::to_string(line.fields.size());
     return std::nullopt;
   }
-  const auto t = layout.stamp_in_ns ? parseNanoseconds(line.fields[0]) : parseSecondsAsNanoseconds(line.fields[0]);
-  if (!t) {
-    why = "timestamp '" + line.fields[0] + "' is not a number";
-    return std::nullopt;
-  }
+  const auto t = parseStamp(line.fields[0], layout.stamp_in_ns, why);
+  if (!t) return std::nullopt;
   double v[8];
   const char* names[8] = {"", "x", "y", "z", "", "", "", ""};
   for (std::size_t k = 1; k < 8; ++k) {
     const auto value = parseFiniteDouble(line.fields[k]);
     if (!value) {
       why = "field " + std::to_string(k + 1) + (names[k][0] ? std::string(" (") + names[k] + ")" : std::string()) +
-            " '" + line.fields[k] + "' is not a finite number";
+            " " + quotedField(line.fields[k]) + " is not a finite number";
       return std::nullopt;
     }
     v[k] = *value;
+    if (k <= 3 && std::abs(v[k]) > kMaxCoordinateM) {
+      why = "field " + std::to_string(k + 1) + " (" + names[k] + ") " + quotedField(line.fields[k]) +
+            " m is physically implausible (|value| > " + std::to_string(static_cast<long long>(kMaxCoordinateM)) + " m)";
+      return std::nullopt;
+    }
   }
   const Eigen::Quaterniond q(v[layout.qw], v[layout.qx], v[layout.qy], v[layout.qz]);
   if (std::abs(q.norm() - 1.0) > kQuaternionNormTolerance) {
@@ -122,16 +143,18 @@ std::vector<StampedPose> readPoseFile(const std::string& path, PoseFileFormat fo
   report.data_lines = table.lines.size();
   const FieldLayout layout = layoutOf(format);
   std::vector<StampedPose> poses;
+  std::vector<std::size_t> lines;
   poses.reserve(table.lines.size());
   for (const TextLine& line : table.lines) {
     std::string why;
     if (auto pose = parsePose(line, layout, why)) {
       poses.push_back(*pose);
+      lines.push_back(line.number);
     } else {
       detail::rejectLine(path, line.number, why, options, report);
     }
   }
-  detail::finalizeSamples(path, poses, options, report);
+  detail::finalizeSamples(path, poses, lines, options, report);
   if (report_out) *report_out = report;
   return poses;
 }
@@ -149,23 +172,37 @@ std::vector<StampedPosition> readPositionFile(const std::string& path, PositionF
   report.data_lines = table.lines.size();
   const bool stamp_in_ns = format == PositionFileFormat::kEurocCsv;
   std::vector<StampedPosition> positions;
+  std::vector<std::size_t> lines;
   for (const TextLine& line : table.lines) {
     if (line.fields.size() < 4) {
       detail::rejectLine(path, line.number, "expected at least 4 fields (t x y z), found " + std::to_string(line.fields.size()),
                          options, report);
       continue;
     }
-    const auto t = stamp_in_ns ? parseNanoseconds(line.fields[0]) : parseSecondsAsNanoseconds(line.fields[0]);
+    std::string why;
+    const auto t = parseStamp(line.fields[0], stamp_in_ns, why);
+    if (!t) {
+      detail::rejectLine(path, line.number, why, options, report);
+      continue;
+    }
     const auto x = parseFiniteDouble(line.fields[1]);
     const auto y = parseFiniteDouble(line.fields[2]);
     const auto z = parseFiniteDouble(line.fields[3]);
-    if (!t || !x || !y || !z) {
-      detail::rejectLine(path, line.number, "timestamp or position is not a finite number", options, report);
+    if (!x || !y || !z) {
+      detail::rejectLine(path, line.number, "position is not a finite number", options, report);
       continue;
     }
-    positions.push_back({*t, Eigen::Vector3d(*x, *y, *z)});
+    const Eigen::Vector3d r(*x, *y, *z);
+    if (r.cwiseAbs().maxCoeff() > kMaxCoordinateM) {
+      detail::rejectLine(path, line.number, "position is physically implausible (a coordinate beyond " +
+                                                std::to_string(static_cast<long long>(kMaxCoordinateM)) + " m)",
+                         options, report);
+      continue;
+    }
+    positions.push_back({*t, r});
+    lines.push_back(line.number);
   }
-  detail::finalizeSamples(path, positions, options, report);
+  detail::finalizeSamples(path, positions, lines, options, report);
   if (report_out) *report_out = report;
   return positions;
 }

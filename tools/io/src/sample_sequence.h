@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cstddef>
 #include <sstream>
+#include <utility>
+
+#include "obscal/core/time.h"
 #include <string>
 #include <vector>
 
@@ -20,11 +23,71 @@ inline void rejectLine(const std::string& source, std::size_t line, const std::s
   if (report.issues.size() < ReadReport::kMaxIssues) report.issues.push_back({line, why});
 }
 
-// Sorts by stamp (stable, so equal stamps keep file order), drops duplicated stamps, and enforces
-// the limits of ReadOptions. `stampOf(sample)` returns the sample's Timestamp.
+// A sample separated from the largest group of stamps by more than this gap is a stray stamp (one
+// line at 1.0 s among stamps at 1.7e9 s): a grid or buffer sized over the whole span would be huge.
+constexpr Timestamp kStrayStampGapNs = 86'400LL * kNanosecondsPerSecond;
+
+// Rejects (rejectLine: throws, or skips and counts) the samples outside the largest group of stamps
+// whose consecutive gaps are at most kStrayStampGapNs. `lines[k]` is the line of samples[k] (empty:
+// bag messages, named by their index). Samples and lines must be sorted by stamp.
 template <typename Sample, typename StampOf>
-void finalizeSamples(const std::string& source, std::vector<Sample>& samples, const ReadOptions& options,
-                     ReadReport& report, StampOf stampOf) {
+void rejectStrayStamps(const std::string& source, std::vector<Sample>& samples, std::vector<std::size_t>& lines,
+                       const ReadOptions& options, ReadReport& report, StampOf stampOf) {
+  if (samples.size() < 2) return;
+  std::size_t best_begin = 0, best_end = 0;  // [begin, end) of the largest group
+  for (std::size_t begin = 0, k = 1; k <= samples.size(); ++k) {
+    if (k == samples.size() || saturatingSub(stampOf(samples[k]), stampOf(samples[k - 1])) > kStrayStampGapNs) {
+      if (k - begin > best_end - best_begin) best_begin = begin, best_end = k;
+      begin = k;
+    }
+  }
+  if (best_begin == 0 && best_end == samples.size()) return;
+  const Timestamp first = stampOf(samples[best_begin]);
+  const Timestamp last = stampOf(samples[best_end - 1]);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    if (k >= best_begin && k < best_end) continue;
+    std::ostringstream why;
+    why.precision(3);
+    why << std::fixed << "stray stamp " << toSeconds(stampOf(samples[k])) << " s: more than a day away from the "
+        << best_end - best_begin << " samples spanning [" << toSeconds(first) << ", " << toSeconds(last)
+        << "] s (skip it with --skip-invalid)";
+    rejectLine(source, lines.empty() ? 0 : lines[k], lines.empty() ? "sample " + std::to_string(k + 1) + ": " + why.str() : why.str(),
+               options, report);
+  }
+  samples.erase(samples.begin() + static_cast<long>(best_end), samples.end());
+  samples.erase(samples.begin(), samples.begin() + static_cast<long>(best_begin));
+  if (!lines.empty()) {
+    lines.erase(lines.begin() + static_cast<long>(best_end), lines.end());
+    lines.erase(lines.begin(), lines.begin() + static_cast<long>(best_begin));
+  }
+}
+
+// Sorts by stamp (stable, so equal stamps keep file order), drops duplicated stamps, rejects stray
+// stamps (rejectStrayStamps), and enforces the limits of ReadOptions. `stampOf(sample)` returns the
+// sample's Timestamp; `lines` the line of each sample (may be empty).
+template <typename Sample, typename StampOf>
+void finalizeSamples(const std::string& source, std::vector<Sample>& samples, std::vector<std::size_t> lines,
+                     const ReadOptions& options, ReadReport& report, StampOf stampOf) {
+  if (!samples.empty()) {
+    for (std::size_t k = 1; k < samples.size(); ++k) {
+      if (stampOf(samples[k]) < stampOf(samples[k - 1])) ++report.out_of_order;
+    }
+    // Sort samples and their lines together.
+    std::vector<std::size_t> order(samples.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return stampOf(samples[a]) < stampOf(samples[b]); });
+    std::vector<Sample> sorted;
+    sorted.reserve(samples.size());
+    std::vector<std::size_t> sorted_lines;
+    for (std::size_t k : order) {
+      sorted.push_back(samples[k]);
+      if (!lines.empty()) sorted_lines.push_back(lines[k]);
+    }
+    samples.swap(sorted);
+    lines.swap(sorted_lines);
+    rejectStrayStamps(source, samples, lines, options, report, stampOf);
+  }
   if (report.invalid_lines > 0 &&
       static_cast<double>(report.invalid_lines) > options.max_invalid_fraction * static_cast<double>(report.data_lines)) {
     std::ostringstream msg;
@@ -35,17 +98,12 @@ void finalizeSamples(const std::string& source, std::vector<Sample>& samples, co
   }
   if (samples.empty()) throw InputError(source, 0, "no valid samples in the file");
 
-  for (std::size_t k = 1; k < samples.size(); ++k) {
-    if (stampOf(samples[k]) < stampOf(samples[k - 1])) ++report.out_of_order;
-  }
   if (static_cast<double>(report.out_of_order) > options.max_disorder_fraction * static_cast<double>(samples.size())) {
     std::ostringstream msg;
     msg << report.out_of_order << " of " << samples.size()
         << " samples are out of time order; is the first column the timestamp?";
     throw InputError(source, 0, msg.str());
   }
-  std::stable_sort(samples.begin(), samples.end(),
-                   [&](const Sample& a, const Sample& b) { return stampOf(a) < stampOf(b); });
   const auto last = std::unique(samples.begin(), samples.end(),
                                 [&](const Sample& a, const Sample& b) { return stampOf(a) == stampOf(b); });
   report.duplicate_stamps = static_cast<std::size_t>(samples.end() - last);
@@ -53,10 +111,22 @@ void finalizeSamples(const std::string& source, std::vector<Sample>& samples, co
   report.accepted = samples.size();
 }
 
+template <typename Sample, typename StampOf>
+void finalizeSamples(const std::string& source, std::vector<Sample>& samples, const ReadOptions& options,
+                     ReadReport& report, StampOf stampOf) {
+  finalizeSamples(source, samples, {}, options, report, stampOf);
+}
+
 template <typename Sample>
 void finalizeSamples(const std::string& source, std::vector<Sample>& samples, const ReadOptions& options,
                      ReadReport& report) {
-  finalizeSamples(source, samples, options, report, [](const Sample& s) { return s.t_ns; });
+  finalizeSamples(source, samples, {}, options, report, [](const Sample& s) { return s.t_ns; });
+}
+
+template <typename Sample>
+void finalizeSamples(const std::string& source, std::vector<Sample>& samples, std::vector<std::size_t> lines,
+                     const ReadOptions& options, ReadReport& report) {
+  finalizeSamples(source, samples, std::move(lines), options, report, [](const Sample& s) { return s.t_ns; });
 }
 
 }  // namespace obscal::io::detail

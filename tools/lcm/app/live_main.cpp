@@ -5,6 +5,7 @@
 // Exit codes: 0 every parameter trusted; 3 finished, but some parameter is unobservable or
 // untrusted (or no estimate could be formed); 2 bad usage or LCM could not start; 1 the result file
 // could not be written or the calibrator failed.
+#include "obscal/io/guarded_main.h"
 #include <csignal>
 #include <iostream>
 
@@ -39,7 +40,7 @@ void installSignalHandlers() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int runTool(int argc, char** argv) {
   using namespace obscal;
   using namespace obscal::tools;
   using Clock = lcm_bridge::LiveNode::Clock;
@@ -111,4 +112,8 @@ int main(int argc, char** argv) {
     std::cerr << "obscal_lcm_live: " << e.what() << "\n";
     return kExitFailure;
   }
+}
+
+int main(int argc, char** argv) {
+  return obscal::io::guardedMain("obscal_lcm_live", [&] { return runTool(argc, argv); });
 }

@@ -5,6 +5,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "obscal/io/printable_text.h"
+
 namespace obscal::output {
 namespace {
 
@@ -24,6 +26,43 @@ const char* unitOf(const std::string& block) {
   if (block == "extrinsic_rotation") return "rad";
   if (block == "extrinsic_translation") return "m";
   return "s";
+}
+
+// Every string (keys too) as printable UTF-8 (obscal/io/printable_text.h): text echoed from input
+// (paths, input lines) may hold invalid UTF-8 or control bytes that neither YAML nor JSON allow.
+Document printable(const Document& j) {
+  if (j.is_string()) return io::printableText(j.get<std::string>());
+  if (j.is_array()) {
+    Document out = Document::array();
+    for (const auto& e : j) out.push_back(printable(e));
+    return out;
+  }
+  if (j.is_object()) {
+    Document out = Document::object();
+    for (auto it = j.begin(); it != j.end(); ++it) out[io::printableText(it.key())] = printable(it.value());
+    return out;
+  }
+  return j;
+}
+
+// Text for an XML attribute or comment: printable, with the markup characters escaped and no "--".
+std::string xmlText(const std::string& text) {
+  std::string out;
+  for (const char c : io::printableText(text)) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      case '-':
+        out += (!out.empty() && out.back() == '-') ? " -" : "-";  // "--" may not occur in a comment
+        break;
+      default: out += c;
+    }
+  }
+  if (!out.empty() && out.back() == '-') out += ' ';  // nor may a comment end in "-"
+  return out;
 }
 
 void emit(YAML::Emitter& out, const Document& j) {
@@ -107,13 +146,16 @@ Document calibrationDocument(const CalibrationEstimate& e, bool position_sensor)
 
 std::string renderYaml(const Document& document) {
   YAML::Emitter out;
-  emit(out, document);
+  emit(out, printable(document));
   return "# obscal calibration result (docs/calibrate.md)\n" + std::string(out.c_str()) + "\n";
 }
 
-std::string renderJson(const Document& document) { return document.dump(2) + "\n"; }
+std::string renderJson(const Document& document) { return printable(document).dump(2) + "\n"; }
 
-std::string renderLaunch(const CalibrationEstimate& e, const std::string& body_frame, const std::string& sensor_frame) {
+std::string renderLaunch(const CalibrationEstimate& e, const std::string& body_frame_text,
+                         const std::string& sensor_frame_text) {
+  const std::string body_frame = xmlText(body_frame_text);
+  const std::string sensor_frame = xmlText(sensor_frame_text);
   std::ostringstream out;
   out << "<launch>\n";
   std::string untrusted;
@@ -122,7 +164,7 @@ std::string renderLaunch(const CalibrationEstimate& e, const std::string& body_f
   }
   if (!e.valid) untrusted = "no estimate: " + e.status;
   if (!untrusted.empty()) {
-    out << "  <!-- obscal: no transform published; untrusted: " << untrusted << " -->\n";
+    out << "  <!-- obscal: no transform published; untrusted: " << xmlText(untrusted) << " -->\n";
   } else {
     const Eigen::Quaterniond q = e.T_bc.rotation().quaternion();
     const Eigen::Vector3d& r = e.T_bc.translation();

@@ -4,6 +4,7 @@
 // Exit codes (DESIGN.md section 7): 0 every parameter trusted at shutdown; 3 finished, but some
 // parameter is unobservable or untrusted (or no estimate could be formed); 2 bad parameters or an
 // unsupported topic type; 1 the result file could not be written.
+#include "obscal/io/guarded_main.h"
 #include <csignal>
 #include <cstring>
 #include <iostream>
@@ -34,7 +35,7 @@ bool wantsHelp(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int runTool(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
     std::cout << "obscal_ros_node: calibrate T_body_sensor and the time offset between ~local_topic (odometry) and\n"
                  "~global_topic (poses or positions) live; publishes ~result (JSON), /diagnostics and the trusted\n"
@@ -69,4 +70,8 @@ int main(int argc, char** argv) {
     std::cerr << "obscal_ros_node: " << e.what() << "\n";
     return kExitWriteFailure;
   }
+}
+
+int main(int argc, char** argv) {
+  return obscal::io::guardedMain("obscal_ros_node", [&] { return runTool(argc, argv); });
 }

@@ -1,5 +1,6 @@
 // obscal_simulate: synthetic data with known extrinsic and time offset for every motion type.
 // Exit codes: 0 success, 1 an output could not be written, 2 bad usage or input.
+#include "obscal/io/guarded_main.h"
 #include <filesystem>
 #include <iostream>
 #include <system_error>
@@ -46,7 +47,7 @@ void run(const obscal::simulation::SimulateCommand& command) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int runTool(int argc, char** argv) {
   CLI::App app{"obscal_simulate: synthetic local odometry, global pose, GPS and IMU data with known extrinsic "
                "T_bc and time offset tau_bc, for every motion type of the observability analysis."};
   obscal::simulation::SimulateArguments arguments;
@@ -67,4 +68,8 @@ int main(int argc, char** argv) {
     return kExitWriteFailure;
   }
   return kExitSuccess;
+}
+
+int main(int argc, char** argv) {
+  return obscal::io::guardedMain("obscal_simulate", [&] { return runTool(argc, argv); });
 }

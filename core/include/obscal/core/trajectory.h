@@ -1,7 +1,8 @@
 // A time-stamped SE(3) trajectory T_ab(t) with interpolation and body velocities.
 //
 // Contract
-//   Built from at least two poses whose int64-nanosecond stamps strictly increase; otherwise the
+//   Built from at least two poses whose int64-nanosecond stamps strictly increase and are plausible
+//   (|t| <= kMaxPlausibleStampNs, core/time.h, so no stamp difference overflows); otherwise the
 //   constructor throws InvalidArgument naming the offending index. Every query takes a time inside
 //   [startTime(), endTime()] and throws OutOfRange, naming the time and the span, otherwise.
 //

@@ -14,7 +14,8 @@
 //   Timestamps are converted exactly to int64 nanoseconds (obscal/io/decimal.h). Quaternions are
 //   Hamilton; a quaternion whose norm is within kQuaternionNormTolerance of 1 is normalised (files
 //   often carry 4-6 digits), beyond that the line is invalid.
-//   An invalid line (wrong field count, unparsable or non-finite number, non-unit quaternion) throws
+//   An invalid line (wrong field count, unparsable or non-finite number, a coordinate beyond
+//   kMaxCoordinateM, a stamp outside +-4.3e9 s (core/time.h), non-unit quaternion) throws
 //   InputError naming the file and line, unless ReadOptions::skip_invalid_lines, in which case it is
 //   counted and skipped (the first few are kept in ReadReport::issues); if no valid sample remains,
 //   or more than ReadOptions::max_invalid_fraction of the lines are invalid, it throws anyway.
@@ -40,6 +41,9 @@ enum class PoseFileFormat { kAuto, kTum, kEurocCsv, kHandEyeCsv };
 enum class PositionFileFormat { kAuto, kEurocCsv, kWhitespace };
 
 constexpr double kQuaternionNormTolerance = 1e-3;
+// A coordinate beyond 1e8 m (a quarter of the way to the moon) is a corrupted line, not a pose:
+// such a line is invalid like a NaN (a value like -1.2e306 would overflow the solver).
+constexpr double kMaxCoordinateM = 1e8;
 
 struct ReadOptions {
   bool skip_invalid_lines = false;

@@ -1,0 +1,20 @@
+// Making text from input safe to echo into messages and outputs (YAML, JSON, XML).
+//
+// Contract
+//   printableText(s) returns valid UTF-8 with no control characters: each byte that is not part of
+//   a well-formed UTF-8 sequence, each C0/C1 control character and DEL (0x7F) is replaced by the
+//   four characters "\xNN" (its hex value); tabs and newlines too. Everything else is kept, so
+//   printableText(s) == s for ordinary printable UTF-8.
+//   quotedField(s) is printableText(s) in single quotes, cut to at most max_chars characters of s
+//   (then "...' (N bytes)"), for error messages that echo an input field.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace obscal::io {
+
+std::string printableText(const std::string& text);
+std::string quotedField(const std::string& text, std::size_t max_chars = 48);
+
+}  // namespace obscal::io
