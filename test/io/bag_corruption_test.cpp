@@ -175,7 +175,7 @@ TEST_F(BagCorruptionTest, SingleByteMutationsNeverCrashAndGiveTheSameVerdictTwic
   std::uniform_int_distribution<std::size_t> position(0, bytes_.size() - 1);
   std::uniform_int_distribution<int> value(0, 255);
   int refused = 0;
-  for (int k = 0; k < 400; ++k) {
+  for (int k = 0; k < 1000; ++k) {
     std::string b = bytes_;
     const std::size_t p = position(rng);
     b[p] = static_cast<char>(b[p] ^ static_cast<char>(1 + value(rng) % 255));
@@ -204,8 +204,12 @@ TEST(BagCompressedCorruptionTest, DamagedCompressedChunksAreRefused) {
     const std::string msg = readOutcome(damaged);
     // bz2 carries a CRC, so the damage is always found; lz4 may decompress to other, well-formed
     // records, which are then read (bounded) or refused, but never crash.
-    if (compression == rosbag::compression::BZ2) EXPECT_NE(msg.find("does not decompress"), std::string::npos) << msg;
-    if (!msg.empty()) EXPECT_NE(msg.find(damaged), std::string::npos) << msg;
+    if (compression == rosbag::compression::BZ2) {
+      EXPECT_NE(msg.find("does not decompress"), std::string::npos) << msg;
+    }
+    if (!msg.empty()) {
+      EXPECT_NE(msg.find(damaged), std::string::npos) << msg;
+    }
     EXPECT_EQ(readOutcome(damaged), msg);
     std::remove(valid.c_str());
     std::remove(damaged.c_str());

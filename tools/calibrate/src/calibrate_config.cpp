@@ -3,6 +3,9 @@
 #include <cmath>
 #include <memory>
 
+#include <filesystem>
+#include <utility>
+
 #include "obscal/core/errors.h"
 #include "yaml_config.h"
 
@@ -89,6 +92,19 @@ void addOptions(CLI::App& app, CalibrateConfig& c) {
   app.add_flag("--verbose,-v", c.verbose, "print the calibrator's status and every read issue")->group(outputs);
 }
 
+namespace {
+
+constexpr double kMaxTimeOffsetS = 86400.0;
+
+// True if both paths name the same existing file (or are the same path).
+bool sameFile(const std::string& a, const std::string& b) {
+  std::error_code error;
+  if (std::filesystem::equivalent(a, b, error)) return true;
+  return std::filesystem::weakly_canonical(a, error) == std::filesystem::weakly_canonical(b, error) && !error;
+}
+
+}  // namespace
+
 void validate(const CalibrateConfig& c) {
   const bool files = !c.local_file.empty() || !c.global_file.empty() || !c.global_position_file.empty();
   const bool bag = !c.bag.empty();
@@ -105,11 +121,46 @@ void validate(const CalibrateConfig& c) {
   }
   validate(c.calibration);
   if (c.quiet && c.verbose) throw InvalidArgument("--quiet and --verbose exclude each other");
+  // An output that is one of the inputs would replace the data it was computed from.
+  const std::string output = c.output.empty() ? (c.json ? "obscal_result.json" : "obscal_result.yaml") : c.output;
+  for (const auto& [name, path] : {std::pair<const char*, const std::string&>{"-o/--output", output},
+                                   std::pair<const char*, const std::string&>{"--launch", c.launch}}) {
+    for (const std::string* input : {&c.local_file, &c.global_file, &c.global_position_file, &c.bag}) {
+      if (!path.empty() && !input->empty() && sameFile(path, *input)) {
+        throw InvalidArgument(std::string(name) + " '" + path + "' is an input file; choose another output path");
+      }
+    }
+  }
+  if (!c.launch.empty() && sameFile(c.launch, output)) {
+    throw InvalidArgument("--launch '" + c.launch + "' is the result file; choose another path");
+  }
 }
 
 void validate(const CalibrationSettings& c) {
   if (c.time_offset_search.size() != 2 || !(c.time_offset_search[0] < c.time_offset_search[1])) {
     throw InvalidArgument("--time-offset-search needs 'min max' with min < max");
+  }
+  for (const double bound : c.time_offset_search) {
+    if (!(std::abs(bound) <= kMaxTimeOffsetS)) {
+      throw InvalidArgument("--time-offset-search: " + std::to_string(bound) + " s is beyond +-" +
+                            std::to_string(static_cast<int>(kMaxTimeOffsetS)) + " s (a day)");
+    }
+  }
+  if (!(std::abs(c.initial_time_offset_s) <= kMaxTimeOffsetS)) {
+    throw InvalidArgument("--initial-time-offset must be a finite number of seconds within +-" +
+                          std::to_string(static_cast<int>(kMaxTimeOffsetS)));
+  }
+  for (const double v : c.initial_extrinsic) {
+    if (!(std::abs(v) <= 1e6)) throw InvalidArgument("--initial-extrinsic: every number must be finite and within +-1e6");
+  }
+  for (const auto& [name, v] : {std::pair<const char*, double>{"--local-rotation-noise", c.local_rotation_noise},
+                                {"--local-translation-noise", c.local_translation_noise},
+                                {"--global-rotation-noise", c.global_rotation_noise},
+                                {"--global-translation-noise", c.global_translation_noise},
+                                {"--rotation-tolerance-deg", c.rotation_tolerance_deg},
+                                {"--translation-tolerance-m", c.translation_tolerance_m},
+                                {"--time-offset-tolerance-s", c.time_offset_tolerance_s}}) {
+    if (!(v > 0.0 && v < 1e6)) throw InvalidArgument(std::string(name) + " must be positive and finite");
   }
   if (!c.initial_extrinsic.empty() && c.initial_extrinsic.size() != 7) {
     throw InvalidArgument("--initial-extrinsic needs 7 numbers: x y z qx qy qz qw");

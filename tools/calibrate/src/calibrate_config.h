@@ -58,7 +58,9 @@ CalibratorOptions toCalibratorOptions(const CalibrationSettings& settings, bool 
 
 // Registers every option of obscal_calibrate on `app` (with the YAML config-file reader).
 void addOptions(CLI::App& app, CalibrateConfig& config);
-// Checks combinations CLI11 cannot express; throws InvalidArgument naming the options at fault.
+// Checks combinations CLI11 cannot express; throws InvalidArgument naming the options at fault:
+// also an output (-o, --launch) that is one of the input files, and non-finite or absurd numbers
+// (time offsets beyond a day, noise or tolerances not positive and finite).
 void validate(const CalibrateConfig& config);
 
 }  // namespace obscal::tools

@@ -13,10 +13,11 @@ output::Document streamDocument(const StreamSummary& s) {
   if (s.skipped_no_fix > 0) out["rejected"]["no_fix"] = s.skipped_no_fix;
   out["reordered"] = s.report.out_of_order;
   out["span_s"] = {toSeconds(s.first_ns), toSeconds(s.last_ns)};
-  out["duration_s"] = toSeconds(s.last_ns - s.first_ns);
+  out["duration_s"] = toSeconds(saturatingSub(s.last_ns, s.first_ns));
   output::Document issues = output::Document::array();
   for (const io::ReadIssue& issue : s.report.issues) issues.push_back({{"line", issue.line}, {"message", issue.message}});
   if (!issues.empty()) out["first_issues"] = issues;
+  if (!s.report.notes.empty()) out["notes"] = s.report.notes;
   return out;
 }
 

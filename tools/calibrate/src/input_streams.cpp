@@ -108,8 +108,9 @@ LoadedInput loadInput(const CalibrateConfig& c) {
 
 void checkOverlap(const LoadedInput& in, double min_s, double max_s) {
   // Body time of the global stream, t_c + tau, must meet the local span for some tau in the range.
-  const Timestamp global_begin = in.global_summary.first_ns + fromSeconds(min_s);
-  const Timestamp global_end = in.global_summary.last_ns + fromSeconds(max_s);
+  // Saturating: stamps are plausible (readers) and offsets bounded (validate), but stay safe anyway.
+  const Timestamp global_begin = saturatingAdd(in.global_summary.first_ns, fromSeconds(min_s));
+  const Timestamp global_end = saturatingAdd(in.global_summary.last_ns, fromSeconds(max_s));
   if (global_end < in.local_summary.first_ns || global_begin > in.local_summary.last_ns) {
     std::ostringstream msg;
     msg.precision(3);

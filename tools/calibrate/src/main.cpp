@@ -70,10 +70,13 @@ static int runTool(int argc, char** argv) {
     const std::string output_path = config.output.empty() ? (config.json ? "obscal_result.json" : "obscal_result.yaml")
                                                      : config.output;
     try {
-      io::writeTextFileAtomically(output_path, config.json ? output::renderJson(document) : output::renderYaml(document));
+      // The result and the launch file are written both or neither.
+      std::vector<std::pair<std::string, std::string>> outputs = {
+          {output_path, config.json ? output::renderJson(document) : output::renderYaml(document)}};
       if (!config.launch.empty()) {
-        io::writeTextFileAtomically(config.launch, output::renderLaunch(estimate, config.body_frame, config.sensor_frame));
+        outputs.emplace_back(config.launch, output::renderLaunch(estimate, config.body_frame, config.sensor_frame));
       }
+      io::writeTextFilesAtomically(outputs);
     } catch (const Error& e) {
       std::cerr << "obscal_calibrate: " << e.what() << "\n";
       return kExitWriteFailure;

@@ -14,7 +14,8 @@ void streamLine(std::ostringstream& out, const StreamSummary& s, bool verbose) {
   if (s.report.duplicate_stamps) out << ", " << s.report.duplicate_stamps << " duplicate stamps";
   if (s.report.out_of_order) out << ", " << s.report.out_of_order << " reordered";
   if (s.skipped_no_fix) out << ", " << s.skipped_no_fix << " without fix";
-  out << std::fixed << std::setprecision(2) << ", " << toSeconds(s.last_ns - s.first_ns) << " s\n";
+  out << std::fixed << std::setprecision(2) << ", " << toSeconds(saturatingSub(s.last_ns, s.first_ns)) << " s\n";
+  for (const std::string& note : s.report.notes) out << "    note: " << note << "\n";
   if (verbose) {
     for (const io::ReadIssue& issue : s.report.issues) out << "    line " << issue.line << ": " << issue.message << "\n";
   }

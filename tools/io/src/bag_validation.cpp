@@ -176,7 +176,7 @@ void validateConnection(const Walker& w, const Record& r, std::set<std::uint32_t
   connections.insert(w.need32(r, "conn"));
   w.need(r, "topic", 0);
   const Fields header = w.fields(r.data_begin, r.data_length, "connection header");
-  for (const char* name : {"topic", "type", "md5sum"}) {
+  for (const char* name : {"type", "md5sum"}) {
     if (header.find(name) == header.end()) w.fail(r.begin, std::string("connection header lacks '") + name + "'");
   }
 }
@@ -235,7 +235,7 @@ void walkChunk(const std::string& path, const Record& chunk_record, const unsign
 
 void validate(const std::string& path, const MappedFile& file) {
   if (file.size() < kMagicLength || std::memcmp(file.data(), kMagic, kMagicLength) != 0) {
-    throw InputError(path, 0, "not a ROS 1 bag (version 2.0): the file does not start with '#ROSBAG V2.0'");
+    throw InputError(path, 0, "cannot open as a ROS 1 bag: the file does not start with '#ROSBAG V2.0' (not a bag, or an old format)");
   }
   const Walker w(path, file.data(), file.size(), "");
   const Record header = w.record(kMagicLength);

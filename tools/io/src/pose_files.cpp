@@ -33,14 +33,14 @@ PoseFileFormat detect(const std::string& path, const TextTable& table) {
   if (table.lines.empty()) throw InputError(path, 0, "the file holds no data lines");
   const TextLine& first = table.lines.front();
   if (table.separator == Separator::kWhitespace) {
-    if (first.fields.size() == 8) return PoseFileFormat::kTum;
+    if (first.fields.size() >= 8) return PoseFileFormat::kTum;  // extra columns: ignored with a note
     throw InputError(path, first.number,
                      "cannot detect the format: " + std::to_string(first.fields.size()) +
                          " whitespace-separated fields (TUM has 8: t x y z qx qy qz qw)");
   }
   if (headerMentions(table, "[ns]") || headerMentions(table, "q_RS_w") || looksLikeNanoseconds(first.fields.front())) {
     if (first.fields.size() >= 8) return PoseFileFormat::kEurocCsv;
-  } else if (first.fields.size() == 8) {
+  } else if (first.fields.size() >= 8) {
     return PoseFileFormat::kHandEyeCsv;
   }
   throw InputError(path, first.number,
@@ -154,6 +154,7 @@ std::vector<StampedPose> readPoseFile(const std::string& path, PoseFileFormat fo
       detail::rejectLine(path, line.number, why, options, report);
     }
   }
+  if (format != PoseFileFormat::kEurocCsv) detail::noteExtraColumns(table, 8, report);
   detail::finalizeSamples(path, poses, lines, options, report);
   if (report_out) *report_out = report;
   return poses;
@@ -202,6 +203,7 @@ std::vector<StampedPosition> readPositionFile(const std::string& path, PositionF
     positions.push_back({*t, r});
     lines.push_back(line.number);
   }
+  detail::noteExtraColumns(table, 4, report);
   detail::finalizeSamples(path, positions, lines, options, report);
   if (report_out) *report_out = report;
   return positions;

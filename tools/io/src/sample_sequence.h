@@ -12,6 +12,7 @@
 
 #include "obscal/io/input_error.h"
 #include "obscal/io/pose_files.h"
+#include "obscal/io/text_table.h"
 
 namespace obscal::io::detail {
 
@@ -21,6 +22,18 @@ inline void rejectLine(const std::string& source, std::size_t line, const std::s
   if (!options.skip_invalid_lines) throw InputError(source, line, why);
   ++report.invalid_lines;
   if (report.issues.size() < ReadReport::kMaxIssues) report.issues.push_back({line, why});
+}
+
+// Notes (in report.notes) how many lines have more than `used` fields: their extra columns are ignored.
+inline void noteExtraColumns(const TextTable& table, std::size_t used, ReadReport& report) {
+  std::size_t lines = 0, most = 0;
+  for (const TextLine& line : table.lines) {
+    if (line.fields.size() > used) ++lines, most = std::max(most, line.fields.size());
+  }
+  if (lines > 0) {
+    report.notes.push_back(std::to_string(lines) + " lines have more than " + std::to_string(used) + " columns (up to " +
+                           std::to_string(most) + "); the extra columns were ignored");
+  }
 }
 
 // A sample separated from the largest group of stamps by more than this gap is a stray stamp (one

@@ -10,6 +10,8 @@
 
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace obscal {
 namespace io {
@@ -18,6 +20,11 @@ void writeFileAtomically(const std::string& path, const std::function<void(const
 
 // Writes text to path atomically. Throws obscal::Error if the file cannot be written.
 void writeTextFileAtomically(const std::string& path, const std::string& text);
+
+// Writes several files, all or none: every text goes to a temporary file first; only when all were
+// written are they renamed into place. If any write fails, every temporary is removed, no final
+// file is touched, and obscal::Error naming the path propagates.
+void writeTextFilesAtomically(const std::vector<std::pair<std::string, std::string>>& path_and_text);
 
 }  // namespace io
 }  // namespace obscal

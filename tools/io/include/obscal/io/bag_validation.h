@@ -16,7 +16,7 @@
 //   - chunks (op 0x05): compression none, bz2 or lz4; the decompressed size equals the 'size' field;
 //     the records inside (message data 0x02, connection 0x07) fill the chunk exactly; message
 //     data refer to connections defined in the bag;
-//   - connection records: their data is a well-formed field list with topic, type and md5sum;
+//   - connection records: their data is a well-formed field list with type and md5sum;
 //   - index data records (op 0x04) follow their chunk, version 1, count * 12 bytes of data, and each
 //     entry's offset is the start of a message data record of that connection in the chunk;
 //   - at index_pos exactly conn_count connection records, then chunk_count chunk info records

@@ -8,7 +8,9 @@
 //   positions   EuRoC-style `t[ns], x, y, z` or whitespace `t x y z` (t in seconds).
 // Detection (format kAuto) looks at the first data line and the header: comma separated with an
 // integer-nanosecond stamp (or a header naming "[ns]" / q_..._w columns) -> EuRoC; comma separated
-// with 8 fields and a stamp in seconds -> hand-eye; whitespace with 8 fields -> TUM.
+// with 8 or more fields and a stamp in seconds -> hand-eye; whitespace with 8 or more -> TUM.
+// Columns beyond those a format uses are ignored, with a note in ReadReport::notes (TUM, hand-eye,
+// positions; EuRoC files carry further columns by design).
 //
 // Contract
 //   Timestamps are converted exactly to int64 nanoseconds (obscal/io/decimal.h). Quaternions are
@@ -65,6 +67,7 @@ struct ReadReport {
   std::size_t out_of_order = 0;     // samples that arrived after a later stamp (then sorted)
   std::size_t duplicate_stamps = 0; // dropped
   std::vector<ReadIssue> issues;    // the first kMaxIssues invalid lines
+  std::vector<std::string> notes;   // what was accepted but worth knowing (extra columns ignored)
   static constexpr std::size_t kMaxIssues = 10;
 };
 

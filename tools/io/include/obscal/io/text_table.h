@@ -2,7 +2,9 @@
 //
 // Splits each data line (not blank, not starting with '#') into fields on commas or, for
 // whitespace tables, on runs of blanks, and remembers the header comment lines for format
-// detection. Throws InputError if the file cannot be opened.
+// detection. Accepts a UTF-8 byte-order mark, and "\n", "\r\n" or "\r" line endings; a single
+// trailing comma ends a line without adding an empty field. Throws InputError if the file cannot be
+// opened or is a directory (saying so).
 #pragma once
 
 #include <cstddef>
