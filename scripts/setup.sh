@@ -12,7 +12,7 @@ packages=(
   ros-core-dev librosbag-dev libtf2-ros-dev libtf2-eigen-dev
   libnav-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libtf2-msgs-dev libdiagnostic-msgs-dev
   libstd-msgs-dev libtopic-tools-dev
-  python3-catkin-pkg iproute2 util-linux
+  python3-catkin-pkg python3-yaml iproute2 util-linux libbz2-dev
 )
 
 missing=()
