@@ -1,7 +1,10 @@
 include(GoogleTest)
 set(OBSCAL_TEST_SUPPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support)
-# Real recorded data shipped beside the project (never copied into it): ../shared/data.
-get_filename_component(OBSCAL_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+# Real recorded data shipped beside the project (never copied into it): ../shared/data. Tests that
+# need it skip when it is missing (fail with CI=true); the environment variable of the same name
+# overrides this path at run time (test/support/shared_data.h).
+get_filename_component(OBSCAL_SHARED_DATA_DIR_DEFAULT ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+set(OBSCAL_SHARED_DATA_DIR ${OBSCAL_SHARED_DATA_DIR_DEFAULT} CACHE PATH "Directory of the real recorded test data")
 
 # obscal_add_test(name SOURCES... LIBS...): one GoogleTest executable, registered with ctest.
 function(obscal_add_test name)

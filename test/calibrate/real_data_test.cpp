@@ -12,12 +12,13 @@
 
 #include "process_directory.h"
 #include "result_file.h"
+#include "shared_data.h"
 #include "tool_run.h"
 
 namespace obscal::test {
 namespace {
 
-const std::string kEvo = std::string(OBSCAL_SHARED_DATA_DIR) + "/evo/";
+const std::string kEvo = sharedDataDir() + "/evo/";
 
 nlohmann::json calibrate(const std::string& arguments, const std::string& name, int* exit_code) {
   const std::string output = processDirectory() + name + ".json";
@@ -34,6 +35,8 @@ nlohmann::json calibrate(const std::string& arguments, const std::string& name, 
 // Known (SOURCES.md): the extrinsic is close to identity (well under 1 deg, a few cm) and the time
 // offset about 1 ms or less; the world frames differ (the tool estimates that alignment).
 TEST(RealDataTest, EurocV102EstimateAgainstGroundTruthIsNearIdentity) {
+  OBSCAL_REQUIRE_SHARED_FILE(kEvo + "V102.txt");
+  OBSCAL_REQUIRE_SHARED_FILE(kEvo + "V102_groundtruth.csv");
   int exit_code = -1;
   const nlohmann::json r =
       calibrate("--local " + kEvo + "V102.txt --global " + kEvo + "V102_groundtruth.csv", "v102", &exit_code);
@@ -81,6 +84,8 @@ std::vector<TumPose> readTumRotations(const std::string& path) {
 // assumes. The translation may be trusted only if its reported sigma respects that bound; if the
 // bound alone exceeds the tolerance it must be untrusted.
 TEST(RealDataTest, Freiburg1XyzTranslationIsNotOverclaimed) {
+  OBSCAL_REQUIRE_SHARED_FILE(kEvo + "freiburg1_xyz-rgbdslam.txt");
+  OBSCAL_REQUIRE_SHARED_FILE(kEvo + "freiburg1_xyz-groundtruth.txt");
   const double sigma_m = 0.005;
   int exit_code = -1;
   const nlohmann::json r = calibrate("--local " + kEvo + "freiburg1_xyz-rgbdslam.txt --global " + kEvo +
@@ -128,6 +133,7 @@ TEST(RealDataTest, Freiburg1XyzTranslationIsNotOverclaimed) {
 // out identity and the time offset zero to numerical precision. The robot drives on the ground with
 // yaw only: the lever arm along the vertical is unobservable and must be untrusted (exit 3).
 TEST(RealDataTest, TfBagAgainstItselfGivesIdentity) {
+  OBSCAL_REQUIRE_SHARED_FILE(kEvo + "tf_example.bag");
   int exit_code = -1;
   const nlohmann::json r = calibrate("--bag " + kEvo +
                                          "tf_example.bag --local-topic /tf --local-parent-frame odom "

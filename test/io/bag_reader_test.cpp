@@ -7,10 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include "shared_data.h"
+
 namespace obscal::io {
 namespace {
 
-const std::string kData = OBSCAL_SHARED_DATA_DIR;
+const std::string kData = test::sharedDataDir();
 const std::string kTfBag = kData + "/evo/tf_example.bag";
 const std::string kJackalBag = kData + "/robot_localization/test2.bag";
 
@@ -24,6 +26,7 @@ std::string messageOf(const std::function<void()>& f) {
 }
 
 TEST(BagReaderTest, ListsTopicsWithTypesAndCounts) {
+  OBSCAL_REQUIRE_SHARED_FILE(kJackalBag);
   const auto topics = listBagTopics(kJackalBag);
   ASSERT_EQ(topics.size(), 2u);
   EXPECT_EQ(topics[0].name, "/imu/data");
@@ -33,6 +36,7 @@ TEST(BagReaderTest, ListsTopicsWithTypesAndCounts) {
 }
 
 TEST(BagReaderTest, ReadsOdometryWithTwist) {
+  OBSCAL_REQUIRE_SHARED_FILE(kJackalBag);
   ReadReport report;
   const auto poses = readBagPoses(kJackalBag, "/jackal_velocity_controller/odom", {}, &report);
   EXPECT_EQ(report.data_lines, 3060u);
@@ -44,12 +48,14 @@ TEST(BagReaderTest, ReadsOdometryWithTwist) {
 }
 
 TEST(BagReaderTest, ReadsImu) {
+  OBSCAL_REQUIRE_SHARED_FILE(kJackalBag);
   const auto imu = readBagImu(kJackalBag, "/imu/data");
   EXPECT_GT(imu.size(), 3000u);
   EXPECT_NEAR(imu.front().accel.norm(), 9.8, 0.5);
 }
 
 TEST(BagReaderTest, ReadsTfPairAndChainsThroughStaticTransforms) {
+  OBSCAL_REQUIRE_SHARED_FILE(kTfBag);
   BagReadOptions options;
   options.parent_frame = "odom";
   options.child_frame = "base_footprint";
@@ -64,12 +70,14 @@ TEST(BagReaderTest, ReadsTfPairAndChainsThroughStaticTransforms) {
 }
 
 TEST(BagReaderTest, NamesAbsentTopicAndListsThosePresent) {
+  OBSCAL_REQUIRE_SHARED_FILE(kJackalBag);
   const std::string msg = messageOf([] { readBagPoses(kJackalBag, "/odom"); });
   EXPECT_NE(msg.find("'/odom' is not in the bag"), std::string::npos) << msg;
   EXPECT_NE(msg.find("/jackal_velocity_controller/odom (nav_msgs/Odometry, 3060 messages)"), std::string::npos) << msg;
 }
 
 TEST(BagReaderTest, RejectsUnsupportedTopicType) {
+  OBSCAL_REQUIRE_SHARED_FILE(kJackalBag);
   const std::string msg = messageOf([] { readBagPoses(kJackalBag, "/imu/data"); });
   EXPECT_NE(msg.find("sensor_msgs/Imu, which is not a supported pose type"), std::string::npos) << msg;
 }
@@ -81,6 +89,7 @@ TEST(BagReaderTest, RejectsFilesThatAreNotBagsAndTruncatedBags) {
   std::remove(not_a_bag.c_str());
   EXPECT_FALSE(messageOf([] { listBagTopics("/nonexistent.bag"); }).empty());
 
+  OBSCAL_REQUIRE_SHARED_FILE(kJackalBag);  // for the truncated copy below
   std::ifstream in(kJackalBag, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string truncated = ::testing::TempDir() + "obscal_truncated.bag";

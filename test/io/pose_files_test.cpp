@@ -6,12 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include "shared_data.h"
+
 #include "obscal/io/imu_files.h"
 
 namespace obscal::io {
 namespace {
 
-const std::string kData = OBSCAL_SHARED_DATA_DIR;
+const std::string kData = test::sharedDataDir();
 
 // A file in the test's temporary directory, removed at the end of the test.
 class TempFile {
@@ -28,6 +30,7 @@ class TempFile {
 };
 
 TEST(PoseFilesTest, ReadsTumWithExactENotationStamps) {
+  OBSCAL_REQUIRE_SHARED_FILE(kData + "/evo/V102.txt");
   ReadReport report;
   const auto poses = readPoseFile(kData + "/evo/V102.txt", PoseFileFormat::kAuto, {}, &report);
   EXPECT_EQ(report.format, "tum");
@@ -42,6 +45,7 @@ TEST(PoseFilesTest, ReadsTumWithExactENotationStamps) {
 }
 
 TEST(PoseFilesTest, ReadsEurocGroundTruthWithWxyzQuaternions) {
+  OBSCAL_REQUIRE_SHARED_FILE(kData + "/evo/V102_groundtruth.csv");
   ReadReport report;
   const auto poses = readPoseFile(kData + "/evo/V102_groundtruth.csv", PoseFileFormat::kAuto, {}, &report);
   EXPECT_EQ(report.format, "euroc");
@@ -54,6 +58,8 @@ TEST(PoseFilesTest, ReadsEurocGroundTruthWithWxyzQuaternions) {
 }
 
 TEST(PoseFilesTest, ReadsTumRgbdFilesWithFourDigitQuaternions) {
+  OBSCAL_REQUIRE_SHARED_FILE(kData + "/evo/freiburg1_xyz-groundtruth.txt");
+  OBSCAL_REQUIRE_SHARED_FILE(kData + "/evo/freiburg1_xyz-rgbdslam.txt");
   const auto gt = readPoseFile(kData + "/evo/freiburg1_xyz-groundtruth.txt");
   const auto est = readPoseFile(kData + "/evo/freiburg1_xyz-rgbdslam.txt");
   EXPECT_EQ(gt.front().t_ns, 1305031098665900000);
@@ -133,6 +139,7 @@ TEST(PositionFilesTest, ReadsEurocAndWhitespacePositions) {
 }
 
 TEST(ImuFilesTest, ReadsENotationStampsAndReportsJunkLines) {
+  OBSCAL_REQUIRE_SHARED_FILE(kData + "/euroc_mh01/imu0_data.csv");
   const std::string path = kData + "/euroc_mh01/imu0_data.csv";
   try {
     readImuFile(path);

@@ -11,5 +11,5 @@ if(OBSCAL_WITH_ROS)
   add_dependencies(degeneracy_cli_test obscal_degeneracy)
   target_compile_definitions(degeneracy_cli_test PRIVATE
     OBSCAL_DEGENERACY_EXE="$<TARGET_FILE:obscal_degeneracy>"
-    OBSCAL_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+    OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
 endif()

@@ -11,6 +11,7 @@
 
 #include "analytic_motions.h"
 #include "run_command.h"
+#include "shared_data.h"
 
 namespace obscal::test {
 namespace {
@@ -38,7 +39,7 @@ std::string writeTum(const std::string& name, const AnalyticMotion& motion) {
   return path;
 }
 
-const std::string kData = OBSCAL_SHARED_DATA_DIR;
+const std::string kData = sharedDataDir();
 
 // Planar driving: rotation about the vertical only, translation in the ground plane.
 TEST(DegeneracyCliTest, PlanarTrajectoryNamesVerticalTranslation) {
@@ -89,6 +90,7 @@ TEST(DegeneracyCliTest, BadInputExitsTwoWithTheReason) {
 }
 
 TEST(DegeneracyCliTest, EurocGroundTruthIsObservable) {
+  OBSCAL_REQUIRE_SHARED_FILE(kData + "/evo/V102_groundtruth.csv");
   const nlohmann::json j = runJson("--config A --trajectory " + kData + "/evo/V102_groundtruth.csv --window 30", 0);
   EXPECT_EQ(j["input"]["format"], "euroc");
   EXPECT_EQ(j["overall"]["nullity"], 0);
@@ -101,6 +103,7 @@ TEST(DegeneracyCliTest, EurocGroundTruthIsObservable) {
 // sigma. The tool must never call an axis observable that this bound already puts above tolerance,
 // and its stated std must respect the bound.
 TEST(DegeneracyCliTest, TumTranslationIsNotOverclaimed) {
+  OBSCAL_REQUIRE_SHARED_FILE(kData + "/evo/freiburg1_xyz-groundtruth.txt");
   const std::string path = kData + "/evo/freiburg1_xyz-groundtruth.txt";
   for (const std::string& noise : {std::string("--sigma-position-m 0.01"), std::string("--sigma-position-m 0.05 --stride 10")}) {
     const std::string args = "--config A --trajectory " + path + " " + noise;
@@ -146,6 +149,7 @@ TEST(DegeneracyCliTest, TumTranslationIsNotOverclaimed) {
 // A real ROS bag: Jackal wheel odometry (nav_msgs/Odometry) is planar, so the vertical lever arm
 // is structurally unobservable.
 TEST(DegeneracyCliTest, BagOdometryTopicIsPlanar) {
+  OBSCAL_REQUIRE_SHARED_FILE(kData + "/robot_localization/test2.bag");
   const nlohmann::json j =
       runJson("--config A --bag " + kData + "/robot_localization/test2.bag --topic /jackal_velocity_controller/odom", 3);
   const nlohmann::json& t = j["overall"]["calibration"]["extrinsic_translation"];
