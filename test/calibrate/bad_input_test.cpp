@@ -128,8 +128,9 @@ TEST(BadInputTest, FewDuplicateAndLateStampsAreSortedAndCounted) {
 
 TEST(BadInputTest, ManyLateStampsAreAnError) {
   std::vector<std::string> lines = linesOf(generalMotionDataSet().local_tum);
-  // Every 10th pair swapped: 10 % of the samples late, above the readers' 5 % limit.
-  for (std::size_t k = 0; k + 1 < lines.size(); k += 10) std::swap(lines[k], lines[k + 1]);
+  // Every 3rd pair swapped: 33 % of the samples late, above the readers' 25 % limit (more likely
+  // a wrong column than late samples).
+  for (std::size_t k = 0; k + 1 < lines.size(); k += 3) std::swap(lines[k], lines[k + 1]);
   const std::string file = writeLines("shuffled.tum", lines);
   expectRejected("--local " + file + globalTum(), {file, "out of time order"});
 }

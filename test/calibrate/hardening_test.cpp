@@ -216,5 +216,31 @@ TEST(HardeningTest, LongFieldIsCutInTheMessage) {
   EXPECT_NE(run.out.find("(1048577 bytes)"), std::string::npos) << run.out.substr(0, 2000);
 }
 
+// As a user's hand-eye CSV: 13 % of the samples out of order and repeated lines. Sorted, counted,
+// and calibrated as the clean file.
+TEST(HardeningTest, HandEyeCsvWithLateSamplesAndRepeatedLinesIsSortedAndCounted) {
+  std::vector<std::string> lines = linesOf(generalMotionDataSet().local_hand_eye);
+  std::size_t swapped = 0;
+  for (std::size_t k = 20; k + 1 < lines.size(); k += 7, ++swapped) std::swap(lines[k], lines[k + 1]);
+  for (std::size_t k : {300u, 1200u}) lines.insert(lines.begin() + static_cast<long>(k), lines[k]);
+  const std::string file = writeLines("late_hand_eye.csv", lines);
+  const std::string output = processDirectory() + "late_hand_eye.json";
+  const ToolRun run = runCalibrate("--local " + file + " --global " + globalTum() + " -q --json -o " + output);
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const nlohmann::json local = readJson(output).at("input").at("local");
+  EXPECT_EQ(local.at("reordered").get<std::size_t>(), swapped);
+  EXPECT_EQ(local.at("rejected").at("duplicate_stamps").get<int>(), 2);
+  EXPECT_EQ(local.at("used").get<std::size_t>(), lines.size() - 2);
+}
+
+TEST(HardeningTest, MisspelledConfigKeyIsRefusedNamingTheNearestOption) {
+  const std::string config = writeText("typo.yaml", "local: " + localTum() + "\nglobal: " + globalTum() +
+                                                        "\ntime-ofset-search: [-1, 1]\n");
+  const ToolRun run = runCalibrate("--config " + config + " -q -o " + processDirectory() + "typo.yaml.out");
+  EXPECT_EQ(run.exit_code, 2) << run.out;
+  EXPECT_NE(run.out.find("line 3: 'time-ofset-search' is not an option; did you mean 'time-offset-search'?"),
+            std::string::npos) << run.out;
+}
+
 }  // namespace
 }  // namespace obscal::test

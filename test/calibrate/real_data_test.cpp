@@ -39,7 +39,9 @@ TEST(RealDataTest, EurocV102EstimateAgainstGroundTruthIsNearIdentity) {
   OBSCAL_REQUIRE_SHARED_FILE(kEvo + "V102_groundtruth.csv");
   int exit_code = -1;
   const nlohmann::json r =
-      calibrate("--local " + kEvo + "V102.txt --global " + kEvo + "V102_groundtruth.csv", "v102", &exit_code);
+      // --skip-invalid: the VIO file repeats 4 stamps with different poses (the first is kept).
+      calibrate("--local " + kEvo + "V102.txt --global " + kEvo + "V102_groundtruth.csv --skip-invalid", "v102",
+                &exit_code);
   ASSERT_FALSE(r.is_null());
   ASSERT_TRUE(r.at("valid").get<bool>());
   const SE3 T_bc = extrinsicOf(r);

@@ -31,8 +31,20 @@ class TempFile {
 
 TEST(PoseFilesTest, ReadsTumWithExactENotationStamps) {
   OBSCAL_REQUIRE_SHARED_FILE(kData + "/evo/V102.txt");
+  // The VIO output repeats 4 stamps with poses a few mm apart: conflicting duplicates, refused
+  // naming both lines, and skipped (keeping the first) with skip_invalid_lines.
+  try {
+    readPoseFile(kData + "/evo/V102.txt");
+    FAIL() << "conflicting duplicates accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("V102.txt:433: stamp 1403715572.212143183 s is also on line 432"),
+              std::string::npos) << e.what();
+  }
+  ReadOptions skip;
+  skip.skip_invalid_lines = true;
   ReadReport report;
-  const auto poses = readPoseFile(kData + "/evo/V102.txt", PoseFileFormat::kAuto, {}, &report);
+  const auto poses = readPoseFile(kData + "/evo/V102.txt", PoseFileFormat::kAuto, skip, &report);
+  EXPECT_EQ(report.invalid_lines, 4u);
   EXPECT_EQ(report.format, "tum");
   EXPECT_EQ(poses.front().t_ns, 1403715529112143517);
   EXPECT_NEAR(poses.front().T_ab.translation().x(), -6.151e-02, 1e-15);
@@ -99,7 +111,7 @@ TEST(PoseFilesTest, NamesTheLineOfANonUnitQuaternionOrNaN) {
 TEST(PoseFilesTest, SortsAndDeduplicatesWithCounts) {
   std::string content;
   for (int k = 0; k < 100; ++k) content += std::to_string(k) + " 0 0 0 0 0 0 1\n";
-  content += "50.5 0 0 0 0 0 0 1\n7 1 1 1 0 0 0 1\n";  // one late sample, one duplicate stamp
+  content += "50.5 0 0 0 0 0 0 1\n7 0 0 0 0 0 0 1\n";  // one late sample, one repeated line
   const TempFile file(content);
   ReadReport report;
   const auto poses = readPoseFile(file.path(), PoseFileFormat::kTum, {}, &report);
@@ -107,7 +119,49 @@ TEST(PoseFilesTest, SortsAndDeduplicatesWithCounts) {
   EXPECT_EQ(report.duplicate_stamps, 1u);
   ASSERT_EQ(poses.size(), 101u);
   for (std::size_t k = 1; k < poses.size(); ++k) EXPECT_LT(poses[k - 1].t_ns, poses[k].t_ns);
-  EXPECT_EQ(poses[7].T_ab.translation().x(), 0.0);  // the first of the duplicated stamps is kept
+}
+
+TEST(PoseFilesTest, ConflictingDuplicateNamesBothLinesAndIsSkippedWithSkipInvalid) {
+  std::string content;
+  for (int k = 0; k < 100; ++k) content += std::to_string(k) + " 0 0 0 0 0 0 1\n";
+  content += "7 1 1 1 0 0 0 1\n";  // line 101: stamp 7 again (line 8), another pose
+  const TempFile file(content);
+  try {
+    readPoseFile(file.path(), PoseFileFormat::kTum);
+    FAIL() << "a conflicting duplicate was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":101: stamp 7.000000000 s is also on line 8 with a different value"),
+              std::string::npos) << e.what();
+  }
+  ReadOptions skip;
+  skip.skip_invalid_lines = true;
+  ReadReport report;
+  const auto poses = readPoseFile(file.path(), PoseFileFormat::kTum, skip, &report);
+  EXPECT_EQ(poses.size(), 100u);
+  EXPECT_EQ(report.invalid_lines, 1u);
+  EXPECT_EQ(poses[7].T_ab.translation().x(), 0.0);  // the first of the two is kept
+}
+
+// A hand-eye CSV as users have them: a byte-order mark, CR-only line endings, a trailing comma,
+// an extra column, and 13 % of the samples out of order: read, sorted, counted, noted.
+TEST(PoseFilesTest, AcceptsByteOrderMarkCrLineEndingsTrailingCommaExtraColumnAndLateSamples) {
+  std::string content = "\xEF\xBB\xBF";
+  std::vector<int> order;
+  for (int k = 0; k < 200; ++k) order.push_back(k);
+  for (int k = 0; k + 1 < 200; k += 8) std::swap(order[k], order[k + 1]);  // 25 pairs: 12.5 % late
+  for (int k : order) content += std::to_string(k) + ".5,0,0," + std::to_string(k) + ",0,0,0,1,extra,\r";
+  const TempFile file(content);
+  ReadReport report;
+  const auto poses = readPoseFile(file.path(), PoseFileFormat::kAuto, {}, &report);
+  EXPECT_EQ(report.format, "hand-eye");
+  ASSERT_EQ(poses.size(), 200u);
+  EXPECT_EQ(report.out_of_order, 25u);
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    EXPECT_EQ(poses[k].t_ns, static_cast<Timestamp>(k) * 1'000'000'000 + 500'000'000);
+    EXPECT_EQ(poses[k].T_ab.translation().z(), static_cast<double>(k));
+  }
+  ASSERT_EQ(report.notes.size(), 1u);
+  EXPECT_NE(report.notes[0].find("200 lines have more than 8 columns"), std::string::npos) << report.notes[0];
 }
 
 TEST(PoseFilesTest, RefusesAFileMostlyOutOfOrder) {

@@ -45,7 +45,8 @@ void addCalibrationOptions(CLI::App& app, CalibrationSettings& c) {
 }
 
 void addOptions(CLI::App& app, CalibrateConfig& c) {
-  app.config_formatter(std::make_shared<YamlConfig>());
+  auto formatter = std::make_shared<YamlConfig>();
+  app.config_formatter(formatter);
   app.set_config("--config", "", "YAML file of options (keys: the long option names)");
 
   auto* inputs = "Inputs";
@@ -90,6 +91,12 @@ void addOptions(CLI::App& app, CalibrateConfig& c) {
   app.add_option("--sensor-frame", c.sensor_frame, "child frame name in the launch file")->capture_default_str()->group(outputs);
   app.add_flag("--quiet,-q", c.quiet, "print only errors")->group(outputs);
   app.add_flag("--verbose,-v", c.verbose, "print the calibrator's status and every read issue")->group(outputs);
+  // A key of the config file that is no option is refused, naming the nearest option.
+  std::vector<std::string> keys;
+  for (const CLI::Option* option : app.get_options()) {
+    if (!option->get_lnames().empty()) keys.push_back(option->get_lnames().front());
+  }
+  formatter->setValidKeys(keys);
 }
 
 namespace {

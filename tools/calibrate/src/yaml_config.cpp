@@ -1,5 +1,6 @@
 #include "yaml_config.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -7,6 +8,24 @@
 #include "obscal/io/printable_text.h"
 
 namespace obscal::tools {
+namespace {
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
 
 std::vector<CLI::ConfigItem> YamlConfig::from_config(std::istream& input) const {
   YAML::Node root;
@@ -25,6 +44,17 @@ std::vector<CLI::ConfigItem> YamlConfig::from_config(std::istream& input) const 
                                  ": a key must be an option name, not a list or a map");
     }
     item.name = entry.first.Scalar();
+    if (!valid_keys_.empty() && std::find(valid_keys_.begin(), valid_keys_.end(), item.name) == valid_keys_.end()) {
+      std::string nearest;
+      std::size_t best = std::string::npos;
+      for (const std::string& key : valid_keys_) {
+        const std::size_t d = editDistance(item.name.substr(0, 200), key);
+        if (d < best) best = d, nearest = key;
+      }
+      throw CLI::ConversionError("config file: line " + std::to_string(entry.first.Mark().line + 1) + ": '" +
+                                 io::printableText(item.name.substr(0, 64)) + "' is not an option; did you mean '" +
+                                 nearest + "'?");
+    }
     const YAML::Node& value = entry.second;
     if (value.IsSequence()) {
       for (const auto& element : value) {

@@ -233,7 +233,9 @@ std::vector<BagPose> readBagPoses(const std::string& bag_path, const std::string
       poses.push_back(out);
     });
   }
-  detail::finalizeSamples(source, poses, options.read, report, [](const BagPose& p) { return p.pose.t_ns; });
+  detail::finalizeSamples(
+      source, poses, options.read, report, [](const BagPose& p) { return p.pose.t_ns; },
+      [](const BagPose&, const BagPose&) { return true; });  // drivers repeat stamps: keep the first
   if (report_out) *report_out = report;
   return poses;
 }
@@ -283,8 +285,9 @@ BagPositionStream readBagPositions(const std::string& bag_path, const std::strin
   if (stream.positions.empty() && stream.skipped_no_fix > 0) {
     throw InputError(source, 0, "all " + std::to_string(stream.skipped_no_fix) + " fixes lack a valid status (no fix)");
   }
-  detail::finalizeSamples(source, stream.positions, options.read, report,
-                          [](const BagPosition& p) { return p.position.t_ns; });
+  detail::finalizeSamples(
+      source, stream.positions, options.read, report, [](const BagPosition& p) { return p.position.t_ns; },
+      [](const BagPosition&, const BagPosition&) { return true; });
   if (report_out) *report_out = report;
   return stream;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "obscal/io/input_error.h"
+#include "obscal/io/imu_files.h"
 #include "obscal/io/pose_files.h"
 #include "obscal/io/text_table.h"
 
@@ -23,6 +24,14 @@ inline void rejectLine(const std::string& source, std::size_t line, const std::s
   ++report.invalid_lines;
   if (report.issues.size() < ReadReport::kMaxIssues) report.issues.push_back({line, why});
 }
+
+// Whether two samples with the same stamp carry the same value (then one is a harmless duplicate;
+// otherwise they conflict). Exact comparison: a duplicated line parses to the same numbers.
+inline bool sameSampleValue(const StampedPose& a, const StampedPose& b) {
+  return a.T_ab.translation() == b.T_ab.translation() && a.T_ab.rotation().matrix() == b.T_ab.rotation().matrix();
+}
+inline bool sameSampleValue(const StampedPosition& a, const StampedPosition& b) { return a.r == b.r; }
+inline bool sameSampleValue(const ImuReading& a, const ImuReading& b) { return a.gyro == b.gyro && a.accel == b.accel; }
 
 // Notes (in report.notes) how many lines have more than `used` fields: their extra columns are ignored.
 inline void noteExtraColumns(const TextTable& table, std::size_t used, ReadReport& report) {
@@ -75,12 +84,14 @@ void rejectStrayStamps(const std::string& source, std::vector<Sample>& samples, 
   }
 }
 
-// Sorts by stamp (stable, so equal stamps keep file order), drops duplicated stamps, rejects stray
-// stamps (rejectStrayStamps), and enforces the limits of ReadOptions. `stampOf(sample)` returns the
-// sample's Timestamp; `lines` the line of each sample (may be empty).
-template <typename Sample, typename StampOf>
+// Sorts by stamp (stable, so equal stamps keep file order; out-of-order samples counted), rejects
+// stray stamps (rejectStrayStamps), drops repeats of a stamp with the same value (counted) and
+// rejects (rejectLine) a repeat with a different value naming both lines, and enforces the limits
+// of ReadOptions. `stampOf(sample)` returns the sample's Timestamp, `sameValue(a, b)` whether two
+// samples carry the same value; `lines` the line of each sample (may be empty).
+template <typename Sample, typename StampOf, typename SameValue>
 void finalizeSamples(const std::string& source, std::vector<Sample>& samples, std::vector<std::size_t> lines,
-                     const ReadOptions& options, ReadReport& report, StampOf stampOf) {
+                     const ReadOptions& options, ReadReport& report, StampOf stampOf, SameValue sameValue) {
   if (!samples.empty()) {
     for (std::size_t k = 1; k < samples.size(); ++k) {
       if (stampOf(samples[k]) < stampOf(samples[k - 1])) ++report.out_of_order;
@@ -100,6 +111,28 @@ void finalizeSamples(const std::string& source, std::vector<Sample>& samples, st
     samples.swap(sorted);
     lines.swap(sorted_lines);
     rejectStrayStamps(source, samples, lines, options, report, stampOf);
+    // Equal stamps: an identical repeat is dropped and counted; a different value conflicts.
+    std::vector<Sample> unique;
+    std::vector<std::size_t> unique_lines;
+    unique.reserve(samples.size());
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      if (!unique.empty() && stampOf(samples[k]) == stampOf(unique.back())) {
+        if (sameValue(samples[k], unique.back())) {
+          ++report.duplicate_stamps;
+        } else {
+          std::ostringstream why;
+          why.precision(9);
+          why << std::fixed << "stamp " << toSeconds(stampOf(samples[k])) << " s is also on "
+              << (lines.empty() ? "an earlier sample" : "line " + std::to_string(unique_lines.back()))
+              << " with a different value (a conflicting duplicate; --skip-invalid keeps the first)";
+          rejectLine(source, lines.empty() ? 0 : lines[k], why.str(), options, report);
+        }
+        continue;
+      }
+      unique.push_back(samples[k]);
+      if (!lines.empty()) unique_lines.push_back(lines[k]);
+    }
+    samples.swap(unique);
   }
   if (report.invalid_lines > 0 &&
       static_cast<double>(report.invalid_lines) > options.max_invalid_fraction * static_cast<double>(report.data_lines)) {
@@ -117,29 +150,27 @@ void finalizeSamples(const std::string& source, std::vector<Sample>& samples, st
         << " samples are out of time order; is the first column the timestamp?";
     throw InputError(source, 0, msg.str());
   }
-  const auto last = std::unique(samples.begin(), samples.end(),
-                                [&](const Sample& a, const Sample& b) { return stampOf(a) == stampOf(b); });
-  report.duplicate_stamps = static_cast<std::size_t>(samples.end() - last);
-  samples.erase(last, samples.end());
   report.accepted = samples.size();
 }
 
-template <typename Sample, typename StampOf>
+template <typename Sample, typename StampOf, typename SameValue>
 void finalizeSamples(const std::string& source, std::vector<Sample>& samples, const ReadOptions& options,
-                     ReadReport& report, StampOf stampOf) {
-  finalizeSamples(source, samples, {}, options, report, stampOf);
+                     ReadReport& report, StampOf stampOf, SameValue sameValue) {
+  finalizeSamples(source, samples, {}, options, report, stampOf, sameValue);
 }
 
 template <typename Sample>
 void finalizeSamples(const std::string& source, std::vector<Sample>& samples, const ReadOptions& options,
                      ReadReport& report) {
-  finalizeSamples(source, samples, {}, options, report, [](const Sample& s) { return s.t_ns; });
+  finalizeSamples(source, samples, {}, options, report, [](const Sample& s) { return s.t_ns; },
+                  [](const Sample& a, const Sample& b) { return sameSampleValue(a, b); });
 }
 
 template <typename Sample>
 void finalizeSamples(const std::string& source, std::vector<Sample>& samples, std::vector<std::size_t> lines,
                      const ReadOptions& options, ReadReport& report) {
-  finalizeSamples(source, samples, std::move(lines), options, report, [](const Sample& s) { return s.t_ns; });
+  finalizeSamples(source, samples, std::move(lines), options, report, [](const Sample& s) { return s.t_ns; },
+                  [](const Sample& a, const Sample& b) { return sameSampleValue(a, b); });
 }
 
 }  // namespace obscal::io::detail

@@ -15,6 +15,9 @@
 // Covariances: ROS orders pose covariance (x, y, z, rot_x, rot_y, rot_z); obscal's is rotation
 // first, so the blocks are swapped. A covariance that is all zero, non-finite or not positive
 // definite is reported absent (has_covariance false), so the caller substitutes configured noise.
+// Samples are sorted and stray stamps rejected as in pose_files.h; messages repeating a stamp are
+// dropped and counted whatever their value (drivers repeat header stamps), keeping the first.
+// Before librosbag sees a file, its structure is validated (bag_validation.h).
 // Errors: InputError naming the bag and topic: missing/unreadable file, not a bag, truncated or
 // corrupted bag, absent topic (the message lists the topics present and their types), unsupported
 // type (lists the supported ones), empty topic, and invalid messages (NaN, non-unit quaternion) as

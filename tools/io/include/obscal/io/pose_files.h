@@ -21,10 +21,12 @@
 //   InputError naming the file and line, unless ReadOptions::skip_invalid_lines, in which case it is
 //   counted and skipped (the first few are kept in ReadReport::issues); if no valid sample remains,
 //   or more than ReadOptions::max_invalid_fraction of the lines are invalid, it throws anyway.
-//   Samples are returned sorted by stamp; out-of-order samples are sorted and samples with a
-//   duplicated stamp dropped (keeping the first), both counted in the report. If more than
-//   ReadOptions::max_disorder_fraction of the samples are out of order it throws: such a file is
-//   more likely the wrong column than a few late samples.
+//   Samples are returned sorted by stamp; out-of-order samples are sorted and counted. A stamp that
+//   repeats with the same value is dropped (keeping the first) and counted; one that repeats with
+//   a different value is an invalid line naming both lines (a conflicting duplicate). A stamp more
+//   than a day away from the largest group of stamps is an invalid line too (a stray stamp). If more
+//   than ReadOptions::max_disorder_fraction of the samples are out of order it throws: such a file
+//   is more likely the wrong column than merely late samples.
 //   A missing or unreadable file, or an empty one, throws InputError naming it.
 #pragma once
 
@@ -50,7 +52,7 @@ constexpr double kMaxCoordinateM = 1e8;
 struct ReadOptions {
   bool skip_invalid_lines = false;
   double max_invalid_fraction = 0.05;
-  double max_disorder_fraction = 0.05;
+  double max_disorder_fraction = 0.25;
 };
 
 struct ReadIssue {
@@ -65,7 +67,7 @@ struct ReadReport {
   std::size_t accepted = 0;         // samples returned
   std::size_t invalid_lines = 0;    // skipped (only with skip_invalid_lines)
   std::size_t out_of_order = 0;     // samples that arrived after a later stamp (then sorted)
-  std::size_t duplicate_stamps = 0; // dropped
+  std::size_t duplicate_stamps = 0; // repeated with the same value: dropped
   std::vector<ReadIssue> issues;    // the first kMaxIssues invalid lines
   std::vector<std::string> notes;   // what was accepted but worth knowing (extra columns ignored)
   static constexpr std::size_t kMaxIssues = 10;
