@@ -17,6 +17,28 @@ option(OBSCAL_WITH_ROS "Build the ROS 1 adapters (rosbag reader/writer, node)" O
 option(OBSCAL_WITH_LCM "Build the LCM adapters (live tool, message types)" ON)
 option(OBSCAL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(OBSCAL_BUILD_BENCHMARKS "Build the benchmark executables" ON)
+option(OBSCAL_BUILD_FUZZERS "Build the libFuzzer targets of test/fuzz (clang; scripts/fuzz.sh)" OFF)
+set(OBSCAL_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, comma separated: address, undefined (empty: none). A sanitized build \
+belongs in a build directory of its own (scripts/test.sh uses build-sanitize).")
+
+if(OBSCAL_SANITIZE)
+  string(REPLACE ";" "," OBSCAL_SANITIZE_LIST "${OBSCAL_SANITIZE}")
+  string(REPLACE "," ";" obscal_sanitizers "${OBSCAL_SANITIZE_LIST}")
+  foreach(sanitizer ${obscal_sanitizers})
+    if(NOT sanitizer MATCHES "^(address|undefined)$")
+      message(FATAL_ERROR "OBSCAL_SANITIZE: unknown sanitizer '${sanitizer}' (expected address and/or undefined)")
+    endif()
+  endforeach()
+  # Every finding is fatal (no recovery), with a usable stack.
+  add_compile_options(-fsanitize=${OBSCAL_SANITIZE_LIST} -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=${OBSCAL_SANITIZE_LIST})
+  message(STATUS "obscal: sanitizers ${OBSCAL_SANITIZE_LIST}")
+endif()
+if(OBSCAL_BUILD_FUZZERS)
+  # Coverage instrumentation for libFuzzer in every target; the fuzz executables add the driver.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -35,6 +57,10 @@ endif()
 
 if(OBSCAL_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(OBSCAL_BUILD_FUZZERS)
+  add_subdirectory(test/fuzz)
 endif()
 
 include(ObscalInstall)

@@ -13,6 +13,7 @@ packages=(
   libnav-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libtf2-msgs-dev libdiagnostic-msgs-dev
   libstd-msgs-dev libtopic-tools-dev
   python3-catkin-pkg python3-yaml iproute2 util-linux libbz2-dev
+  clang libclang-rt-14-dev
 )
 
 missing=()
