@@ -23,3 +23,8 @@ target_compile_definitions(lcm_test PRIVATE
   OBSCAL_LCM_PUBLISHER_EXE="$<TARGET_FILE:lcm_test_publisher>"
   OBSCAL_LCM_PROBE_EXE="$<TARGET_FILE:lcm_status_probe>")
 add_dependencies(lcm_test obscal_lcm_live lcm_test_publisher lcm_status_probe)
+
+obscal_add_test(lcm_decode_test
+  SOURCES safe_decode_test.cpp
+  LIBS obscal::lcm_types)
+target_include_directories(lcm_decode_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/lcm/include)

@@ -1,4 +1,5 @@
 #include "obscal/lcm/live_node.h"
+#include "obscal/lcm/safe_decode.h"
 
 #include <algorithm>
 #include <cmath>
@@ -159,7 +160,7 @@ void LiveNode::record(StreamCounts& stream, const MeasurementStatus& status, con
 
 void LiveNode::processLocal(const Raw& raw) {
   obscal_lcm::pose_with_covariance_t message;
-  if (message.decode(raw.bytes.data(), 0, static_cast<int>(raw.bytes.size())) < 0) {
+  if (!safeDecode(message, raw.bytes.data(), static_cast<int>(raw.bytes.size()))) {
     ++local_.undecodable;
     return;
   }
@@ -181,7 +182,7 @@ void LiveNode::processGlobal(const Raw& raw) {
   Timestamp t_ns = 0;
   if (position_sensor_) {
     obscal_lcm::position_with_covariance_t message;
-    if (message.decode(raw.bytes.data(), 0, static_cast<int>(raw.bytes.size())) < 0) {
+    if (!safeDecode(message, raw.bytes.data(), static_cast<int>(raw.bytes.size()))) {
       ++global_.undecodable;
       return;
     }
@@ -190,7 +191,7 @@ void LiveNode::processGlobal(const Raw& raw) {
     status = calibrator_.addGlobalPosition(in.t_ns, in.r, in.covariance ? &*in.covariance : nullptr);
   } else {
     obscal_lcm::pose_with_covariance_t message;
-    if (message.decode(raw.bytes.data(), 0, static_cast<int>(raw.bytes.size())) < 0) {
+    if (!safeDecode(message, raw.bytes.data(), static_cast<int>(raw.bytes.size()))) {
       ++global_.undecodable;
       return;
     }

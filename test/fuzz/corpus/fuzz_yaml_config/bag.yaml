@@ -1,0 +1,2 @@
+bag: run.bag
+local-topic: /odom
