@@ -28,3 +28,4 @@ obscal_add_test(lcm_decode_test
   SOURCES safe_decode_test.cpp
   LIBS obscal::lcm_types)
 target_include_directories(lcm_decode_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/lcm/include)
+target_compile_options(lcm_decode_test PRIVATE -Wno-maybe-uninitialized)  # GCC, inside lcm-gen code

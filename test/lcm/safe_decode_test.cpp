@@ -1,5 +1,6 @@
-// obscal::lcm::safeDecode on damaged datagrams (found by fuzz_lcm_decode): lcm-gen's decoder throws
-// std::length_error for a string length of zero; safeDecode reports it as undecodable instead.
+// Decoding damaged datagrams (found by fuzz_lcm_decode): lcm-gen's decoder threw std::length_error
+// for a string length of zero and overflowed for INT_MIN; the generated code is patched at build time
+// (tools/lcm/patch_generated.cmake) and safeDecode catches whatever remains.
 #include "obscal/lcm/safe_decode.h"
 
 #include <cstdint>
@@ -43,10 +44,13 @@ TEST(SafeDecodeTest, ZeroStringLengthIsUndecodableNotAnException) {
   // After the 8-byte hash: the name's int32 length (big-endian), set to 0.
   std::memset(bytes.data() + 8, 0, 4);
   obscal_lcm::parameter_status_t raw;
-  EXPECT_THROW(raw.decode(bytes.data(), 0, static_cast<int>(bytes.size())), std::length_error)
-      << "lcm-gen's decoder no longer throws here: safeDecode's catch may be unnecessary";
+  EXPECT_LT(raw.decode(bytes.data(), 0, static_cast<int>(bytes.size())), 0) << "the generated decoder is not patched";
   obscal_lcm::parameter_status_t out;
   EXPECT_FALSE(safeDecode(out, bytes.data(), static_cast<int>(bytes.size())));
+  // INT_MIN: "len - 1" overflowed in the unpatched decoder.
+  const std::uint8_t int_min[4] = {0x80, 0, 0, 0};
+  std::memcpy(bytes.data() + 8, int_min, 4);
+  EXPECT_LT(raw.decode(bytes.data(), 0, static_cast<int>(bytes.size())), 0);
 }
 
 TEST(SafeDecodeTest, TruncatedDatagramIsUndecodable) {

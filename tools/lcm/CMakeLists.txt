@@ -1,6 +1,7 @@
 # obscal::lcm -- the LCM adapter (message types, conversion, the live node) and obscal_lcm_live.
 # The C++ message headers are generated from types/*.lcm by lcm-gen at build time, into the build
-# tree (never committed), so the .lcm files are the one definition.
+# tree (never committed), so the .lcm files are the one definition; patch_generated.cmake then adds
+# the string-length check lcm-gen's decoders lack.
 find_package(CLI11 CONFIG REQUIRED)
 
 set(OBSCAL_LCM_TYPES
@@ -16,7 +17,12 @@ add_custom_command(
   OUTPUT ${lcm_headers}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${OBSCAL_LCM_GENERATED_DIR}
   COMMAND ${LCM_GEN_EXECUTABLE} --cpp --cpp-std c++11 --cpp-hpath ${OBSCAL_LCM_GENERATED_DIR} ${lcm_sources}
-  DEPENDS ${lcm_sources}
+  COMMAND ${CMAKE_COMMAND} -DHEADER=${OBSCAL_LCM_GENERATED_DIR}/obscal_lcm/pose_with_covariance_t.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/patch_generated.cmake
+  COMMAND ${CMAKE_COMMAND} -DHEADER=${OBSCAL_LCM_GENERATED_DIR}/obscal_lcm/position_with_covariance_t.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/patch_generated.cmake
+  COMMAND ${CMAKE_COMMAND} -DHEADER=${OBSCAL_LCM_GENERATED_DIR}/obscal_lcm/parameter_status_t.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/patch_generated.cmake
+  COMMAND ${CMAKE_COMMAND} -DHEADER=${OBSCAL_LCM_GENERATED_DIR}/obscal_lcm/message_counts_t.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/patch_generated.cmake
+  COMMAND ${CMAKE_COMMAND} -DHEADER=${OBSCAL_LCM_GENERATED_DIR}/obscal_lcm/calibration_status_t.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/patch_generated.cmake
+  DEPENDS ${lcm_sources} ${CMAKE_CURRENT_SOURCE_DIR}/patch_generated.cmake
   COMMENT "lcm-gen: obscal_lcm message types"
   VERBATIM)
 add_custom_target(obscal_lcm_types_gen DEPENDS ${lcm_headers})
