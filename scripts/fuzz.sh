@@ -34,6 +34,7 @@ for t in "${targets[@]}"; do
   log=$dir/$t.log
   status=0
   "$dir/bin/$t" "$corpus" "test/fuzz/corpus/$t" -max_total_time="$seconds" -rss_limit_mb=4096 -timeout=60 \
+    -seed="${OBSCAL_FUZZ_SEED:-11}" \
     -artifact_prefix="$dir/artifacts/$t-" -print_final_stats=1 > "$log" 2>&1 || status=$?
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   coverage=$(grep -o 'cov: [0-9]*' "$log" | tail -1 || true)
