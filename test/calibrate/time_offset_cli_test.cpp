@@ -65,7 +65,8 @@ class TimeOffsetCliTest : public ::testing::TestWithParam<SearchCase> {};
 TEST_P(TimeOffsetCliTest, PhoneStreamsOffsetWithinFiveMilliseconds) {
   const PhoneCase phone;
   const std::string output = processDirectory() + GetParam().name + ".json";
-  const ToolRun run = runCalibrate("--local " + phoneFiles().local + " --global " + phoneFiles().global + " " +
+  // Phone logs repeat stamps with different poses: --skip-invalid keeps the first of each.
+  const ToolRun run = runCalibrate("--skip-invalid --local " + phoneFiles().local + " --global " + phoneFiles().global + " " +
                                    GetParam().arguments + " --json -q -o " + output);
   // 0 (trusted) or 3 (some parameter untrusted) both finish with a result; the time offset is
   // what this test is about.

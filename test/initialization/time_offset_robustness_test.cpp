@@ -240,9 +240,11 @@ TEST(TimeOffsetRobustnessTest, NonFiniteBoundsAreRejected) {
 // Stamps ending 100 s before INT64_MAX ns (9.22e9 s), and a global clock at 0 s against a local one
 // near the end of the range: differences of stamps and shifted grid times must neither overflow nor
 // lose the offset. (Run under -fsanitize=undefined to check the first part.)
-TEST(TimeOffsetRobustnessTest, StampsNearTheEndOfTheInt64RangeDoNotOverflow) {
+// Stamps as late as Trajectory accepts (kMaxPlausibleStampNs, +-4.3e9 s): the search's arithmetic on
+// them (differences, grids, lags) must not overflow.
+TEST(TimeOffsetRobustnessTest, StampsNearTheLargestAcceptedStampDoNotOverflow) {
   PhoneCase late;
-  late.epoch_ns = std::numeric_limits<Timestamp>::max() - fromSeconds(late.local_duration_s + 100.0);
+  late.epoch_ns = kMaxPlausibleStampNs - fromSeconds(late.local_duration_s + 200.0);
   const Pair p = trajectories(late, 10);
   for (const TimeOffsetSearch& search : {range(100.0, 115.0), range(-1e300, 1e300)}) {
     const TimeOffsetEstimate e = estimateTimeOffsetFromRotationRates(p.local, p.global, search);
@@ -250,7 +252,7 @@ TEST(TimeOffsetRobustnessTest, StampsNearTheEndOfTheInt64RangeDoNotOverflow) {
     EXPECT_NEAR(e.tau_bc_s, late.tau_bc_s, kPhoneTolerance) << e.reason;
   }
 
-  // Global clock near 0 s, local near 9.2e9 s: tau_bc is about 9.2e9 s.
+  // Global clock near 0 s, local near 4.3e9 s: tau_bc is about 4.3e9 s.
   const test::PhoneStreams raw = test::makePhoneStreams(late, 10);
   std::vector<StampedPose> global = test::keepFirstOfEachStamp(raw.global);
   const Timestamp shift = global.front().t_ns;
@@ -259,7 +261,7 @@ TEST(TimeOffsetRobustnessTest, StampsNearTheEndOfTheInt64RangeDoNotOverflow) {
   const TimeOffsetEstimate e =
       estimateTimeOffsetFromRotationRates(p.local, Trajectory(global), range(-1e10, 1e10));
   ASSERT_TRUE(e.ok) << e.reason;
-  // A double holds 9.2e9 s to 2e-6 s.
+  // A double holds 4.3e9 s to 1e-6 s.
   EXPECT_NEAR(e.tau_bc_s, tau, kPhoneTolerance) << e.reason;
 }
 

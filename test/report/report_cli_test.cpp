@@ -159,10 +159,10 @@ TEST_F(ReportCliTest, AnUnwritableReportExitsOneAndLeavesNoFile) {
                                                                   path + "'");
   EXPECT_EQ(degeneracy.exit_code, kExitWriteFailure) << degeneracy.out;
   EXPECT_FALSE(fs::exists(path));
-  // Nothing but the result file and no temporary file is left in the directory.
+  // The result file and the report are written all or none: no file and no temporary is left.
   std::size_t files = 0;
   for (const auto& entry : fs::directory_iterator(dir_)) files += entry.is_regular_file() ? 1 : 0;
-  EXPECT_EQ(files, 1u);
+  EXPECT_EQ(files, 0u);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // Exit codes: 0 every parameter trusted; 3 finished, but some parameter is unobservable or
 // untrusted (or no estimate could be formed from the data); 2 bad input or usage; 1 an output could
 // not be written, or the calibration failed for a reason other than its input.
+#include "obscal/io/guarded_main.h"
 #include <unistd.h>
 
 #include <cstdio>
@@ -33,7 +34,7 @@ constexpr int kExitUntrusted = 3;
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int runTool(int argc, char** argv) {
   using namespace obscal;
   using namespace obscal::tools;
   CLI::App app{
@@ -78,11 +79,14 @@ int main(int argc, char** argv) {
     const std::string output_path = config.output.empty() ? (config.json ? "obscal_result.json" : "obscal_result.yaml")
                                                      : config.output;
     try {
-      io::writeTextFileAtomically(output_path, config.json ? output::renderJson(document) : output::renderYaml(document));
+      // The result, the launch file and the report are written all or none.
+      std::vector<std::pair<std::string, std::string>> outputs = {
+          {output_path, config.json ? output::renderJson(document) : output::renderYaml(document)}};
       if (!config.launch.empty()) {
-        io::writeTextFileAtomically(config.launch, output::renderLaunch(estimate, config.body_frame, config.sensor_frame));
+        outputs.emplace_back(config.launch, output::renderLaunch(estimate, config.body_frame, config.sensor_frame));
       }
-      if (report_data) report::writeHtmlReport(config.report, *report_data);
+      if (report_data) outputs.emplace_back(config.report, report::renderHtmlReport(*report_data));
+      io::writeTextFilesAtomically(outputs);
     } catch (const Error& e) {
       std::cerr << "obscal_calibrate: " << e.what() << "\n";
       return kExitWriteFailure;
@@ -100,4 +104,8 @@ int main(int argc, char** argv) {
     std::cerr << "obscal_calibrate: calibration failed: " << e.what() << "\n";
     return kExitWriteFailure;
   }
+}
+
+int main(int argc, char** argv) {
+  return obscal::io::guardedMain("obscal_calibrate", [&] { return runTool(argc, argv); });
 }

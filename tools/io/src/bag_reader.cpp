@@ -19,6 +19,7 @@
 #include <tf2/exceptions.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include "obscal/io/bag_validation.h"
 #include "obscal/io/ros_message_conversion.h"
 #include "sample_sequence.h"
 
@@ -39,6 +40,7 @@ std::string joined(const std::vector<std::string>& items) {
 
 // Opens a bag, translating rosbag's exceptions into InputError.
 std::unique_ptr<rosbag::Bag> openBag(const std::string& path) {
+  validateBagStructure(path);  // librosbag trusts its input: refuse a corrupted file first
   auto bag = std::make_unique<rosbag::Bag>();
   try {
     bag->open(path, rosbag::bagmode::Read);
@@ -231,7 +233,9 @@ std::vector<BagPose> readBagPoses(const std::string& bag_path, const std::string
       poses.push_back(out);
     });
   }
-  detail::finalizeSamples(source, poses, options.read, report, [](const BagPose& p) { return p.pose.t_ns; });
+  detail::finalizeSamples(
+      source, poses, options.read, report, [](const BagPose& p) { return p.pose.t_ns; },
+      [](const BagPose&, const BagPose&) { return true; });  // drivers repeat stamps: keep the first
   if (report_out) *report_out = report;
   return poses;
 }
@@ -281,8 +285,9 @@ BagPositionStream readBagPositions(const std::string& bag_path, const std::strin
   if (stream.positions.empty() && stream.skipped_no_fix > 0) {
     throw InputError(source, 0, "all " + std::to_string(stream.skipped_no_fix) + " fixes lack a valid status (no fix)");
   }
-  detail::finalizeSamples(source, stream.positions, options.read, report,
-                          [](const BagPosition& p) { return p.position.t_ns; });
+  detail::finalizeSamples(
+      source, stream.positions, options.read, report, [](const BagPosition& p) { return p.position.t_ns; },
+      [](const BagPosition&, const BagPosition&) { return true; });
   if (report_out) *report_out = report;
   return stream;
 }
