@@ -1,6 +1,8 @@
 // Simulated calibration data with a known truth, shared by the calibrator tests and benchmark.
 #pragma once
 
+#include <functional>
+
 #include <cmath>
 
 #include "obscal/calib/calibrator.h"
@@ -71,8 +73,10 @@ inline CalibratorOptions optionsFor(const CalibrationCase& c) {
   return o;
 }
 
-// Feeds both streams in time order (the order a live system sees them).
-inline void feed(Calibrator& calibrator, const CalibrationCase& c, const simulation::SimulatedData& data) {
+// Feeds both streams in time order (the order a live system sees them); `after_global(j)`, when
+// given, runs after the j-th global sample (a live tool asking for estimates as it goes).
+inline void feed(Calibrator& calibrator, const CalibrationCase& c, const simulation::SimulatedData& data,
+                 const std::function<void(std::size_t)>& after_global = {}) {
   std::size_t i = 0, j = 0;
   const std::size_t n_global = c.position_sensor ? data.global_positions.size() : data.global_poses.size();
   while (i < data.local_poses.size() || j < n_global) {
@@ -88,6 +92,7 @@ inline void feed(Calibrator& calibrator, const CalibrationCase& c, const simulat
       calibrator.addGlobalPose(data.global_poses[j].t_c_ns, data.global_poses[j].T_ac);
       ++j;
     }
+    if (after_global && j > 0 && (i >= data.local_poses.size() || data.local_poses[i].t_ns > t_global)) after_global(j);
   }
 }
 

@@ -77,6 +77,48 @@ TEST(CalibratorTest, CovarianceIsHonestOverMonteCarloRuns) {
   EXPECT_LT(mean_nees, 8.47);
 }
 
+// One verdict whichever front end feeds the engine: asked for estimates every second as the data
+// arrive (as obscal_lcm_live and obscal_ros_node do) and then for the final one, the calibrator
+// gives the offline tool's single estimate: the same trust per block (here the split-half check
+// refuses the lever arm when the noise of the GPS (2 cm) and of the odometry are fixed 20x too
+// small) and the same values.
+TEST(CalibratorTest, LiveAndOfflineReachOneVerdict) {
+  CalibrationCase c;
+  c.position_sensor = true;
+  c.global_position_sigma_m = 0.02;
+  CalibratorOptions options = test::optionsFor(c);
+  options.global_translation_noise_m = 0.001;
+  options.local_rotation_noise_rad_per_sqrt_s /= 20.0;
+  options.local_translation_noise_m_per_sqrt_s /= 20.0;
+  const simulation::SimulatedData data = test::simulateCase(c);
+
+  Calibrator offline(options);
+  test::feed(offline, c, data);
+  const CalibrationEstimate once = offline.estimate();
+
+  Calibrator live(options);
+  std::size_t live_estimates = 0;
+  test::feed(live, c, data, [&](std::size_t j) {
+    if (j % static_cast<std::size_t>(c.global_rate_hz) == 0 && live.initialised()) {
+      live.estimate(ConsistencyRefresh::kIfStale);
+      ++live_estimates;
+    }
+  });
+  const CalibrationEstimate last = live.estimate();
+  ASSERT_GT(live_estimates, 10u);
+  ASSERT_TRUE(once.valid && last.valid) << once.status << " / " << last.status;
+  ASSERT_TRUE(once.consistency.checked) << once.consistency.note;
+  EXPECT_GT(once.consistency.blocks_rejected, 0) << once.consistency.note << " " << once.status;
+  ASSERT_EQ(once.parameters.size(), last.parameters.size());
+  for (std::size_t k = 0; k < once.parameters.size(); ++k) {
+    EXPECT_EQ(once.parameters[k].trusted, last.parameters[k].trusted) << once.parameters[k].name;
+    EXPECT_EQ(once.parameters[k].verdict, last.parameters[k].verdict) << once.parameters[k].name;
+  }
+  EXPECT_LT((once.T_bc.translation() - last.T_bc.translation()).norm(), 0.2 * once.parameters[0].stddev.maxCoeff());
+  EXPECT_LT(std::abs(once.tau_bc_s - last.tau_bc_s), 0.2 * once.parameters[1].stddev.maxCoeff());
+  EXPECT_EQ(once.counts.keyframes, last.counts.keyframes);
+}
+
 TEST(CalibratorTest, MarginalisationKeepsTheBatchSolution) {
   // A 20-keyframe window (marginalising 10 at a time) against one window holding all 800
   // keyframes: the Schur-complement prior must carry the old data's information.

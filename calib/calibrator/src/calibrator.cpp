@@ -728,7 +728,9 @@ struct Calibrator::Impl {
       out.counts = counts;
       return out;
     }
-    processPending(true);
+    // A final estimate uses every sample received; an intermediate one must not consume the newest
+    // global samples still waiting for local data beyond them, or asking would change the result.
+    processPending(refresh == ConsistencyRefresh::kFresh);
     if (window.size() < 2) {
       out.status = "waiting for data: fewer than 2 keyframes";
       out.counts = counts;

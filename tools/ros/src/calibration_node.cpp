@@ -133,7 +133,7 @@ void CalibrationNode::onTimer(const ros::WallTimerEvent&) {
     publish(waiting);
     return;
   }
-  publish(calibrator_->estimate());
+  publish(calibrator_->estimate(ConsistencyRefresh::kIfStale));
 }
 
 output::Document CalibrationNode::document(const CalibrationEstimate& estimate) const {

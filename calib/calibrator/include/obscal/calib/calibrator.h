@@ -51,8 +51,10 @@ struct MeasurementStatus {
   std::string reason;  // empty when accepted
 };
 
-// Whether estimate() runs the split-half consistency check afresh (kFresh: for a final result) or
-// reuses the last one until the data have grown by a quarter (kIfStale: for frequent live updates).
+// kFresh: a final result on everything received (global samples still waiting for local data
+// beyond them are placed with what there is, and the split-half check runs afresh). kIfStale: an
+// intermediate estimate for live updates (waiting samples keep waiting; the last split-half check is
+// reused until the data have grown by a quarter).
 enum class ConsistencyRefresh { kIfStale, kFresh };
 
 class Calibrator {
@@ -70,7 +72,7 @@ class Calibrator {
 
   // With options.consistency_check, the estimate also passes the split-half check
   // (consistency_check.h): blocks whose halves disagree are untrusted, in every front end alike.
-  CalibrationEstimate estimate(ConsistencyRefresh refresh = ConsistencyRefresh::kIfStale);
+  CalibrationEstimate estimate(ConsistencyRefresh refresh = ConsistencyRefresh::kFresh);
   // True once the calibrator has initialised itself from the data (after
   // options.initialisation_duration_s of overlap). estimate() before that forces initialisation
   // on whatever data it holds; live tools wait for this instead.
