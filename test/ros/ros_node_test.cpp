@@ -270,6 +270,10 @@ TEST_F(RosNodeTest, GeneralMotionPublishesTrustedExtrinsic) {
   EXPECT_EQ(recorder_->diagnostic("/obscal_gps: extrinsic_translation", "trusted"), "true");
   EXPECT_EQ(recorder_->diagnostic("/obscal_gps: extrinsic_rotation", "trusted"), "") << "no rotation block for GPS";
 
+  // rosbag play has returned, but the node's single-threaded spinner may still hold the last
+  // messages behind a running estimate: stop it once its diagnostics count every global message
+  // (a message really lost still fails the count below).
+  waitUntil([&] { return recorder_->diagnostic("/obscal_pose: calibration", "global_accepted") == "600"; }, 20s);
   EXPECT_EQ(pose_node->stop(15s), 0) << pose_node->log();
   const YAML::Node pose = YAML::LoadFile(pose_result);
   EXPECT_TRUE(pose["all_trusted"].as<bool>());
