@@ -37,17 +37,28 @@ Eigen::MatrixXd sqrtInformation(const Eigen::MatrixXd& covariance, const char* w
 RelativePoseCost::RelativePoseCost(const SE3& T_ij_measured, const Matrix6d& covariance)
     : measured_(T_ij_measured), sqrt_information_(sqrtInformation(covariance, "odometry increment")) {}
 
-bool RelativePoseCost::Evaluate(const double* const* parameters, double* residuals, double** jacobians) const {
+namespace {
+
+// The whitened odometry-increment residual of `measured` between the pose blocks parameters[0..1],
+// and its Jacobians with respect to them; shared by both increment costs.
+void evaluateIncrement(const SE3& measured, const Matrix6d& sqrt_information, const double* const* parameters,
+                       double* residuals, double** jacobians) {
   RelativePoseJacobians J;
   const SE3 predicted =
       predictRelativePose(se3FromParameters(parameters[0]), se3FromParameters(parameters[1]), jacobians ? &J : nullptr);
   Matrix6d J_e_pred;
-  Eigen::Map<Vector6d>{residuals} = sqrt_information_ * relativePoseError(measured_, predicted, jacobians ? &J_e_pred : nullptr);
+  Eigen::Map<Vector6d>{residuals} = sqrt_information * relativePoseError(measured, predicted, jacobians ? &J_e_pred : nullptr);
   if (jacobians) {
-    const Matrix6d W = sqrt_information_ * J_e_pred;
+    const Matrix6d W = sqrt_information * J_e_pred;
     if (jacobians[0]) writePoseJacobian<6>(W * J.J_y_T_i, parameters[0], jacobians[0]);
     if (jacobians[1]) writePoseJacobian<6>(W * J.J_y_T_j, parameters[1], jacobians[1]);
   }
+}
+
+}  // namespace
+
+bool RelativePoseCost::Evaluate(const double* const* parameters, double* residuals, double** jacobians) const {
+  evaluateIncrement(measured_, sqrt_information_, parameters, residuals, jacobians);
   return true;
 }
 
@@ -56,23 +67,13 @@ RelativePoseInFrameCost::RelativePoseInFrameCost(const SE3& T_ij_measured, const
 
 bool RelativePoseInFrameCost::Evaluate(const double* const* parameters, double* residuals, double** jacobians) const {
   const Eigen::Map<const Eigen::Vector3d> eps(parameters[2]);
-  const SO3 C_eps = SO3::Exp(eps);
-  const SE3 measured(measured_.rotation(), C_eps.act(measured_.translation()));
-  RelativePoseJacobians J;
-  const SE3 predicted =
-      predictRelativePose(se3FromParameters(parameters[0]), se3FromParameters(parameters[1]), jacobians ? &J : nullptr);
-  Matrix6d J_e_pred;
-  Eigen::Map<Vector6d>{residuals} = sqrt_information_ * relativePoseError(measured, predicted, jacobians ? &J_e_pred : nullptr);
-  if (jacobians) {
-    const Matrix6d W = sqrt_information_ * J_e_pred;
-    if (jacobians[0]) writePoseJacobian<6>(W * J.J_y_T_i, parameters[0], jacobians[0]);
-    if (jacobians[1]) writePoseJacobian<6>(W * J.J_y_T_j, parameters[1], jacobians[1]);
-    if (jacobians[2]) {
-      // e_r = Exp(eps) r_m - C_m C_p^T r_p; Exp(eps + d) = Exp(J_l(eps) d) Exp(eps) to first order.
-      Eigen::Matrix<double, 6, 3> J_e_eps = Eigen::Matrix<double, 6, 3>::Zero();
-      J_e_eps.bottomRows<3>() = -SO3::hat(measured.translation()) * SO3::leftJacobian(eps);
-      Eigen::Map<Eigen::Matrix<double, 6, 3, Eigen::RowMajor>>{jacobians[2]} = sqrt_information_ * J_e_eps;
-    }
+  const SE3 measured(measured_.rotation(), SO3::Exp(eps).act(measured_.translation()));
+  evaluateIncrement(measured, sqrt_information_, parameters, residuals, jacobians);
+  if (jacobians && jacobians[2]) {
+    // e_r = Exp(eps) r_m - C_m C_p^T r_p; Exp(eps + d) = Exp(J_l(eps) d) Exp(eps) to first order.
+    Eigen::Matrix<double, 6, 3> J_e_eps = Eigen::Matrix<double, 6, 3>::Zero();
+    J_e_eps.bottomRows<3>() = -SO3::hat(measured.translation()) * SO3::leftJacobian(eps);
+    Eigen::Map<Eigen::Matrix<double, 6, 3, Eigen::RowMajor>>{jacobians[2]} = sqrt_information_ * J_e_eps;
   }
   return true;
 }
