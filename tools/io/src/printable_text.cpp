@@ -12,8 +12,9 @@ void appendEscaped(std::string& out, unsigned char byte) {
   out += kHex[byte & 0xf];
 }
 
-// Length of the well-formed UTF-8 sequence starting at text[i] (1-4), or 0 if it is not one.
-std::size_t sequenceLength(const std::string& text, std::size_t i, std::uint32_t& code_point) {
+}  // namespace
+
+std::size_t utf8SequenceLength(std::string_view text, std::size_t i, std::uint32_t& code_point) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
   const unsigned char b0 = byte(i);
   std::size_t length = 0;
@@ -40,14 +41,12 @@ std::size_t sequenceLength(const std::string& text, std::size_t i, std::uint32_t
   return length;
 }
 
-}  // namespace
-
 std::string printableText(const std::string& text) {
   std::string out;
   out.reserve(text.size());
   for (std::size_t i = 0; i < text.size();) {
     std::uint32_t code_point = 0;
-    const std::size_t length = sequenceLength(text, i, code_point);
+    const std::size_t length = utf8SequenceLength(text, i, code_point);
     const bool control = code_point < 0x20 || code_point == 0x7f || (code_point >= 0x80 && code_point <= 0x9f) ||
                          code_point == 0xfeff;  // a byte-order mark inside text is invisible: show it
     if (length == 0) {
