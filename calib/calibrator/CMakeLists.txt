@@ -10,4 +10,5 @@ obscal_engine_library(calib
   src/marginalization.cpp
   src/measurement_log.cpp
   src/noise_levels.cpp
+  src/translation_frame.cpp
   PUBLIC obscal::models obscal::initialization obscal::observability Ceres::ceres)

@@ -15,6 +15,7 @@
 #include "calibration_pin.h"
 #include "factor.h"
 #include "marginalization.h"
+#include "translation_frame.h"
 #include "obscal/calib/calibration_gate.h"
 #include "obscal/calib/consistency_check.h"
 #include "obscal/calib/measurement_log.h"
@@ -248,9 +249,9 @@ struct Calibrator::Impl {
     const double g0 = toSeconds(pending.front().t_c_ns), g1 = toSeconds(pending.back().t_c_ns);
     const double lo = options.time_offset_search_min_s, hi = options.time_offset_search_max_s;
     double best = -std::numeric_limits<double>::infinity();
-    for (double tau : {lo, hi, l0 - g0, l1 - g1}) {
-      tau = std::clamp(tau, lo, hi);
-      best = std::max(best, std::min(l1, g1 + tau) - std::max(l0, g0 + tau));
+    for (double shift : {lo, hi, l0 - g0, l1 - g1}) {
+      shift = std::clamp(shift, lo, hi);
+      best = std::max(best, std::min(l1, g1 + shift) - std::max(l0, g0 + shift));
     }
     return best;
   }
@@ -351,17 +352,14 @@ struct Calibrator::Impl {
     return SO3::fromMatrix(R);
   }
 
-  // Angle of the rotation that best turns the odometry's body-frame translation increments onto
-  // those of the global sensor's body poses (T_ac T_bc^-1) over ~0.5 s steps: zero for consistent
-  // data. A VIO whose positions and attitude disagree shows here (EuRoC V1_02: 1.5 deg against
-  // 0.2 deg from its rotations). Robust: pairs more than 3 median residuals off the first fit (gross
-  // outliers of either stream) are left out of the second. nullopt when the increments do not span
-  // two directions.
+  // The angle between the odometry's translation frame and its attitude (translation_frame.h), on
+  // body-frame increments over ~0.5 s steps of the buffered data. V1_02's VIO shows 1.5 deg here
+  // against 0.2 deg from its rotations.
   std::optional<double> translationFrameDisagreement(const Trajectory& local_traj, const SE3& T_bc_init,
                                                      double tau_bc_s) const {
     const Timestamp step = fromSeconds(0.5);
     const SE3 T_cb = T_bc_init.inverse();
-    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pairs;  // (odometry, global) increments
+    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> increments;  // (odometry, global)
     std::optional<std::pair<SE3, SE3>> previous;  // (T_ob, T_ab) at the previous step
     Timestamp previous_t = 0;
     for (const GlobalSample& s : pending) {
@@ -371,32 +369,13 @@ struct Calibrator::Impl {
       const SE3 T_ob = local_traj.poseAt(t_b);
       const SE3 T_ab = s.T_ac * T_cb;
       if (previous) {
-        pairs.emplace_back((previous->first.inverse() * T_ob).translation(), (previous->second.inverse() * T_ab).translation());
+        increments.emplace_back((previous->first.inverse() * T_ob).translation(),
+                                (previous->second.inverse() * T_ab).translation());
       }
       previous = std::make_pair(T_ob, T_ab);
       previous_t = s.t_c_ns;
     }
-    if (pairs.size() < 3) return std::nullopt;
-    std::vector<bool> used(pairs.size(), true);
-    std::optional<Eigen::Matrix3d> R;
-    for (int pass = 0; pass < 2; ++pass) {
-      Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-      for (std::size_t k = 0; k < pairs.size(); ++k) {
-        if (used[k]) M += pairs[k].first * pairs[k].second.transpose();
-      }
-      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
-      if (!(svd.singularValues()(1) > 0.05 * svd.singularValues()(0))) return std::nullopt;
-      Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-      D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
-      R = svd.matrixU() * D * svd.matrixV().transpose();
-      std::vector<double> residuals;
-      for (const auto& [d_odometry, d_global] : pairs) residuals.push_back((d_odometry - *R * d_global).norm());
-      std::vector<double> sorted = residuals;
-      std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
-      const double median = sorted[sorted.size() / 2];
-      for (std::size_t k = 0; k < pairs.size(); ++k) used[k] = residuals[k] <= 3.0 * median;
-    }
-    return SO3::fromMatrix(*R).Log().norm();
+    return detail::translationFrameAngle(increments);
   }
 
   // --- keyframes ---
