@@ -6,4 +6,5 @@ obscal_engine_library(core
   src/se23.cpp
   src/ceres_manifolds.cpp
   src/trajectory.cpp
+  src/pose_interpolation.cpp
   PUBLIC Eigen3::Eigen Ceres::ceres)

@@ -2,6 +2,12 @@
 obscal_engine_library(calib
   SOURCES
   src/calibrator.cpp
+  src/global_sensor_model.cpp
+  src/initialiser.cpp
+  src/local_stream.cpp
+  src/pose_sensor_model.cpp
+  src/position_sensor_model.cpp
+  src/sliding_window.cpp
   src/calibration_gate.cpp
   src/calibration_pin.cpp
   src/cost_functions.cpp
@@ -10,5 +16,6 @@ obscal_engine_library(calib
   src/marginalization.cpp
   src/measurement_log.cpp
   src/noise_levels.cpp
+  src/options_validation.cpp
   src/translation_frame.cpp
   PUBLIC obscal::models obscal::initialization obscal::observability Ceres::ceres)

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "obscal/core/errors.h"
+#include "obscal/core/pose_interpolation.h"
 
 namespace obscal {
 namespace {
@@ -35,22 +36,20 @@ Trajectory::Trajectory(std::vector<StampedPose> poses) : poses_(std::move(poses)
   knot_velocity_world_.resize(n);
   knot_rate_body_.resize(n);
   auto h = [this](std::size_t k) { return toSeconds(poses_[k + 1].t_ns - poses_[k].t_ns); };
-  auto segmentVelocity = [this, &h](std::size_t k) {
-    return Eigen::Vector3d((poses_[k + 1].T_ab.translation() - poses_[k].T_ab.translation()) / h(k));
-  };
   auto segmentRate = [this, &h](std::size_t k) {
     return relativeRate(poses_[k].T_ab.rotation(), poses_[k + 1].T_ab.rotation(), h(k));
   };
-  knot_velocity_world_[0] = segmentVelocity(0);
+  for (std::size_t k = 0; k < n; ++k) {
+    knot_velocity_world_[k] =
+        knotVelocityWorld(k > 0 ? &poses_[k - 1] : nullptr, poses_[k], k + 1 < n ? &poses_[k + 1] : nullptr);
+  }
   knot_rate_body_[0] = segmentRate(0);
-  knot_velocity_world_[n - 1] = segmentVelocity(n - 2);
   knot_rate_body_[n - 1] = segmentRate(n - 2);
   for (std::size_t k = 1; k + 1 < n; ++k) {
     const double h_minus = h(k - 1);
     const double h_plus = h(k);
     const double w_plus = h_minus / (h_plus + h_minus);
     const double w_minus = h_plus / (h_plus + h_minus);
-    knot_velocity_world_[k] = w_plus * segmentVelocity(k) + w_minus * segmentVelocity(k - 1);
     knot_rate_body_[k] = w_plus * segmentRate(k) + w_minus * segmentRate(k - 1);
   }
 }
@@ -71,20 +70,9 @@ Trajectory::Segment Trajectory::locate(Timestamp t_ns) const {
   return {i, static_cast<double>(t_ns - poses_[i].t_ns) / static_cast<double>(dt), toSeconds(dt)};
 }
 
-Eigen::Vector3d Trajectory::hermitePosition(const Segment& s) const {
-  const double a = s.alpha;
-  const double a2 = a * a;
-  const double a3 = a2 * a;
-  return (2 * a3 - 3 * a2 + 1) * poses_[s.i].T_ab.translation() + (a3 - 2 * a2 + a) * s.h * knot_velocity_world_[s.i] +
-         (-2 * a3 + 3 * a2) * poses_[s.i + 1].T_ab.translation() + (a3 - a2) * s.h * knot_velocity_world_[s.i + 1];
-}
-
 SE3 Trajectory::poseAt(Timestamp t_ns) const {
   const Segment s = locate(t_ns);
-  const SO3& C0 = poses_[s.i].T_ab.rotation();
-  const SO3& C1 = poses_[s.i + 1].T_ab.rotation();
-  const SO3 C = C0 * SO3::Exp(s.alpha * (C0.inverse() * C1).Log());
-  return SE3(C, hermitePosition(s));
+  return interpolatePose(poses_[s.i], knot_velocity_world_[s.i], poses_[s.i + 1], knot_velocity_world_[s.i + 1], t_ns);
 }
 
 Eigen::Vector3d Trajectory::angularVelocityBody(Timestamp t_ns) const {

@@ -16,7 +16,7 @@ void replay(const MeasurementLog& log, Calibrator& calibrator,
       calibrator.addLocalPose(log.local[i].t_ns, log.local[i].T_ab);
       ++i;
     } else {
-      const LoggedGlobal& g = log.global[j];
+      const GlobalMeasurement& g = log.global[j];
       if (log.position_sensor) {
         const Eigen::Matrix3d covariance = g.covariance.size() == 9 ? Eigen::Matrix3d(g.covariance) : Eigen::Matrix3d();
         calibrator.addGlobalPosition(g.t_c_ns, g.r_ca_a, g.covariance.size() == 9 ? &covariance : nullptr);
@@ -36,7 +36,7 @@ MeasurementLog slice(const MeasurementLog& log, Timestamp begin, Timestamp end, 
   for (const StampedPose& p : log.local) {
     if (p.t_ns >= begin - margin && p.t_ns < end + margin) out.local.push_back(p);
   }
-  for (const LoggedGlobal& g : log.global) {
+  for (const GlobalMeasurement& g : log.global) {
     if (g.t_c_ns >= begin && g.t_c_ns < end) out.global.push_back(g);
   }
   return out;

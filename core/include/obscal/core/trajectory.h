@@ -9,6 +9,7 @@
 // Interpolation (between knots i and i+1, alpha = (t - t_i)/(t_{i+1} - t_i)):
 //   rotation  C(t) = C_i Exp(alpha Log(C_i^T C_{i+1}))   (constant body rate within a segment);
 //   position  cubic Hermite through r_i, r_{i+1} with the knot velocities below, so r is C^1.
+//   Both rules are the free functions of pose_interpolation.h, shared with the calibrator's local stream.
 // Velocities:
 //   at each knot, the three-point (second-order, also for uneven spacing) finite difference:
 //   world linear velocity v_i = w_+ (r_{i+1} - r_i)/h_+ + w_- (r_i - r_{i-1})/h_-,
@@ -63,7 +64,6 @@ class Trajectory {
     double h;       // segment duration in seconds
   };
   Segment locate(Timestamp t_ns) const;
-  Eigen::Vector3d hermitePosition(const Segment& s) const;
 
   std::vector<StampedPose> poses_;
   std::vector<Eigen::Vector3d> knot_velocity_world_;

@@ -19,7 +19,8 @@ namespace obscal {
 
 class Calibrator;
 
-struct LoggedGlobal {
+// One global measurement as received (the calibrator buffers and logs it in this form).
+struct GlobalMeasurement {
   Timestamp t_c_ns = 0;
   SE3 T_ac;                                          // pose sensor
   Eigen::Vector3d r_ca_a = Eigen::Vector3d::Zero();  // position sensor
@@ -29,7 +30,7 @@ struct LoggedGlobal {
 struct MeasurementLog {
   bool position_sensor = false;
   std::vector<StampedPose> local;     // T_ob
-  std::vector<LoggedGlobal> global;
+  std::vector<GlobalMeasurement> global;
 };
 
 // Feeds the log to `calibrator` in time order (a local pose before a global sample of the same

@@ -1,0 +1,140 @@
+#include "initialiser.h"
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+
+namespace obscal::detail {
+namespace {
+
+// Refusals that more data can lift wait for a quarter more. The evidence test counts one
+// independent sample per correlation time of the signals, which for smooth motion is several
+// seconds and grows with the data: past kWeakEvidenceOverlaps times the initialisation duration, a
+// unique peak of correlation at least kWeakEvidenceMinCorrelation is taken and the solve refines it.
+constexpr double kWeakEvidenceOverlaps = 1.5;
+constexpr double kWeakEvidenceMinCorrelation = 0.9;
+
+Timestamp medianSpacing(std::vector<Timestamp> stamps) {
+  if (stamps.size() < 2) return 0;
+  std::vector<Timestamp> periods;
+  for (std::size_t k = 1; k < stamps.size(); ++k) periods.push_back(stamps[k] - stamps[k - 1]);
+  std::nth_element(periods.begin(), periods.begin() + static_cast<std::ptrdiff_t>(periods.size() / 2), periods.end());
+  return periods[periods.size() / 2];
+}
+
+}  // namespace
+
+std::optional<InitialState> Initialiser::tryInitialise(const LocalStream& local, const GlobalMeasurements& globals,
+                                                       const NoiseLevels& configured, bool force) {
+  if (local.size() < 2 || globals.size() < 2) {
+    status_ = "waiting for data: need local and global measurements";
+    return std::nullopt;
+  }
+  const double overlap_s = bestShiftOverlap(local, globals);
+  if (!force && overlap_s < options_.initialisation_duration_s) {
+    status_ = "waiting for data: " + std::to_string(overlap_s) +
+              " s of data overlap at the best time offset in the search range so far";
+    return std::nullopt;
+  }
+  // A refused search is retried once the global data have grown by a quarter (a search costs up
+  // to a few hundred ms), until estimate() forces the initialisation.
+  if (!force && globals.size() < next_attempt_size_) return std::nullopt;
+  const Trajectory local_traj = local.trajectory();
+  InitialState state;
+  state.tau_bc_s = options_.prior_tau_bc_s;
+  std::ostringstream notes;
+  if (options_.initialise_from_data) {
+    const TimeOffsetEstimate t = model_.searchTimeOffset(local_traj, globals);
+    time_offset_search_ = t;
+    if (!force && mayResolveWithMoreData(t, overlap_s, globals.size())) return std::nullopt;
+    state.tau_bc_s = initialOffset(t, overlap_s, notes);
+  }
+  const WorldAlignment alignment = model_.initialise(local_traj, globals, state.tau_bc_s, notes);
+  if (!alignment.ok) {
+    status_ = "initialisation refused: " + alignment.reason + " (" + notes.str() + ")";
+    return std::nullopt;
+  }
+  state.T_ao = alignment.T_ao;
+  state.translation_frame_free = alignment.translation_frame_free;
+  *model_.timeOffset() = state.tau_bc_s;
+  std::vector<Timestamp> global_stamps;
+  for (const GlobalMeasurement& m : globals) global_stamps.push_back(m.t_c_ns);
+  state.keyframe_spacing = options_.min_keyframe_spacing_s > 0.0
+                               ? fromSeconds(options_.min_keyframe_spacing_s)
+                               : std::max(medianSpacing(local.stamps()), medianSpacing(global_stamps));
+  state.noise = configured;
+  if (options_.estimate_noise_from_data) notes << "; " << estimateNoise(local, globals, state);
+  state.note = notes.str();
+  status_ = "initialised (" + state.note + ")";
+  return state;
+}
+
+// The longest overlap of the two buffered spans over time offsets in the search range: the overlap
+// is piecewise linear in tau, so its maximum lies at a range bound or where an end of one span
+// meets the same end of the other.
+double Initialiser::bestShiftOverlap(const LocalStream& local, const GlobalMeasurements& globals) const {
+  const double l0 = toSeconds(local.frontTime()), l1 = toSeconds(local.backTime());
+  const double g0 = toSeconds(globals.front().t_c_ns), g1 = toSeconds(globals.back().t_c_ns);
+  const double lo = options_.time_offset_search_min_s, hi = options_.time_offset_search_max_s;
+  double best = -std::numeric_limits<double>::infinity();
+  for (double shift : {lo, hi, l0 - g0, l1 - g1}) {
+    shift = std::clamp(shift, lo, hi);
+    best = std::max(best, std::min(l1, g1 + shift) - std::max(l0, g0 + shift));
+  }
+  return best;
+}
+
+bool Initialiser::mayResolveWithMoreData(const TimeOffsetEstimate& t, double overlap_s, std::size_t global_count) {
+  const bool waitable = t.refusal == TimeOffsetRefusal::kOverlapTooShort ||
+                        (t.refusal == TimeOffsetRefusal::kEvidenceTooWeak && !acceptWeakEvidence(t, overlap_s)) ||
+                        t.refusal == TimeOffsetRefusal::kPeakAmbiguous;
+  if (!waitable) return false;
+  next_attempt_size_ = global_count + global_count / 4;
+  status_ = "waiting for data: the time-offset search needs more (" + t.reason + ")";
+  return true;
+}
+
+bool Initialiser::acceptWeakEvidence(const TimeOffsetEstimate& t, double overlap_s) const {
+  return t.refusal == TimeOffsetRefusal::kEvidenceTooWeak && t.peak && t.peak->ncc >= kWeakEvidenceMinCorrelation &&
+         overlap_s >= kWeakEvidenceOverlaps * options_.initialisation_duration_s;
+}
+
+// The initial offset from a search: its estimate, a weak but unique peak (see above), or the prior.
+double Initialiser::initialOffset(const TimeOffsetEstimate& t, double overlap_s, std::ostream& notes) const {
+  const char* signal = model_.signalName();
+  if (t.ok) {
+    notes << "time offset: from " << signal << " correlation";
+    return t.tau_bc_s;
+  }
+  if (acceptWeakEvidence(t, overlap_s)) {
+    notes << "time offset: from " << signal << " correlation, weak evidence (" << t.reason << ")";
+    return std::clamp(t.peak->tau_bc_s, options_.time_offset_search_min_s, options_.time_offset_search_max_s);
+  }
+  notes << "time offset: prior (" << t.reason << ")";
+  return options_.prior_tau_bc_s;
+}
+
+// Replaces the configured noise levels by those of the buffered data (noise_levels.h), on the
+// keyframes the buffer will give, at the initial extrinsic and time offset. Returns a note.
+std::string Initialiser::estimateNoise(const LocalStream& local, const GlobalMeasurements& globals,
+                                       InitialState& state) const {
+  std::vector<NoiseSample> samples;
+  for (const GlobalMeasurement& m : globals) {
+    const Timestamp t_b = m.t_c_ns + fromSeconds(state.tau_bc_s);
+    if (!local.covers(t_b) || local.inGap(t_b)) continue;
+    if (!samples.empty() && m.t_c_ns - samples.back().t_ns < state.keyframe_spacing) continue;
+    samples.push_back({m.t_c_ns, local.poseAt(t_b), m.T_ac, m.r_ca_a});
+  }
+  if (samples.size() < kMinimumNoiseSamples) {
+    return "noise levels: as configured (" + std::to_string(samples.size()) + " samples are too few to estimate them)";
+  }
+  state.noise = model_.estimateNoise(samples, state.T_ao, state.noise);
+  state.noise_estimated = true;
+  std::ostringstream note;
+  note << "noise levels from the data: local " << state.noise.local_rotation_rad_per_sqrt_s << " rad/sqrt(s), "
+       << state.noise.local_translation_m_per_sqrt_s << " m/sqrt(s); global " << state.noise.global_rotation_rad
+       << " rad, " << state.noise.global_translation_m << " m";
+  return note.str();
+}
+
+}  // namespace obscal::detail

@@ -1,0 +1,41 @@
+#include "options_validation.h"
+
+#include <cmath>
+#include <string>
+
+#include "obscal/core/errors.h"
+
+namespace obscal::detail {
+
+void validateOptions(const CalibratorOptions& o) {
+  auto positive = [](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw InvalidArgument(std::string("CalibratorOptions.") + name + " must be positive");
+  };
+  positive(o.local_rotation_noise_rad_per_sqrt_s, "local_rotation_noise_rad_per_sqrt_s");
+  positive(o.local_translation_noise_m_per_sqrt_s, "local_translation_noise_m_per_sqrt_s");
+  positive(o.global_rotation_noise_rad, "global_rotation_noise_rad");
+  positive(o.global_translation_noise_m, "global_translation_noise_m");
+  positive(o.robust_loss_scale, "robust_loss_scale");
+  positive(o.tolerances.rotation_rad, "tolerances.rotation_rad");
+  positive(o.tolerances.translation_m, "tolerances.translation_m");
+  positive(o.tolerances.time_s, "tolerances.time_s");
+  positive(o.initialisation_duration_s, "initialisation_duration_s");
+  positive(o.max_local_gap_s, "max_local_gap_s");
+  if (!(o.min_keyframe_spacing_s >= 0.0) || !std::isfinite(o.min_keyframe_spacing_s)) {
+    throw InvalidArgument("CalibratorOptions.min_keyframe_spacing_s must be zero (automatic) or positive");
+  }
+  if (!(o.time_offset_search_min_s < o.time_offset_search_max_s) || !std::isfinite(o.time_offset_search_min_s) ||
+      !std::isfinite(o.time_offset_search_max_s)) {
+    throw InvalidArgument("CalibratorOptions: time_offset_search_min_s must be below time_offset_search_max_s, both finite");
+  }
+  if (!(o.prior_tau_bc_s >= o.time_offset_search_min_s && o.prior_tau_bc_s <= o.time_offset_search_max_s)) {
+    throw InvalidArgument("CalibratorOptions.prior_tau_bc_s (" + std::to_string(o.prior_tau_bc_s) +
+                          " s) must lie in the time-offset search range [" + std::to_string(o.time_offset_search_min_s) +
+                          ", " + std::to_string(o.time_offset_search_max_s) + "] s");
+  }
+  if (o.window_keyframes < 4) throw InvalidArgument("CalibratorOptions.window_keyframes must be at least 4");
+  if (o.max_iterations < 1) throw InvalidArgument("CalibratorOptions.max_iterations must be at least 1");
+}
+
+
+}  // namespace obscal::detail

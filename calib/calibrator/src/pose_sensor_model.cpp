@@ -1,0 +1,162 @@
+// The global pose sensor (motion capture, VIO/SLAM, camera-from-target poses): extrinsic T_bc on
+// SE(3) and the time offset; initialised by rotation-rate correlation, hand-eye (or the aligned
+// paths when hand-eye lacks rotation) and a linear fit of the translations.
+#include <sstream>
+
+#include <Eigen/SVD>
+
+#include "global_sensor_model.h"
+#include "translation_frame.h"
+#include "obscal/calib/cost_functions.h"
+#include "obscal/core/ceres_manifolds.h"
+#include "obscal/initialization/alignment.h"
+#include "obscal/initialization/extrinsic_rotation.h"
+
+namespace obscal::detail {
+namespace {
+
+const Se3Manifold kSe3Manifold;
+
+Trajectory globalTrajectory(const GlobalMeasurements& globals) {
+  std::vector<StampedPose> poses;
+  for (const GlobalMeasurement& m : globals) poses.push_back({m.t_c_ns, m.T_ac});
+  return Trajectory(std::move(poses));
+}
+
+class PoseSensorModel final : public GlobalSensorModel {
+ public:
+  explicit PoseSensorModel(const CalibratorOptions& options) : GlobalSensorModel(options) {
+    toParameters(options.prior_T_bc, T_bc_.data());
+    toParameters(options.prior_T_bc, prior_T_bc_.data());
+  }
+
+  GlobalSensorKind kind() const override { return GlobalSensorKind::kPose; }
+  std::vector<Block> calibrationBlocks() override { return {{T_bc_.data(), 7, 6, &kSe3Manifold}, {tau_, 1, 1, nullptr}}; }
+  std::vector<std::vector<double>> priorValues() const override {
+    return {std::vector<double>(prior_T_bc_.begin(), prior_T_bc_.end()), {options_.prior_tau_bc_s}};
+  }
+  SE3 extrinsic() const override { return se3FromParameters(T_bc_.data()); }
+  void normalise() override { Eigen::Map<Eigen::Vector4d>(T_bc_.data()).normalize(); }
+
+  std::shared_ptr<ceres::CostFunction> measurementCost(const GlobalMeasurement& m, const Eigen::MatrixXd& covariance,
+                                                       const BodyTwist& twist_k, Timestamp t_k) const override {
+    return std::make_shared<GlobalPoseCost>(m.T_ac, covariance, twist_k, m.t_c_ns, t_k);
+  }
+  Eigen::MatrixXd defaultCovariance(const NoiseLevels& noise) const override {
+    return globalPoseCovariance(noise.global_rotation_rad, noise.global_translation_m);
+  }
+  std::vector<NullDirection> nullDirections(const std::vector<MotionSample>& motion,
+                                            const MotionClassification& classes) const override {
+    return globalPoseNullDirections(motion, classes);
+  }
+
+  TimeOffsetEstimate searchTimeOffset(const Trajectory& local, const GlobalMeasurements& globals) const override {
+    return estimateTimeOffsetFromRotationRates(local, globalTrajectory(globals), searchRange());
+  }
+  const char* signalName() const override { return "rotation-rate"; }
+
+  WorldAlignment initialise(const Trajectory& local, const GlobalMeasurements& globals, double tau_bc_s,
+                            std::ostream& notes) override {
+    const Trajectory global = globalTrajectory(globals);
+    SO3 C_bc = options_.prior_T_bc.rotation();
+    // The translation frame can only be told from the extrinsic rotation when the rotations alone
+    // determine the latter (hand-eye: rotation about two axes).
+    bool rotation_from_hand_eye = false;
+    if (options_.initialise_from_data) {
+      const RotationEstimate r = estimateExtrinsicRotation(local, global, tau_bc_s);
+      if (r.ok) {
+        C_bc = r.C_bc;
+        rotation_from_hand_eye = true;
+        notes << "; rotation: hand-eye";
+      } else if (const auto from_paths = rotationFromPathAlignment(local, globals, tau_bc_s)) {
+        C_bc = *from_paths;
+        notes << "; rotation: from the aligned paths (hand-eye: " << r.reason << ")";
+      } else {
+        notes << "; rotation: prior (" << r.reason << ")";
+      }
+    }
+    const AlignmentEstimate alignment = estimateAlignmentAndTranslation(local, global, tau_bc_s, C_bc);
+    WorldAlignment out{alignment.ok, alignment.reason, alignment.T_ao, false};
+    if (options_.odometry_translation_frame == CalibratorOptions::TranslationFrame::kEstimated) {
+      out.translation_frame_free = true;
+    } else if (alignment.ok && rotation_from_hand_eye &&
+               options_.odometry_translation_frame == CalibratorOptions::TranslationFrame::kAuto) {
+      const SE3 T_bc_init(C_bc, alignment.T_bc.translation());
+      if (const auto angle = translationFrameDisagreement(local, globals, T_bc_init, tau_bc_s);
+          angle && *angle > 0.5 * options_.tolerances.rotation_rad) {
+        out.translation_frame_free = true;
+        notes << "; the odometry's translation directions disagree with its rotations by " << *angle * 180.0 / M_PI
+              << " deg: its translation frame is estimated, the extrinsic rotation rests on the rotations";
+      }
+    }
+    if (out.ok) {
+      const SE3 T_bc_init(C_bc, options_.initialise_from_data ? alignment.T_bc.translation()
+                                                              : options_.prior_T_bc.translation());
+      toParameters(T_bc_init, T_bc_.data());
+    }
+    return out;
+  }
+
+  NoiseLevels estimateNoise(const std::vector<NoiseSample>& samples, const SE3&, const NoiseLevels&) const override {
+    return estimatePoseNoiseLevels(samples, extrinsic());
+  }
+
+ private:
+  // When hand-eye fails (too little rotation), the odometry frame is aligned to the world by the
+  // sensors' paths (positions, as for a GPS; the lever arm barely matters at that stage), and then
+  // C_bc = mean of C_ob^T C_ao^T C_ac: this fixes every rotation direction the paths determine.
+  static std::optional<SO3> rotationFromPathAlignment(const Trajectory& local, const GlobalMeasurements& globals,
+                                                      double tau_bc_s) {
+    std::vector<StampedPosition> positions;
+    for (const GlobalMeasurement& m : globals) positions.push_back({m.t_c_ns, m.T_ac.translation()});
+    const AlignmentEstimate paths = estimateAlignmentAndLeverArm(local, positions, tau_bc_s);
+    if (!paths.ok) return std::nullopt;
+    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+    for (const GlobalMeasurement& m : globals) {
+      const Timestamp t_b = m.t_c_ns + fromSeconds(tau_bc_s);
+      if (!local.contains(t_b)) continue;
+      sum += (local.poseAt(t_b).rotation().inverse() * paths.T_ao.rotation().inverse() * m.T_ac.rotation()).matrix();
+    }
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(sum, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
+    if (R.determinant() < 0) return std::nullopt;
+    return SO3::fromMatrix(R);
+  }
+
+  // The angle between the odometry's translation frame and its attitude (translation_frame.h), on
+  // body-frame increments over ~0.5 s steps of the buffered data. V1_02's VIO shows 1.5 deg here
+  // against 0.2 deg from its rotations.
+  static std::optional<double> translationFrameDisagreement(const Trajectory& local, const GlobalMeasurements& globals,
+                                                            const SE3& T_bc_init, double tau_bc_s) {
+    const Timestamp step = fromSeconds(0.5);
+    const SE3 T_cb = T_bc_init.inverse();
+    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> increments;  // (odometry, global)
+    std::optional<std::pair<SE3, SE3>> previous;  // (T_ob, T_ab) at the previous step
+    Timestamp previous_t = 0;
+    for (const GlobalMeasurement& m : globals) {
+      if (previous && m.t_c_ns - previous_t < step) continue;
+      const Timestamp t_b = m.t_c_ns + fromSeconds(tau_bc_s);
+      if (!local.contains(t_b)) continue;
+      const SE3 T_ob = local.poseAt(t_b);
+      const SE3 T_ab = m.T_ac * T_cb;
+      if (previous) {
+        increments.emplace_back((previous->first.inverse() * T_ob).translation(),
+                                (previous->second.inverse() * T_ab).translation());
+      }
+      previous = std::make_pair(T_ob, T_ab);
+      previous_t = m.t_c_ns;
+    }
+    return translationFrameAngle(increments);
+  }
+
+  std::array<double, 7> T_bc_{};
+  std::array<double, 7> prior_T_bc_{};
+};
+
+}  // namespace
+
+std::unique_ptr<GlobalSensorModel> makePoseSensorModel(const CalibratorOptions& options) {
+  return std::make_unique<PoseSensorModel>(options);
+}
+
+}  // namespace obscal::detail

@@ -1,0 +1,91 @@
+// The calibrator's sliding window: keyframes (one per used global measurement), their factors,
+// the marginalisation of the oldest into a linear prior, the solve, and the marginal information
+// of the calibration that the gate reads.
+//
+// Contract
+//   Keyframe k has the body pose T_ab at its body time t_k (7 parameters, Se3Manifold layout), the
+//   factor of its global measurement (robust, on (pose_k, calibration blocks of the sensor model))
+//   and, from the second on, the odometry factor to the previous keyframe (RelativePoseCost, or
+//   RelativePoseInFrameCost on a free translation frame): the increment T_ob(k-1)^-1 T_ob(k) with
+//   the random-walk variance q^2 dt per axis. When the window exceeds window_keyframes by half of
+//   it, the caller solves and marginalises that oldest half (marginalization.h). Memory: a few kB
+//   per keyframe. Parameter storage lives in the keyframes and the sensor model; pointers to it stay
+//   valid for the window's life.
+#pragma once
+
+#include <array>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <ceres/problem.h>
+
+#include <Eigen/Core>
+
+#include "factor.h"
+#include "global_sensor_model.h"
+#include "obscal/calib/calibrator_options.h"
+#include "obscal/calib/noise_levels.h"
+#include "obscal/observability/motion_sample.h"
+
+namespace obscal::detail {
+
+struct SolveOutcome {
+  bool failed = false;    // no usable solution: the estimate is invalid
+  bool converged = true;  // usable, but stopped at the iteration limit: nothing is trusted
+  std::string reason;
+};
+
+class SlidingWindow {
+ public:
+  SlidingWindow(const CalibratorOptions& options, GlobalSensorModel& model) : options_(options), model_(model) {}
+
+  // Estimates the odometry's translation frame as a constant rotation (a nuisance block).
+  void freeTranslationFrame() { translation_frame_free_ = true; }
+
+  // Adds the keyframe of measurement `m` at body time t_k, where the odometry has pose T_ob and
+  // twist `twist`; the first keyframe's pose starts at T_ao T_ob, later ones follow the odometry.
+  void add(const GlobalMeasurement& m, Timestamp t_k, const SE3& T_ob, const BodyTwist& twist, const SE3& T_ao,
+           const NoiseLevels& noise);
+  bool empty() const { return keyframes_.empty(); }
+  std::size_t size() const { return keyframes_.size(); }
+  Timestamp newestTime() const { return keyframes_.back()->t_k_ns; }
+  // True when the oldest batch should be solved and marginalised.
+  bool overfull() const { return keyframes_.size() > options_.window_keyframes + batch(); }
+  void marginalizeOldest();
+  std::size_t marginalized() const { return marginalized_; }
+
+  // Solves the window (and prior) with the optional `pin` on the calibration blocks.
+  SolveOutcome solve(int iterations, ceres::CostFunction* pin);
+  // Marginal information of the calibration (Schur complement of the body poses and the
+  // translation frame), in the tangent order of the sensor model's blocks, without pins.
+  Eigen::MatrixXd calibrationInformation();
+  // The estimated pose and twist of every keyframe so far, marginalised ones included.
+  std::vector<MotionSample> motionSamples() const;
+
+ private:
+  struct Keyframe {
+    Timestamp t_k_ns = 0;
+    std::array<double, 7> pose{};  // T_ab_k
+    SE3 T_ob;                      // odometry pose at t_k
+    BodyTwist twist;               // odometry twist at t_k
+    Factor global;
+    Factor odometry;  // to the previous keyframe; empty for the first or after marginalisation
+  };
+  std::size_t batch() const { return std::max<std::size_t>(1, options_.window_keyframes / 2); }
+  std::vector<Factor> factors() const;
+  std::vector<ceres::ResidualBlockId> buildProblem(ceres::Problem& problem, ceres::CostFunction* pin);
+
+  const CalibratorOptions& options_;
+  GlobalSensorModel& model_;
+  std::deque<std::unique_ptr<Keyframe>> keyframes_;
+  std::vector<MotionSample> marginalized_motion_;
+  std::optional<Factor> prior_;
+  std::size_t marginalized_ = 0;
+  bool translation_frame_free_ = false;
+  double translation_frame_[3] = {0.0, 0.0, 0.0};
+};
+
+}  // namespace obscal::detail
