@@ -1,5 +1,5 @@
 # obscal::stm -- IMU and SE(3) process models, linearised error dynamics, state transition matrices
-# and discrete process noise (seed section 1). See docs/stm.md.
+# and discrete process noise (docs/derivations.md (D13)-(D20)). See docs/stm.md.
 obscal_engine_library(stm
   SOURCES
   src/imu_state.cpp

@@ -43,7 +43,7 @@ ObservabilitySystem buildGlobalPoseSystem(const std::vector<MotionSample>& windo
   for (Eigen::Index k = 0; k < n; ++k) {
     GlobalPoseJacobians J;
     predictGlobalPose(relativeToWindowOrigin(window[k], origin_a), window[k].twist, tau_bc_s, T_bc, &J);
-    // M_k = C_k Phi(t_k, t_0) with Phi = I (seed eq. 62-64).
+    // M_k = C_k Phi(t_k, t_0) with Phi = I (docs/derivations.md (D47), configuration A).
     system.matrix.block<6, 6>(6 * k, 0) = J.J_y_T_ab;
     system.matrix.block<6, 6>(6 * k, 6) = J.J_y_T_bc;
     system.matrix.block<6, 1>(6 * k, 12) = J.J_y_dt;
@@ -75,7 +75,8 @@ ObservabilitySystem buildGlobalPositionSystem(const std::vector<MotionSample>& w
   for (Eigen::Index k = 0; k < n; ++k) {
     GlobalPositionJacobians J;
     predictGlobalPosition(relativeToWindowOrigin(window[k], origin_a), window[k].twist, tau_bc_s, r_cb_b, &J);
-    // M_k = C_k (seed eq. 101-102): the position rows, lever arm instead of the full extrinsic.
+    // M_k = C_k (docs/derivations.md (D47), configuration B): the position rows, lever arm instead of
+    // the full extrinsic.
     system.matrix.block<3, 6>(3 * k, 0) = J.J_y_T_ab;
     system.matrix.block<3, 3>(3 * k, 6) = J.J_y_r_cb_b;
     system.matrix.block<3, 1>(3 * k, 9) = J.J_y_dt;

@@ -82,7 +82,7 @@ ObservabilitySystem buildVinsSystem(const VinsScene& scene, const SE3& T_bc, con
   for (const Observation& o : observations) {
     if (column_of[o.landmark] < 0) continue;
     row.setZero();
-    row.middleCols<15>(VinsColumns::kImu) = o.J.J_y_T_ab * o.J_T_ab_x0;  // seed eq. 12-13
+    row.middleCols<15>(VinsColumns::kImu) = o.J.J_y_T_ab * o.J_T_ab_x0;  // docs/derivations.md (D47), configuration C
     row.middleCols<3>(column_of[o.landmark]) = o.J.J_y_l_a;
     row.middleCols<6>(VinsColumns::extrinsicRotation(L)) = o.J.J_y_T_bc;
     row.col(VinsColumns::timeOffset(L)) = o.J.J_y_dt;

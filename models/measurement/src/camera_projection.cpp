@@ -9,7 +9,7 @@
 namespace obscal {
 namespace {
 
-// seed eq. 23: D y/D X = dy/dp Dp/DX, block by block.
+// docs/derivations.md (D28): D y/D X = dy/dp Dp/DX, block by block.
 void chain(const Eigen::Matrix<double, 2, 3>& J_y_p, const LandmarkInCameraJacobians& J_p, CameraJacobians* J) {
   J->J_y_T_ab = J_y_p * J_p.J_p_T_ab;
   J->J_y_l_a = J_y_p * J_p.J_p_l_a;

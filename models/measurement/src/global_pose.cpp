@@ -20,7 +20,7 @@ SE3 predictGlobalPose(const SE3& T_ab, const BodyTwist& twist, double dt_s, cons
   const Eigen::Vector3d& r_cb_b = T_bc.translation();
   const Eigen::Vector3d y2 = s.r_ba_a + C_s * r_cb_b;
   if (J) {
-    // seed eq. 58 (with the shifted pose), eq. 71 and 80 (for tau_bc, so with the opposite sign).
+    // docs/derivations.md (D24), with the shifted pose; J_y_dt for tau_bc (the source's tau_cb has the opposite sign).
     J->J_y_T_ab.setIdentity();
     J->J_y_T_ab.bottomLeftCorner<3, 3>() = -skew(y2);
     J->J_y_T_bc.setZero();

@@ -11,7 +11,7 @@ Eigen::Vector3d predictGlobalPosition(const SE3& T_ab, const BodyTwist& twist, d
   const Eigen::Matrix3d& C_s = s.C_ab.matrix();
   const Eigen::Vector3d y = s.r_ba_a + C_s * r_cb_b;
   if (J) {
-    // Position rows of seed eq. 58 / 101, with the shifted pose.
+    // docs/derivations.md (D25): the position rows of (D24), with the shifted pose.
     J->J_y_T_ab.leftCols<3>() = -skew(y);
     J->J_y_T_ab.rightCols<3>().setIdentity();
     J->J_y_r_cb_b = C_s;

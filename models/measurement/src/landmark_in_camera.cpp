@@ -14,12 +14,12 @@ Eigen::Vector3d landmarkInCamera(const SE3& T_ab, const BodyTwist& twist, double
   const Eigen::Vector3d p_c = C_bc_T * (q_b - T_bc.translation());
   if (J) {
     const Eigen::Matrix3d C_cs_T = C_bc_T * C_s_T;
-    // seed eq. 22 for the body pose: Dq/D(phi, r) = [C^T l^x, -C^T], then p = C_bc^T q + const.
+    // docs/derivations.md (D27) for the body pose: Dq/D(phi, r) = [C^T l^x, -C^T], then p = C_bc^T q + const.
     J->J_p_T_ab.leftCols<3>() = C_cs_T * skew(l_a);
     J->J_p_T_ab.rightCols<3>() = -C_cs_T;
-    // seed eq. 22, landmark block: C^T.
+    // D27, landmark block: C^T.
     J->J_p_l_a = C_cs_T;
-    // seed eq. 22 for the extrinsic, with q_b in place of the landmark: [C_bc^T q^x, -C_bc^T].
+    // D27 for the extrinsic, with q_b in place of the landmark: [C_bc^T q^x, -C_bc^T].
     J->J_p_T_bc.leftCols<3>() = C_bc_T * skew(q_b);
     J->J_p_T_bc.rightCols<3>() = -C_bc_T;
     // dq/d dt = -omega^x q - C_s^T C_ab v = q^x omega - Exp(omega dt)^T v  (C_s^T C_ab = Exp(omega dt)^T).

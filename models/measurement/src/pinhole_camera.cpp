@@ -69,7 +69,7 @@ std::optional<Eigen::Vector2d> projectNormalized(const Eigen::Vector3d& p_c, Eig
   const double inv_z = 1.0 / p_c.z();
   const Eigen::Vector2d s = p_c.head<2>() * inv_z;
   if (J_s_p) {
-    // seed eq. 6: ds/dp = [[1/p3, 0, -p1/p3^2], [0, 1/p3, -p2/p3^2]].
+    // docs/derivations.md (D28): ds/dp = [[1/p3, 0, -p1/p3^2], [0, 1/p3, -p2/p3^2]].
     *J_s_p << inv_z, 0.0, -s.x() * inv_z,  //
         0.0, inv_z, -s.y() * inv_z;
   }

@@ -13,26 +13,28 @@ void imuErrorDynamics(const ImuState& x, const Eigen::Vector3d& g_a, ImuErrorMat
   if (d_xidot_d_xi) {
     ImuErrorMatrix& F = *d_xidot_d_xi;
     F.setZero();
-    // phi_dot = -Cbar db_g                                   (seed eq. 29-31)
+    // docs/derivations.md (D16), row by row:
+    // phi_dot = -Cbar db_g
     F.block<3, 3>(I::kPhi, I::kBiasGyro) = -C;
-    // v_dot = g^x phi - vbar^x Cbar db_g - Cbar db_a          (seed eq. 43-44)
+    // v_dot = g^x phi - vbar^x Cbar db_g - Cbar db_a
     F.block<3, 3>(I::kVelocity, I::kPhi) = skew(g_a);
     F.block<3, 3>(I::kVelocity, I::kBiasGyro) = -vC;
     F.block<3, 3>(I::kVelocity, I::kBiasAccel) = -C;
-    // r_dot = dv - rbar^x Cbar db_g: from seed eq. 48, dv - (Cbar(-db_g))^x rbar = dv + (Cbar db_g)^x rbar
-    // = dv - rbar^x Cbar db_g; the seed's eq. 49-52 flip this sign (docs/stm.md).
+    // r_dot = dv - rbar^x Cbar db_g: from r = dr + Exp(phi) rbar, dv - (Cbar(-db_g))^x rbar = dv + (Cbar db_g)^x rbar
+    // = dv - rbar^x Cbar db_g; the source derivation flips this sign (docs/derivations.md (D16), difference 1).
     F.block<3, 3>(I::kPosition, I::kVelocity).setIdentity();
     F.block<3, 3>(I::kPosition, I::kBiasGyro) = -rC;
   }
   if (d_xidot_d_w) {
     ImuNoiseJacobian& L = *d_xidot_d_w;
     L.setZero();
-    L.block<3, 3>(I::kPhi, I::kNoiseGyro) = -C;                   // seed eq. 31
-    L.block<3, 3>(I::kVelocity, I::kNoiseGyro) = -vC;             // seed eq. 43
-    L.block<3, 3>(I::kVelocity, I::kNoiseAccel) = -C;             // seed eq. 43 (eq. 44 misplaces it)
-    L.block<3, 3>(I::kPosition, I::kNoiseGyro) = -rC;             // corrected eq. 49 (as in F)
-    L.block<3, 3>(I::kBiasGyro, I::kNoiseBiasGyro).setIdentity();    // seed eq. 20
-    L.block<3, 3>(I::kBiasAccel, I::kNoiseBiasAccel).setIdentity();  // seed eq. 55-57
+    // docs/derivations.md (D16); the noise enters where the readings do (D14).
+    L.block<3, 3>(I::kPhi, I::kNoiseGyro) = -C;
+    L.block<3, 3>(I::kVelocity, I::kNoiseGyro) = -vC;
+    L.block<3, 3>(I::kVelocity, I::kNoiseAccel) = -C;             // under w_a, not w_ba (D16, difference 3)
+    L.block<3, 3>(I::kPosition, I::kNoiseGyro) = -rC;             // sign as in F (D16, difference 2)
+    L.block<3, 3>(I::kBiasGyro, I::kNoiseBiasGyro).setIdentity();    // b_g_dot = w_bg
+    L.block<3, 3>(I::kBiasAccel, I::kNoiseBiasAccel).setIdentity();  // b_a_dot = w_ba
   }
 }
 

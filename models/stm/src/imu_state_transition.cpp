@@ -8,7 +8,7 @@
 namespace obscal {
 namespace {
 
-// The integrals of seed eq. 71-77, all from t_0 (names as in the header).
+// The integrals of the closed form, docs/derivations.md (D18), all from t_0 (names as in the header).
 struct ClosedFormBlocks {
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d B = Eigen::Matrix3d::Zero();
@@ -46,7 +46,7 @@ void accumulateInterval(ClosedFormBlocks& b, const ImuState& x, const ImuSample&
   b.T += h;
 }
 
-// Seed eq. 71 with eq. 75-77, the sign of S corrected (header).
+// Phi from the integrals, docs/derivations.md (D18) (the sign of S differs from the source there).
 ImuErrorMatrix transitionFromBlocks(const ClosedFormBlocks& b, const Eigen::Vector3d& g_a) {
   using I = ImuIndex;
   const Eigen::Matrix3d G = skew(g_a);

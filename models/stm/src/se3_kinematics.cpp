@@ -12,14 +12,14 @@ SE3 propagateSe3(const SE3& T_ab, const BodyTwist& twist, double dt_s) {
   if (!twist.omega_ba_b.allFinite() || !twist.v_ba_b.allFinite()) {
     throw InvalidArgument("propagateSe3: body twist is not finite");
   }
-  // T_dot = T varpi^ with constant varpi integrates to T Exp(varpi dt) (seed eq. 100).
+  // T_dot = T varpi^ with constant varpi integrates to T Exp(varpi dt) (docs/derivations.md (D20)).
   SE3::Tangent xi;
   xi << twist.omega_ba_b * dt_s, twist.v_ba_b * dt_s;
   return T_ab * SE3::Exp(xi);
 }
 
 void se3ErrorDynamics(const SE3& T_ab, SE3::Jacobian* d_xidot_d_xi, SE3::Jacobian* d_xidot_d_w) {
-  if (d_xidot_d_xi) d_xidot_d_xi->setZero();  // seed eq. 99
+  if (d_xidot_d_xi) d_xidot_d_xi->setZero();  // F_c = 0: docs/derivations.md (D20)
   if (d_xidot_d_w) {
     // phi_dot = Cbar w1 (eq. 89);  r_dot = Cbar w2 + rbar^x Cbar w1 (eq. 97).
     const Eigen::Matrix3d& C = T_ab.rotation().matrix();

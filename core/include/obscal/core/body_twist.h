@@ -1,4 +1,4 @@
-// The body's instantaneous twist: what drives SE(3) kinematics (seed 1.2) and shifts a pose by a
+// The body's instantaneous twist: what drives SE(3) kinematics (docs/derivations.md (D20)) and shifts a pose by a
 // small time offset (models/global_pose.h).
 #pragma once
 

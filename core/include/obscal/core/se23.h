@@ -1,4 +1,4 @@
-// SE2(3): extended poses X = (C, v, r) of the IMU kinematics (seed section 1.1).
+// SE2(3): extended poses X = (C, v, r) of the IMU kinematics (docs/derivations.md (D10), (D13)).
 //
 // Contract
 //   Holds a valid SO3 and finite velocity and position. fromMatrix validates the 5x5 matrix
@@ -6,7 +6,7 @@
 //
 // Notation: X_ab = (C_ab, v_a^{ba}, r_a^{ba}). Tangent ordering is (phi, nu, rho): rotation, velocity,
 //   position. Exp(xi) = (Exp(phi), J_l(phi) nu, J_l(phi) rho).
-//   Project left perturbation (seed eq. 7-9), exact in plus/minus:
+//   Project left perturbation (docs/derivations.md (D10)), exact in plus/minus:
 //     C = Exp(dphi) Cbar,  v = dv + Exp(dphi) vbar,  r = dr + Exp(dphi) rbar.
 //   Every Jacobian below is with respect to it.
 //

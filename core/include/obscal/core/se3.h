@@ -7,7 +7,7 @@
 // Notation (docs/conventions.md): T_ab = (C_ab, r_a^{ba}) maps points in b to points in a.
 //   Tangent ordering is rotation first: xi = (phi, rho).
 //   Exp(xi) = (Exp(phi), J_l(phi) rho) is the group exponential.
-//   The project's left perturbation is the seed's split form (seed section 2.2, eq. 29-30):
+//   The project's left perturbation is the split form (docs/derivations.md (D8)):
 //     T = dT Tbar with dT = (Exp(dphi), dr), i.e.  C = Exp(dphi) Cbar,  r = dr + Exp(dphi) rbar.
 //   It agrees with Exp(dxi) Tbar to first order but keeps dr a plain position offset.
 //   plus/minus implement it exactly; every Jacobian below (J_out_in) is with respect to it.

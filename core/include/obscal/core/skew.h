@@ -1,6 +1,6 @@
 // The cross-product (skew-symmetric) operator on R^3 and its inverse.
 //
-// hat(a) * b == a.cross(b); vee(hat(a)) == a. Seed notation: a^x.
+// hat(a) * b == a.cross(b); vee(hat(a)) == a. Written a^x in docs/derivations.md (D1).
 #pragma once
 
 #include <Eigen/Core>

@@ -7,7 +7,7 @@
 //
 // Notation (docs/conventions.md): C_ab maps components in frame b to components in frame a.
 //   Exp(phi) = exp(phi^x), Log is its inverse on angles in [0, pi].
-//   Left perturbation (seed eq. 7): C = Exp(dphi) Cbar, so  C.plus(dphi) = Exp(dphi) C  and
+//   Left perturbation (docs/derivations.md (D5)): C = Exp(dphi) Cbar, so  C.plus(dphi) = Exp(dphi) C  and
 //   C.minus(Cbar) = Log(C Cbar^T).
 //
 // Identities the tests check (test/core/lie_group_properties_test.cpp):

@@ -3,7 +3,7 @@
 // Timestamps are int64 nanoseconds everywhere inside obscal (no floating-point time in buffers or
 // comparisons, so ordering and equality are exact). Durations used in arithmetic (a time offset,
 // an integration step) are doubles in seconds. Sign convention of the time offset tau_bc:
-// t_b = t_c + tau_bc for the same physical instant (seed eq. 61).
+// t_b = t_c + tau_bc for the same physical instant (docs/derivations.md (D2)).
 #pragma once
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// Classification of a window's motion against the seed's Table 1 (seed 3.3) and the VINS cases
-// (seed 3.2), with tolerances in physical units.
+// Classification of a window's motion against Table 1 and the VINS cases of docs/derivations.md
+// ((D50), (D62)-(D67)), with tolerances in physical units.
 //
 // Contract
 //   classifyMotion measures how far the window is from each geometric constraint, as the error the
@@ -19,7 +19,7 @@
 //     OneAxisTranslationWithoutRotation and ConstantVelocityWithoutRotation (constant rotation,
 //     moving); OneAxisRotationWithoutTranslation and ConstantAngularVelocityWithoutTranslation
 //     (rotating, not moving); NoMotion (constant rotation, not moving); ConstantBodyAcceleration
-//     (seed 3.2.1); General when none of these holds.
+//     (D64); General when none of these holds.
 //   Axes and means are reported so that callers can build the analytic null vectors: rotation_axis_b
 //   is the body axis k_b (C_k k_b = C_0 k_b = rotation_axis_a for all k), translation_axis_a the
 //   world line direction.
@@ -87,7 +87,7 @@ struct MotionClassification {
 MotionClassification classifyMotion(const std::vector<MotionSample>& window,
                                     const MotionTolerances& tolerances = MotionTolerances());
 
-// The VINS cases of seed 3.2 that a classification falls in: "general", "constant_acceleration",
+// The VINS cases (docs/derivations.md (D62)-(D67)) that a classification falls in: "general", "constant_acceleration",
 // "constant_rotation" (the last two may both hold).
 std::vector<std::string> vinsCases(const MotionClassification& classification);
 

@@ -1,24 +1,24 @@
 // The analytic null directions of each motion class, their physical meaning and the motion that
-// removes them (seed 3.3 for configuration A, its images for B; docs/observability.md lists every
-// vector with the test that verifies it, including the corrections of the seed).
+// removes them (docs/derivations.md Table 1 and (D51)-(D61): configuration A, its images for B, with
+// the test that verifies each vector and the corrections of the source derivation).
 //
 // Contract
 //   For a window, its classification and the nominal extrinsic, globalPoseNullDirections returns one
 //   NullDirection per analytic null vector of every class the window is in, in the columns of
 //   buildGlobalPoseSystem (physical units, world origin at the window start):
-//     one-axis rotation            (0, -k_a, 0, k_b, 0)                              seed eq. 66
-//     constant twist (omega, v_b)  (0, 0, -omega, -v_b, 1)                           corrects seed eq. 71
+//     one-axis rotation            (0, -k_a, 0, k_b, 0)                              D51
+//     constant twist (omega, v_b)  (0, 0, -omega, -v_b, 1)                           D52 (corrects the source)
 //                                  (k_a, p_a x k_a, -k_b, -p_b x k_b, 0), p_b = omega x v_b/|omega|^2
-//                                                                                    not in the seed
-//     constant rate, world velocity (0, -v_a, -omega, 0, 1)                          seed eq. 71
-//     constant rotation            (0, C_0 e_i, 0, -e_i, 0), i = 1..3                 seed eq. 75
-//     one-axis translation         (k, 0, -C_0^T k, 0, 0)                            seed eq. 82
-//     constant velocity            (0, -v_a, 0, 0, 1)                                seed eq. 85
-//     rotation without translation (-k_a, 0, k_b, 0, 0)                              seed eq. 89
-//     constant rate, no translation (-C_0 omega, 0, 0, 0, 1)                         seed eq. 95
-//     no motion                    (0, 0, 0, 0, 1), (C_0 e_i, 0, -e_i, 0, 0)          seed eq. 98-99
-//   (time components for tau_bc; the seed's tau_cb has the opposite sign). globalPositionNullDirections
-//   maps each to the columns of buildGlobalPositionSystem: (dphi_b, dr_b, dr_c + dphi_c x r_cb_b, dtau).
+//                                                                                    D53 (not in the source)
+//     constant rate, world velocity (0, -v_a, -omega, 0, 1)                          D54
+//     constant rotation            (0, C_0 e_i, 0, -e_i, 0), i = 1..3                 D55
+//     one-axis translation         (k, 0, -C_0^T k, 0, 0)                            D56
+//     constant velocity            (0, -v_a, 0, 0, 1)                                D57
+//     rotation without translation (-k_a, 0, k_b, 0, 0)                              D58
+//     constant rate, no translation (-C_0 omega, 0, 0, 0, 1)                         D59
+//     no motion                    (0, 0, 0, 0, 1), (C_0 e_i, 0, -e_i, 0, 0)          D60
+//   (time components for tau_bc; the source's tau_cb has the opposite sign, D2). globalPositionNullDirections
+//   maps each to the columns of buildGlobalPositionSystem: (dphi_b, dr_b, dr_c + dphi_c x r_cb_b, dtau) (D61).
 //   A direction is exact when the class's constraint holds exactly and approximate when it holds only
 //   within the motion tolerances; matchNullDirections tells which lie in a computed nullspace.
 #pragma once

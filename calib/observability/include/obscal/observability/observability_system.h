@@ -1,5 +1,5 @@
 // A linearised observability problem: the stacked observability matrix O = [C_k Phi(t_k, t_0)]_k
-// (seed 3.1 eq. 9), the noise standard deviation of each of its rows, and its column layout.
+// (docs/derivations.md (D46)), the noise standard deviation of each of its rows, and its column layout.
 //
 // Contract (checked by validate(), which throws InvalidArgument naming the problem)
 //   matrix is rows x cols and finite; row_sigma has one entry > 0 per row; blocks tile the columns

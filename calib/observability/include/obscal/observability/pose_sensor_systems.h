@@ -1,23 +1,24 @@
 // Observability systems of local odometry (SE(3)) with a global pose sensor (configuration A,
-// seed 3.3) and with a global position sensor (configuration B, GPS, seed 3.4).
+// docs/derivations.md (D47)) and with a global position sensor (configuration B, GPS, D47).
 //
 // State (columns), all perturbations as in global_pose.h / global_position.h:
 //   A: body pose error at the window start (dphi_b, dr_b) | extrinsic T_bc (dphi_c, dr_c) | tau_bc
 //      (13 columns);
 //   B: body pose error (dphi_b, dr_b) | lever arm r_cb_b (additive) | tau_bc (10 columns).
 // The odometry is the process model: the SE(3) STM of the left-perturbed pose error is the identity
-// (seed 1.2, eq. 108), so the block row of sample k is the measurement Jacobian itself,
-//   A: M_k = [J_y_T_ab, J_y_T_bc, J_y_dt]        (seed eq. 62-64),
-//   B: M_k = [J_y_T_ab, J_y_r_cb_b, J_y_dt]      (seed eq. 101-102),
+// (D20), so the block row of sample k is the measurement Jacobian itself,
+//   A: M_k = [J_y_T_ab, J_y_T_bc, J_y_dt]        (D24),
+//   B: M_k = [J_y_T_ab, J_y_r_cb_b, J_y_dt]      (D25),
 // from predictGlobalPose / predictGlobalPosition at the sample's pose and twist with dt = tau_bc
 // (their Jacobians wrt dt equal those wrt tau_bc). One global measurement per sample.
 // Odometry noise is not modelled (the relative motion is taken as exact); the information is that of
 // the global sensor, whose noise whitens the rows: (rotation_rad, position_m) for A, position_m for B.
 //
 // World origin: positions are taken relative to the first sample's position, i.e. the body pose
-// error is parametrised at a world frame placed at the window start. This is the seed's step 6
-// (quantities at t_0 may be used) and keeps the rotation columns -(y^x) well scaled for data far from
-// the world origin (UTM, map frames); it changes no calibration result.
+// error is parametrised at a world frame placed at the window start (the linearisation is about
+// the state at t_0, so quantities at t_0 may define the frame; docs/derivations.md (D47)). This keeps
+// the rotation columns -(y^x) well scaled for data far from the world origin (UTM, map frames); it
+// changes no calibration result.
 //
 // Errors: InvalidArgument for a malformed window (validateWindow), non-finite nominal values, or
 // noise that is not finite and > 0.

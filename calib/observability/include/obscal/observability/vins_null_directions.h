@@ -1,18 +1,18 @@
 // Analytic null directions of configuration C (vins_system.h columns, physical units), with their
 // meaning and the motion that removes them. Established and verified in test/observability/
-// vins_test.cpp; docs/observability.md "VINS" gives the derivations.
+// vins_test.cpp; docs/observability.md "VINS" and docs/derivations.md (D62)-(D67) give the derivations.
 //
-//   always      position: dr = e_i, dl_j = e_i                                  (seed eq. 16)
-//               yaw about gravity: dphi = g/|g|, dl_j = (g/|g|) x l_j          (seed eq. 19; dv = dr = 0
+//   always      position: dr = e_i, dl_j = e_i                                  (D62)
+//               yaw about gravity: dphi = g/|g|, dl_j = (g/|g|) x l_j          (D63; dv = dr = 0
 //                                                                               under the left perturbation)
-//   constant body acceleration a_b (seed 3.2.1, extended with the lever arm):
-//               scale: dv = v_0, dr = r_0, db_accel = -a_b, dl_j = l_j, dr_c = r_cb_b   (seed eq. 31)
-//   constant rotation C_0 (seed 3.2.2, unfinished there), for u = e_1, e_2, e_3:
-//               attitude: dphi = u, db_accel = C_0^T g^x u, dl_j = u x l_j        (the seed's eq. 55-57
-//                                                                               guess, which is right)
+//   constant body acceleration a_b (D64: the source's scale vector extended with the lever arm):
+//               scale: dv = v_0, dr = r_0, db_accel = -a_b, dl_j = l_j, dr_c = r_cb_b
+//   constant rotation C_0 (D65; unfinished in the source), for u = e_1, e_2, e_3:
+//               attitude: dphi = u, db_accel = C_0^T g^x u, dl_j = u x l_j        (the source's tentative
+//                                                                               vector, which is right)
 //               lever arm: dr = -C_0 u, dr_c = u
-//   one-axis rotation about k_b (k_a = C_0 k_b): lever arm along the axis: dr = -k_a, dr_c = k_b
-//   one-axis rotation about gravity with constant body acceleration (not in the seed): the body
+//   one-axis rotation about k_b (k_a = C_0 k_b): lever arm along the axis: dr = -k_a, dr_c = k_b  (D66)
+//   one-axis rotation about gravity with constant body acceleration (D67, not in the source): the body
 //               turns about the axis against the camera: dphi = -k_a, dv = k_a x v_0, dr = k_a x r_0,
 //               db_accel = -k_b x f_0 (f = u_acc - b_accel, constant), dphi_c = k_b
 // a_b = u_acc,0 - b_accel,0 + C_0^T g is the body-frame kinematic acceleration of the first interval.

@@ -1,9 +1,9 @@
 // Observability system of an IMU with a monocular camera and point landmarks (configuration C,
-// seed 3.2), extended with the camera extrinsic T_bc and the time offset tau_bc.
+// docs/derivations.md (D47)), extended with the camera extrinsic T_bc and the time offset tau_bc.
 //
 // State (columns): IMU error at the window start (dphi, dv, dr, db_gyro, db_accel; 15, imu_state.h)
 //   | landmarks l_a (3 each, additive) | extrinsic T_bc (dphi_c, dr_c) | tau_bc.
-// Block row of frame k and landmark j (seed eq. 10-13, chained with the extrinsic):
+// Block row of frame k and landmark j (D47, the camera model D27-D28 chained with the extrinsic):
 //   M_kj = [J_y_T_ab [Phi_k(phi rows); Phi_k(r rows)], J_y_l_a (landmark j), J_y_T_bc, J_y_dt]
 //   with Phi_k = Phi(t_k, t_0) from imuStateTransitions (stm library) and the Jacobians of
 //   predictNormalizedProjection (camera_projection.h) at the nominal state k, its body rate

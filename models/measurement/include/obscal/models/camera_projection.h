@@ -1,18 +1,18 @@
-// Camera measurement model: a world landmark observed by a camera on the body (seed section 2.1).
+// Camera measurement model: a world landmark observed by a camera on the body (docs/derivations.md (D27)-(D29)).
 //
 // Model
-//   p_c = landmarkInCamera(T_ab, twist, dt, T_bc, l_a)   (landmark_in_camera.h: seed eq. 1/4 with the
+//   p_c = landmarkInCamera(T_ab, twist, dt, T_bc, l_a)   (landmark_in_camera.h: D27, with the
 //         extrinsic T_bc and the first-order time shift dt = t_c + tau_bc - t_k of global_pose.h)
-//   normalised: y = s(p_c) = (p1/p3, p2/p3)               (seed eq. 3)
+//   normalised: y = s(p_c) = (p1/p3, p2/p3)               (D28)
 //   pixel:      y = camera.project(p_c)                    (pinhole_camera.h: intrinsics and OpenCV's
 //                                                           radtan / equidistant distortion)
 // Measurement error: additive in image coordinates, e = y_meas - y_pred.
 // State perturbations: T_ab, T_bc by the split left perturbation (SE3::plus); l_a and dt additively.
 //
-// Jacobians (seed eq. 23: chain rule D y/D X = dy/dp Dp/DX), rows (u, v):
+// Jacobians (D28: chain rule D y/D X = dy/dp Dp/DX), rows (u, v):
 //   J_y_T_ab = J_y_p J_p_T_ab (2x6),  J_y_l_a = J_y_p J_p_l_a (2x3),
 //   J_y_T_bc = J_y_p J_p_T_bc (2x6),  J_y_dt = J_y_p J_p_dt (2x1),
-//   with J_y_p = ds/dp (seed eq. 6) for the normalised model, d(pixel)/d(p_c) from the camera (OpenCV's
+//   with J_y_p = ds/dp (D28) for the normalised model, d(pixel)/d(p_c) from the camera (OpenCV's
 //   own jacobian for the distorted models) for the pixel model.
 //
 // Points that cannot be projected (!(p_c.z > PinholeCamera::kMinDepth): behind the camera, in its

@@ -1,15 +1,15 @@
-// Global pose measurement: the pose of sensor c in the world a, y = T_ac (seed section 2.2).
+// Global pose measurement: the pose of sensor c in the world a, y = T_ac (docs/derivations.md (D21)-(D24)).
 //
-// Model (seed eq. 40, and eq. 62-64 with a time offset)
+// Model (D22, with the time shift of D21)
 //   The body pose T_ab is known at body time t_k, with its twist (omega_ba_b, v_ba_b) there. A
 //   global measurement stamped t_c was taken at body time t_c + tau_bc; with dt = t_c + tau_bc - t_k
 //   the body pose is shifted to first order:
 //     C_ab(t_k + dt) = C_ab Exp(omega_ba_b dt),   r_ba_a(t_k + dt) = r_ba_a + C_ab v_ba_b dt,
 //   and the prediction is
 //     Y1 = C_ac = C_ab(t_k + dt) C_bc,    y2 = r_ca_a = r_ba_a(t_k + dt) + C_ab(t_k + dt) r_cb_b.
-//   With dt = 0 this is seed eq. 40 exactly.
+//   With dt = 0 this is y = T_ab T_bc exactly.
 //
-// Measurement error (the perturbation of y the Jacobians refer to; seed eq. 47 and 50):
+// Measurement error (the perturbation of y the Jacobians refer to; D23):
 //   rotation left, position additive:  Y1 = Exp(e_phi) Y1bar,  y2 = y2bar + e_r.
 //   globalPoseError(measured, predicted) returns e = (Log(C_meas C_pred^T), r_meas - r_pred).
 // State perturbations: T_ab and T_bc by the project's split left perturbation (SE3::plus);
@@ -17,15 +17,15 @@
 //
 // Jacobians (6x6 and 6x1, rows (e_phi, e_r)), with C_s = C_ab Exp(omega dt), r_s = r_ba_a + C_ab v dt
 // and y2 = r_s + C_s r_cb_b:
-//   J_y_T_ab = [[I, 0], [-y2^x, I]]                           (seed eq. 58, first two block columns)
-//   J_y_T_bc = [[C_s, 0], [-C_s r_cb_b^x, C_s]]               (seed eq. 58, last two block columns)
-//   J_y_dt   = [C_s omega ; C_ab v - C_s r_cb_b^x omega]      (seed eq. 71 and 80, see below)
+//   J_y_T_ab = [[I, 0], [-y2^x, I]]                           (D24)
+//   J_y_T_bc = [[C_s, 0], [-C_s r_cb_b^x, C_s]]               (D24)
+//   J_y_dt   = [C_s omega ; C_ab v - C_s r_cb_b^x omega]      (D24, see below)
 // Because the twist is resolved in the body frame, a perturbation of C_ab also turns the shift
-// C_ab v dt; hence y2 (with r_s) in J_y_T_ab where the seed, with a world-frame v, has r_ba_a.
+// C_ab v dt; hence y2 (with r_s) in J_y_T_ab where the source derivation, with a world-frame v, has r_ba_a.
 // The two agree at dt = 0.
-// The seed writes these for tau_cb = -tau_bc, hence its opposite sign, and keeps a right Jacobian
-// J_r(-omega tau) in eq. 75-78 that is exactly identity here: Exp(omega (dt + h)) = Exp(omega dt)
-// Exp(omega h) because both exponents share the axis omega. docs/models.md records both points.
+// The source writes these for tau_cb = -tau_bc, hence its opposite sign, and keeps a right Jacobian
+// J_r(-omega tau) that is exactly identity here: Exp(omega (dt + h)) = Exp(omega dt) Exp(omega h)
+// because both exponents share the axis omega. docs/derivations.md (D24) records both points.
 #pragma once
 
 #include <Eigen/Core>

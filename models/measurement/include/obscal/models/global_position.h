@@ -1,6 +1,6 @@
 // Global position measurement (GPS/GNSS antenna, total-station prism): the position of sensor c in
-// the world a, y = r_ca_a, with lever arm r_cb_b and time offset (seed section 3.4: the position
-// rows of the global pose model).
+// the world a, y = r_ca_a, with lever arm r_cb_b and time offset (docs/derivations.md (D25): the
+// position rows of the global pose model).
 //
 // Model: with the first-order time shift of global_pose.h (dt = t_c + tau_bc - t_k),
 //   y = r_s + C_s r_cb_b,   C_s = C_ab Exp(omega_ba_b dt),   r_s = r_ba_a + C_ab v_ba_b dt.
@@ -8,7 +8,7 @@
 // Error: additive, e = y_meas - y_pred (globalPositionError).
 // Jacobians (rows e), state perturbations as in global_pose.h:
 //   J_y_T_ab = [-y^x, I] (3x6),  J_y_r_cb_b = C_s (3x3, additive lever-arm perturbation),
-//   J_y_dt = C_ab v - C_s r_cb_b^x omega                      (seed eq. 80 with tau_bc = -tau_cb).
+//   J_y_dt = C_ab v - C_s r_cb_b^x omega                      (D21, for tau_bc).
 #pragma once
 
 #include <Eigen/Core>

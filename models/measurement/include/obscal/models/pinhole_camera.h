@@ -11,7 +11,7 @@
 //                         model and order); equidistant: [k1 k2 k3 k4] (OpenCV's fisheye model).
 //
 // Projection of p_c = (x, y, z), the point resolved in the camera frame c:
-//   normalised  s(p) = (x/z, y/z)                                   (seed eq. 3 and 5)
+//   normalised  s(p) = (x/z, y/z)                                   (docs/derivations.md (D28))
 //   none        pixel = (fu s1 + pu, fv s2 + pv)
 //   radtan      pixel = cv::projectPoints(p_c, rvec = 0, tvec = 0, K, D)
 //   equidistant pixel = cv::fisheye::projectPoints(p_c, rvec = 0, tvec = 0, K, D, alpha = 0)
@@ -42,8 +42,8 @@ enum class DistortionModel { kNone, kRadTan, kEquidistant };
 DistortionModel parseDistortionModel(const std::string& kalibr_name);
 const char* kalibrName(DistortionModel model);
 
-// Normalised projection s(p) = (p1/p3, p2/p3) (seed eq. 3). J_s_p = [[1/p3, 0, -p1/p3^2],
-// [0, 1/p3, -p2/p3^2]] (seed eq. 6). std::nullopt when !(p3 > PinholeCamera::kMinDepth).
+// Normalised projection s(p) = (p1/p3, p2/p3), J_s_p = [[1/p3, 0, -p1/p3^2],
+// [0, 1/p3, -p2/p3^2]] (docs/derivations.md (D28)). std::nullopt when !(p3 > PinholeCamera::kMinDepth).
 std::optional<Eigen::Vector2d> projectNormalized(const Eigen::Vector3d& p_c,
                                                  Eigen::Matrix<double, 2, 3>* J_s_p = nullptr);
 

@@ -1,6 +1,6 @@
 // Relative pose measurement: the odometry increment between two body poses, y = T_{b_i b_j}.
 //
-// Model (seed 2.2: "the local sensor provides relative pose transformations")
+// Model (docs/derivations.md (D26))
 //   y = T_ab_i^{-1} T_ab_j = (C_i^T C_j, C_i^T (r_j - r_i)),
 //   with T_ab_i = (C_i, r_i) the body pose at t_i and T_ab_j = (C_j, r_j) at t_j.
 //

@@ -1,4 +1,4 @@
-// Continuous linearised error dynamics of the IMU kinematics (seed 1.1.1, eq. 22-59):
+// Continuous linearised error dynamics of the IMU kinematics (docs/derivations.md (D16)):
 //   d/dt dxi = F_c dxi + L_c w,  dxi = (phi, v, r, b_gyro, b_accel),  w = (w_g, w_a, w_bg, w_ba).
 //
 // Contract (with Cbar, vbar, rbar of the nominal state; g = g_a):
@@ -7,9 +7,9 @@
 //         [ 0    I  0  -rbar^x Cbar   0     ]            [ -rbar^x Cbar  0     0  0 ]
 //         [ 0    0  0   0             0     ]            [  0            0     I  0 ]
 //         [ 0    0  0   0             0     ]            [  0            0     0  I ]
-//   Two entries deliberately differ from the seed (docs/stm.md): the position row has -rbar^x Cbar
-//   (seed eq. 49-52/59: +rbar^x Cbar), and the velocity row of L_c has -Cbar under w_accel (seed eq.
-//   44/59: under w_baccel). F_c does not depend on the IMU readings: the left-invariant error on
+//   Two entries deliberately differ from the source derivation (docs/derivations.md (D16)): the
+//   position row has -rbar^x Cbar (the source: +rbar^x Cbar), and the velocity row of L_c has -Cbar
+//   under w_accel (the source: under w_baccel). F_c does not depend on the IMU readings: the left-invariant error on
 //   SE2(3) removes omega and a from it.
 //   Both outputs are optional; each is the derivative of dxi_dot taken through ImuState::plus.
 #pragma once

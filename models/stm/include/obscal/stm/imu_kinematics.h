@@ -1,15 +1,15 @@
-// Discrete propagation of the nominal IMU kinematics (seed 1.1, eq. 17-21 without noise).
+// Discrete propagation of the nominal IMU kinematics (docs/derivations.md (D14) without noise, (D15)).
 //
 // Contract
 //   Continuous model:  C_dot = C (u_omega - b_gyro)^x,  v_dot = C (u_acc - b_accel) + g_a,  r_dot = v,
-//   biases constant (their random walk is noise, seed eq. 20-21).
+//   biases constant (their random walk is noise, D14).
 //   Inputs are held constant over each sample interval (zero-order hold): the sample stamped t_k
 //   drives [t_k, t_{k+1}); the last sample only marks the end time. For such inputs the propagation
 //   is EXACT (no integration error), with omega = u_omega - b_gyro, a = u_acc - b_accel, h = dt:
 //     C(h) = C Exp(omega h)
 //     v(h) = v + g h   + C h   Gamma1(omega h) a,      Gamma1 = J_l (SO(3) left Jacobian)
 //     r(h) = r + v h + g h^2/2 + C h^2 Gamma2(omega h) a,  Gamma2(phi) = sum_n (phi^x)^n / (n+2)!
-//   (Gamma_k are the integrals int_0^1 ... Exp(s phi) of the body-frame rotation; see docs/stm.md.)
+//   (Gamma_k are the integrals int_0^1 ... Exp(s phi) of the body-frame rotation; see docs/stm.md and D15.)
 //   Why exact rather than Euler/midpoint: the state transition matrices of imu_state_transition.h
 //   are the exact Jacobians of this map, so the nonlinear-simulation tests are limited by
 //   round-off only, and the propagation adds no error of its own on top of the ZOH input model.

@@ -1,12 +1,12 @@
 // The IMU state on SE2(3) x R^6, its samples, and the matrix types of its error state.
 //
 // Contract
-//   ImuState = (X_ab, b_gyro, b_accel) with X_ab = (C_ab, v_ba_a, r_ba_a) in SE2(3) (seed 1.1).
+//   ImuState = (X_ab, b_gyro, b_accel) with X_ab = (C_ab, v_ba_a, r_ba_a) in SE2(3) (docs/derivations.md (D13)).
 //   Error state (15, docs/conventions.md "IMU error state"), ordering (phi, v, r, b_gyro, b_accel):
 //     X = Exp-left perturbation exactly as SE23::plus:  C = Exp(dphi) Cbar, v = dv + Exp(dphi) vbar,
-//     r = dr + Exp(dphi) rbar  (seed eq. 7-9);  biases additive: b = bbar + db  (seed eq. 13-14).
+//     r = dr + Exp(dphi) rbar  (D10);  biases additive: b = bbar + db  (D13).
 //   plus/minus implement it exactly: xbar.plus(x.minus(xbar)) == x.
-//   Noise ordering (12): (w_gyro, w_accel, w_bgyro, w_baccel) as in the seed's L matrix (eq. 59).
+//   Noise ordering (12): (w_gyro, w_accel, w_bgyro, w_baccel) as in the columns of L_c (D16).
 //   ImuSample holds raw gyro (rad/s) and accelerometer (m/s^2, specific force) readings u_omega, u_acc.
 //
 // Identities the tests check: plus/minus round trip; minus(self) = 0.

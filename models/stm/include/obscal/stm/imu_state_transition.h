@@ -4,17 +4,17 @@
 //   For a nominal trajectory from propagateImu (zero-order-hold inputs), Phi(t_k, t_0) is the
 //   Jacobian of the final error on the initial one, both through ImuState::plus/minus:
 //     x_k(x_0bar [+] dxi_0) [-] x_kbar = Phi(t_k, t_0) dxi_0 + O(|dxi_0|^2).
-//   It solves Phi_dot = F_c(t) Phi, Phi(t_0, t_0) = I (seed eq. 62-65), with F_c from
+//   It solves Phi_dot = F_c(t) Phi, Phi(t_0, t_0) = I (docs/derivations.md (D17)), with F_c from
 //   imu_error_dynamics.h evaluated on the exact nominal between samples.
 //   Identities: Phi(t_0, t_0) = I;  Phi(t_k, t_0) = Phi(t_k, t_j) Phi(t_j, t_0);  the bias rows are
-//   [0 I] (seed eq. 66); the structure of seed eq. 70-71.
+//   [0 I]; the block structure below.
 //
-// Closed form (seed eq. 70-77, with the corrected position row), T = t - t_0, all integrals from t_0:
+// Closed form (docs/derivations.md (D18), with the corrected position row), T = t - t_0, all integrals from t_0:
 //   A = int Cbar,  B = int int Cbar,  Q = int int int Cbar,
 //   P = int vbar^x Cbar,  R = int int vbar^x Cbar,  S = int rbar^x Cbar;
 //   Phi = [ I          0    0  -A                  0  ]
 //         [ T g^x      I    0  -g^x B - P         -A  ]
-//         [ T^2/2 g^x  T I  I  -g^x Q - R - S     -B  ]    (seed eq. 76 has +S: sign error)
+//         [ T^2/2 g^x  T I  I  -g^x Q - R - S     -B  ]    (the source has +S: a sign error, D18)
 //         [ 0          0    0   I                  0  ]
 //         [ 0          0    0   0                  I  ]
 //   The repeated integrals are accumulated interval by interval as single integrals with the
