@@ -1,5 +1,5 @@
 // stm_bench: time to compute the IMU state transition matrices Phi(t_k, t_0) for every sample of
-// 1 s of 200 Hz data, closed form (seed eq. 70-77, corrected) versus RK4 integration of
+// 1 s of 200 Hz data, closed form (docs/derivations.md (D18)) versus RK4 integration of
 // Phi_dot = F Phi (one step per sample interval). Each is run many times; the medians are printed.
 #include <algorithm>
 #include <chrono>

@@ -77,7 +77,7 @@ TEST(Se3Test, ActsOnPointsAsRotationThenTranslation) {
 }
 
 TEST(Se3Test, SplitPerturbationAddsPositionOffsetDirectly) {
-  // The seed's split form: r = dr + Exp(dphi) rbar, not J_l(dphi) rho.
+  // The split form (docs/derivations.md (D8)): r = dr + Exp(dphi) rbar, not J_l(dphi) rho.
   const SE3 T(SO3::Exp(Eigen::Vector3d(0.1, 0.2, 0.3)), Eigen::Vector3d(4, 5, 6));
   SE3::Tangent d;
   d << 0, 0, 0, 0.5, -0.5, 1.0;

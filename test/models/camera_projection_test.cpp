@@ -1,6 +1,7 @@
-// Camera measurement model (seed 2.1): the landmark in the camera frame against an independent
-// composition, seed eq. 22 as written, and every Jacobian of the 3-D point, the normalised and the
-// pixel projection against central differences through the project's perturbations.
+// Camera measurement model (docs/derivations.md (D27)-(D29)): the landmark in the camera frame against
+// an independent composition, the body-pose Jacobian as the source writes it (D27), and every
+// Jacobian of the 3-D point, the normalised and the pixel projection against central differences
+// through the project's perturbations.
 #include <random>
 #include <string>
 #include <vector>
@@ -71,7 +72,8 @@ TEST(CameraTest, LandmarkInCameraIsTheInverseCompositionApplied) {
 }
 
 TEST(CameraTest, SeedEq22MatchesCentralDifferences) {
-  // Seed eq. 4 and 22 exactly: no extrinsic, no time offset, Dp/D(phi, r, l) = [C^T l^x, -C^T, C^T].
+  // D27 reduced to the source's case exactly: no extrinsic, no time offset,
+  // Dp/D(phi, r, l) = [C^T l^x, -C^T, C^T].
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name);
     const Eigen::Matrix3d C_T = c.T_ab.rotation().matrix().transpose();

@@ -1,6 +1,7 @@
-// The seed's analytic null vectors checked directly (M_k n = 0 on the stacked matrix, independent
-// of any SVD), where they are wrong or depend on a convention: each test shows the seed's vector
-// failing and the corrected one holding. docs/observability.md "Seed discrepancies" cites them.
+// The source derivation's analytic null vectors checked directly (M_k n = 0 on the stacked matrix,
+// independent of any SVD), where they are wrong or depend on a convention: each test shows the
+// source's vector failing and the corrected one holding. docs/derivations.md (D2, D52, D55 and
+// section 9) and docs/observability.md "Seed discrepancies" cite them.
 #include <gtest/gtest.h>
 
 #include "nullspace_expectations.h"
@@ -13,8 +14,8 @@ namespace {
 
 const Eigen::Vector3d kZero = Eigen::Vector3d::Zero();
 
-// Seed 3.3.2, eq. 71: n = (0, v, omega, 0, 1) for tau_cb, i.e. (0, -v, -omega, 0, 1) for tau_bc. It
-// needs a constant WORLD velocity. For constant angular and linear velocity in the body frame (a
+// The source's constant-twist vector (D52, D54): n = (0, v, omega, 0, 1) for tau_cb, i.e.
+// (0, -v, -omega, 0, 1) for tau_bc. It needs a constant WORLD velocity. For constant angular and linear velocity in the body frame (a
 // helix, the usual reading of "v_k = v, omega_k = omega") it is not null; (0, 0, -omega, -v_b, 1) is.
 TEST(SeedVectorsTest, ConstantVelocityVectorNeedsWorldFrameVelocity) {
   const Table1Nominal nominal;
@@ -27,8 +28,8 @@ TEST(SeedVectorsTest, ConstantVelocityVectorNeedsWorldFrameVelocity) {
   EXPECT_LT(relativeResidual(system, nullA(kZero, kZero, -omega_b, -v_b, 1.0)), 1e-12);
 }
 
-// The seed's time offset is tau_cb = -tau_bc (seed eq. 59-61): its time components must be negated.
-// Taken literally with the project's tau_bc, the constant-velocity vector (0, v, 0, 0, 1) (eq. 85)
+// The source's time offset is tau_cb = -tau_bc (docs/derivations.md (D2)): its time components must be
+// negated. Taken literally with the project's tau_bc, the constant-velocity vector (0, v, 0, 0, 1) (D57)
 // is not null.
 TEST(SeedVectorsTest, TimeComponentsAreForTauCb) {
   const Table1Nominal nominal;
@@ -39,8 +40,8 @@ TEST(SeedVectorsTest, TimeComponentsAreForTauCb) {
   EXPECT_LT(relativeResidual(system, nullA(kZero, v_a, kZero, kZero, -1.0)), 1e-12);
 }
 
-// Seed 3.3.3: eq. 75 has (0, C, 0, -1, 0), its interpretation eq. 76 uses +1 for the extrinsic
-// translation. Eq. 75 is right.
+// Constant rotation (D55): the source's vector has (0, C, 0, -1, 0), its interpretation uses +1 for the
+// extrinsic translation. The vector is right.
 TEST(SeedVectorsTest, ConstantRotationExtrinsicComponentIsMinusOne) {
   const Table1Nominal nominal;
   const auto window = AnalyticMotion{fixedRotation(nominal.C0), wavyTranslation(nominal.r0)}.sample(10.0, 101);

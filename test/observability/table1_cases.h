@@ -1,12 +1,13 @@
-// The rows of the seed's Table 1 (seed 3.3) as synthesised trajectories, each with the analytic null
+// The rows of Table 1 (docs/derivations.md, (D51)-(D60)) as synthesised trajectories, each with the analytic null
 // vectors of EVERY constraint the trajectory satisfies (a real trajectory satisfies several).
 //
 // Null vectors are in the project's conventions for configuration A (pose_sensor_systems.h):
 //   n = (dphi_b, dr_b, dphi_c, dr_c, dtau_bc), world origin at the window's first position.
-// The seed writes its vectors for tau_cb = -tau_bc; `seed` marks the ones the seed gives, converted
-// by negating the time component. Where the seed's vector is wrong or incomplete the case says so
-// and the corrected vector is used (docs/observability.md, "Seed discrepancies").
-// k_b is a body axis, k_a = C0 k_b its world direction (the seed's C_k k = k is the case C0 = I).
+// The source derivation writes its vectors for tau_cb = -tau_bc; the comments quote them as it gives
+// them, and the vectors are converted by negating the time component (D2). Where the source's vector
+// is wrong or incomplete the case says so and the corrected vector is used (docs/derivations.md
+// section 9). k_b is a body axis, k_a = C0 k_b its world direction (the source's C_k k = k is the
+// case C0 = I).
 #pragma once
 
 #include <string>
@@ -64,17 +65,17 @@ inline std::vector<NullVector> constantRotationVectors(const SO3& C0) {
   std::vector<NullVector> out;
   for (int i = 0; i < 3; ++i) {
     const Eigen::Vector3d e = Eigen::Vector3d::Unit(i);
-    // seed eq. 75: (0, C, 0, -1, 0)
+    // D55; the source's form: (0, C, 0, -1, 0)
     out.push_back({nullA(Eigen::Vector3d::Zero(), C0.matrix() * e, Eigen::Vector3d::Zero(), -e, 0.0),
-                   "constant rotation (seed eq. 75)"});
+                   "constant rotation (D55)"});
   }
   return out;
 }
 
 inline NullVector oneAxisRotationVector(const Table1Nominal& nom) {
-  // seed eq. 66: (0, -k, 0, k, 0)
+  // D51; the source's form for C0 = I: (0, -k, 0, k, 0)
   const Eigen::Vector3d z = Eigen::Vector3d::Zero();
-  return {nullA(z, -nom.k_a(), z, nom.k_b, 0.0), "one-axis rotation (seed eq. 66)"};
+  return {nullA(z, -nom.k_a(), z, nom.k_b, 0.0), "one-axis rotation (D51)"};
 }
 
 inline std::vector<Table1Case> table1Cases(const Table1Nominal& nom) {
@@ -90,26 +91,26 @@ inline std::vector<Table1Case> table1Cases(const Table1Nominal& nom) {
                    {oneAxisRotation(nom.C0, nom.k_b, 0.3, 0.4), wavyTranslation(nom.r0)},
                    {oneAxisRotationVector(nom)}});
 
-  // Constant body twist (a helix): the seed's vector (0, v, omega, 0, 1) needs a constant WORLD
+  // Constant body twist (a helix): the source's vector (0, v, omega, 0, 1) needs a constant WORLD
   // velocity and fails here; the null vector is (0, 0, -omega_b, -v_b, 1).
   // A constant twist xi also commutes with the rotation about its screw axis (the line through
   // p_b = omega x v_b / |omega|^2 along k_b in b, through p = C0 p_b along k_a in a): turning the body
   // trajectory about that world line and the extrinsic back about the body line leaves every
-  // T_ab(t) T_bc unchanged. The seed does not list this direction.
+  // T_ab(t) T_bc unchanged. The source does not list this direction (D53).
   const Eigen::Vector3d p_b = omega_b.cross(v_b) / omega_b.squaredNorm();
   const Eigen::Vector3d p_a = nom.C0.matrix() * p_b;
   cases.push_back({"ConstantAngularAndLinearVelocity",
                    constantTwist(SE3(nom.C0, nom.r0), omega_b, v_b),
                    {oneAxisRotationVector(nom),
-                    {nullA(z, z, -omega_b, -v_b, 1.0), "constant body twist (corrects seed eq. 71)"},
+                    {nullA(z, z, -omega_b, -v_b, 1.0), "constant body twist (D52)"},
                     {nullA(nom.k_a(), p_a.cross(nom.k_a()), -nom.k_b, -p_b.cross(nom.k_b), 0.0),
-                     "rotation about the screw axis (not in the seed)"}}});
+                     "rotation about the screw axis (D53)"}}});
 
-  // The seed's reading of the row: constant body rate with constant world velocity.
+  // The source's reading of the row: constant body rate with constant world velocity (D54).
   cases.push_back({"ConstantAngularVelocityAndWorldVelocity",
                    {constantRate(nom.C0, omega_b), constantVelocity(nom.r0, v_a)},
                    {oneAxisRotationVector(nom),
-                    {nullA(z, -v_a, -omega_b, z, 1.0), "constant rate and world velocity (seed eq. 71)"}}});
+                    {nullA(z, -v_a, -omega_b, z, 1.0), "constant rate and world velocity (D54)"}}});
 
   cases.push_back({"ConstantRotation", {fixedRotation(nom.C0), wavyTranslation(nom.r0)},
                    constantRotationVectors(nom.C0)});
@@ -118,8 +119,8 @@ inline std::vector<Table1Case> table1Cases(const Table1Nominal& nom) {
     const Eigen::Vector3d k = Eigen::Vector3d(0.6, 0.64, -0.48).normalized();
     Table1Case c{"OneAxisTranslationWithoutRotation", {fixedRotation(nom.C0), lineTranslation(nom.r0, k, 0.7)},
                  constantRotationVectors(nom.C0)};
-    // seed eq. 82: (k, 0, -C^T k, 0, 0)
-    c.expected.push_back({nullA(k, z, -(nom.C0.matrix().transpose() * k), z, 0.0), "one-axis translation (seed eq. 82)"});
+    // D56: (k, 0, -C^T k, 0, 0)
+    c.expected.push_back({nullA(k, z, -(nom.C0.matrix().transpose() * k), z, 0.0), "one-axis translation (D56)"});
     cases.push_back(c);
   }
 
@@ -127,9 +128,9 @@ inline std::vector<Table1Case> table1Cases(const Table1Nominal& nom) {
     Table1Case c{"ConstantVelocityWithoutRotation", {fixedRotation(nom.C0), constantVelocity(nom.r0, v_a)},
                  constantRotationVectors(nom.C0)};
     const Eigen::Vector3d k = v_a.normalized();
-    c.expected.push_back({nullA(k, z, -(nom.C0.matrix().transpose() * k), z, 0.0), "one-axis translation (seed eq. 82)"});
-    // seed eq. 85: (0, v, 0, 0, 1) for tau_cb
-    c.expected.push_back({nullA(z, -v_a, z, z, 1.0), "constant velocity (seed eq. 85)"});
+    c.expected.push_back({nullA(k, z, -(nom.C0.matrix().transpose() * k), z, 0.0), "one-axis translation (D56)"});
+    // D57; the source's form: (0, v, 0, 0, 1) for tau_cb
+    c.expected.push_back({nullA(z, -v_a, z, z, 1.0), "constant velocity (D57)"});
     cases.push_back(c);
   }
 
@@ -137,28 +138,28 @@ inline std::vector<Table1Case> table1Cases(const Table1Nominal& nom) {
     Table1Case c{"OneAxisRotationWithoutTranslation",
                  {oneAxisRotation(nom.C0, nom.k_b, 0.3, 0.4), noTranslation(nom.r0)},
                  {oneAxisRotationVector(nom)}};
-    // seed eq. 89: (-k, 0, C^T k, 0, 0)
-    c.expected.push_back({nullA(-nom.k_a(), z, nom.k_b, z, 0.0), "rotation about the axis (seed eq. 89)"});
+    // D58: (-k, 0, C^T k, 0, 0)
+    c.expected.push_back({nullA(-nom.k_a(), z, nom.k_b, z, 0.0), "rotation about the axis (D58)"});
     cases.push_back(c);
   }
 
   {
     Table1Case c{"ConstantAngularVelocityWithoutTranslation", {constantRate(nom.C0, omega_b), noTranslation(nom.r0)},
                  {oneAxisRotationVector(nom)}};
-    c.expected.push_back({nullA(-nom.k_a(), z, nom.k_b, z, 0.0), "rotation about the axis (seed eq. 89)"});
-    // seed eq. 95: (C omega, 0, 0, 0, 1) for tau_cb
+    c.expected.push_back({nullA(-nom.k_a(), z, nom.k_b, z, 0.0), "rotation about the axis (D58)"});
+    // D59; the source's form: (C omega, 0, 0, 0, 1) for tau_cb
     c.expected.push_back(
-        {nullA(-(nom.C0.matrix() * omega_b), z, z, z, 1.0), "constant angular velocity (seed eq. 95)"});
+        {nullA(-(nom.C0.matrix() * omega_b), z, z, z, 1.0), "constant angular velocity (D59)"});
     cases.push_back(c);
   }
 
   {
     Table1Case c{"NoMotion", {fixedRotation(nom.C0), noTranslation(nom.r0)}, constantRotationVectors(nom.C0)};
-    c.expected.push_back({nullA(z, z, z, z, 1.0), "no motion: time offset (seed eq. 98)"});
+    c.expected.push_back({nullA(z, z, z, z, 1.0), "no motion: time offset (D60)"});
     for (int i = 0; i < 3; ++i) {
       const Eigen::Vector3d e = Eigen::Vector3d::Unit(i);
-      // seed eq. 99: (C, 0, -1, 0, 0)
-      c.expected.push_back({nullA(nom.C0.matrix() * e, z, -e, z, 0.0), "no motion: rotation (seed eq. 99)"});
+      // D60: (C, 0, -1, 0, 0)
+      c.expected.push_back({nullA(nom.C0.matrix() * e, z, -e, z, 0.0), "no motion: rotation (D60)"});
     }
     cases.push_back(c);
   }

@@ -1,4 +1,4 @@
-// Seed Table 1 (odometry + global pose, seed 3.3) and its GPS counterpart (seed 3.4): for every row,
+// Table 1 (odometry + global pose, docs/derivations.md) and its GPS counterpart (D61): for every row,
 // a trajectory that satisfies it; the numerical nullspace must be exactly the span of the analytic
 // null vectors of all constraints the trajectory satisfies.
 #include <gtest/gtest.h>

@@ -1,7 +1,8 @@
-// Configuration C (IMU + monocular camera + landmarks, seed 3.2) with the camera extrinsic and the
-// time offset: the nullspace for general motion, constant body acceleration and constant rotation,
-// checked against analytic vectors written here from the seed (independently of the library's
-// vins_null_directions), and the library's explanations checked to cover the whole nullspace.
+// Configuration C (IMU + monocular camera + landmarks, docs/derivations.md (D47)) with the camera
+// extrinsic and the time offset: the nullspace for general motion, constant body acceleration and
+// constant rotation, checked against analytic vectors written here from (D62)-(D67) (independently
+// of the library's vins_null_directions), and the library's explanations checked to cover the whole
+// nullspace.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -45,7 +46,7 @@ struct VinsCase {
     return n.segment(VinsColumns::kLandmarks + 3 * static_cast<int>(j), 3);
   }
 
-  // seed eq. 16 and 19, in the project's left perturbation (dv = dr = 0 for a rotation of the scene).
+  // D62 and D63, in the project's left perturbation (dv = dr = 0 for a rotation of the scene).
   std::vector<Eigen::VectorXd> positionAndYaw() const {
     std::vector<Eigen::VectorXd> out;
     for (int i = 0; i < 3; ++i) {
@@ -57,12 +58,12 @@ struct VinsCase {
     const Eigen::Vector3d g = scene.imu.g_a.normalized();
     Eigen::VectorXd yaw = zero();
     yaw.segment<3>(0) = g;
-    for (std::size_t j = 0; j < L(); ++j) l(yaw, j) = -skew(landmark(j)) * g;  // seed eq. 19: -l^x g
+    for (std::size_t j = 0; j < L(); ++j) l(yaw, j) = -skew(landmark(j)) * g;  // D63: -l^x g
     out.push_back(yaw);
     return out;
   }
 
-  // seed eq. 31 (0, v_0, r_0, 0, -a_b, l), extended: the extrinsic translation scales too.
+  // D64: the source's (0, v_0, r_0, 0, -a_b, l), extended: the extrinsic translation scales too.
   Eigen::VectorXd scale(const Eigen::Vector3d& a_b) const {
     Eigen::VectorXd n = zero();
     n.segment<3>(3) = scene.imu.states.front().v_ba_a();
@@ -146,10 +147,11 @@ TEST(VinsTest, ConstantBodyAccelerationAddsScale) {
   expectExplained(constant);
 }
 
-// The seed leaves 3.2.2 unfinished. Result: 9 null directions = 3 position + 3 attitude (the whole
-// scene turns about any axis; the accelerometer bias absorbs the gravity direction, db_a = C^T g^x u:
-// the seed's eq. 55-57 guess, right for the left perturbation) + 3 lever arm (IMU position against
-// extrinsic translation). Extrinsic rotation and time offset stay observable.
+// The source derivation leaves this case unfinished (D65). Result: 9 null directions = 3 position +
+// 3 attitude (the whole scene turns about any axis; the accelerometer bias absorbs the gravity
+// direction, db_a = C^T g^x u: the source's tentative vector, right for the left perturbation) +
+// 3 lever arm (IMU position against extrinsic translation). Extrinsic rotation and time offset stay
+// observable.
 TEST(VinsTest, ConstantRotationAddsAttitudeAndLeverArm) {
   const SO3 C0 = SO3::Exp(Eigen::Vector3d(0.2, -0.3, 0.4));
   const VinsCase c(sceneFrom({fixedRotation(C0), wavyTranslation(Eigen::Vector3d(5.0, -3.0, 2.0))}));

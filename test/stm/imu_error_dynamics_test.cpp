@@ -51,8 +51,9 @@ TEST_F(ImuErrorDynamicsTest, NoiseJacobianMatchesNumericalDifferentiation) {
 }
 
 TEST_F(ImuErrorDynamicsTest, SeedPositionRowAndNoiseColumnDisagreeWithNumericalDifferentiation) {
-  // The seed's versions (eq. 52/59: +rbar^x Cbar in the position row of F and L; eq. 44/59: the
-  // velocity row's -Cbar under w_baccel) are rejected by the same numerical derivatives.
+  // The source derivation's versions (docs/derivations.md (D16), differences 1-3: +rbar^x Cbar in the
+  // position row of F and L; the velocity row's -Cbar under w_baccel) are rejected by the same
+  // numerical derivatives.
   using I = ImuIndex;
   ImuErrorMatrix F_seed;
   ImuNoiseJacobian L_seed;

@@ -16,7 +16,7 @@ namespace {
 TEST(ImuProcessNoiseTest, CovarianceMatchesMonteCarloOfNoisyPropagation) {
   // 0.5 s at 200 Hz; densities inflated over a real IMU's so that every block of the final
   // covariance is well above round-off, and sigma_a != sigma_ba so a noise in the wrong column of
-  // L_c (seed eq. 44) changes the velocity block by a factor of 9.
+  // L_c (the source's, docs/derivations.md (D16) difference 3) changes the velocity block by a factor of 9.
   const auto samples = test::variedImuSamples(0.5);
   const ImuState x0 = test::variedImuInitialState();
   const ImuNominalTrajectory nominal = propagateImu(x0, samples);

@@ -1,5 +1,5 @@
-// The IMU state transition matrices: the decisive nonlinear simulation (DESIGN.md section 4), the
-// agreement of the closed form (seed eq. 70-77, corrected) with RK4 integration of Phi_dot = F Phi,
+// The IMU state transition matrices: the decisive nonlinear simulation (docs/derivations.md section 8), the
+// agreement of the closed form (docs/derivations.md (D18), corrected) with RK4 integration of Phi_dot = F Phi,
 // and their structure.
 #include "obscal/stm/imu_state_transition.h"
 
@@ -68,7 +68,7 @@ TEST_F(ImuStmTest, NonlinearSimulationErrorIsPhiTimesInitialErrorToSecondOrder) 
 }
 
 TEST_F(ImuStmTest, SeedPositionRowSignFailsTheNonlinearSimulation) {
-  // Phi integrated from the seed's F (eq. 59, +rbar^x Cbar in the position row) leaves a first-order
+  // Phi integrated from the source's F (D16 difference 1: +rbar^x Cbar in the position row) leaves a first-order
   // mismatch for gyro-bias errors: it only halves when the perturbation halves.
   ImuErrorMatrix Phi = ImuErrorMatrix::Identity();
   const Eigen::Vector3d g = standardGravity();

@@ -46,7 +46,7 @@ inline ImuState variedImuInitialState() {
   return x;
 }
 
-// The true IMU state derivative with noise w = (w_g, w_a, w_bg, w_ba) (seed eq. 17-21).
+// The true IMU state derivative with noise w = (w_g, w_a, w_bg, w_ba) (docs/derivations.md (D14)).
 struct ImuDerivative {
   Eigen::Matrix3d C_dot;
   Eigen::Vector3d v_dot, r_dot, bg_dot, ba_dot;

@@ -1,4 +1,4 @@
-// SE(3) kinematics driven by body velocity (seed 1.2): exact propagation, identity STM by
+// SE(3) kinematics driven by body velocity (docs/derivations.md (D20)): exact propagation, identity STM by
 // nonlinear simulation, and L_c against numerical differentiation.
 #include "obscal/stm/se3_kinematics.h"
 
