@@ -15,8 +15,9 @@ namespace {
 const Eigen::Vector3d kZero = Eigen::Vector3d::Zero();
 
 // The source's constant-twist vector (D52, D54): n = (0, v, omega, 0, 1) for tau_cb, i.e.
-// (0, -v, -omega, 0, 1) for tau_bc. It needs a constant WORLD velocity. For constant angular and linear velocity in the body frame (a
-// helix, the usual reading of "v_k = v, omega_k = omega") it is not null; (0, 0, -omega, -v_b, 1) is.
+// (0, -v, -omega, 0, 1) for tau_bc. It needs a constant WORLD velocity. For constant angular and
+// linear velocity in the body frame (a helix, the usual reading of "v_k = v, omega_k = omega") it
+// is not null; (0, 0, -omega, -v_b, 1) is.
 TEST(SeedVectorsTest, ConstantVelocityVectorNeedsWorldFrameVelocity) {
   const Table1Nominal nominal;
   const Eigen::Vector3d omega_b = 0.4 * nominal.k_b;
