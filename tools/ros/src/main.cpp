@@ -1,7 +1,7 @@
 // obscal_ros_node: live calibration of the extrinsic T_body_sensor and the time offset between a
 // local odometry topic and a global pose or position topic, gated by observability (docs/ros.md).
 //
-// Exit codes (DESIGN.md section 7): 0 every parameter trusted at shutdown; 3 finished, but some
+// Exit codes (docs/ros.md, as every obscal tool): 0 every parameter trusted at shutdown; 3 finished, but some
 // parameter is unobservable or untrusted (or no estimate could be formed); 2 bad parameters or an
 // unsupported topic type; 1 the result file could not be written.
 #include "obscal/io/guarded_main.h"

@@ -1,7 +1,7 @@
 // Motion types of the simulator and the geometric constraints each one satisfies.
 //
-// The motion types are the rows of the seed's Table 1 (odometry + global pose, seed 3.3), the VINS
-// constant-acceleration case (seed 3.2.1), general motion, and planar ground-robot driving.
+// The motion types are the rows of Table 1 (odometry + global pose, docs/derivations.md), the VINS
+// constant-acceleration case (D64), general motion, and planar ground-robot driving.
 // A trajectory usually satisfies several constraints at once (driving straight without rotating is
 // also "constant rotation" and "one-axis translation"); the observability of a calibration depends
 // on all of them, so each Motion reports the complete list (Motion::constraints(), motion.h).
@@ -10,14 +10,14 @@
 // every one holds for all t, exactly up to floating-point rounding):
 //   kConstantRotation          C_ab(t) = C_ab(0), hence omega_ba_b = 0                  (Table 1 "C_bk = C_b")
 //   kFixedRotationAxis         C_ab(t) k_rot = k_rot: rotation about one axis that is the
-//                              same direction in a and b                                  (seed eq. 68)
+//                              same direction in a and b                                  (D50, D51)
 //   kConstantAngularVelocity   omega_ba_b(t) = omega (zero included)                     (Table 1 "omega_k = omega")
 //   kConstantBodyVelocity      v_ba_b(t) = C_ab^T v_ba_a = v (zero included)             (Table 1 "v_k = v")
 //   kConstantWorldVelocity     v_ba_a(t) = v (zero included)
 //   kOneAxisTranslation        r_ba_a(t) = f(t) k_trans: on a line through the origin of a  (Table 1 "r_bk = f(t_k) k")
 //   kPlanarTranslation         k_rot^T r_ba_a(t) = const: translation in a plane normal to k_rot
 //   kNoTranslation             r_ba_a(t) = 0 (so v = 0 and a = 0)                       (Table 1 "r_bk = 0, v_k = 0")
-//   kConstantBodyAcceleration  a_ba_b(t) = C_ab^T a_ba_a = a (zero included)             (seed 3.2.1, VINS scale)
+//   kConstantBodyAcceleration  a_ba_b(t) = C_ab^T a_ba_a = a (zero included)             (D64, VINS scale)
 //   kConstantWorldAcceleration a_ba_a(t) = a (zero included)
 // Accelerations here are kinematic (second derivative of r_ba_a), not the accelerometer's specific force.
 #pragma once

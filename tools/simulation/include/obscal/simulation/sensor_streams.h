@@ -21,7 +21,7 @@
 //   r_noisy = r + dr, with dphi, dr zero-mean Gaussian of per-axis standard deviations (rad, m),
 //   resolved in a. (The split perturbation SE3::plus would also turn r by dphi, a position error that
 //   grows with the distance from the origin.)
-//   IMU (seed 1.1): gyro = omega_ba_b + b_g + n_g, accel = C_ab^T (a_ba_a - g_a) + b_a + n_a with
+//   IMU (docs/derivations.md (D14)): gyro = omega_ba_b + b_g + n_g, accel = C_ab^T (a_ba_a - g_a) + b_a + n_a with
 //   g_a = (0, 0, -kStandardGravity); Kalibr-style continuous densities, discretised at the sample
 //   interval dt as sigma_white = density / sqrt(dt), sigma_bias_step = random_walk * sqrt(dt).
 #pragma once
