@@ -21,6 +21,7 @@ obscal_add_test(core_test
           core/trajectory_test.cpp
   LIBS obscal::core)
 
+add_subdirectory(docs)
 add_subdirectory(io)
 add_subdirectory(stm)
 add_subdirectory(models)
