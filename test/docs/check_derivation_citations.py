@@ -9,6 +9,9 @@ each token Dn (D followed by digits: "(D24)", "D51-D60", "D16 difference 1") mus
 equation, and each "derivations.md section n" a defined section. The document's own references
 are checked the same way, and no equation may be defined twice. Prints every dangling citation as
 file:line and exits 1 if there is one.
+
+The sources cite the repository, not documents outside it: a C++ file that names DESIGN.md or the
+seed's equations or sections ("seed eq. 12", "seed section 3") is reported too.
 """
 import os
 import re
@@ -21,6 +24,16 @@ EQUATION_HEADING = re.compile(r"^### D(\d+)(?:-D(\d+))?\.")
 SECTION_HEADING = re.compile(r"^## (\d+)\.")
 EQUATION_TOKEN = re.compile(r"\bD(\d+)\b")
 SECTION_CITATION = re.compile(r"derivations\.md,?\s+section\s+(\d+)")
+OUTSIDE_CITATION = re.compile(r"DESIGN\.md|calibration-doc\.txt|\bseed (?:eq|equation|section|Table)", re.IGNORECASE)
+CODE_SUFFIXES = (".h", ".hpp", ".cpp", ".cc", ".c")
+
+
+def outside_citations(path, relative):
+    if not relative.endswith(CODE_SUFFIXES):
+        return []
+    with open(path, encoding="utf-8", errors="replace") as f:
+        return [f"{relative}:{n}: cites a document outside the repository; cite {DOCUMENT}"
+                for n, line in enumerate(f, 1) if OUTSIDE_CITATION.search(line)]
 
 
 def defined_numbers(document_path):
@@ -86,7 +99,9 @@ def main(argv):
     if not equations:
         problems.append(f"{DOCUMENT}: defines no equation (headings '### Dn. ...')")
     for path in sorted(source_files(root)):
-        problems.extend(dangling_citations(path, os.path.relpath(path, root), equations, sections))
+        relative = os.path.relpath(path, root)
+        problems.extend(dangling_citations(path, relative, equations, sections))
+        problems.extend(outside_citations(path, relative))
     for p in problems:
         print(p)
     if problems:

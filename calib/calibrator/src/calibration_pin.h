@@ -1,4 +1,4 @@
-// Holds the structurally unobservable calibration directions at their prior (DESIGN.md section 5).
+// Holds the structurally unobservable calibration directions at their prior (docs/derivations.md (D41)).
 //
 // r_i = w n_i^T S^-1 (x [-] x_prior) for each null direction n_i (unit, in the tolerance-scaled
 // calibration tangent of calibration_gate.h), with w = kPinWeight: the direction is pinned to

@@ -1,5 +1,6 @@
 // A residual block of the calibrator's window: a cost function, its parameter blocks and whether
-// the robust loss applies; plus its linearisation for marginalisation and the gate.
+// the robust loss applies; plus its linearisation for marginalisation and the gate
+// (docs/derivations.md (D37)).
 #pragma once
 
 #include <memory>

@@ -25,10 +25,10 @@ namespace obscal::detail {
 
 class LocalStream {
  public:
-  // The body twist is a central difference over +-kTwistHalfWindow (shortened near the ends of the
-  // buffer): wide enough that pose noise of the odometry does not dominate it (differencing
-  // neighbouring samples would amplify it by the sample rate), short enough for the first-order
-  // time shift it feeds.
+  // The body twist (docs/derivations.md (D36)) is a central difference over +-kTwistHalfWindow
+  // (shortened near the ends of the buffer): wide enough that pose noise of the odometry does not
+  // dominate it (differencing neighbouring samples would amplify it by the sample rate), short
+  // enough for the first-order time shift it feeds.
   static constexpr double kTwistHalfWindow = 0.1;
   static constexpr std::size_t kMinimumKept = 8;
 

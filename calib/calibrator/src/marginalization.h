@@ -1,5 +1,6 @@
 // Marginalisation of parameter blocks into a linear prior (Schur complement on the linearised
-// system), so that information about the calibration accumulates while the window stays bounded.
+// system), so that information about the calibration accumulates while the window stays bounded
+// (docs/derivations.md (D38)).
 //
 // Given the factors that touch the blocks to remove (set M), linearised at the current values,
 // H = sum J^T J and b = sum J^T r over (M, K) with K the other blocks those factors touch; then

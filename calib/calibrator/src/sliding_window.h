@@ -7,10 +7,10 @@
 //   factor of its global measurement (robust, on (pose_k, calibration blocks of the sensor model))
 //   and, from the second on, the odometry factor to the previous keyframe (RelativePoseCost, or
 //   RelativePoseInFrameCost on a free translation frame): the increment T_ob(k-1)^-1 T_ob(k) with
-//   the random-walk variance q^2 dt per axis. When the window exceeds window_keyframes by half of
-//   it, the caller solves and marginalises that oldest half (marginalization.h). Memory: a few kB
-//   per keyframe. Parameter storage lives in the keyframes and the sensor model; pointers to it stay
-//   valid for the window's life.
+//   the random-walk variance q^2 dt per axis (docs/derivations.md (D32)). When the window exceeds
+//   window_keyframes by half of it, the caller solves and marginalises that oldest half
+//   (marginalization.h). Memory: a few kB per keyframe. Parameter storage lives in the keyframes
+//   and the sensor model; pointers to it stay valid for the window's life.
 #pragma once
 
 #include <array>
@@ -59,8 +59,9 @@ class SlidingWindow {
 
   // Solves the window (and prior) with the optional `pin` on the calibration blocks.
   SolveOutcome solve(int iterations, ceres::CostFunction* pin);
-  // Marginal information of the calibration (Schur complement of the body poses and the
-  // translation frame), in the tangent order of the sensor model's blocks, without pins.
+  // Marginal information of the calibration (docs/derivations.md (D39): the Schur complement of
+  // the body poses and the translation frame), in the tangent order of the sensor model's blocks,
+  // without pins.
   Eigen::MatrixXd calibrationInformation();
   // The estimated pose and twist of every keyframe so far, marginalised ones included.
   std::vector<MotionSample> motionSamples() const;

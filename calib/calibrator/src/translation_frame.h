@@ -1,5 +1,5 @@
 // Does the odometry's translation agree with its attitude? (docs/calibrator.md, "Odometry
-// translation frame")
+// translation frame"; docs/derivations.md (D45))
 //
 // Given pairs of body-frame translation increments over the same intervals, (odometry, global
 // sensor's body poses T_ac T_bc^-1), returns the angle of the rotation R that best turns the second

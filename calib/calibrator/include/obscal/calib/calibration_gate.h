@@ -1,9 +1,9 @@
-// The observability gate (DESIGN.md section 5) of the calibrator.
+// The observability gate (docs/derivations.md (D40)) of the calibrator.
 //
 // Two sources decide, in the tangent order (dphi_bc, dr_cb_b, dtau) for a global pose sensor or
 // (dr_cb_b, dtau) for a global position sensor:
 //   - which directions are unobservable: the analytic null directions of the motion classes the
-//     data satisfy within physical tolerances (obscal::observability: seed Table 1, verified there),
+//     data satisfy within physical tolerances (obscal::observability: Table 1 and (D51)-(D61) of docs/derivations.md, verified there),
 //     projected onto the calibration; plus any direction that is numerically null in the
 //     estimator's information (below kNullRelativeLevel of its largest eigenvalue, a level set by
 //     floating-point precision). Classifying the motion within tolerances, rather than thresholding

@@ -4,7 +4,7 @@
 // translation (3, m, r_cb_b; for a global position sensor this is the lever arm), time offset
 // (1, s, tau_bc with t_b = t_c + tau_bc). A global position sensor has no extrinsic rotation block.
 //
-// Verdicts (DESIGN.md section 5):
+// Verdicts (docs/derivations.md (D40)):
 //   kObservable        the data determine every axis of the block to within its tolerance;
 //   kWeaklyObservable  determined, but some axis' posterior standard deviation exceeds the tolerance;
 //   kUnobservable      the motion leaves a direction of the block undetermined (structurally null,

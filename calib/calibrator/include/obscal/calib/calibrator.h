@@ -1,6 +1,6 @@
 // The sliding-window calibrator: extrinsic T_bc and time offset tau_bc between a local odometry
 // sensor (body b, poses T_ob in its odometry frame o) and a global pose sensor (T_ac) or a global
-// position sensor (r_ca_a, e.g. GPS), gated by observability. DESIGN.md sections 5 and 6.
+// position sensor (r_ca_a, e.g. GPS), gated by observability. docs/derivations.md (D31)-(D45), docs/calibrator.md.
 //
 // Streaming contract
 //   Measurements are fed one at a time, each stream in time order (the two streams may interleave

@@ -1,4 +1,4 @@
-// The split-half consistency check: do the data agree with themselves? (DESIGN.md section 9)
+// The split-half consistency check: do the data agree with themselves? (docs/derivations.md (D44))
 //
 // The reported covariance is only as honest as the noise model. When the model misses an error
 // (odometry that drifts more than modelled, a global sensor whose world frame wanders), two halves

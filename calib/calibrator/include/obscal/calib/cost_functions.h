@@ -1,4 +1,5 @@
-// Ceres cost functions of the calibrator, with analytic Jacobians.
+// Ceres cost functions of the calibrator, with analytic Jacobians (docs/derivations.md (D31)-(D35), ambient
+// Jacobian (D11)).
 //
 // Parameter blocks (memory layout as core/ceres_manifolds.h):
 //   body pose T_ab_k and extrinsic T_bc: 7 doubles (q_xyzw, r), manifold Se3Manifold;

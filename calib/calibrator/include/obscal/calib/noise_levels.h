@@ -1,4 +1,4 @@
-// Noise levels of the calibrator's model, estimated from the data (DESIGN.md section 9).
+// Noise levels of the calibrator's model, estimated from the data (docs/derivations.md (D42)-(D43)).
 //
 // Model (the one the calibrator's factors assume, docs/calibrator.md "Noise model"):
 //   the odometry increment between two keyframes carries random-walk noise of variance q^2 dt per
