@@ -1,3 +1,3 @@
 obscal_add_test(calib_test
-  SOURCES calibrator_test.cpp cost_functions_test.cpp noise_levels_test.cpp
+  SOURCES calibrator_test.cpp cost_functions_test.cpp noise_levels_test.cpp planar_drift_gate_test.cpp
   LIBS obscal::calib obscal::simulation)

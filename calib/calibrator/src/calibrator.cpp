@@ -111,8 +111,8 @@ struct Calibrator::Impl {
   }
 
   // --- the gate ---
-  // The analytic null directions of the motion classes of all data so far (within the trust
-  // tolerances), from obscal::observability.
+  // The analytic null directions of the motion classes of all data so far (within the sensor
+  // model's motion tolerances), from obscal::observability.
   // More data can only break a motion constraint, never restore one: once the motion is general,
   // it stays general and the classification (linear in the data) is not repeated.
   // The motion is classified on the estimated body poses (fused with the global sensor), not on the
@@ -120,8 +120,8 @@ struct Calibrator::Impl {
   std::vector<NullDirection> analyticNullDirections() {
     if (motion_is_general) return {};
     const std::vector<MotionSample> motion = window.motionSamples();
-    const MotionClassification classes =
-        classifyMotion(motion, MotionTolerances{options.tolerances.rotation_rad, options.tolerances.translation_m});
+    const double span_s = motion.empty() ? 0.0 : toSeconds(motion.back().t_ns - motion.front().t_ns);
+    const MotionClassification classes = classifyMotion(motion, model->motionTolerances(options.tolerances, noise, span_s));
     motion_is_general = classes.classes.size() == 1 && classes.classes.front() == MotionClass::kGeneral;
     return model->nullDirections(motion, classes);
   }

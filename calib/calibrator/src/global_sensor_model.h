@@ -72,6 +72,12 @@ class GlobalSensorModel {
   virtual Eigen::MatrixXd defaultCovariance(const NoiseLevels& noise) const = 0;
   virtual std::vector<NullDirection> nullDirections(const std::vector<MotionSample>& motion,
                                                     const MotionClassification& classes) const = 0;
+  // The tolerances within which the estimated body motion over `span_s` seconds is held to satisfy
+  // a motion constraint: the trust tolerances, widened where this sensor leaves the estimated
+  // motion as uncertain as the odometry's drift (a tilt within that drift is no evidence of
+  // rotation off a plane).
+  virtual MotionTolerances motionTolerances(const ParameterTolerances& tolerances, const NoiseLevels& noise,
+                                            double span_s) const = 0;
 
   // The initialisation's time-offset search on this sensor's signal, named by signalName().
   virtual TimeOffsetEstimate searchTimeOffset(const Trajectory& local, const GlobalMeasurements& globals) const = 0;

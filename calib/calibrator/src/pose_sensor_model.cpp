@@ -50,6 +50,12 @@ class PoseSensorModel final : public GlobalSensorModel {
     return globalPoseNullDirections(motion, classes);
   }
 
+  // The global sensor measures the body attitude and position at every keyframe to its white
+  // noise: the estimated motion is as certain as the trust tolerances ask.
+  MotionTolerances motionTolerances(const ParameterTolerances& tolerances, const NoiseLevels&, double) const override {
+    return {tolerances.rotation_rad, tolerances.translation_m};
+  }
+
   TimeOffsetEstimate searchTimeOffset(const Trajectory& local, const GlobalMeasurements& globals) const override {
     return estimateTimeOffsetFromRotationRates(local, globalTrajectory(globals), searchRange());
   }

@@ -1,6 +1,9 @@
 // The global position sensor (GPS/GNSS antenna, total-station prism): the lever arm r_cb_b and the
 // time offset; the extrinsic rotation is not a parameter (a point has none). Initialised by speed
 // correlation and the alignment of the two paths.
+#include <algorithm>
+#include <cmath>
+
 #include "global_sensor_model.h"
 #include "obscal/calib/cost_functions.h"
 #include "obscal/initialization/alignment.h"
@@ -38,6 +41,18 @@ class PositionSensorModel final : public GlobalSensorModel {
   std::vector<NullDirection> nullDirections(const std::vector<MotionSample>& motion,
                                             const MotionClassification& classes) const override {
     return globalPositionNullDirections(motion, classes, lever_);
+  }
+
+  // Nothing but the odometry measures the body attitude, so the estimated attitudes wander with
+  // its random walk, q sqrt(span) per axis over the span: a rotation constraint holds within
+  // kDriftSigmas of that (beyond the trust tolerance). Positions are measured, so the translation
+  // tolerance stays. (A planar robot with odometry drifting 1e-3 rad/sqrt(s) otherwise shows a
+  // tilt of ~1 deg over two minutes and its lever-arm height comes out "weakly observable".)
+  static constexpr double kDriftSigmas = 4.0;
+  MotionTolerances motionTolerances(const ParameterTolerances& tolerances, const NoiseLevels& noise,
+                                    double span_s) const override {
+    const double drift = kDriftSigmas * noise.local_rotation_rad_per_sqrt_s * std::sqrt(std::max(span_s, 0.0));
+    return {std::max(tolerances.rotation_rad, drift), tolerances.translation_m};
   }
 
   TimeOffsetEstimate searchTimeOffset(const Trajectory& local, const GlobalMeasurements& globals) const override {
