@@ -1,4 +1,4 @@
-# obscal::core -- Lie groups, Ceres manifolds, stamped trajectories, time types.
+# obscal::core -- Lie groups, Ceres manifolds, stamped trajectories, time types, the Schur complement.
 obscal_engine_library(core
   SOURCES
   src/so3.cpp
@@ -6,4 +6,5 @@ obscal_engine_library(core
   src/se23.cpp
   src/ceres_manifolds.cpp
   src/trajectory.cpp
+  src/schur_complement.cpp
   PUBLIC Eigen3::Eigen Ceres::ceres)

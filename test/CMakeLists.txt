@@ -18,7 +18,7 @@ endfunction()
 
 obscal_add_test(core_test
   SOURCES core/lie_group_properties_test.cpp core/group_construction_test.cpp core/ceres_manifolds_test.cpp
-          core/trajectory_test.cpp
+          core/trajectory_test.cpp core/schur_complement_test.cpp
   LIBS obscal::core)
 
 add_subdirectory(io)

@@ -7,6 +7,7 @@ obscal_engine_library(observability
   src/observability_system.cpp
   src/motion_sample.cpp
   src/pose_sensor_systems.cpp
+  src/block_verdict.cpp
   src/observability_analysis.cpp
   src/motion_classes.cpp
   src/null_directions.cpp

@@ -1,3 +1,9 @@
 obscal_add_test(calib_test
-  SOURCES calibrator_test.cpp cost_functions_test.cpp noise_levels_test.cpp
-  LIBS obscal::calib obscal::simulation)
+  SOURCES calibrator_test.cpp cost_functions_test.cpp noise_levels_test.cpp calibration_gate_test.cpp
+  LIBS obscal::calib obscal::output obscal::simulation)
+
+# Marginalisation is internal to the calibrator (its src/ detail header), tested on its own here.
+obscal_add_test(marginalization_test
+  SOURCES marginalization_test.cpp
+  LIBS obscal::calib)
+target_include_directories(marginalization_test PRIVATE ${PROJECT_SOURCE_DIR}/calib/calibrator/src)

@@ -8,12 +8,16 @@
 
 #include "calibration_data.h"
 #include "obscal/core/errors.h"
+#include "obscal/output/verdict_text.h"
 
 namespace obscal {
 namespace {
 
 using simulation::MotionType;
 using test::CalibrationCase;
+constexpr CalibrationBlock kRot = CalibrationBlock::kExtrinsicRotation;
+constexpr CalibrationBlock kTrans = CalibrationBlock::kExtrinsicTranslation;
+constexpr CalibrationBlock kTime = CalibrationBlock::kTimeOffset;
 
 CalibrationEstimate run(const CalibrationCase& c, const CalibratorOptions& options) {
   Calibrator calibrator(options);
@@ -33,13 +37,13 @@ void expectRecoveredWithinReportedUncertainty(const CalibrationEstimate& e, cons
   ASSERT_TRUE(e.valid) << e.status;
   for (const ParameterReport& p : e.parameters) {
     Eigen::VectorXd error;
-    if (p.name == "extrinsic_rotation") error = rotationError(e, c);
-    if (p.name == "extrinsic_translation") error = translationError(e, c);
-    if (p.name == "time_offset") error = Eigen::VectorXd::Constant(1, e.tau_bc_s - c.tau_bc_s);
-    EXPECT_TRUE(p.trusted) << p.name << ": " << p.reason;
+    if (p.block == CalibrationBlock::kExtrinsicRotation) error = rotationError(e, c);
+    if (p.block == CalibrationBlock::kExtrinsicTranslation) error = translationError(e, c);
+    if (p.block == CalibrationBlock::kTimeOffset) error = Eigen::VectorXd::Constant(1, e.tau_bc_s - c.tau_bc_s);
+    EXPECT_TRUE(p.trusted) << calibrationBlockName(p.block) << ": " << output::parameterReason(p);
     for (int a = 0; a < error.size(); ++a) {
-      EXPECT_LT(std::abs(error(a)), sigmas * p.stddev(a)) << p.name << " axis " << a;
-      EXPECT_LT(p.stddev(a), p.tolerance) << p.name << " axis " << a;
+      EXPECT_LT(std::abs(error(a)), sigmas * p.stddev(a)) << calibrationBlockName(p.block) << " axis " << a;
+      EXPECT_LT(p.stddev(a), p.tolerance) << calibrationBlockName(p.block) << " axis " << a;
     }
   }
 }
@@ -111,8 +115,8 @@ TEST(CalibratorTest, LiveAndOfflineReachOneVerdict) {
   EXPECT_GT(once.consistency.blocks_rejected, 0) << once.consistency.note << " " << once.status;
   ASSERT_EQ(once.parameters.size(), last.parameters.size());
   for (std::size_t k = 0; k < once.parameters.size(); ++k) {
-    EXPECT_EQ(once.parameters[k].trusted, last.parameters[k].trusted) << once.parameters[k].name;
-    EXPECT_EQ(once.parameters[k].verdict, last.parameters[k].verdict) << once.parameters[k].name;
+    EXPECT_EQ(once.parameters[k].trusted, last.parameters[k].trusted) << calibrationBlockName(once.parameters[k].block);
+    EXPECT_EQ(once.parameters[k].verdict, last.parameters[k].verdict) << calibrationBlockName(once.parameters[k].block);
   }
   EXPECT_LT((once.T_bc.translation() - last.T_bc.translation()).norm(), 0.2 * once.parameters[0].stddev.maxCoeff());
   EXPECT_LT(std::abs(once.tau_bc_s - last.tau_bc_s), 0.2 * once.parameters[1].stddev.maxCoeff());
@@ -230,7 +234,7 @@ TEST(CalibratorTest, RecoversLeverArmAndOffsetFromGlobalPositions) {
 struct DegenerateCase {
   MotionType motion;
   bool position_sensor;
-  std::vector<std::string> unobservable;
+  std::vector<CalibrationBlock> unobservable;
   // The null directions couple blocks (the helix's screw motion turns the extrinsic while shifting
   // it): the gate holds their combination at the prior, not each block's projection.
   bool coupled = false;
@@ -247,28 +251,28 @@ TEST_P(CalibratorDegenerateTest, HoldsExactlyTheUnobservableBlocksAtThePrior) {
   const CalibrationEstimate e = run(c, options);
   ASSERT_TRUE(e.valid) << e.status;
   for (const ParameterReport& p : e.parameters) {
-    const bool expected_unobservable = std::count(d.unobservable.begin(), d.unobservable.end(), p.name) > 0;
-    SCOPED_TRACE(p.name + ": " + verdictName(p.verdict) + ", " + p.reason);
+    const bool expected_unobservable = std::count(d.unobservable.begin(), d.unobservable.end(), p.block) > 0;
+    SCOPED_TRACE(calibrationBlockName(p.block) + ": " + verdictName(p.verdict) + ", " + output::parameterReason(p));
     if (!expected_unobservable) {
       EXPECT_EQ(p.verdict, Verdict::kObservable);
-      Eigen::VectorXd error = p.name == "extrinsic_rotation"      ? Eigen::VectorXd(rotationError(e, c))
-                              : p.name == "extrinsic_translation" ? Eigen::VectorXd(translationError(e, c))
+      Eigen::VectorXd error = p.block == CalibrationBlock::kExtrinsicRotation      ? Eigen::VectorXd(rotationError(e, c))
+                              : p.block == CalibrationBlock::kExtrinsicTranslation ? Eigen::VectorXd(translationError(e, c))
                                                                   : Eigen::VectorXd::Constant(1, e.tau_bc_s - c.tau_bc_s);
       EXPECT_LT(error.cwiseAbs().maxCoeff(), p.tolerance);
       continue;
     }
     EXPECT_EQ(p.verdict, Verdict::kUnobservable);
     EXPECT_FALSE(p.trusted);
-    EXPECT_FALSE(p.reason.empty());
-    EXPECT_FALSE(p.advice.empty());
+    EXPECT_FALSE(output::parameterReason(p).empty());
+    EXPECT_FALSE(output::parameterAdvice(p).empty());
     ASSERT_FALSE(p.unobservable_directions.empty());
     // Held at the prior: the estimate's component along each unobservable direction is the prior's.
     if (d.coupled) continue;
     for (const Eigen::VectorXd& n : p.unobservable_directions) {
       double held = 0.0;
-      if (p.name == "extrinsic_rotation") held = n.dot(e.T_bc.rotation().minus(options.prior_T_bc.rotation()));
-      if (p.name == "extrinsic_translation") held = n.dot(e.T_bc.translation() - options.prior_T_bc.translation());
-      if (p.name == "time_offset") held = e.tau_bc_s - options.prior_tau_bc_s;
+      if (p.block == CalibrationBlock::kExtrinsicRotation) held = n.dot(e.T_bc.rotation().minus(options.prior_T_bc.rotation()));
+      if (p.block == CalibrationBlock::kExtrinsicTranslation) held = n.dot(e.T_bc.translation() - options.prior_T_bc.translation());
+      if (p.block == CalibrationBlock::kTimeOffset) held = e.tau_bc_s - options.prior_tau_bc_s;
       // The pin is stiff (1/kPinWeight of the tolerance), not rigid: depending on where the solve
       // starts, rotation-only motion leaves up to ~3 % of the tolerance (0.015 deg) along the axis.
       EXPECT_LT(std::abs(held), 0.05 * p.tolerance);
@@ -278,22 +282,22 @@ TEST_P(CalibratorDegenerateTest, HoldsExactlyTheUnobservableBlocksAtThePrior) {
 
 INSTANTIATE_TEST_SUITE_P(
     TableOne, CalibratorDegenerateTest,
-    ::testing::Values(DegenerateCase{MotionType::kPlanar, false, {"extrinsic_translation"}},
-                      DegenerateCase{MotionType::kOneAxisRotation, false, {"extrinsic_translation"}},
-                      DegenerateCase{MotionType::kConstantRotation, false, {"extrinsic_translation"}},
+    ::testing::Values(DegenerateCase{MotionType::kPlanar, false, {kTrans}},
+                      DegenerateCase{MotionType::kOneAxisRotation, false, {kTrans}},
+                      DegenerateCase{MotionType::kConstantRotation, false, {kTrans}},
                       DegenerateCase{MotionType::kOneAxisRotationWithoutTranslation, false,
-                                     {"extrinsic_rotation", "extrinsic_translation"}},
+                                     {kRot, kTrans}},
                       DegenerateCase{MotionType::kOneAxisTranslationWithoutRotation, false,
-                                     {"extrinsic_rotation", "extrinsic_translation"}},
+                                     {kRot, kTrans}},
                       DegenerateCase{MotionType::kConstantVelocityWithoutRotation, false,
-                                     {"extrinsic_rotation", "extrinsic_translation", "time_offset"}},
+                                     {kRot, kTrans, kTime}},
                       DegenerateCase{MotionType::kConstantAngularVelocityWithoutTranslation, false,
-                                     {"extrinsic_rotation", "extrinsic_translation", "time_offset"}},
+                                     {kRot, kTrans, kTime}},
                       DegenerateCase{MotionType::kConstantAngularAndLinearVelocity, false,
-                                     {"extrinsic_rotation", "extrinsic_translation", "time_offset"}, true},
+                                     {kRot, kTrans, kTime}, true},
                       DegenerateCase{MotionType::kNoMotion, false,
-                                     {"extrinsic_rotation", "extrinsic_translation", "time_offset"}},
-                      DegenerateCase{MotionType::kPlanar, true, {"extrinsic_translation"}}),
+                                     {kRot, kTrans, kTime}},
+                      DegenerateCase{MotionType::kPlanar, true, {kTrans}}),
     [](const ::testing::TestParamInfo<DegenerateCase>& param_info) {
       // GoogleTest names: letters and digits only ("planar" -> "Planar", "one-axis-rotation" -> "OneAxisRotation").
       std::string name;

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <sstream>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -17,21 +15,19 @@ namespace {
 constexpr int kSystemCalibrationOffset = 6;
 
 struct BlockLayout {
-  const char* name;
+  CalibrationBlock block;
   int offset;
   int size;
   double tolerance;
-  const char* unit;
-  double display_factor;  // to the unit shown in messages
 };
 
 std::vector<BlockLayout> layoutFor(GlobalSensorKind kind, const ParameterTolerances& t) {
   if (kind == GlobalSensorKind::kPose) {
-    return {{"extrinsic_rotation", 0, 3, t.rotation_rad, "deg", 180.0 / M_PI},
-            {"extrinsic_translation", 3, 3, t.translation_m, "m", 1.0},
-            {"time_offset", 6, 1, t.time_s, "s", 1.0}};
+    return {{CalibrationBlock::kExtrinsicRotation, 0, 3, t.rotation_rad},
+            {CalibrationBlock::kExtrinsicTranslation, 3, 3, t.translation_m},
+            {CalibrationBlock::kTimeOffset, 6, 1, t.time_s}};
   }
-  return {{"extrinsic_translation", 0, 3, t.translation_m, "m", 1.0}, {"time_offset", 3, 1, t.time_s, "s", 1.0}};
+  return {{CalibrationBlock::kExtrinsicTranslation, 0, 3, t.translation_m}, {CalibrationBlock::kTimeOffset, 3, 1, t.time_s}};
 }
 
 // Orthonormal basis of the span of unit `vectors`: the left singular vectors with singular value
@@ -57,6 +53,13 @@ std::vector<Eigen::VectorXd> orthonormalBasis(const std::vector<Eigen::VectorXd>
 bool CalibrationEstimate::allTrusted() const {
   if (!valid) return false;
   return std::all_of(parameters.begin(), parameters.end(), [](const ParameterReport& p) { return p.trusted; });
+}
+
+const ParameterReport* CalibrationEstimate::find(CalibrationBlock block) const {
+  for (const ParameterReport& p : parameters) {
+    if (p.block == block) return &p;
+  }
+  return nullptr;
 }
 
 GateResult applyObservabilityGate(const Eigen::MatrixXd& information, const std::vector<NullDirection>& analytic,
@@ -107,61 +110,33 @@ GateResult applyObservabilityGate(const Eigen::MatrixXd& information, const std:
   }
   out.covariance = out.scale.asDiagonal() * scaled_cov * out.scale.asDiagonal();
 
-  const double inf = std::numeric_limits<double>::infinity();
+  // Per block, the shared verdict rule on the held span and the covariance in tolerance units.
+  Eigen::MatrixXd held(n, static_cast<Eigen::Index>(out.held_directions.size()));
+  for (std::size_t k = 0; k < out.held_directions.size(); ++k) held.col(static_cast<Eigen::Index>(k)) = out.held_directions[k];
   for (const BlockLayout& b : layout) {
+    const CalibrationBlockReport verdict =
+        reportBlock(b.block, b.tolerance, held.middleRows(b.offset, b.size),
+                    scaled_cov.block(b.offset, b.offset, b.size, b.size), kEstimatedCriterion);
     ParameterReport report;
-    report.name = b.name;
+    report.block = b.block;
+    report.offset = b.offset;
     report.tolerance = b.tolerance;
-    report.stddev = out.covariance.diagonal().segment(b.offset, b.size).cwiseMax(0.0).cwiseSqrt();
-
-    std::vector<Eigen::VectorXd> parts;
-    for (const Eigen::VectorXd& v : out.held_directions) {
-      const Eigen::VectorXd part = v.segment(b.offset, b.size);
-      if (part.norm() >= kBlockShare) parts.push_back(part.normalized());
-    }
-    report.unobservable_directions = orthonormalBasis(parts, b.size);
-    if (!report.unobservable_directions.empty()) {
-      report.verdict = Verdict::kUnobservable;
-      for (const Eigen::VectorXd& d : report.unobservable_directions) {
-        for (int a = 0; a < b.size; ++a) {
-          if (std::abs(d(a)) > 1e-3) report.stddev(a) = inf;
-        }
-      }
-      // The causes: every analytic direction that moves this block.
-      std::vector<std::string> meanings, advice;
+    report.verdict = verdict.verdict;
+    report.trusted = verdict.verdict == Verdict::kObservable;
+    report.stddev = verdict.standard_deviation;
+    report.unobservable_directions = verdict.unobservable_directions;
+    if (verdict.verdict == Verdict::kUnobservable) {
+      // The causes: every analytic direction with a share in this block.
       for (std::size_t k = 0; k < candidates.size(); ++k) {
-        if (!sources[k] || candidates[k].segment(b.offset, b.size).norm() < kBlockShare) continue;
-        if (std::find(meanings.begin(), meanings.end(), sources[k]->meaning) == meanings.end()) {
-          meanings.push_back(sources[k]->meaning);
+        if (sources[k] && candidates[k].segment(b.offset, b.size).norm() >= kEstimatedCriterion.null_share) {
+          report.unobservable_causes.push_back(*sources[k]);
         }
-        if (std::find(advice.begin(), advice.end(), sources[k]->advice) == advice.end()) advice.push_back(sources[k]->advice);
       }
-      auto join = [](const std::vector<std::string>& items) {
-        std::string s;
-        for (const std::string& i : items) s += (s.empty() ? "" : "; ") + i;
-        return s;
-      };
-      report.reason = meanings.empty() ? "the data carry no information along this direction" : join(meanings);
-      report.advice = advice.empty() ? "move the body with rotation about several axes and varying speed" : join(advice);
     } else {
-      int worst = 0;
-      report.stddev.maxCoeff(&worst);
-      if (report.stddev(worst) > b.tolerance) {
-        report.verdict = Verdict::kWeaklyObservable;
-        std::ostringstream msg;
-        msg << "posterior standard deviation " << report.stddev(worst) * b.display_factor << " " << b.unit
-            << " exceeds the tolerance " << b.tolerance * b.display_factor << " " << b.unit
-            << (b.size > 1 ? " along axis " + std::string(1, "xyz"[worst]) : std::string());
-        report.reason = msg.str();
-        report.advice = "record longer, or with more varied motion (faster turns about several axes, speed changes)";
-      } else {
-        report.verdict = Verdict::kObservable;
-        report.reason = "determined by the motion to within tolerance";
-      }
+      report.weak_axes = verdict.weak_directions;
     }
-    report.trusted = report.verdict == Verdict::kObservable;
     for (int a = 0; a < b.size; ++a) {
-      if (std::isinf(report.stddev(a))) out.covariance(b.offset + a, b.offset + a) = inf;
+      if (std::isinf(report.stddev(a))) out.covariance(b.offset + a, b.offset + a) = report.stddev(a);
     }
     out.parameters.push_back(report);
   }

@@ -691,10 +691,9 @@ struct Calibrator::Impl {
     out.consistency = last_check->consistency;
     for (ParameterReport& p : out.parameters) {
       for (const ParameterReport& q : last_check->parameters) {
-        if (q.name == p.name && p.trusted && !q.trusted && q.reason.find("two halves") != std::string::npos) {
+        if (q.block == p.block && p.trusted && !q.trusted && q.halves_disagreement) {
           p.trusted = false;
-          p.reason = q.reason;
-          p.advice = q.advice;
+          p.halves_disagreement = q.halves_disagreement;
         }
       }
     }
@@ -702,6 +701,7 @@ struct Calibrator::Impl {
 
   CalibrationEstimate estimate(ConsistencyRefresh refresh) {
     CalibrationEstimate out;
+    out.sensor = options.global_kind;
     if (!initialised && !tryInitialise(true)) {
       out.status = status;
       out.counts = counts;
@@ -740,7 +740,7 @@ struct Calibrator::Impl {
     if (!last_solve.converged) {
       for (ParameterReport& p : out.parameters) {
         p.trusted = false;
-        p.reason = last_solve.reason + (p.reason.empty() ? "" : "; " + p.reason);
+        p.solver_issue = last_solve.reason;
       }
     }
     applyConsistencyCheck(out, refresh);

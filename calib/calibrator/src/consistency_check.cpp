@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include <Eigen/Cholesky>
 
@@ -11,27 +12,19 @@
 namespace obscal {
 namespace {
 
-const ParameterReport* findBlock(const CalibrationEstimate& e, const std::string& name) {
-  for (const ParameterReport& p : e.parameters) {
-    if (p.name == name) return &p;
+// The block's value in the covariance's tangent (calibration_result.h): the rotation relative to
+// `reference`, so that two halves' values differ by their tangent difference.
+Eigen::VectorXd blockValue(const CalibrationEstimate& e, CalibrationBlock block, const CalibrationEstimate& reference) {
+  switch (block) {
+    case CalibrationBlock::kExtrinsicRotation:
+      return e.T_bc.rotation().minus(reference.T_bc.rotation());
+    case CalibrationBlock::kExtrinsicTranslation:
+      return e.T_bc.translation();
+    case CalibrationBlock::kTimeOffset:
+      break;
   }
-  return nullptr;
-}
-
-// Offset and size of a block in the covariance (calibration_gate.h's tangent order).
-std::pair<int, int> blockRange(const std::string& name, bool position_sensor) {
-  if (name == "extrinsic_rotation") return {0, 3};
-  if (name == "extrinsic_translation") return {position_sensor ? 0 : 3, 3};
-  return {position_sensor ? 3 : 6, 1};
-}
-
-Eigen::VectorXd blockValue(const CalibrationEstimate& e, const std::string& name, const CalibrationEstimate& reference) {
-  if (name == "extrinsic_rotation") return e.T_bc.rotation().minus(reference.T_bc.rotation());
-  if (name == "extrinsic_translation") return e.T_bc.translation();
   return Eigen::VectorXd::Constant(1, e.tau_bc_s);
 }
-
-double chiSquare999(int dof) { return dof == 3 ? 16.27 : 10.83; }
 
 CalibrationEstimate calibrateHalf(const MeasurementLog& part, const CalibratorOptions& options) {
   Calibrator calibrator(options);
@@ -40,6 +33,8 @@ CalibrationEstimate calibrateHalf(const MeasurementLog& part, const CalibratorOp
 }
 
 }  // namespace
+
+double splitHalfQuantile(int dimension) { return dimension == 3 ? 16.27 : 10.83; }
 
 void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOptions& options,
                                CalibrationEstimate& estimate) {
@@ -79,25 +74,19 @@ void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOption
   result.begin_ns = begin, result.middle_ns = middle, result.end_ns = end;
   std::ostringstream summary;
   for (ParameterReport& p : estimate.parameters) {
-    const ParameterReport* a = findBlock(halves[0], p.name);
-    const ParameterReport* b = findBlock(halves[1], p.name);
+    const ParameterReport* a = halves[0].find(p.block);
+    const ParameterReport* b = halves[1].find(p.block);
     if (!p.trusted || !a || !b || !a->stddev.allFinite() || !b->stddev.allFinite()) continue;
-    const auto [offset, size] = blockRange(p.name, log.position_sensor);
-    const Eigen::VectorXd d = blockValue(halves[0], p.name, estimate) - blockValue(halves[1], p.name, estimate);
-    const Eigen::MatrixXd S = halves[0].covariance.block(offset, offset, size, size) +
-                              halves[1].covariance.block(offset, offset, size, size);
+    const int size = static_cast<int>(p.stddev.size());
+    const Eigen::VectorXd d = blockValue(halves[0], p.block, estimate) - blockValue(halves[1], p.block, estimate);
+    const Eigen::MatrixXd S = halves[0].covariance.block(a->offset, a->offset, size, size) +
+                              halves[1].covariance.block(b->offset, b->offset, size, size);
     const double distance = d.dot(S.ldlt().solve(d));
-    summary << p.name << " " << std::sqrt(distance) << " sigma; ";
-    result.distances_sigma.emplace_back(p.name, std::sqrt(distance));
-    result.distances_sigma.emplace_back(p.name, std::sqrt(distance));
-    if (!(distance <= chiSquare999(size))) {
-      std::ostringstream reason;
-      reason << "the two halves of the recording disagree by " << std::sqrt(distance)
-             << " standard deviations (difference " << d.transpose() << "), far beyond their reported "
-             << "uncertainty: the noise model does not describe the data";
+    summary << calibrationBlockName(p.block) << " " << std::sqrt(distance) << " sigma; ";
+    result.distances_sigma.emplace_back(p.block, std::sqrt(distance));
+    if (!(distance <= splitHalfQuantile(size))) {
       p.trusted = false;
-      p.reason = reason.str();
-      p.advice = "check the data for drift, jumps or a changing time offset; record longer or repeat the recording";
+      p.halves_disagreement = HalvesDisagreement{std::sqrt(distance), d};
       ++result.blocks_rejected;
     }
   }

@@ -2,8 +2,9 @@
 
 #include <map>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+
+#include "obscal/core/schur_complement.h"
 
 namespace obscal::detail {
 namespace {
@@ -73,15 +74,11 @@ Factor marginalize(const std::vector<Factor>& factors, const std::set<const doub
     }
   }
 
-  const int n_k = n - n_m;
-  const Eigen::MatrixXd H_mm = H.topLeftCorner(n_m, n_m);
-  // A tiny relative regularisation keeps the elimination defined when a removed block is only
-  // weakly constrained; it adds no information of consequence (1e-12 of the largest diagonal).
-  const double ridge = 1e-12 * std::max(1.0, H_mm.diagonal().cwiseAbs().maxCoeff());
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(H_mm + ridge * Eigen::MatrixXd::Identity(n_m, n_m));
-  const Eigen::MatrixXd H_km = H.bottomLeftCorner(n_k, n_m);
-  const Eigen::MatrixXd H_schur = H.bottomRightCorner(n_k, n_k) - H_km * ldlt.solve(H_km.transpose());
-  const Eigen::VectorXd g_schur = g.tail(n_k) - H_km * ldlt.solve(g.head(n_m));
+  // H* and b* (header); the helper's ridge keeps the elimination defined when a removed block is only
+  // weakly constrained (schur_complement.h).
+  const MarginalInformation marginal = schurComplement(H, g, n_m);
+  const Eigen::MatrixXd& H_schur = marginal.information;
+  const Eigen::VectorXd& g_schur = marginal.gradient;
 
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (H_schur + H_schur.transpose()));
   const double floor = 1e-12 * std::max(1e-300, eig.eigenvalues().cwiseAbs().maxCoeff());

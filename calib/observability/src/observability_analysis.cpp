@@ -1,30 +1,15 @@
 #include "obscal/observability/observability_analysis.h"
 
 #include <cmath>
-#include <limits>
 #include <string>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include "obscal/core/errors.h"
+#include "obscal/core/schur_complement.h"
 
 namespace obscal {
 namespace {
-
-// A direction belongs to a block's unobservable part when the projection of the (orthonormal)
-// calibration nullspace onto the block has a singular value above this; a rounding-level component
-// (~1e-15) of an exactly orthogonal null direction must not count.
-constexpr double kBlockComponentThreshold = 1e-6;
-
-// A direction and its negative are the same direction; report the one whose largest component is
-// positive, so that outputs are reproducible.
-Eigen::VectorXd canonicalSign(const Eigen::VectorXd& d) {
-  Eigen::Index i = 0;
-  d.cwiseAbs().maxCoeff(&i);
-  return d(i) < 0.0 ? Eigen::VectorXd(-d) : d;
-}
 
 // Right singular vectors with sigma <= level, together with the directions the rows cannot reach
 // (cols > rows): an orthonormal nullspace basis.
@@ -57,18 +42,9 @@ CalibrationMarginal marginaliseNuisance(const Eigen::MatrixXd& A, const Observab
   Eigen::MatrixXd Ac(m, nc);
   for (Eigen::Index j = 0; j < nc; ++j) Ac.col(j) = A.col(marginal.columns[static_cast<std::size_t>(j)]);
 
-  Eigen::MatrixXd Ac_perp = Ac;
-  if (!nuisance.empty()) {
-    Eigen::MatrixXd An(m, static_cast<Eigen::Index>(nuisance.size()));
-    for (Eigen::Index j = 0; j < An.cols(); ++j) An.col(j) = A.col(nuisance[static_cast<std::size_t>(j)]);
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(An);
-    const double max_pivot = qr.maxPivot();
-    qr.setThreshold(max_pivot > 0.0 ? absolute_level / max_pivot : 1.0);
-    const Eigen::Index r = qr.rank();
-    // Q^T Ac: its first r rows are Ac's component in range(An); the rest is Ac_perp in Q's basis.
-    const Eigen::MatrixXd QtAc = qr.householderQ().adjoint() * Ac;
-    Ac_perp = QtAc.bottomRows(m - r);
-  }
+  Eigen::MatrixXd An(m, static_cast<Eigen::Index>(nuisance.size()));
+  for (Eigen::Index j = 0; j < An.cols(); ++j) An.col(j) = A.col(nuisance[static_cast<std::size_t>(j)]);
+  const Eigen::MatrixXd Ac_perp = schurComplementSqrt(An, Ac, absolute_level);
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(Ac_perp, Eigen::ComputeFullV);
   int rank = 0;
   marginal.null_basis = nullBasis(svd, absolute_level, &rank);
@@ -78,77 +54,12 @@ CalibrationMarginal marginaliseNuisance(const Eigen::MatrixXd& A, const Observab
   return marginal;
 }
 
-CalibrationBlockReport reportBlock(const ParameterBlock& block, int calibration_offset, const CalibrationMarginal& marginal,
-                                   double scale) {
-  CalibrationBlockReport report;
-  report.block = *block.calibration;
-  report.tolerance = scale;
-  const int n = block.size;
-
-  // Unobservable part of the block: range of the block rows of the calibration nullspace.
-  Eigen::MatrixXd unobservable(n, 0);
-  if (marginal.null_basis.cols() > 0) {
-    const Eigen::MatrixXd P = marginal.null_basis.middleRows(calibration_offset, n);
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(P, Eigen::ComputeFullU);
-    int count = 0;
-    while (count < svd.singularValues().size() && svd.singularValues()(count) > kBlockComponentThreshold) ++count;
-    unobservable = svd.matrixU().leftCols(count);
-  }
-  for (Eigen::Index j = 0; j < unobservable.cols(); ++j) {
-    report.unobservable_directions.push_back(canonicalSign(unobservable.col(j)));
-  }
-
-  const Eigen::MatrixXd cov = marginal.covariance.block(calibration_offset, calibration_offset, n, n);
-  report.standard_deviation.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const bool touches_null = unobservable.cols() > 0 && unobservable.row(i).norm() > kBlockComponentThreshold;
-    report.standard_deviation(i) =
-        touches_null ? std::numeric_limits<double>::infinity() : std::sqrt(std::max(cov(i, i), 0.0)) * scale;
-  }
-
-  // Weak directions: on the estimable complement, eigenvectors of the covariance above one tolerance
-  // (the covariance is in tolerance units, so the threshold is 1).
-  Eigen::MatrixXd complement;
-  {
-    Eigen::JacobiSVD<Eigen::MatrixXd> full(unobservable.cols() > 0 ? unobservable : Eigen::MatrixXd::Zero(n, 1),
-                                           Eigen::ComputeFullU);
-    complement = full.matrixU().rightCols(n - unobservable.cols());
-  }
-  if (complement.cols() > 0) {
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(complement.transpose() * cov * complement);
-    for (Eigen::Index j = eig.eigenvalues().size() - 1; j >= 0; --j) {
-      const double sd = std::sqrt(std::max(eig.eigenvalues()(j), 0.0));
-      if (sd <= 1.0) continue;
-      WeakDirection weak;
-      weak.direction = canonicalSign((complement * eig.eigenvectors().col(j)).normalized());
-      weak.standard_deviation = sd * scale;
-      report.weak_directions.push_back(weak);
-    }
-  }
-  report.verdict = !report.unobservable_directions.empty() ? Verdict::kUnobservable
-                   : !report.weak_directions.empty()         ? Verdict::kWeaklyObservable
-                                                             : Verdict::kObservable;
-  return report;
-}
-
 }  // namespace
 
 void RankCriterion::validate() const {
   if (!std::isfinite(data_precision) || data_precision <= 0.0 || data_precision >= 1.0) {
     throw InvalidArgument("RankCriterion: data_precision must be in (0, 1), got " + std::to_string(data_precision));
   }
-}
-
-std::string verdictName(Verdict verdict) {
-  switch (verdict) {
-    case Verdict::kObservable:
-      return "observable";
-    case Verdict::kWeaklyObservable:
-      return "weakly_observable";
-    case Verdict::kUnobservable:
-      return "unobservable";
-  }
-  throw InvalidArgument("verdictName: unknown verdict");
 }
 
 Eigen::MatrixXd ObservabilityAnalysis::physicalNullspace() const {
@@ -196,7 +107,11 @@ ObservabilityAnalysis analyseObservability(const ObservabilitySystem& system, co
   int calibration_offset = 0;
   for (const ParameterBlock& block : system.blocks) {
     if (!block.calibration) continue;
-    analysis.blocks.push_back(reportBlock(block, calibration_offset, marginal, tolerances.scale(block.kind)));
+    const Eigen::MatrixXd null_rows = marginal.null_basis.middleRows(calibration_offset, block.size);
+    const Eigen::MatrixXd covariance =
+        marginal.covariance.block(calibration_offset, calibration_offset, block.size, block.size);
+    analysis.blocks.push_back(
+        reportBlock(*block.calibration, tolerances.scale(block.kind), null_rows, covariance, kStructuralCriterion));
     calibration_offset += block.size;
   }
   return analysis;

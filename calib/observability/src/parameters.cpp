@@ -18,6 +18,18 @@ std::string calibrationBlockName(CalibrationBlock block) {
   throw InvalidArgument("calibrationBlockName: unknown block");
 }
 
+std::string calibrationBlockUnit(CalibrationBlock block) {
+  switch (block) {
+    case CalibrationBlock::kExtrinsicRotation:
+      return "rad";
+    case CalibrationBlock::kExtrinsicTranslation:
+      return "m";
+    case CalibrationBlock::kTimeOffset:
+      return "s";
+  }
+  throw InvalidArgument("calibrationBlockUnit: unknown block");
+}
+
 const std::vector<CalibrationBlock>& allCalibrationBlocks() {
   static const std::vector<CalibrationBlock> kAll{CalibrationBlock::kExtrinsicRotation,
                                                   CalibrationBlock::kExtrinsicTranslation, CalibrationBlock::kTimeOffset};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "obscal/calib/consistency_check.h"
 #include "obscal/report/html_report.h"
 #include "obscal/report/estimate_report.h"
 #include "report_alignment.h"
@@ -83,17 +84,18 @@ report::ConsistencySection consistencySection(const LoadedInput& input, const Ca
   out.second_half_end_s = toSeconds(check.end_ns - t0_ns);
   for (const ParameterReport& p : estimate.parameters) {
     report::ConsistencyBlock block;
-    block.name = p.name;
-    block.unit = report::displayUnit(p.name);
-    block.axes = p.name == "time_offset" ? std::vector<std::string>{"tau"} : std::vector<std::string>{"x", "y", "z"};
-    block.estimates = {report::blockEstimate("first half", check.halves[0], p.name, input.position_sensor),
-                       report::blockEstimate("second half", check.halves[1], p.name, input.position_sensor),
-                       report::blockEstimate("whole", estimate, p.name, input.position_sensor)};
+    block.name = calibrationBlockName(p.block);
+    block.unit = report::displayUnit(p.block);
+    block.axes = p.block == CalibrationBlock::kTimeOffset ? std::vector<std::string>{"tau"}
+                                                          : std::vector<std::string>{"x", "y", "z"};
+    block.estimates = {report::blockEstimate("first half", check.halves[0], p.block),
+                       report::blockEstimate("second half", check.halves[1], p.block),
+                       report::blockEstimate("whole", estimate, p.block)};
     const auto judged = std::find_if(check.distances_sigma.begin(), check.distances_sigma.end(),
-                                     [&](const auto& d) { return d.first == p.name; });
+                                     [&](const auto& d) { return d.first == p.block; });
     if (judged != check.distances_sigma.end()) {
       block.distance_sigma = judged->second;
-      const double quantile = p.name == "time_offset" ? 10.83 : 16.27;  // as consistency_check.h
+      const double quantile = splitHalfQuantile(static_cast<int>(p.stddev.size()));
       const bool consistent = judged->second * judged->second <= quantile;
       block.verdict = std::string(consistent ? "consistent" : "inconsistent") + ": the halves differ by " +
                       seconds(judged->second) + " standard deviations of their difference" +

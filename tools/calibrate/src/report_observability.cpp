@@ -52,9 +52,9 @@ std::optional<report::ObservabilitySection> observabilityOverTime(const LoadedIn
 
   report::ObservabilitySection section;
   for (const ParameterReport& p : estimate.parameters) {
-    section.block_names.push_back(p.name);
-    section.block_units.push_back(report::displayUnit(p.name));
-    section.tolerances.push_back(p.tolerance * report::displayScale(p.name));
+    section.block_names.push_back(calibrationBlockName(p.block));
+    section.block_units.push_back(report::displayUnit(p.block));
+    section.tolerances.push_back(p.tolerance * report::displayScale(p.block));
   }
   for (const std::vector<MotionSample>& all : splitIntoWindows(samples, window_s)) {
     const std::size_t stride = (all.size() + kMaxWindowSamples - 1) / kMaxWindowSamples;
@@ -79,11 +79,8 @@ std::optional<report::ObservabilitySection> observabilityOverTime(const LoadedIn
     for (MotionClass c : analysed.motion.classes) w.motion_classes.push_back(motionClassName(c));
     for (const ParameterReport& p : estimate.parameters) {
       double largest = NAN;
-      for (CalibrationBlock block : allCalibrationBlocks()) {
-        if (calibrationBlockName(block) != p.name) continue;
-        if (const CalibrationBlockReport* r = analysed.analysis.findBlock(block)) {
-          largest = r->standard_deviation.maxCoeff() * report::displayScale(p.name);
-        }
+      if (const CalibrationBlockReport* r = analysed.analysis.findBlock(p.block)) {
+        largest = r->standard_deviation.maxCoeff() * report::displayScale(p.block);
       }
       w.stddev.push_back(largest);
     }

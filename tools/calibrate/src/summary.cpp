@@ -4,6 +4,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "obscal/output/verdict_text.h"
+
 namespace obscal::tools {
 namespace {
 
@@ -48,19 +50,21 @@ std::string humanSummary(const CalibrationEstimate& e, const LoadedInput& input,
   const Eigen::Vector3d rpy = e.T_bc.rotation().Log() * 180.0 / M_PI;
   out << "result (T_body_sensor, timeshift_sensor_body)\n";
   for (const ParameterReport& p : e.parameters) {
-    out << "  " << std::left << std::setw(22) << p.name << std::setw(18) << verdictName(p.verdict)
+    out << "  " << std::left << std::setw(22) << calibrationBlockName(p.block) << std::setw(18) << verdictName(p.verdict)
         << (p.trusted ? "trusted  " : "UNTRUSTED") << "  ";
-    if (p.name == "extrinsic_rotation") {
+    if (p.block == CalibrationBlock::kExtrinsicRotation) {
       out << "rotation vector [deg] ";
       for (int a = 0; a < 3; ++a) out << valueWithSigma(rpy(a) * M_PI / 180.0, p.stddev(a), 180.0 / M_PI, 3) << (a < 2 ? ", " : "");
-    } else if (p.name == "extrinsic_translation") {
+    } else if (p.block == CalibrationBlock::kExtrinsicTranslation) {
       out << "[m] ";
       for (int a = 0; a < 3; ++a) out << valueWithSigma(r(a), p.stddev(a), 1.0, 4) << (a < 2 ? ", " : "");
     } else {
       out << "[ms] " << valueWithSigma(e.tau_bc_s, p.stddev(0), 1e3, 3);
     }
     out << "\n";
-    if (!p.trusted) out << "      why: " << p.reason << "\n      fix: " << p.advice << "\n";
+    if (!p.trusted) {
+      out << "      why: " << output::parameterReason(p) << "\n      fix: " << output::parameterAdvice(p) << "\n";
+    }
   }
   return out.str();
 }

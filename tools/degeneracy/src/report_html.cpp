@@ -12,10 +12,10 @@ double largest(const Eigen::VectorXd& v) { return v.size() ? v.maxCoeff() : NAN;
 
 report::ParameterRow parameterRow(CalibrationBlock block, const WindowReport& overall) {
   const std::string name = calibrationBlockName(block);
-  const double scale = report::displayScale(name);
+  const double scale = report::displayScale(block);
   report::ParameterRow row;
   row.name = name;
-  row.unit = report::displayUnit(name);
+  row.unit = report::displayUnit(block);
   const CalibrationBlockReport* b = overall.analysis.findBlock(block);
   if (b == nullptr) {
     row.verdict = "not_applicable";
@@ -50,7 +50,7 @@ report::ObservabilityWindow windowRow(const WindowReport& w, Timestamp t0) {
   for (MotionClass c : w.motion.classes) out.motion_classes.push_back(motionClassName(c));
   for (CalibrationBlock block : allCalibrationBlocks()) {
     const CalibrationBlockReport* b = w.analysis.findBlock(block);
-    if (b) out.stddev.push_back(largest(b->standard_deviation) * report::displayScale(calibrationBlockName(block)));
+    if (b) out.stddev.push_back(largest(b->standard_deviation) * report::displayScale(block));
   }
   return out;
 }
@@ -103,8 +103,8 @@ report::ReportData degeneracyReport(const RunDescription& run, const DegeneracyO
     if (!b) continue;
     const std::string name = calibrationBlockName(block);
     observability.block_names.push_back(name);
-    observability.block_units.push_back(report::displayUnit(name));
-    observability.tolerances.push_back(b->tolerance * report::displayScale(name));
+    observability.block_units.push_back(report::displayUnit(block));
+    observability.tolerances.push_back(b->tolerance * report::displayScale(block));
   }
   for (const WindowReport& w : windows.empty() ? std::vector<WindowReport>{overall} : windows) {
     observability.windows.push_back(windowRow(w, t0));

@@ -3,27 +3,10 @@
 #include <cmath>
 #include <iomanip>
 
+#include "obscal/report/display_units.h"
+
 namespace obscal::degeneracy {
 namespace {
-
-// Display units: deg, cm, ms.
-double displayScale(CalibrationBlock block) {
-  switch (block) {
-    case CalibrationBlock::kExtrinsicRotation: return 180.0 / 3.14159265358979323846;
-    case CalibrationBlock::kExtrinsicTranslation: return 100.0;
-    case CalibrationBlock::kTimeOffset: return 1000.0;
-  }
-  return 1.0;
-}
-
-const char* displayUnit(CalibrationBlock block) {
-  switch (block) {
-    case CalibrationBlock::kExtrinsicRotation: return "deg";
-    case CalibrationBlock::kExtrinsicTranslation: return "cm";
-    case CalibrationBlock::kTimeOffset: return "ms";
-  }
-  return "";
-}
 
 void printVector(std::ostream& out, const Eigen::VectorXd& v) {
   out << "(";
@@ -54,11 +37,11 @@ void printWindow(std::ostream& out, const std::string& title, const WindowReport
       out << "not applicable to " << sensorConfigurationDescription(options.configuration) << "\n";
       continue;
     }
-    out << verdictName(b->verdict) << ", std per axis [" << displayUnit(block) << "]:";
+    out << verdictName(b->verdict) << ", std per axis [" << report::displayUnit(block) << "]:";
     for (Eigen::Index i = 0; i < b->standard_deviation.size(); ++i) {
       const double sd = b->standard_deviation(i);
       if (std::isfinite(sd)) {
-        out << " " << std::setprecision(3) << std::fixed << sd * displayScale(block);
+        out << " " << std::setprecision(3) << std::fixed << sd * report::displayScale(block);
       } else {
         out << " inf";
       }
@@ -72,8 +55,8 @@ void printWindow(std::ostream& out, const std::string& title, const WindowReport
     for (const WeakDirection& d : b->weak_directions) {
       out << "      weak along ";
       printVector(out, d.direction);
-      out << ": std " << std::setprecision(3) << d.standard_deviation * displayScale(block) << " " << displayUnit(block)
-          << " > tolerance " << b->tolerance * displayScale(block) << "\n";
+      out << ": std " << std::setprecision(3) << d.standard_deviation * report::displayScale(block) << " " << report::displayUnit(block)
+          << " > tolerance " << b->tolerance * report::displayScale(block) << "\n";
     }
     if (b->verdict == Verdict::kObservable) continue;
     for (const NullDirection* d : report.causesOf(block)) {

@@ -30,10 +30,10 @@ void keepIssue(StreamCounts& stream, const std::string& issue) {
 std::array<bool, 3> trustOf(const CalibrationEstimate& e) {
   std::array<bool, 3> trust{};
   if (!e.valid) return trust;
-  for (const ParameterReport& p : e.parameters) {
-    if (p.name == "extrinsic_rotation") trust[0] = p.trusted;
-    if (p.name == "extrinsic_translation") trust[1] = p.trusted;
-    if (p.name == "time_offset") trust[2] = p.trusted;
+  const CalibrationBlock order[] = {CalibrationBlock::kExtrinsicRotation, CalibrationBlock::kExtrinsicTranslation,
+                                     CalibrationBlock::kTimeOffset};
+  for (std::size_t k = 0; k < trust.size(); ++k) {
+    if (const ParameterReport* p = e.find(order[k])) trust[k] = p->trusted;
   }
   return trust;
 }

@@ -7,6 +7,7 @@
 
 #include "obscal/core/errors.h"
 #include "obscal/observability/observability_analysis.h"
+#include "obscal/output/verdict_text.h"
 
 namespace obscal::lcm_bridge {
 namespace {
@@ -33,15 +34,15 @@ obscal_lcm::parameter_status_t absentBlock(const std::string& name) {
 
 obscal_lcm::parameter_status_t blockMessage(const ParameterReport& report) {
   obscal_lcm::parameter_status_t p;
-  p.name = report.name;
+  p.name = calibrationBlockName(report.block);
   p.present = true;
   p.trusted = report.trusted;
   p.verdict = verdictName(report.verdict);
   p.dimension = static_cast<int8_t>(report.stddev.size());
   p.stddev.assign(report.stddev.data(), report.stddev.data() + report.stddev.size());
   p.tolerance = report.tolerance;
-  p.reason = report.reason;
-  p.advice = report.advice;
+  p.reason = output::parameterReason(report);
+  p.advice = output::parameterAdvice(report);
   return p;
 }
 
@@ -92,16 +93,13 @@ obscal_lcm::calibration_status_t toStatusMessage(const CalibrationEstimate& e, b
   Eigen::Map<Eigen::Vector4d>(s.orientation_xyzw) = e.T_bc.rotation().quaternion().coeffs();
   s.time_offset_s = e.tau_bc_s;
   s.all_trusted = e.allTrusted();
-  s.extrinsic_rotation = absentBlock("extrinsic_rotation");
-  s.extrinsic_translation = absentBlock("extrinsic_translation");
-  s.time_offset = absentBlock("time_offset");
-  if (e.valid) {
-    for (const ParameterReport& report : e.parameters) {
-      if (report.name == "extrinsic_rotation") s.extrinsic_rotation = blockMessage(report);
-      if (report.name == "extrinsic_translation") s.extrinsic_translation = blockMessage(report);
-      if (report.name == "time_offset") s.time_offset = blockMessage(report);
-    }
-  }
+  const auto block = [&](CalibrationBlock b) {
+    const ParameterReport* report = e.valid ? e.find(b) : nullptr;
+    return report ? blockMessage(*report) : absentBlock(calibrationBlockName(b));
+  };
+  s.extrinsic_rotation = block(CalibrationBlock::kExtrinsicRotation);
+  s.extrinsic_translation = block(CalibrationBlock::kExtrinsicTranslation);
+  s.time_offset = block(CalibrationBlock::kTimeOffset);
   return s;
 }
 

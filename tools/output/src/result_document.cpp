@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "obscal/io/printable_text.h"
+#include "obscal/output/verdict_text.h"
 
 namespace obscal::output {
 namespace {
@@ -20,12 +21,6 @@ Document matrix(const Eigen::MatrixXd& m) {
   Document out = Document::array();
   for (int i = 0; i < m.rows(); ++i) out.push_back(vector(m.row(i).transpose()));
   return out;
-}
-
-const char* unitOf(const std::string& block) {
-  if (block == "extrinsic_rotation") return "rad";
-  if (block == "extrinsic_translation") return "m";
-  return "s";
 }
 
 // Every string (keys too) as printable UTF-8 (obscal/io/printable_text.h): text echoed from input
@@ -121,14 +116,14 @@ Document calibrationDocument(const CalibrationEstimate& e, bool position_sensor)
     for (const ParameterReport& p : e.parameters) {
       Document directions = Document::array();
       for (const Eigen::VectorXd& d : p.unobservable_directions) directions.push_back(vector(d));
-      doc["parameters"][p.name] = {{"trusted", p.trusted},
-                                   {"verdict", verdictName(p.verdict)},
-                                   {"stddev", vector(p.stddev)},
-                                   {"unit", unitOf(p.name)},
-                                   {"tolerance", p.tolerance},
-                                   {"unobservable_directions_body", directions},
-                                   {"reason", p.reason},
-                                   {"advice", p.advice}};
+      doc["parameters"][calibrationBlockName(p.block)] = {{"trusted", p.trusted},
+                                                          {"verdict", verdictName(p.verdict)},
+                                                          {"stddev", vector(p.stddev)},
+                                                          {"unit", calibrationBlockUnit(p.block)},
+                                                          {"tolerance", p.tolerance},
+                                                          {"unobservable_directions_body", directions},
+                                                          {"reason", parameterReason(p)},
+                                                          {"advice", parameterAdvice(p)}};
     }
   }
   doc["noise_levels"] = {{"source", e.noise_estimated ? "estimated from the data" : "configured"},
@@ -167,7 +162,9 @@ std::string renderLaunch(const CalibrationEstimate& e, const std::string& body_f
   out << "<launch>\n";
   std::string untrusted;
   for (const ParameterReport& p : e.parameters) {
-    if (p.name != "time_offset" && !p.trusted) untrusted += (untrusted.empty() ? "" : ", ") + p.name + " (" + p.reason + ")";
+    if (p.block != CalibrationBlock::kTimeOffset && !p.trusted) {
+      untrusted += (untrusted.empty() ? "" : ", ") + calibrationBlockName(p.block) + " (" + parameterReason(p) + ")";
+    }
   }
   if (!e.valid) untrusted = "no estimate: " + e.status;
   if (!untrusted.empty()) {

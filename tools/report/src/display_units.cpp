@@ -2,15 +2,27 @@
 
 namespace obscal::report {
 
-std::string displayUnit(const std::string& block) {
-  if (block == "extrinsic_rotation") return "deg";
-  if (block == "extrinsic_translation") return "cm";
+std::string displayUnit(CalibrationBlock block) {
+  switch (block) {
+    case CalibrationBlock::kExtrinsicRotation:
+      return "deg";
+    case CalibrationBlock::kExtrinsicTranslation:
+      return "cm";
+    case CalibrationBlock::kTimeOffset:
+      break;
+  }
   return "ms";
 }
 
-double displayScale(const std::string& block) {
-  if (block == "extrinsic_rotation") return 180.0 / 3.14159265358979323846;
-  if (block == "extrinsic_translation") return 100.0;
+double displayScale(CalibrationBlock block) {
+  switch (block) {
+    case CalibrationBlock::kExtrinsicRotation:
+      return 180.0 / 3.14159265358979323846;
+    case CalibrationBlock::kExtrinsicTranslation:
+      return 100.0;
+    case CalibrationBlock::kTimeOffset:
+      break;
+  }
   return 1e3;
 }
 

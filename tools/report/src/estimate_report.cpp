@@ -3,20 +3,22 @@
 #include <cmath>
 #include <limits>
 
+#include "obscal/output/verdict_text.h"
+
 namespace obscal::report {
 namespace {
 
-Eigen::VectorXd blockValue(const CalibrationEstimate& e, const std::string& block) {
-  if (block == "extrinsic_rotation") return e.T_bc.rotation().Log();
-  if (block == "extrinsic_translation") return e.T_bc.translation();
+// The block's value: the rotation vector Log(C_bc), the translation r_cb_b, tau_bc.
+Eigen::VectorXd blockValue(const CalibrationEstimate& e, CalibrationBlock block) {
+  switch (block) {
+    case CalibrationBlock::kExtrinsicRotation:
+      return e.T_bc.rotation().Log();
+    case CalibrationBlock::kExtrinsicTranslation:
+      return e.T_bc.translation();
+    case CalibrationBlock::kTimeOffset:
+      break;
+  }
   return Eigen::VectorXd::Constant(1, e.tau_bc_s);
-}
-
-// Offset and size of a block in the covariance (calibration_result.h).
-std::pair<int, int> blockRange(const std::string& block, bool position_sensor) {
-  if (block == "extrinsic_rotation") return {0, 3};
-  if (block == "extrinsic_translation") return {position_sensor ? 0 : 3, 3};
-  return {position_sensor ? 3 : 6, 1};
 }
 
 std::vector<double> toDisplay(const Eigen::VectorXd& v, double scale) {
@@ -33,20 +35,20 @@ void setEstimate(ReportData& report, const CalibrationEstimate& estimate) {
   report.all_trusted = estimate.valid && estimate.allTrusted();
   report.parameters.clear();
   for (const ParameterReport& p : estimate.parameters) {
-    const double scale = displayScale(p.name);
+    const double scale = displayScale(p.block);
     ParameterRow row;
-    row.name = p.name;
+    row.name = calibrationBlockName(p.block);
     row.verdict = verdictName(p.verdict);
     row.trusted = p.trusted;
-    row.unit = displayUnit(p.name);
-    if (estimate.valid) row.value = toDisplay(blockValue(estimate, p.name), scale);
+    row.unit = displayUnit(p.block);
+    if (estimate.valid) row.value = toDisplay(blockValue(estimate, p.block), scale);
     row.stddev = toDisplay(p.stddev, scale);
     row.tolerance = p.tolerance * scale;
     for (const Eigen::VectorXd& d : p.unobservable_directions) {
       if (d.size() == 3) row.unobservable_directions.push_back(d);
     }
-    row.reason = p.reason;
-    row.advice = p.advice;
+    row.reason = output::parameterReason(p);
+    row.advice = output::parameterAdvice(p);
     report.parameters.push_back(std::move(row));
   }
 }
@@ -64,15 +66,15 @@ std::vector<std::pair<std::string, std::string>> countRows(const MeasurementCoun
           {"rejected_in_local_gap", s(c.rejected_in_local_gap)}};
 }
 
-BlockEstimate blockEstimate(const std::string& label, const CalibrationEstimate& estimate, const std::string& block,
-                            bool position_sensor) {
+BlockEstimate blockEstimate(const std::string& label, const CalibrationEstimate& estimate, CalibrationBlock block) {
   const double scale = displayScale(block);
-  const auto [offset, size] = blockRange(block, position_sensor);
+  const int size = block == CalibrationBlock::kTimeOffset ? 1 : 3;
   BlockEstimate out;
   out.label = label;
   out.value = blockValue(estimate, block) * scale;
-  if (estimate.covariance.rows() >= offset + size) {
-    out.covariance = estimate.covariance.block(offset, offset, size, size) * scale * scale;
+  const ParameterReport* p = estimate.find(block);
+  if (p && estimate.covariance.rows() >= p->offset + size) {
+    out.covariance = estimate.covariance.block(p->offset, p->offset, size, size) * scale * scale;
   } else {
     out.covariance = Eigen::MatrixXd::Constant(size, size, std::numeric_limits<double>::infinity());
   }

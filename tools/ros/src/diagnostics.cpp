@@ -5,6 +5,7 @@
 #include <diagnostic_msgs/KeyValue.h>
 
 #include "obscal/observability/observability_analysis.h"
+#include "obscal/output/verdict_text.h"
 
 namespace obscal::ros_node {
 namespace {
@@ -34,12 +35,17 @@ std::string vectorText(const Eigen::VectorXd& v) {
 }
 
 // The block's current value in its units, for the diagnostics reader (the file has all of it).
-std::string valueText(const CalibrationEstimate& e, const std::string& block) {
-  if (block == "extrinsic_rotation") {
-    const Eigen::Quaterniond q = e.T_bc.rotation().quaternion();
-    return "qxyzw " + text(q.x()) + " " + text(q.y()) + " " + text(q.z()) + " " + text(q.w());
+std::string valueText(const CalibrationEstimate& e, CalibrationBlock block) {
+  switch (block) {
+    case CalibrationBlock::kExtrinsicRotation: {
+      const Eigen::Quaterniond q = e.T_bc.rotation().quaternion();
+      return "qxyzw " + text(q.x()) + " " + text(q.y()) + " " + text(q.z()) + " " + text(q.w());
+    }
+    case CalibrationBlock::kExtrinsicTranslation:
+      return vectorText(e.T_bc.translation());
+    case CalibrationBlock::kTimeOffset:
+      break;
   }
-  if (block == "extrinsic_translation") return vectorText(e.T_bc.translation());
   return text(e.tau_bc_s);
 }
 
@@ -49,8 +55,9 @@ std::string staticTransformWithheldReason(const CalibrationEstimate& e) {
   if (!e.valid) return "no estimate yet: " + e.status;
   std::string untrusted;
   for (const ParameterReport& p : e.parameters) {
-    if (p.name != "time_offset" && !p.trusted) {
-      untrusted += (untrusted.empty() ? "" : "; ") + p.name + " untrusted (" + p.reason + ")";
+    if (p.block != CalibrationBlock::kTimeOffset && !p.trusted) {
+      untrusted += (untrusted.empty() ? "" : "; ") + calibrationBlockName(p.block) + " untrusted (" +
+                   output::parameterReason(p) + ")";
     }
   }
   return untrusted;
@@ -82,18 +89,19 @@ std::vector<DiagnosticStatus> diagnosticsOf(const CalibrationEstimate& e, const 
   out.push_back(summary);
 
   for (const ParameterReport& p : e.parameters) {
+    const std::string reason = output::parameterReason(p);
     DiagnosticStatus s;
-    s.name = node_name + ": " + p.name;
+    s.name = node_name + ": " + calibrationBlockName(p.block);
     s.hardware_id = hardware_id;
     s.level = p.trusted ? DiagnosticStatus::OK : DiagnosticStatus::WARN;
-    s.message = (p.trusted ? "trusted, " : "untrusted, ") + verdictName(p.verdict) + ": " + p.reason;
+    s.message = (p.trusted ? "trusted, " : "untrusted, ") + verdictName(p.verdict) + ": " + reason;
     s.values.push_back(keyValue("trusted", p.trusted ? "true" : "false"));
     s.values.push_back(keyValue("verdict", verdictName(p.verdict)));
-    s.values.push_back(keyValue("value", valueText(e, p.name)));
+    s.values.push_back(keyValue("value", valueText(e, p.block)));
     s.values.push_back(keyValue("std", vectorText(p.stddev)));
     s.values.push_back(keyValue("tolerance", text(p.tolerance)));
-    s.values.push_back(keyValue("reason", p.reason));
-    s.values.push_back(keyValue("advice", p.advice));
+    s.values.push_back(keyValue("reason", reason));
+    s.values.push_back(keyValue("advice", output::parameterAdvice(p)));
     out.push_back(s);
   }
   return out;

@@ -13,9 +13,12 @@
 //   - how well the rest is known: the estimator's marginal information of the calibration (after
 //     the body poses are eliminated), in tolerance units S I S with S = diag(tolerances); its
 //     pseudo-inverse on the complement of the unobservable subspace is the reported covariance.
-// Verdict per block: unobservable if an unobservable direction has a share above kBlockShare in
-// the block; else weakly observable if some axis' standard deviation exceeds the tolerance; else
-// observable. Axes touched by an unobservable direction report an infinite standard deviation.
+// Verdict per block: observability/block_verdict.h's reportBlock with kEstimatedCriterion on the held
+// span and that covariance (unobservable if a held direction has a share above
+// kEstimatedCriterion.null_share in the block; else weakly observable if some axis' standard
+// deviation exceeds the tolerance; else observable). Axes touched by an unobservable direction
+// report an infinite standard deviation. The report carries the causes (the analytic directions
+// that move an unobservable block, the weak axes) for the tools to explain.
 #pragma once
 
 #include <vector>
@@ -36,7 +39,6 @@ struct GateResult {
 };
 
 constexpr double kNullRelativeLevel = 1e-10;
-constexpr double kBlockShare = 0.1;
 
 // `analytic` are the null directions of the data's motion classes in the columns of the
 // observability system (calibration columns from offset 6), physical units.

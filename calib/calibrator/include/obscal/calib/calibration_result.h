@@ -4,13 +4,14 @@
 // translation (3, m, r_cb_b; for a global position sensor this is the lever arm), time offset
 // (1, s, tau_bc with t_b = t_c + tau_bc). A global position sensor has no extrinsic rotation block.
 //
-// Verdicts (DESIGN.md section 5):
+// Verdicts (DESIGN.md section 5; the rule: observability/block_verdict.h with kEstimatedCriterion):
 //   kObservable        the data determine every axis of the block to within its tolerance;
 //   kWeaklyObservable  determined, but some axis' posterior standard deviation exceeds the tolerance;
 //   kUnobservable      the motion leaves a direction of the block undetermined (structurally null,
 //                      independent of noise); that direction is held at its prior value.
-// Only kObservable blocks are `trusted`. `reason` says what limits the block and `advice` what motion
-// would remove the limitation.
+// Only kObservable blocks are `trusted`, unless the solve stopped early or the split-half check
+// rejects them. The report says why in structured form (the causes below); the tools turn it into
+// the reason and advice users read (tools/output/verdict_text.h).
 #pragma once
 
 #include <cstddef>
@@ -22,23 +23,40 @@
 
 #include <Eigen/Core>
 
+#include "obscal/calib/calibrator_options.h"  // GlobalSensorKind
 #include "obscal/calib/noise_levels.h"
 #include "obscal/core/se3.h"
 #include "obscal/core/time.h"
 #include "obscal/initialization/time_offset.h"
-#include "obscal/observability/observability_analysis.h"  // Verdict, verdictName
+#include "obscal/observability/block_verdict.h"  // Verdict, verdictName, WeakDirection
+#include "obscal/observability/null_directions.h"
+#include "obscal/observability/parameters.h"  // CalibrationBlock
 
 namespace obscal {
 
+// The split-half check's rejection of a block (consistency_check.h).
+struct HalvesDisagreement {
+  double distance_sigma = 0.0;  // Mahalanobis distance of the halves' estimates
+  Eigen::VectorXd difference;   // first half - second half, block units
+};
+
 struct ParameterReport {
-  std::string name;  // "extrinsic_rotation", "extrinsic_translation", "time_offset"
+  CalibrationBlock block = CalibrationBlock::kTimeOffset;  // calibrationBlockName gives the output key
+  int offset = 0;  // first row and column of the block in CalibrationEstimate::covariance
   Verdict verdict = Verdict::kUnobservable;
   bool trusted = false;
   Eigen::VectorXd stddev;                         // per axis, in the block's units; +inf where unobservable
   std::vector<Eigen::VectorXd> unobservable_directions;  // unit vectors within the block (body frame)
   double tolerance = 0.0;                         // the trust tolerance used (block units)
-  std::string reason;
-  std::string advice;
+  // Why: for kUnobservable, the analytic null directions of the motion classes that move the block
+  // (in the order found, repeats possible; none when the information alone is numerically null);
+  // for kWeaklyObservable, the unit axes whose standard deviation exceeds the tolerance, worst first.
+  std::vector<NullDirection> unobservable_causes;
+  std::vector<WeakDirection> weak_axes;
+  // Why not trusted beyond the verdict: the split-half check's rejection, or the solver's note when
+  // the solve stopped at its iteration limit (then nothing is trusted).
+  std::optional<HalvesDisagreement> halves_disagreement;
+  std::string solver_issue;
 };
 
 struct MeasurementCounts {
@@ -65,18 +83,19 @@ struct ConsistencyResult {
   // and per judged block the Mahalanobis distance of the halves in standard deviations.
   std::vector<CalibrationEstimate> halves;
   Timestamp begin_ns = 0, middle_ns = 0, end_ns = 0;
-  std::vector<std::pair<std::string, double>> distances_sigma;
+  std::vector<std::pair<CalibrationBlock, double>> distances_sigma;
 };
 
 struct CalibrationEstimate {
   bool valid = false;   // false until the calibrator has been initialised; see `status`
   std::string status;   // e.g. "initialised", "waiting for data: ...", "initialisation refused: ..."
+  GlobalSensorKind sensor = GlobalSensorKind::kPose;  // which blocks there are (the header's list)
   SE3 T_bc;             // for a position sensor: rotation identity, translation = lever arm
   double tau_bc_s = 0.0;
   // Covariance of (dphi_bc, dr_cb_b, dtau) (7x7), or of (dr_cb_b, dtau) (4x4) for a position sensor,
   // restricted to the observable directions (unobservable directions carry +inf on the diagonal).
   Eigen::MatrixXd covariance;
-  std::vector<ParameterReport> parameters;
+  std::vector<ParameterReport> parameters;  // in covariance order, each with its offset
   MeasurementCounts counts;
   // The noise levels the factors used (estimated from the data, or as configured) and how.
   NoiseLevels noise;
@@ -85,6 +104,8 @@ struct CalibrationEstimate {
   // The initialisation's time-offset search (correlation curve, peak, runner-up), when it ran.
   std::optional<TimeOffsetEstimate> time_offset_search;
   bool allTrusted() const;
+  // The block's report, or nullptr when the estimate has none (a position sensor's rotation).
+  const ParameterReport* find(CalibrationBlock block) const;
 };
 
 }  // namespace obscal

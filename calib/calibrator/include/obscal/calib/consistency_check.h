@@ -7,8 +7,9 @@
 // separately, with the full run's noise levels and odometry model, and, per parameter block that
 // is trusted in the full estimate and determined in both halves, computes the Mahalanobis distance
 // of the difference, d^T (P_first + P_second)^-1 d. Above the 99.9 % chi-square quantile of the
-// block's dimension (16.27 for 3, 10.83 for 1) the block is marked untrusted, and the reason gives
-// the difference and the distance. A block the halves cannot determine is not judged.
+// block's dimension (16.27 for 3, 10.83 for 1: splitHalfQuantile) the block is marked untrusted, with
+// the difference and the distance as its cause (ParameterReport::halves_disagreement). A block the
+// halves cannot determine is not judged.
 // It runs inside the engine (Calibrator::estimate), so every front end reaches the same verdict.
 #pragma once
 
@@ -20,10 +21,13 @@
 
 namespace obscal {
 
-// Runs the check on `log` and marks the inconsistent blocks of `estimate` untrusted (reason and
-// advice set); `estimate.consistency` receives the outcome. `options` are the full run's, with the
-// noise levels it used.
+// Runs the check on `log` and marks the inconsistent blocks of `estimate` untrusted (their
+// halves_disagreement set); `estimate.consistency` receives the outcome. `options` are the full
+// run's, with the noise levels it used.
 void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOptions& options,
                                CalibrationEstimate& estimate);
+
+// The squared distance above which a block of `dimension` (1 or 3) is rejected: 99.9 % quantile.
+double splitHalfQuantile(int dimension);
 
 }  // namespace obscal

@@ -17,7 +17,7 @@
 //      is the pseudo-inverse of Lambda_c (exact for estimable directions, i.e. the unobservable
 //      directions held at their prior). Directions whose standard deviation exceeds the tolerance are
 //      weak. Verdict: unobservable if the block has an unobservable direction, else weakly
-//      observable if it has a weak one, else observable.
+//      observable if it has a weak one, else observable: block_verdict.h with kStructuralCriterion.
 // Standard deviations are in physical units (rad, m, s). An axis that has a component along an
 // unobservable direction has an infinite standard deviation.
 //
@@ -30,6 +30,7 @@
 
 #include <Eigen/Core>
 
+#include "obscal/observability/block_verdict.h"
 #include "obscal/observability/observability_system.h"
 #include "obscal/observability/parameters.h"
 
@@ -43,25 +44,6 @@ namespace obscal {
 struct RankCriterion {
   double data_precision = 1e-10;
   void validate() const;
-};
-
-enum class Verdict { kObservable, kWeaklyObservable, kUnobservable };
-// "observable", "weakly_observable", "unobservable".
-std::string verdictName(Verdict verdict);
-
-struct WeakDirection {
-  Eigen::VectorXd direction;        // unit vector in the block
-  double standard_deviation = 0.0;  // physical unit, > tolerance
-};
-
-struct CalibrationBlockReport {
-  CalibrationBlock block = CalibrationBlock::kTimeOffset;
-  Verdict verdict = Verdict::kObservable;
-  double tolerance = 0.0;                               // physical unit
-  Eigen::VectorXd standard_deviation;                   // per axis; +inf on unobservable axes
-  // Orthonormal unit vectors in the block, each signed so that its largest component is positive.
-  std::vector<Eigen::VectorXd> unobservable_directions;
-  std::vector<WeakDirection> weak_directions;           // orthogonal to the unobservable ones
 };
 
 struct ObservabilityAnalysis {

@@ -21,6 +21,8 @@ enum class CalibrationBlock { kExtrinsicRotation, kExtrinsicTranslation, kTimeOf
 
 // "extrinsic_rotation", "extrinsic_translation", "time_offset" (the JSON keys of docs/degeneracy.md).
 std::string calibrationBlockName(CalibrationBlock block);
+// The block's SI unit: "rad", "m", "s".
+std::string calibrationBlockUnit(CalibrationBlock block);
 const std::vector<CalibrationBlock>& allCalibrationBlocks();
 
 enum class ParameterKind { kRotation, kPosition, kVelocity, kAngularRate, kAcceleration, kTime };

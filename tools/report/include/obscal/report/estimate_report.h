@@ -6,11 +6,11 @@
 //   setEstimate(report, estimate) fills status, valid, all_trusted and one ParameterRow per block
 //     of the estimate (value: the rotation vector Log(C_bc), the translation r_cb_b, tau_bc),
 //     with standard deviations (+inf along unobservable directions), tolerance, unobservable
-//     directions, reason and advice, converted to display units.
+//     directions, reason and advice (output/verdict_text.h), converted to display units.
 //   countRows(counts) lists the calibrator's counts in the result file's order and names.
-//   blockEstimate(label, estimate, block, position_sensor) is the block's value and marginal
-//     covariance (display units) from the estimate's covariance, in calibration_result.h's order
-//     (rotation, translation, time offset; a position sensor has no rotation block).
+//   blockEstimate(label, estimate, block) is the block's value and marginal covariance (display
+//     units) from the estimate's covariance at the block's offset; +inf when the estimate has no
+//     such block.
 //   Units: display_units.h.
 #pragma once
 
@@ -26,7 +26,6 @@ namespace obscal::report {
 
 void setEstimate(ReportData& report, const CalibrationEstimate& estimate);
 std::vector<std::pair<std::string, std::string>> countRows(const MeasurementCounts& counts);
-BlockEstimate blockEstimate(const std::string& label, const CalibrationEstimate& estimate, const std::string& block,
-                            bool position_sensor);
+BlockEstimate blockEstimate(const std::string& label, const CalibrationEstimate& estimate, CalibrationBlock block);
 
 }  // namespace obscal::report

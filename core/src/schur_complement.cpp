@@ -1,0 +1,73 @@
+#include "obscal/core/schur_complement.h"
+
+#include <algorithm>
+#include <string>
+
+#include <Eigen/Cholesky>
+#include <Eigen/QR>
+#include <Eigen/SparseCholesky>
+
+#include "obscal/core/errors.h"
+
+namespace obscal {
+namespace {
+
+void checkSquare(Eigen::Index rows, Eigen::Index cols, int eliminated, const char* what) {
+  if (rows != cols || eliminated < 0 || eliminated > rows) {
+    throw InvalidArgument(std::string(what) + ": information must be square with 0 <= eliminated (" +
+                          std::to_string(eliminated) + ") <= " + std::to_string(rows) + ", got " +
+                          std::to_string(rows) + "x" + std::to_string(cols));
+  }
+}
+
+}  // namespace
+
+MarginalInformation schurComplement(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, int eliminated) {
+  checkSquare(H.rows(), H.cols(), eliminated, "schurComplement");
+  if (g.size() != H.rows()) throw InvalidArgument("schurComplement: gradient size differs from the information's");
+  if (eliminated == 0) return {H, g};
+  const Eigen::Index n_e = eliminated;
+  const Eigen::Index n_k = H.rows() - n_e;
+  const Eigen::MatrixXd H_ee = H.topLeftCorner(n_e, n_e);
+  const double ridge = kSchurRidge * std::max(1.0, H_ee.diagonal().cwiseAbs().maxCoeff());
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(H_ee + ridge * Eigen::MatrixXd::Identity(n_e, n_e));
+  const Eigen::MatrixXd H_ke = H.bottomLeftCorner(n_k, n_e);
+  MarginalInformation out;
+  out.information = H.bottomRightCorner(n_k, n_k) - H_ke * ldlt.solve(H_ke.transpose());
+  out.gradient = g.tail(n_k) - H_ke * ldlt.solve(g.head(n_e));
+  return out;
+}
+
+Eigen::MatrixXd schurComplement(const Eigen::SparseMatrix<double>& H, int eliminated) {
+  checkSquare(H.rows(), H.cols(), eliminated, "schurComplement");
+  if (eliminated == 0) return Eigen::MatrixXd(H);
+  const Eigen::Index n_e = eliminated;
+  const Eigen::Index n_k = H.rows() - n_e;
+  Eigen::SparseMatrix<double> H_ee = H.topLeftCorner(n_e, n_e);
+  const Eigen::MatrixXd H_ek = Eigen::MatrixXd(H.topRightCorner(n_e, n_k));
+  const Eigen::MatrixXd H_kk = Eigen::MatrixXd(H.bottomRightCorner(n_k, n_k));
+  double max_diag = 1.0;
+  for (Eigen::Index k = 0; k < n_e; ++k) max_diag = std::max(max_diag, std::abs(H_ee.coeff(k, k)));
+  Eigen::SparseMatrix<double> ridge(n_e, n_e);
+  ridge.setIdentity();
+  H_ee += kSchurRidge * max_diag * ridge;
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(H_ee);
+  return H_kk - H_ek.transpose() * ldlt.solve(H_ek);
+}
+
+Eigen::MatrixXd schurComplementSqrt(const Eigen::MatrixXd& A_eliminated, const Eigen::MatrixXd& A_kept,
+                                    double absolute_level) {
+  if (A_eliminated.rows() != A_kept.rows()) {
+    throw InvalidArgument("schurComplementSqrt: the eliminated and kept columns must have the same rows");
+  }
+  if (A_eliminated.cols() == 0) return A_kept;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A_eliminated);
+  const double max_pivot = qr.maxPivot();
+  qr.setThreshold(max_pivot > 0.0 ? absolute_level / max_pivot : 1.0);
+  const Eigen::Index r = qr.rank();
+  // Q^T A_kept: its first r rows are A_kept's component in range(A_e); the rest is R in Q's basis.
+  const Eigen::MatrixXd QtAk = qr.householderQ().adjoint() * A_kept;
+  return QtAk.bottomRows(A_kept.rows() - r);
+}
+
+}  // namespace obscal
