@@ -108,7 +108,8 @@ TEST_P(CalibrationGateTest, GivesTheKnownVerdicts) {
     EXPECT_DOUBLE_EQ(p.tolerance, t(p.offset));
     ASSERT_EQ(p.unobservable_directions.size(), e.unobservable.size());
     for (std::size_t j = 0; j < e.unobservable.size(); ++j) {
-      EXPECT_LT((p.unobservable_directions[j] - e.unobservable[j]).norm(), 1e-9) << p.unobservable_directions[j].transpose();
+      EXPECT_LT((p.unobservable_directions[j] - e.unobservable[j]).norm(), 1e-9)
+          << p.unobservable_directions[j].transpose();
     }
     for (int a = 0; a < p.stddev.size(); ++a) {
       const bool infinite = std::count(e.infinite_axes.begin(), e.infinite_axes.end(), a) > 0;
@@ -153,8 +154,9 @@ INSTANTIATE_TEST_SUITE_P(
                   {kTrans, 3, Verdict::kUnobservable, {vec({0, 0, 1})}, {2}, {}, {"along z"}},
                   {kTime, 6, Verdict::kObservable, {}, {}, {}, {}}},
                  1},
-        // A constant body twist without rotation (velocity v_b): tau trades against the lever arm along v_b. At 10 m/s a time
-        // step of one tolerance (2 ms) moves the sensor by one tolerance (2 cm): both blocks share it.
+        // A constant body twist without rotation (velocity v_b): tau trades against the lever arm
+        // along v_b. At 10 m/s a time step of one tolerance (2 ms) moves the sensor by one tolerance
+        // (2 cm): both blocks share the direction.
         GateCase{"CoupledTimeOffsetAndTranslation",
                  GlobalSensorKind::kPose,
                  {0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1},

@@ -37,9 +37,9 @@ void expectRecoveredWithinReportedUncertainty(const CalibrationEstimate& e, cons
   ASSERT_TRUE(e.valid) << e.status;
   for (const ParameterReport& p : e.parameters) {
     Eigen::VectorXd error;
-    if (p.block == CalibrationBlock::kExtrinsicRotation) error = rotationError(e, c);
-    if (p.block == CalibrationBlock::kExtrinsicTranslation) error = translationError(e, c);
-    if (p.block == CalibrationBlock::kTimeOffset) error = Eigen::VectorXd::Constant(1, e.tau_bc_s - c.tau_bc_s);
+    if (p.block == kRot) error = rotationError(e, c);
+    if (p.block == kTrans) error = translationError(e, c);
+    if (p.block == kTime) error = Eigen::VectorXd::Constant(1, e.tau_bc_s - c.tau_bc_s);
     EXPECT_TRUE(p.trusted) << calibrationBlockName(p.block) << ": " << output::parameterReason(p);
     for (int a = 0; a < error.size(); ++a) {
       EXPECT_LT(std::abs(error(a)), sigmas * p.stddev(a)) << calibrationBlockName(p.block) << " axis " << a;
@@ -115,8 +115,9 @@ TEST(CalibratorTest, LiveAndOfflineReachOneVerdict) {
   EXPECT_GT(once.consistency.blocks_rejected, 0) << once.consistency.note << " " << once.status;
   ASSERT_EQ(once.parameters.size(), last.parameters.size());
   for (std::size_t k = 0; k < once.parameters.size(); ++k) {
-    EXPECT_EQ(once.parameters[k].trusted, last.parameters[k].trusted) << calibrationBlockName(once.parameters[k].block);
-    EXPECT_EQ(once.parameters[k].verdict, last.parameters[k].verdict) << calibrationBlockName(once.parameters[k].block);
+    const std::string name = calibrationBlockName(once.parameters[k].block);
+    EXPECT_EQ(once.parameters[k].trusted, last.parameters[k].trusted) << name;
+    EXPECT_EQ(once.parameters[k].verdict, last.parameters[k].verdict) << name;
   }
   EXPECT_LT((once.T_bc.translation() - last.T_bc.translation()).norm(), 0.2 * once.parameters[0].stddev.maxCoeff());
   EXPECT_LT(std::abs(once.tau_bc_s - last.tau_bc_s), 0.2 * once.parameters[1].stddev.maxCoeff());
@@ -252,12 +253,13 @@ TEST_P(CalibratorDegenerateTest, HoldsExactlyTheUnobservableBlocksAtThePrior) {
   ASSERT_TRUE(e.valid) << e.status;
   for (const ParameterReport& p : e.parameters) {
     const bool expected_unobservable = std::count(d.unobservable.begin(), d.unobservable.end(), p.block) > 0;
-    SCOPED_TRACE(calibrationBlockName(p.block) + ": " + verdictName(p.verdict) + ", " + output::parameterReason(p));
+    SCOPED_TRACE(calibrationBlockName(p.block) + ": " + verdictName(p.verdict) + ", " +
+                 output::parameterReason(p));
     if (!expected_unobservable) {
       EXPECT_EQ(p.verdict, Verdict::kObservable);
-      Eigen::VectorXd error = p.block == CalibrationBlock::kExtrinsicRotation      ? Eigen::VectorXd(rotationError(e, c))
-                              : p.block == CalibrationBlock::kExtrinsicTranslation ? Eigen::VectorXd(translationError(e, c))
-                                                                  : Eigen::VectorXd::Constant(1, e.tau_bc_s - c.tau_bc_s);
+      Eigen::VectorXd error = p.block == kRot     ? Eigen::VectorXd(rotationError(e, c))
+                              : p.block == kTrans ? Eigen::VectorXd(translationError(e, c))
+                                                  : Eigen::VectorXd::Constant(1, e.tau_bc_s - c.tau_bc_s);
       EXPECT_LT(error.cwiseAbs().maxCoeff(), p.tolerance);
       continue;
     }
@@ -270,9 +272,9 @@ TEST_P(CalibratorDegenerateTest, HoldsExactlyTheUnobservableBlocksAtThePrior) {
     if (d.coupled) continue;
     for (const Eigen::VectorXd& n : p.unobservable_directions) {
       double held = 0.0;
-      if (p.block == CalibrationBlock::kExtrinsicRotation) held = n.dot(e.T_bc.rotation().minus(options.prior_T_bc.rotation()));
-      if (p.block == CalibrationBlock::kExtrinsicTranslation) held = n.dot(e.T_bc.translation() - options.prior_T_bc.translation());
-      if (p.block == CalibrationBlock::kTimeOffset) held = e.tau_bc_s - options.prior_tau_bc_s;
+      if (p.block == kRot) held = n.dot(e.T_bc.rotation().minus(options.prior_T_bc.rotation()));
+      if (p.block == kTrans) held = n.dot(e.T_bc.translation() - options.prior_T_bc.translation());
+      if (p.block == kTime) held = e.tau_bc_s - options.prior_tau_bc_s;
       // The pin is stiff (1/kPinWeight of the tolerance), not rigid: depending on where the solve
       // starts, rotation-only motion leaves up to ~3 % of the tolerance (0.015 deg) along the axis.
       EXPECT_LT(std::abs(held), 0.05 * p.tolerance);

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "random_elements.h"
+
 #include <Eigen/LU>
 
 #include "obscal/core/ceres_manifolds.h"
@@ -47,15 +49,6 @@ class LinearTangentCost final : public ceres::CostFunction {
   std::vector<Eigen::MatrixXd> A_;
   Eigen::VectorXd b_;
 };
-
-Eigen::MatrixXd randomMatrix(int rows, int cols, std::mt19937& rng, double sigma = 1.0) {
-  std::normal_distribution<double> n(0.0, sigma);
-  Eigen::MatrixXd M(rows, cols);
-  for (int i = 0; i < rows; ++i) {
-    for (int j = 0; j < cols; ++j) M(i, j) = n(rng);
-  }
-  return M;
-}
 
 struct MarginalCase {
   const char* name;
@@ -104,10 +97,10 @@ TEST_P(MarginalizationTest, GivesTheMarginalInformationAndMean) {
       const Block& b = blocks[static_cast<std::size_t>(k)];
       fb.push_back(b);
       x0.push_back(storage[static_cast<std::size_t>(k)]);  // the linearisation point: zero tangent there
-      A.push_back(randomMatrix(rows, b.tangent_size, rng));
+      A.push_back(test::randomGaussianMatrix(rng, rows, b.tangent_size));
     }
     const bool robust = f == 3;
-    Eigen::VectorXd b = randomMatrix(rows, 1, rng, robust && c.huber_active ? 20.0 : 0.1);
+    Eigen::VectorXd b = test::randomGaussianMatrix(rng, rows, 1, robust && c.huber_active ? 20.0 : 0.1);
     Factor factor;
     factor.cost = std::make_shared<LinearTangentCost>(fb, x0, A, b);
     factor.blocks = fb;
@@ -169,7 +162,9 @@ INSTANTIATE_TEST_SUITE_P(Cases, MarginalizationTest,
                                            MarginalCase{"WithManifoldBlocks", true, false},
                                            MarginalCase{"WithHuberLossActive", false, true},
                                            MarginalCase{"WithManifoldBlocksAndHuberLoss", true, true}),
-                         [](const ::testing::TestParamInfo<MarginalCase>& param_info) { return std::string(param_info.param.name); });
+                         [](const ::testing::TestParamInfo<MarginalCase>& param_info) {
+                           return std::string(param_info.param.name);
+                         });
 
 // The prior is the marginal at any point, not only where it was built: moving a kept block by a
 // tangent step d changes the prior's residual by J* d (exact for Euclidean blocks, first order on SE(3)).
@@ -180,9 +175,9 @@ TEST(MarginalizationPriorTest, IsLinearInTheKeptTangent) {
   const Block kept{kept_block.data(), 3, 3, nullptr};
   Factor f;
   f.blocks = {removed, kept};
-  f.cost = std::make_shared<LinearTangentCost>(f.blocks, std::vector<std::vector<double>>{removed_block, kept_block},
-                                               std::vector<Eigen::MatrixXd>{randomMatrix(6, 2, rng), randomMatrix(6, 3, rng)},
-                                               randomMatrix(6, 1, rng));
+  const std::vector<Eigen::MatrixXd> A = {test::randomGaussianMatrix(rng, 6, 2), test::randomGaussianMatrix(rng, 6, 3)};
+  f.cost = std::make_shared<LinearTangentCost>(f.blocks, std::vector<std::vector<double>>{removed_block, kept_block}, A,
+                                               test::randomGaussianMatrix(rng, 6, 1));
   const Factor prior = marginalize({f}, {removed_block.data()}, 1.0);
   const Linearization at_lin = linearize(prior, 1.0);
   const Eigen::Vector3d d(0.1, -0.2, 0.05);

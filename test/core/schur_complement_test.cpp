@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "random_elements.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -13,15 +15,6 @@
 
 namespace obscal {
 namespace {
-
-Eigen::MatrixXd randomMatrix(int rows, int cols, std::mt19937& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  Eigen::MatrixXd M(rows, cols);
-  for (int i = 0; i < rows; ++i) {
-    for (int j = 0; j < cols; ++j) M(i, j) = n(rng);
-  }
-  return M;
-}
 
 struct SchurCase {
   const char* name;
@@ -36,9 +29,9 @@ class SchurComplementTest : public ::testing::TestWithParam<SchurCase> {};
 TEST_P(SchurComplementTest, MatchesThePseudoInverseFormula) {
   const SchurCase& c = GetParam();
   std::mt19937 rng(11);
-  Eigen::MatrixXd A = randomMatrix(c.rows, c.eliminated + c.kept, rng);
+  Eigen::MatrixXd A = test::randomGaussianMatrix(rng, c.rows, c.eliminated + c.kept);
   if (c.duplicate_eliminated_column) A.col(c.eliminated - 1) = A.col(0);
-  const Eigen::VectorXd r = randomMatrix(c.rows, 1, rng);
+  const Eigen::VectorXd r = test::randomGaussianMatrix(rng, c.rows, 1);
   const Eigen::MatrixXd H = A.transpose() * A;
   const Eigen::VectorXd g = A.transpose() * r;
 
@@ -69,11 +62,13 @@ INSTANTIATE_TEST_SUITE_P(Cases, SchurComplementTest,
                          ::testing::Values(SchurCase{"Regular", 20, 5, 3, false},
                                            SchurCase{"RankDeficientEliminatedBlock", 20, 5, 3, true},
                                            SchurCase{"OneKept", 12, 6, 1, false}),
-                         [](const ::testing::TestParamInfo<SchurCase>& param_info) { return std::string(param_info.param.name); });
+                         [](const ::testing::TestParamInfo<SchurCase>& param_info) {
+                           return std::string(param_info.param.name);
+                         });
 
 TEST(SchurComplementEdgeTest, NothingEliminatedKeepsEverything) {
   std::mt19937 rng(3);
-  const Eigen::MatrixXd A = randomMatrix(8, 3, rng);
+  const Eigen::MatrixXd A = test::randomGaussianMatrix(rng, 8, 3);
   const Eigen::MatrixXd H = A.transpose() * A;
   EXPECT_LT((schurComplement(H, Eigen::VectorXd::Ones(3), 0).information - H).norm(), 1e-12 * H.norm());
   EXPECT_LT((schurComplement(Eigen::SparseMatrix<double>(H.sparseView()), 0) - H).norm(), 1e-12 * H.norm());

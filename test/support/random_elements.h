@@ -1,4 +1,5 @@
-// Deterministic sampling of group elements for property tests: each test seeds its own engine.
+// Deterministic sampling of group elements and matrices for property tests: each test seeds its own
+// engine.
 #pragma once
 
 #include <algorithm>
@@ -26,6 +27,16 @@ inline Eigen::VectorXd randomVector(std::mt19937& rng, int size, double scale) {
   Eigen::VectorXd v(size);
   for (int i = 0; i < size; ++i) v(i) = u(rng);
   return v;
+}
+
+// Independent N(0, sigma^2) entries: a generic (full-rank) Jacobian or residual.
+inline Eigen::MatrixXd randomGaussianMatrix(std::mt19937& rng, int rows, int cols, double sigma = 1.0) {
+  std::normal_distribution<double> n(0.0, sigma);
+  Eigen::MatrixXd M(rows, cols);
+  for (int i = 0; i < rows; ++i) {
+    for (int j = 0; j < cols; ++j) M(i, j) = n(rng);
+  }
+  return M;
 }
 
 // A tangent vector of group G whose rotation part has the given angle. The other parts are random,

@@ -27,7 +27,8 @@ std::vector<BlockLayout> layoutFor(GlobalSensorKind kind, const ParameterToleran
             {CalibrationBlock::kExtrinsicTranslation, 3, 3, t.translation_m},
             {CalibrationBlock::kTimeOffset, 6, 1, t.time_s}};
   }
-  return {{CalibrationBlock::kExtrinsicTranslation, 0, 3, t.translation_m}, {CalibrationBlock::kTimeOffset, 3, 1, t.time_s}};
+  return {{CalibrationBlock::kExtrinsicTranslation, 0, 3, t.translation_m},
+          {CalibrationBlock::kTimeOffset, 3, 1, t.time_s}};
 }
 
 // Orthonormal basis of the span of unit `vectors`: the left singular vectors with singular value
@@ -112,7 +113,9 @@ GateResult applyObservabilityGate(const Eigen::MatrixXd& information, const std:
 
   // Per block, the shared verdict rule on the held span and the covariance in tolerance units.
   Eigen::MatrixXd held(n, static_cast<Eigen::Index>(out.held_directions.size()));
-  for (std::size_t k = 0; k < out.held_directions.size(); ++k) held.col(static_cast<Eigen::Index>(k)) = out.held_directions[k];
+  for (std::size_t k = 0; k < out.held_directions.size(); ++k) {
+    held.col(static_cast<Eigen::Index>(k)) = out.held_directions[k];
+  }
   for (const BlockLayout& b : layout) {
     const CalibrationBlockReport verdict =
         reportBlock(b.block, b.tolerance, held.middleRows(b.offset, b.size),

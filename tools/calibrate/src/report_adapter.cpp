@@ -75,8 +75,8 @@ report::InputSummary inputSummary(const LoadedInput& input, const CalibrationEst
   return out;
 }
 
-report::ConsistencySection consistencySection(const LoadedInput& input, const CalibrationEstimate& estimate,
-                                              const ConsistencyResult& check, Timestamp t0_ns) {
+report::ConsistencySection consistencySection(const CalibrationEstimate& estimate, const ConsistencyResult& check,
+                                              Timestamp t0_ns) {
   report::ConsistencySection out;
   out.note = check.note;
   out.first_half_start_s = toSeconds(check.begin_ns - t0_ns);
@@ -135,7 +135,7 @@ report::ReportData calibrationReport(const LoadedInput& input, const CalibratorO
   }
   data.time_offset = timeOffsetCurve(estimate, input.position_sensor, data.time_offset_unavailable);
   if (consistency && consistency->checked && consistency->halves.size() == 2) {
-    data.consistency = consistencySection(input, estimate, *consistency, t0);
+    data.consistency = consistencySection(estimate, *consistency, t0);
   } else {
     data.consistency_unavailable = consistency_note;
   }

@@ -50,7 +50,8 @@ std::string humanSummary(const CalibrationEstimate& e, const LoadedInput& input,
   const Eigen::Vector3d rpy = e.T_bc.rotation().Log() * 180.0 / M_PI;
   out << "result (T_body_sensor, timeshift_sensor_body)\n";
   for (const ParameterReport& p : e.parameters) {
-    out << "  " << std::left << std::setw(22) << calibrationBlockName(p.block) << std::setw(18) << verdictName(p.verdict)
+    out << "  " << std::left << std::setw(22) << calibrationBlockName(p.block) << std::setw(18)
+        << verdictName(p.verdict)
         << (p.trusted ? "trusted  " : "UNTRUSTED") << "  ";
     if (p.block == CalibrationBlock::kExtrinsicRotation) {
       out << "rotation vector [deg] ";

@@ -55,7 +55,8 @@ void printWindow(std::ostream& out, const std::string& title, const WindowReport
     for (const WeakDirection& d : b->weak_directions) {
       out << "      weak along ";
       printVector(out, d.direction);
-      out << ": std " << std::setprecision(3) << d.standard_deviation * report::displayScale(block) << " " << report::displayUnit(block)
+      out << ": std " << std::setprecision(3) << d.standard_deviation * report::displayScale(block) << " "
+          << report::displayUnit(block)
           << " > tolerance " << b->tolerance * report::displayScale(block) << "\n";
     }
     if (b->verdict == Verdict::kObservable) continue;
