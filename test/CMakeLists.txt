@@ -18,7 +18,7 @@ endfunction()
 
 obscal_add_test(core_test
   SOURCES core/lie_group_properties_test.cpp core/group_construction_test.cpp core/ceres_manifolds_test.cpp
-          core/trajectory_test.cpp
+          core/trajectory_test.cpp core/schur_complement_test.cpp
   LIBS obscal::core)
 
 add_subdirectory(docs)
@@ -33,6 +33,9 @@ add_subdirectory(package)
 if(OBSCAL_WITH_LCM)
   add_subdirectory(lcm)
 endif()
+# The verdict texts of the output layer (reason and advice from the structured causes).
+obscal_add_test(output_test SOURCES output/verdict_text_test.cpp LIBS obscal::output)
+
 add_subdirectory(calibrate)
 add_subdirectory(report)
 if(OBSCAL_WITH_ROS)

@@ -5,13 +5,13 @@
 #include <set>
 
 #include <ceres/ceres.h>
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include "marginalization.h"
 #include "obscal/calib/cost_functions.h"
 #include "obscal/core/ceres_manifolds.h"
 #include "obscal/core/errors.h"
+#include "obscal/core/schur_complement.h"
 
 namespace obscal::detail {
 namespace {
@@ -170,20 +170,8 @@ Eigen::MatrixXd SlidingWindow::calibrationInformation() {
   Eigen::SparseMatrix<double> J(crs.num_rows, crs.num_cols);
   J.setFromTriplets(triplets.begin(), triplets.end());
   const Eigen::SparseMatrix<double> H = J.transpose() * J;
-  const int n_calib = model_.calibrationTangentSize();
-  const int n_body = crs.num_cols - n_calib;
-  Eigen::SparseMatrix<double> H_nn = H.topLeftCorner(n_body, n_body);
-  const Eigen::MatrixXd H_nc = Eigen::MatrixXd(H.topRightCorner(n_body, n_calib));
-  const Eigen::MatrixXd H_cc = Eigen::MatrixXd(H.bottomRightCorner(n_calib, n_calib));
-  // Ridge of 1e-12 of the largest diagonal keeps the elimination defined if a body direction is
-  // unconstrained (it then couples to nothing in the calibration).
-  double max_diag = 1.0;
-  for (int k = 0; k < n_body; ++k) max_diag = std::max(max_diag, H_nn.coeff(k, k));
-  Eigen::SparseMatrix<double> ridge(n_body, n_body);
-  ridge.setIdentity();
-  H_nn += 1e-12 * max_diag * ridge;
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(H_nn);
-  return H_cc - H_nc.transpose() * ldlt.solve(H_nc);
+  // Eliminates the leading columns (body poses, translation frame): core/schur_complement.h.
+  return schurComplement(H, crs.num_cols - model_.calibrationTangentSize());
 }
 
 std::vector<MotionSample> SlidingWindow::motionSamples() const {
