@@ -6,6 +6,7 @@
 
 #include "calibration_data.h"
 #include "obscal/calib/calibrator.h"
+#include "obscal/output/verdict_text.h"
 
 namespace obscal {
 namespace {
@@ -37,8 +38,9 @@ TEST_P(PlanarDriftGateTest, HoldsTheLeverArmHeightAtThePrior) {
   const CalibrationEstimate e = calibrator.estimate();
   ASSERT_TRUE(e.valid) << e.status;
   ASSERT_EQ(e.parameters.size(), 2u);
-  const ParameterReport& lever = e.parameters[0];
-  SCOPED_TRACE(lever.name + ": " + verdictName(lever.verdict) + ", " + lever.reason);
+  ASSERT_NE(e.find(CalibrationBlock::kExtrinsicTranslation), nullptr);
+  const ParameterReport& lever = *e.find(CalibrationBlock::kExtrinsicTranslation);
+  SCOPED_TRACE(verdictName(lever.verdict) + ": " + output::parameterReason(lever));
   EXPECT_EQ(lever.verdict, Verdict::kUnobservable);
   EXPECT_FALSE(lever.trusted);
   ASSERT_EQ(lever.unobservable_directions.size(), 1u);
@@ -70,8 +72,9 @@ TEST_P(PlanarDriftGateTest, GeneralMotionStillDeterminesTheHeight) {
   test::feed(calibrator, c, test::simulateCase(c));
   const CalibrationEstimate e = calibrator.estimate();
   ASSERT_TRUE(e.valid) << e.status;
-  const ParameterReport& lever = e.parameters[0];
-  SCOPED_TRACE(lever.name + ": " + verdictName(lever.verdict) + ", " + lever.reason);
+  ASSERT_NE(e.find(CalibrationBlock::kExtrinsicTranslation), nullptr);
+  const ParameterReport& lever = *e.find(CalibrationBlock::kExtrinsicTranslation);
+  SCOPED_TRACE(verdictName(lever.verdict) + ": " + output::parameterReason(lever));
   EXPECT_NE(lever.verdict, Verdict::kUnobservable);
   EXPECT_LT(std::abs(e.T_bc.translation().z() - c.T_bc.translation().z()), 4.0 * lever.stddev.z());
 }
