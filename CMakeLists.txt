@@ -50,6 +50,10 @@ add_subdirectory(models)
 add_subdirectory(calib)
 add_subdirectory(tools)
 
+if(OBSCAL_BUILD_TESTS OR OBSCAL_BUILD_BENCHMARKS)
+  add_subdirectory(test/support)  # obscal_test_support: simulated data for tests and benchmarks
+endif()
+
 if(OBSCAL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)

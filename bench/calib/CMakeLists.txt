@@ -11,8 +11,7 @@ add_executable(calib_bench
   hand_eye_bench.cpp
   noise_runs.cpp
   speed_bench.cpp)
-# calibration_data.h (the simulated cases the calibrator tests use) lives with the tests.
-target_include_directories(calib_bench PRIVATE ${PROJECT_SOURCE_DIR}/test/calib)
 target_include_directories(calib_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(calib_bench PRIVATE obscal::calib obscal::simulation ${OpenCV_LIBS} CLI11::CLI11)
+# calibration_data.h: the simulated cases the calibrator tests use (test/support).
+target_link_libraries(calib_bench PRIVATE obscal_test_support ${OpenCV_LIBS} CLI11::CLI11)
 obscal_set_warnings(calib_bench)

@@ -34,18 +34,6 @@ simulation::SimulatedData simulateNoiseRun(const test::CalibrationCase& c, std::
 // (A global pose's error, globalPoseError, is (dphi, dr) itself: its model matches exactly.)
 Matrix6d poseNoiseMap(const Eigen::Vector3d& r);
 
-// Visits the global poses and the local poses in time order, a local pose before a global pose of
-// the same stamp (the order of test::feed, the order a live system sees them).
-template <class OnGlobal, class OnLocal>
-void inTimeOrder(const simulation::SimulatedData& data, OnGlobal on_global, OnLocal on_local) {
-  std::size_t j = 0;
-  for (const StampedPose& local : data.local_poses) {
-    for (; j < data.global_poses.size() && data.global_poses[j].t_c_ns < local.t_ns; ++j) on_global(data.global_poses[j]);
-    on_local(local);
-  }
-  for (; j < data.global_poses.size(); ++j) on_global(data.global_poses[j]);
-}
-
 // Feeds the data in time order and returns the final estimate.
 CalibrationEstimate runCalibrator(const test::CalibrationCase& c, const CalibratorOptions& options,
                                   const simulation::SimulatedData& data);

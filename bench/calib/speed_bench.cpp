@@ -49,20 +49,19 @@ struct FeedTiming {
 
 constexpr std::size_t kHeapSampleCalls = 64;  // mallinfo2 costs microseconds: not on every call
 
-FeedTiming timedFeed(const test::CalibrationCase& c, const CalibratorOptions& options,
-                     const simulation::SimulatedData& data) {
+// Feeds the log with the engine's replay, timing each add call: the time from the end of one
+// `after_each` to the next is the call (plus the replay's loop step, nanoseconds).
+FeedTiming timedFeed(const CalibratorOptions& options, const MeasurementLog& log) {
   FeedTiming t;
   t.heap_before = t.heap_peak = heapInUseBytes();
   std::size_t calls = 0;
   Calibrator calibrator(options);
   const double cpu_start = cpuSeconds();
   const Clock::time_point start = Clock::now();
-  auto timed = [&](auto&& call) {
-    const std::size_t keyframes = calibrator.counts().keyframes;
-    const std::size_t marginalized = calibrator.counts().marginalized;
-    const Clock::time_point a = Clock::now();
-    call();
-    const double dt = seconds(a, Clock::now());
+  std::size_t keyframes = 0, marginalized = 0;
+  Clock::time_point call_start = Clock::now();
+  replay(log, calibrator, [&](const ReplayProgress&) {
+    const double dt = seconds(call_start, Clock::now());
     if (++calls % kHeapSampleCalls == 0 || dt > 1e-3) t.heap_peak = std::max(t.heap_peak, heapInUseBytes());
     const std::size_t created = calibrator.counts().keyframes - keyframes;
     const bool solved = calibrator.counts().marginalized != marginalized;
@@ -76,14 +75,10 @@ FeedTiming timedFeed(const test::CalibrationCase& c, const CalibratorOptions& op
       t.initialisation += dt;
       t.initialisation_keyframes += created;
     }
-  };
-  inTimeOrder(
-      data,
-      [&](const simulation::GlobalPoseSample& g) { timed([&] { calibrator.addGlobalPose(g.t_c_ns, g.T_ac); }); },
-      [&](const StampedPose& local) {
-        const SE3 T_ob = c.T_oa * local.T_ab;
-        timed([&] { calibrator.addLocalPose(local.t_ns, T_ob); });
-      });
+    keyframes = calibrator.counts().keyframes;
+    marginalized = calibrator.counts().marginalized;
+    call_start = Clock::now();
+  });
   const Clock::time_point before_estimate = Clock::now();
   t.result = calibrator.estimate();
   const Clock::time_point end = Clock::now();
@@ -103,6 +98,7 @@ test::CalibrationCase speedCase(double duration_s) {
 void latencyTable(double duration_s) {
   const test::CalibrationCase c = speedCase(duration_s);
   const simulation::SimulatedData data = test::simulateCase(c);
+  const MeasurementLog log = test::measurementLog(c, data);
   std::printf("\nUpdate latency, %.0f s of data (%zu odometry, %zu global poses), times in ms\n", duration_s,
               data.local_poses.size(), data.global_poses.size());
   std::printf("%7s %8s %9s %9s %9s %9s %10s %10s %10s %11s\n", "window", "updates", "median", "p99", "max", "mean",
@@ -110,7 +106,7 @@ void latencyTable(double duration_s) {
   for (std::size_t window : {20, 50, 100}) {
     CalibratorOptions options = test::optionsFor(c);
     options.window_keyframes = window;
-    const FeedTiming t = timedFeed(c, options, data);
+    const FeedTiming t = timedFeed(options, log);
     std::printf("%7zu %8zu %9.3f %9.3f %9.3f %9.3f %10.2f %10.4f %10.1f %11.2f\n", window, t.updates.size(),
                 1e3 * quantile(t.updates, 0.5), 1e3 * quantile(t.updates, 0.99),
                 1e3 * quantile(t.updates, 1.0), 1e3 * mean(t.updates), 1e3 * quantile(t.solves, 0.5),
@@ -163,12 +159,13 @@ void throughputTable(double duration_s) {
   const test::CalibrationCase c = speedCase(duration_s);
   const simulation::SimulatedData data = test::simulateCase(c);
   const CalibratorOptions options = test::optionsFor(c);  // default window: 100 keyframes
+  const MeasurementLog log = test::measurementLog(c, data);
   // Return the heap that earlier sections freed to the kernel, so that the calibrator's allocations
   // (transient ones inside a solve included) raise the peak instead of reusing resident pages.
   malloc_trim(0);
   const bool reset = resetPeakRss();
   const long rss_before_kb = statusKb("VmRSS");
-  const FeedTiming t = timedFeed(c, options, data);
+  const FeedTiming t = timedFeed(options, log);
   const long peak_kb = statusKb("VmHWM");
 
   std::printf("\nThroughput: %.0f s of 100 Hz odometry + 20 Hz global poses, window %zu, single-threaded solver\n",

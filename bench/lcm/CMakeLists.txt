@@ -3,9 +3,7 @@
 # Transport: memq:// (in-process) by default; --udpm runs it over UDP multicast inside a private
 # network namespace it creates itself (never the host network).
 find_package(CLI11 CONFIG REQUIRED)
-# The simulated case as LCM events lives with the tests; compiled in here so the benchmark also builds
-# without them.
-add_executable(lcm_bench lcm_bench.cpp ${PROJECT_SOURCE_DIR}/test/lcm/lcm_test_data.cpp)
-target_include_directories(lcm_bench PRIVATE ${PROJECT_SOURCE_DIR}/test/lcm)
-target_link_libraries(lcm_bench PRIVATE obscal::lcm obscal::simulation CLI11::CLI11)
+# The simulated case as LCM events: obscal_test_support_lcm (test/support), shared with the LCM tests.
+add_executable(lcm_bench lcm_bench.cpp)
+target_link_libraries(lcm_bench PRIVATE obscal_test_support_lcm CLI11::CLI11)
 obscal_set_warnings(lcm_bench)

@@ -2,13 +2,8 @@
 # LCM's log-file provider, and under malformed, out-of-order and burst input.
 find_package(CLI11 CONFIG REQUIRED)
 
-add_library(obscal_lcm_test_data STATIC lcm_test_data.cpp)
-target_include_directories(obscal_lcm_test_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(obscal_lcm_test_data PUBLIC obscal::lcm obscal::simulation)
-obscal_set_warnings(obscal_lcm_test_data)
-
 add_executable(lcm_test_publisher lcm_test_publisher.cpp)
-target_link_libraries(lcm_test_publisher PRIVATE obscal_lcm_test_data CLI11::CLI11)
+target_link_libraries(lcm_test_publisher PRIVATE obscal_test_support_lcm CLI11::CLI11)
 obscal_set_warnings(lcm_test_publisher)
 
 add_executable(lcm_status_probe lcm_status_probe.cpp)
@@ -17,7 +12,7 @@ obscal_set_warnings(lcm_status_probe)
 
 obscal_add_test(lcm_test
   SOURCES lcm_live_test.cpp
-  LIBS obscal_lcm_test_data)
+  LIBS obscal_test_support_lcm)
 target_compile_definitions(lcm_test PRIVATE
   OBSCAL_LCM_LIVE_EXE="$<TARGET_FILE:obscal_lcm_live>"
   OBSCAL_LCM_PUBLISHER_EXE="$<TARGET_FILE:lcm_test_publisher>"

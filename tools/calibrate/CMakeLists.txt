@@ -12,16 +12,12 @@ obscal_set_warnings(obscal_calibrate_config)
 add_executable(obscal_calibrate
   src/main.cpp
   src/input_streams.cpp
-  src/replay.cpp
   src/input_document.cpp
   src/summary.cpp
   src/report_adapter.cpp
   src/report_alignment.cpp
   src/report_observability.cpp
   src/report_time_offset.cpp)
-target_link_libraries(obscal_calibrate PRIVATE obscal::calibrate_config obscal::io obscal::output obscal::report_estimate)
-if(OBSCAL_WITH_ROS)
-  target_link_libraries(obscal_calibrate PRIVATE obscal::io_ros)
-  target_compile_definitions(obscal_calibrate PRIVATE OBSCAL_HAVE_ROS)
-endif()
+target_link_libraries(obscal_calibrate PRIVATE obscal::calibrate_config obscal::io_streams obscal::output
+                                               obscal::report_estimate)
 obscal_set_warnings(obscal_calibrate)

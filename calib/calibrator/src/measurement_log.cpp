@@ -7,12 +7,15 @@
 namespace obscal {
 
 void replay(const MeasurementLog& log, Calibrator& calibrator,
-            const std::function<void(std::size_t, std::size_t)>& progress) {
-  const std::size_t total = log.local.size() + log.global.size();
-  std::size_t i = 0, j = 0;
+            const std::function<void(const ReplayProgress&)>& after_each) {
+  ReplayProgress progress;
+  progress.total = log.local.size() + log.global.size();
+  std::size_t& i = progress.local;
+  std::size_t& j = progress.global;
   while (i < log.local.size() || j < log.global.size()) {
     const Timestamp t_global = j < log.global.size() ? log.global[j].t_c_ns : std::numeric_limits<Timestamp>::max();
-    if (i < log.local.size() && log.local[i].t_ns <= t_global) {
+    progress.last_was_global = !(i < log.local.size() && log.local[i].t_ns <= t_global);
+    if (!progress.last_was_global) {
       calibrator.addLocalPose(log.local[i].t_ns, log.local[i].T_ab);
       ++i;
     } else {
@@ -26,7 +29,7 @@ void replay(const MeasurementLog& log, Calibrator& calibrator,
       }
       ++j;
     }
-    if (progress) progress(i + j, total);
+    if (after_each) after_each(progress);
   }
 }
 

@@ -3,7 +3,7 @@
 namespace obscal::tools {
 namespace {
 
-output::Document streamDocument(const StreamSummary& s) {
+output::Document streamDocument(const io::StreamSummary& s) {
   output::Document out;
   out["source"] = s.source;
   out["format"] = s.report.format;
@@ -25,9 +25,9 @@ output::Document streamDocument(const StreamSummary& s) {
 
 output::Document inputDocument(const LoadedInput& input) {
   output::Document doc;
-  doc["local"] = streamDocument(input.local_summary);
-  doc["global"] = streamDocument(input.global_summary);
-  if (!input.enu_origin.empty()) doc["global"]["enu_origin_lat_lon_alt"] = input.enu_origin;
+  doc["local"] = streamDocument(input.local.summary);
+  doc["global"] = streamDocument(input.global.summary);
+  if (!input.global.enu_origin.empty()) doc["global"]["enu_origin_lat_lon_alt"] = input.global.enu_origin;
   return doc;
 }
 

@@ -20,8 +20,8 @@
 #include "obscal/core/errors.h"
 #include "obscal/io/atomic_file.h"
 #include "obscal/output/result_document.h"
+#include "progress_bar.h"
 #include "obscal/report/html_report.h"
-#include "replay.h"
 #include "report_adapter.h"
 #include "summary.h"
 
@@ -62,7 +62,11 @@ static int runTool(int argc, char** argv) {
     checkOverlap(input, options.time_offset_search_min_s, options.time_offset_search_max_s);
 
     Calibrator calibrator(options);
-    replay(input, calibrator, !config.quiet && isatty(STDERR_FILENO));
+    {
+      const MeasurementLog log = measurementLog(input);
+      ProgressBar progress(log.local.size() + log.global.size(), !config.quiet && isatty(STDERR_FILENO));
+      replay(log, calibrator, [&](const ReplayProgress& p) { progress.update(p.done()); });
+    }
     const CalibrationEstimate estimate = calibrator.estimate(ConsistencyRefresh::kFresh);
     const std::string consistency =
         config.no_consistency_check ? "not checked: --no-consistency-check" : estimate.consistency.note;

@@ -41,7 +41,7 @@ void addTiming(std::vector<Timestamp> stamps, report::InputStreamSummary& out) {
   out.facts.emplace_back("longest gap [s]", seconds(longest));
 }
 
-report::InputStreamSummary streamSummary(const StreamSummary& s, const std::vector<Timestamp>& stamps) {
+report::InputStreamSummary streamSummary(const io::StreamSummary& s, const std::vector<Timestamp>& stamps) {
   report::InputStreamSummary out;
   out.role = s.role;
   out.source = s.source;
@@ -63,13 +63,13 @@ report::InputStreamSummary streamSummary(const StreamSummary& s, const std::vect
 
 report::InputSummary inputSummary(const LoadedInput& input, const CalibrationEstimate& estimate) {
   std::vector<Timestamp> local, global;
-  for (const StampedPose& p : input.local) local.push_back(p.t_ns);
-  for (const StampedPose& p : input.global_poses) global.push_back(p.t_ns);
-  for (const StampedPosition& p : input.global_positions) global.push_back(p.t_ns);
+  for (const StampedPose& p : input.local.poses) local.push_back(p.t_ns);
+  for (const StampedPose& p : input.global.poses) global.push_back(p.t_ns);
+  for (const StampedPosition& p : input.global.positions) global.push_back(p.t_ns);
   report::InputSummary out;
-  out.streams.push_back(streamSummary(input.local_summary, local));
-  out.streams.push_back(streamSummary(input.global_summary, global));
-  if (!input.enu_origin.empty()) out.streams.back().facts.emplace_back("ENU origin lat lon alt", input.enu_origin);
+  out.streams.push_back(streamSummary(input.local.summary, local));
+  out.streams.push_back(streamSummary(input.global.summary, global));
+  if (!input.global.enu_origin.empty()) out.streams.back().facts.emplace_back("ENU origin lat lon alt", input.global.enu_origin);
   out.counts = report::countRows(estimate.counts);
   return out;
 }
@@ -107,7 +107,7 @@ report::ConsistencySection consistencySection(const LoadedInput& input, const Ca
 }
 
 std::string title(const LoadedInput& input) {
-  return "obscal_calibrate: " + input.local_summary.source + " vs " + input.global_summary.source;
+  return "obscal_calibrate: " + input.local.summary.source + " vs " + input.global.summary.source;
 }
 
 }  // namespace
@@ -120,7 +120,7 @@ report::ReportData calibrationReport(const LoadedInput& input, const CalibratorO
   data.tool = "obscal_calibrate";
   data.version = report::obscalVersion();
   report::setEstimate(data, estimate);
-  const Timestamp t0 = input.global_summary.first_ns;
+  const Timestamp t0 = input.global.summary.first_ns;
 
   std::string why_not;
   const std::optional<AlignedView> view = alignedView(input, options, estimate, t0, why_not);

@@ -100,11 +100,11 @@ std::optional<AlignedView> alignedView(const LoadedInput& input, const Calibrato
     why_not = "no estimate was formed (" + estimate.status + ")";
     return std::nullopt;
   }
-  if (input.local.size() < 2) {
+  if (input.local.poses.size() < 2) {
     why_not = "fewer than two local poses";
     return std::nullopt;
   }
-  const Trajectory local(input.local);
+  const Trajectory local(input.local.poses);
   const double tau = estimate.tau_bc_s;
   const Timestamp shift = fromSeconds(tau);
   AlignedView view;
@@ -112,9 +112,9 @@ std::optional<AlignedView> alignedView(const LoadedInput& input, const Calibrato
   try {
     AlignmentEstimate alignment;
     if (input.position_sensor) {
-      alignment = estimateAlignmentAndLeverArm(local, input.global_positions, tau);
+      alignment = estimateAlignmentAndLeverArm(local, input.global.positions, tau);
     } else {
-      alignment = estimateAlignmentAndTranslation(local, Trajectory(input.global_poses), tau, estimate.T_bc.rotation());
+      alignment = estimateAlignmentAndTranslation(local, Trajectory(input.global.poses), tau, estimate.T_bc.rotation());
     }
     if (!alignment.ok) {
       why_not = "the world alignment at the estimate was refused: " + alignment.reason;
@@ -128,19 +128,19 @@ std::optional<AlignedView> alignedView(const LoadedInput& input, const Calibrato
 
   const Matrix6d default_pose_cov =
       globalPoseCovariance(options.global_rotation_noise_rad, options.global_translation_noise_m);
-  const std::size_t n = input.position_sensor ? input.global_positions.size() : input.global_poses.size();
+  const std::size_t n = input.position_sensor ? input.global.positions.size() : input.global.poses.size();
   const Timestamp max_gap = fromSeconds(options.max_local_gap_s);
   std::size_t in_gap = 0, outside = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const Timestamp t_c = input.position_sensor ? input.global_positions[k].t_ns : input.global_poses[k].t_ns;
+    const Timestamp t_c = input.position_sensor ? input.global.positions[k].t_ns : input.global.poses[k].t_ns;
     if (!local.contains(t_c + shift)) {
       ++outside;
       continue;
     }
     // As the calibrator: a sample in a gap of the local stream is rejected, not interpolated across.
-    const auto after = std::lower_bound(input.local.begin(), input.local.end(), t_c + shift,
+    const auto after = std::lower_bound(input.local.poses.begin(), input.local.poses.end(), t_c + shift,
                                         [](const StampedPose& p, Timestamp t) { return p.t_ns < t; });
-    if (after != input.local.begin() && after != input.local.end() && after->t_ns - std::prev(after)->t_ns > max_gap) {
+    if (after != input.local.poses.begin() && after != input.local.poses.end() && after->t_ns - std::prev(after)->t_ns > max_gap) {
       ++in_gap;
       continue;
     }
@@ -149,18 +149,18 @@ std::optional<AlignedView> alignedView(const LoadedInput& input, const Calibrato
     s.t_c_ns = t_c;
     if (input.position_sensor) {
       const Eigen::Vector3d predicted = predictGlobalPosition(T_ab, BodyTwist{}, 0.0, estimate.T_bc.translation());
-      s.measured_position = input.global_positions[k].r;
+      s.measured_position = input.global.positions[k].r;
       s.predicted_position = predicted;
       s.error = globalPositionError(s.measured_position, predicted);
-      const auto& cov = input.global_position_covariances[k];
+      const auto& cov = input.global.position_covariances[k];
       s.sigma = cov ? Eigen::VectorXd(cov->diagonal().cwiseSqrt())
                     : Eigen::VectorXd::Constant(3, options.global_translation_noise_m);
     } else {
       const SE3 predicted = predictGlobalPose(T_ab, BodyTwist{}, 0.0, estimate.T_bc);
-      s.measured_position = input.global_poses[k].T_ab.translation();
+      s.measured_position = input.global.poses[k].T_ab.translation();
       s.predicted_position = predicted.translation();
-      s.error = globalPoseError(input.global_poses[k].T_ab, predicted);
-      const auto& cov = input.global_pose_covariances[k];
+      s.error = globalPoseError(input.global.poses[k].T_ab, predicted);
+      const auto& cov = input.global.pose_covariances[k];
       s.sigma = (cov ? *cov : default_pose_cov).diagonal().cwiseSqrt();
     }
     samples.push_back(std::move(s));

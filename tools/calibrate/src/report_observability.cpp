@@ -20,13 +20,13 @@ std::optional<report::ObservabilitySection> observabilityOverTime(const LoadedIn
     why_not = "no estimate was formed";
     return std::nullopt;
   }
-  const Trajectory local(input.local);
+  const Trajectory local(input.local.poses);
   const Timestamp shift = fromSeconds(estimate.tau_bc_s);
   std::vector<MotionSample> samples;
-  const std::size_t n = input.position_sensor ? input.global_positions.size() : input.global_poses.size();
+  const std::size_t n = input.position_sensor ? input.global.positions.size() : input.global.poses.size();
   for (std::size_t k = 0; k < n; ++k) {
     const Timestamp t_b =
-        (input.position_sensor ? input.global_positions[k].t_ns : input.global_poses[k].t_ns) + shift;
+        (input.position_sensor ? input.global.positions[k].t_ns : input.global.poses[k].t_ns) + shift;
     if (!local.contains(t_b) || (!samples.empty() && t_b <= samples.back().t_ns)) continue;
     MotionSample s;
     s.t_ns = t_b;

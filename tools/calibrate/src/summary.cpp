@@ -7,7 +7,7 @@
 namespace obscal::tools {
 namespace {
 
-void streamLine(std::ostringstream& out, const StreamSummary& s, bool verbose) {
+void streamLine(std::ostringstream& out, const io::StreamSummary& s, bool verbose) {
   out << "  " << s.role << ": " << s.source << " (" << s.report.format << "), " << s.report.accepted << " of "
       << s.report.data_lines << " used";
   if (s.report.invalid_lines) out << ", " << s.report.invalid_lines << " invalid";
@@ -37,8 +37,8 @@ std::string valueWithSigma(double value, double sigma, double factor, int precis
 std::string humanSummary(const CalibrationEstimate& e, const LoadedInput& input, bool verbose) {
   std::ostringstream out;
   out << "input\n";
-  streamLine(out, input.local_summary, verbose);
-  streamLine(out, input.global_summary, verbose);
+  streamLine(out, input.local.summary, verbose);
+  streamLine(out, input.global.summary, verbose);
   if (!e.valid) {
     out << "no estimate: " << e.status << "\n";
     return out.str();

@@ -2,36 +2,28 @@
 
 #include "obscal/core/errors.h"
 #include "obscal/core/trajectory.h"
-#include "obscal/io/pose_files.h"
-#ifdef OBSCAL_DEGENERACY_WITH_ROS
-#include "obscal/io/bag_reader.h"
-#endif
+#include "obscal/io/stream_input.h"
 
 namespace obscal::degeneracy {
 
 LoadedPoses loadPoses(const PoseInput& input) {
   if (input.stride < 1) throw InvalidArgument("--stride must be >= 1, got " + std::to_string(input.stride));
+  io::StreamRequest request;
+  request.role = "pose";
+  request.file = input.trajectory_path;
+  request.format = input.format;
+  request.bag = input.bag_path;
+  request.topic = input.topic;
+  request.parent_frame = input.parent_frame;
+  request.child_frame = input.child_frame;
+  const io::LoadedStream stream = io::loadStream(request);
   LoadedPoses loaded;
-  std::vector<StampedPose> poses;
-  if (!input.bag_path.empty()) {
-#ifdef OBSCAL_DEGENERACY_WITH_ROS
-    io::BagReadOptions options;
-    options.parent_frame = input.parent_frame;
-    options.child_frame = input.child_frame;
-    poses = io::posesOf(io::readBagPoses(input.bag_path, input.topic, options));
-    loaded.source = input.bag_path + " " + input.topic;
-    loaded.format = "bag";
-#else
-    throw InvalidArgument("this obscal_degeneracy was built without ROS: it cannot read bags");
-#endif
-  } else {
-    io::ReadReport report;
-    poses = io::readPoseFile(input.trajectory_path, io::parsePoseFileFormat(input.format), io::ReadOptions(), &report);
-    loaded.source = input.trajectory_path;
-    loaded.format = report.format;
-  }
+  loaded.source = stream.summary.source;
+  loaded.format = input.bag_path.empty() ? stream.summary.report.format : "bag";  // docs/degeneracy.md
   std::vector<StampedPose> kept;
-  for (std::size_t k = 0; k < poses.size(); k += static_cast<std::size_t>(input.stride)) kept.push_back(poses[k]);
+  for (std::size_t k = 0; k < stream.poses.size(); k += static_cast<std::size_t>(input.stride)) {
+    kept.push_back(stream.poses[k]);
+  }
   if (kept.size() < 2) {
     throw InvalidArgument(loaded.source + ": needs at least two poses (after --stride), got " +
                           std::to_string(kept.size()));

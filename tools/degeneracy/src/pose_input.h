@@ -1,8 +1,9 @@
-// The pose input of obscal_degeneracy: a trajectory file (TUM, EuRoC CSV, hand-eye CSV; io/pose_files.h)
-// or a pose topic of a ROS 1 bag (io/bag_reader.h), turned into MotionSamples with the trajectory's
-// finite-difference body velocities (core/trajectory.h), keeping every `stride`-th pose.
+// The pose input of obscal_degeneracy: a trajectory file (TUM, EuRoC CSV, hand-eye CSV) or a pose
+// topic of a ROS 1 bag, read by the input layer obscal_calibrate uses (io/stream_input.h: the same
+// validation, messages and source names, "bag [topic]"), turned into MotionSamples with the
+// trajectory's finite-difference body velocities (core/trajectory.h), keeping every `stride`-th pose.
 //
-// Errors: io::InputError from the readers (naming file, line or topic); InvalidArgument for a
+// Errors: io::InputError from the input layer (naming file, line or topic); InvalidArgument for a
 // stride < 1, fewer than two poses, or a bag requested in a build without ROS.
 #pragma once
 

@@ -6,6 +6,7 @@
 // pose and 150 per global sample (1 h of 200 Hz odometry and 100 Hz global poses: ~140 MB).
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <vector>
 
@@ -32,10 +33,21 @@ struct MeasurementLog {
   std::vector<LoggedGlobal> global;
 };
 
+// How far a replay has come: the local poses and global samples fed so far, of `total`.
+struct ReplayProgress {
+  std::size_t local = 0;
+  std::size_t global = 0;
+  std::size_t total = 0;
+  bool last_was_global = false;  // the measurement just fed was a global sample
+  std::size_t done() const { return local + global; }
+};
+
 // Feeds the log to `calibrator` in time order (a local pose before a global sample of the same
-// stamp), as a live system receives them. `progress(done, total)` is called after each measurement.
+// stamp), as a live system receives them: the one replay of the tools, tests and benchmarks.
+// `after_each(progress)` is called after each measurement (a progress bar, a live tool asking for
+// estimates as it goes, a benchmark timing each call).
 void replay(const MeasurementLog& log, Calibrator& calibrator,
-            const std::function<void(std::size_t, std::size_t)>& progress = {});
+            const std::function<void(const ReplayProgress&)>& after_each = {});
 
 // The part of the log whose global samples fall in [begin, end); the local stream keeps `margin`
 // on both sides so that every global sample can be placed at its body time.

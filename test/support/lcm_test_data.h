@@ -50,7 +50,7 @@ struct Channels {
 
 std::vector<ReplayEvent> buildEvents(const LcmCase& c, const Faults& faults = Faults(), const Channels& channels = Channels());
 
-// obscal_lcm_live options whose noise matches the case (see test/calib/calibration_data.h: white
+// obscal_lcm_live options whose noise matches the case (see calibration_data.h: white
 // pose noise sigma at both ends of an increment is a random walk of sqrt(2 rate) sigma per sqrt(s)).
 std::vector<std::string> calibrationArguments(const LcmCase& c);
 

@@ -1,0 +1,19 @@
+# The test-support libraries: the simulated data sets with a known truth that the tests and the
+# benchmarks both use. Added from the top level whenever tests or benchmarks are built, so that a
+# benchmark never needs the test tree (configure with -DOBSCAL_BUILD_TESTS=OFF and it still builds).
+# The header-only helpers beside them (random_elements.h, numerical_jacobian.h, shared_data.h,
+# run_command.h) come with the include directory.
+
+# obscal_test_support: the calibrator's simulated cases (calibration_data.h).
+add_library(obscal_test_support STATIC calibration_data.cpp)
+target_include_directories(obscal_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(obscal_test_support PUBLIC obscal::calib obscal::simulation)
+obscal_set_warnings(obscal_test_support)
+
+# obscal_test_support_lcm: the same kind of case as a time-ordered list of LCM events (lcm_test_data.h).
+if(OBSCAL_WITH_LCM)
+  add_library(obscal_test_support_lcm STATIC lcm_test_data.cpp)
+  target_include_directories(obscal_test_support_lcm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(obscal_test_support_lcm PUBLIC obscal::lcm obscal::simulation)
+  obscal_set_warnings(obscal_test_support_lcm)
+endif()

@@ -1,0 +1,71 @@
+// Loading one pose or position stream for a tool, from a trajectory file, a position file or a
+// topic of a ROS 1 bag: the one input layer of obscal_calibrate and obscal_degeneracy.
+//
+// Sources: a pose file (TUM, EuRoC CSV, hand-eye CSV; pose_files.h), a position file
+// (pose_files.h), or a bag topic (bag_reader.h). A bag topic of a position type
+// (sensor_msgs/NavSatFix, geometry_msgs/PointStamped) is read as positions when the request accepts
+// positions, otherwise it is refused as a pose topic of an unsupported type.
+// Validation, messages and counts are the readers': every invalid line or message throws
+// InputError naming the file or "bag [topic]" and the line, or with ReadOptions::skip_invalid_lines
+// is skipped and counted in StreamSummary::report.
+//
+// Errors: io::InputError from the readers; InputError "the <role> stream has no usable samples" for
+// a stream left empty; InvalidArgument when a bag is requested from a build without ROS (the
+// message names the CMake switch OBSCAL_WITH_ROS).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "obscal/core/time.h"
+#include "obscal/core/trajectory.h"
+#include "obscal/io/pose_files.h"
+#include "obscal/models/global_pose.h"  // Matrix6d
+
+namespace obscal::io {
+
+// Where one stream comes from: `file` or `bag` with `topic`, exactly one of them.
+struct StreamRequest {
+  std::string role;             // "local", "global", "pose": names the stream in summaries and errors
+  std::string file;             // a pose file, or with `file_holds_positions` a position file
+  std::string format = "auto";  // pose-file format: auto | tum | euroc | hand-eye (pose_files.h)
+  bool file_holds_positions = false;
+  std::string bag;
+  std::string topic;
+  std::string parent_frame;  // for tf2_msgs/TFMessage topics
+  std::string child_frame;
+  bool accept_positions = false;  // a bag topic may carry positions
+  ReadOptions read;               // skip_invalid_lines: --skip-invalid
+  bool use_record_time = false;   // bag topics: the bag's record time instead of header stamps
+};
+
+// What was read and rejected, for the tools' summaries and result documents.
+struct StreamSummary {
+  std::string role;
+  std::string source;  // the file, or "bag [topic]"
+  ReadReport report;
+  std::size_t skipped_no_fix = 0;  // NavSatFix without a valid fix
+  Timestamp first_ns = 0;
+  Timestamp last_ns = 0;
+};
+
+// A loaded stream: poses or positions (never both, never empty), with the covariance each sample
+// carried (nullopt: none usable; files carry none).
+struct LoadedStream {
+  std::vector<StampedPose> poses;  // T_ab
+  std::vector<std::optional<Matrix6d>> pose_covariances;
+  std::vector<StampedPosition> positions;  // r_ca_a
+  std::vector<std::optional<Eigen::Matrix3d>> position_covariances;
+  StreamSummary summary;
+  std::string enu_origin;  // "lat lon alt" of the ENU frame for NavSatFix input, else empty
+
+  bool holdsPositions() const { return !positions.empty(); }
+};
+
+LoadedStream loadStream(const StreamRequest& request);
+
+}  // namespace obscal::io

@@ -1,0 +1,93 @@
+#include "obscal/io/stream_input.h"
+
+#include <sstream>
+
+#include "obscal/core/errors.h"
+#include "obscal/io/input_error.h"
+#ifdef OBSCAL_WITH_ROS
+#include "obscal/io/bag_reader.h"
+#endif
+
+namespace obscal::io {
+namespace {
+
+#ifdef OBSCAL_WITH_ROS
+bool isPositionTopic(const std::string& bag, const std::string& topic) {
+  for (const BagTopicInfo& t : listBagTopics(bag)) {
+    if (t.name == topic) return t.type == "sensor_msgs/NavSatFix" || t.type == "geometry_msgs/PointStamped";
+  }
+  return false;  // absent: readBagPoses reports it with the list of topics
+}
+
+std::string enuOriginText(const GeodeticPoint& origin) {
+  std::ostringstream text;
+  text.precision(10);
+  text << origin.latitude_deg << " " << origin.longitude_deg << " " << origin.altitude_m;
+  return text.str();
+}
+
+void loadFromBag(const StreamRequest& request, LoadedStream& out) {
+  BagReadOptions options;
+  options.use_record_time = request.use_record_time;
+  options.read = request.read;
+  options.parent_frame = request.parent_frame;
+  options.child_frame = request.child_frame;
+  out.summary.source = request.bag + " [" + request.topic + "]";
+  if (request.accept_positions && isPositionTopic(request.bag, request.topic)) {
+    const BagPositionStream stream = readBagPositions(request.bag, request.topic, options, &out.summary.report);
+    out.summary.skipped_no_fix = stream.skipped_no_fix;
+    for (const BagPosition& p : stream.positions) {
+      out.positions.push_back(p.position);
+      out.position_covariances.push_back(p.has_covariance ? std::optional<Eigen::Matrix3d>(p.covariance) : std::nullopt);
+    }
+    if (stream.enu_origin) out.enu_origin = enuOriginText(*stream.enu_origin);
+  } else {
+    for (const BagPose& p : readBagPoses(request.bag, request.topic, options, &out.summary.report)) {
+      out.poses.push_back(p.pose);
+      out.pose_covariances.push_back(p.has_covariance ? std::optional<Matrix6d>(p.covariance) : std::nullopt);
+    }
+  }
+}
+#endif
+
+void loadFromFile(const StreamRequest& request, LoadedStream& out) {
+  out.summary.source = request.file;
+  if (request.file_holds_positions) {
+    out.positions = readPositionFile(request.file, PositionFileFormat::kAuto, request.read, &out.summary.report);
+    out.position_covariances.resize(out.positions.size());
+  } else {
+    out.poses = readPoseFile(request.file, parsePoseFileFormat(request.format), request.read, &out.summary.report);
+    out.pose_covariances.resize(out.poses.size());
+  }
+}
+
+template <typename Samples>
+void setSpan(StreamSummary& s, const Samples& samples) {
+  if (samples.empty()) throw InputError(s.source, 0, "the " + s.role + " stream has no usable samples");
+  s.first_ns = samples.front().t_ns;
+  s.last_ns = samples.back().t_ns;
+}
+
+}  // namespace
+
+LoadedStream loadStream(const StreamRequest& request) {
+  LoadedStream out;
+  out.summary.role = request.role;
+  if (!request.bag.empty()) {
+#ifdef OBSCAL_WITH_ROS
+    loadFromBag(request, out);
+#else
+    throw InvalidArgument("--bag: this build of obscal has no ROS support (configure with -DOBSCAL_WITH_ROS=ON)");
+#endif
+  } else {
+    loadFromFile(request, out);
+  }
+  if (out.holdsPositions()) {
+    setSpan(out.summary, out.positions);
+  } else {
+    setSpan(out.summary, out.poses);
+  }
+  return out;
+}
+
+}  // namespace obscal::io
