@@ -12,12 +12,3 @@ target_compile_definitions(ros_node_test PRIVATE
 add_dependencies(ros_node_test obscal_ros_node obscal_simulate)
 obscal_set_warnings(ros_node_test)
 gtest_discover_tests(ros_node_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE LABELS ros)
-
-# The node's TFMessage frame-pair sampler on its own (no master).
-add_executable(ros_tf_chain_test tf_chain_sampler_test.cpp ${PROJECT_SOURCE_DIR}/tools/ros/src/tf_chain_sampler.cpp)
-target_include_directories(ros_tf_chain_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/ros/src)
-target_include_directories(ros_tf_chain_test SYSTEM PRIVATE ${tf2_INCLUDE_DIRS} ${tf2_msgs_INCLUDE_DIRS} ${roscpp_INCLUDE_DIRS})
-target_link_libraries(ros_tf_chain_test PRIVATE obscal::io_ros ${tf2_LIBRARIES} ${roscpp_LIBRARIES}
-  GTest::gtest GTest::gtest_main)
-obscal_set_warnings(ros_tf_chain_test)
-gtest_discover_tests(ros_tf_chain_test DISCOVERY_TIMEOUT 60)

@@ -1,5 +1,5 @@
 # obscal::io -- trajectory, position and IMU file readers (ROS-free), and obscal::io_ros, the
-# rosbag reader (ROS adapter).
+# rosbag reader and the TF frame-pair sampler it shares with the ROS node (ROS adapter).
 add_library(obscal_io
   src/atomic_file.cpp
   src/printable_text.cpp
@@ -14,7 +14,7 @@ target_link_libraries(obscal_io PUBLIC obscal::core)
 obscal_set_warnings(obscal_io)
 
 if(OBSCAL_WITH_ROS)
-  add_library(obscal_io_ros src/bag_reader.cpp src/bag_validation.cpp)
+  add_library(obscal_io_ros src/bag_reader.cpp src/bag_validation.cpp src/tf_chain_sampler.cpp)
   add_library(obscal::io_ros ALIAS obscal_io_ros)
   target_include_directories(obscal_io_ros SYSTEM PRIVATE
     ${rosbag_INCLUDE_DIRS} ${tf2_INCLUDE_DIRS} ${tf2_msgs_INCLUDE_DIRS} ${nav_msgs_INCLUDE_DIRS}

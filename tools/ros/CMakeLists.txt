@@ -4,7 +4,6 @@
 add_executable(obscal_ros_node
   src/main.cpp
   src/node_parameters.cpp
-  src/tf_chain_sampler.cpp
   src/stream_converter.cpp
   src/diagnostics.cpp
   src/calibration_node.cpp)

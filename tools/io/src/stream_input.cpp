@@ -14,7 +14,7 @@ namespace {
 #ifdef OBSCAL_WITH_ROS
 bool isPositionTopic(const std::string& bag, const std::string& topic) {
   for (const BagTopicInfo& t : listBagTopics(bag)) {
-    if (t.name == topic) return t.type == "sensor_msgs/NavSatFix" || t.type == "geometry_msgs/PointStamped";
+    if (t.name == topic) return isPositionTopicType(t.type);
   }
   return false;  // absent: readBagPoses reports it with the list of topics
 }

@@ -2,36 +2,18 @@
 
 #include <algorithm>
 
-#include <geometry_msgs/PointStamped.h>
-#include <geometry_msgs/PoseStamped.h>
-#include <geometry_msgs/PoseWithCovarianceStamped.h>
-#include <geometry_msgs/TransformStamped.h>
-#include <nav_msgs/Odometry.h>
-#include <sensor_msgs/NavSatFix.h>
-
 #include "obscal/core/errors.h"
+#include "obscal/io/ros_message_sample.h"
 
 namespace obscal::ros_node {
-namespace {
-
-const std::vector<std::string> kPoseTypes = {"nav_msgs/Odometry", "geometry_msgs/PoseStamped",
-                                             "geometry_msgs/PoseWithCovarianceStamped",
-                                             "geometry_msgs/TransformStamped", "tf2_msgs/TFMessage"};
-const std::vector<std::string> kGlobalTypes = {"nav_msgs/Odometry",        "geometry_msgs/PoseStamped",
-                                               "geometry_msgs/PoseWithCovarianceStamped",
-                                               "geometry_msgs/TransformStamped", "tf2_msgs/TFMessage",
-                                               "sensor_msgs/NavSatFix",    "geometry_msgs/PointStamped"};
-
-std::string joined(const std::vector<std::string>& items) {
-  std::string out;
-  for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
-
-}  // namespace
 
 const std::vector<std::string>& StreamConverter::supportedTypes(StreamRole role) {
-  return role == StreamRole::kLocal ? kPoseTypes : kGlobalTypes;
+  static const std::vector<std::string> global_types = [] {
+    std::vector<std::string> types = io::poseMessageTypes();
+    types.insert(types.end(), io::positionMessageTypes().begin(), io::positionMessageTypes().end());
+    return types;
+  }();
+  return role == StreamRole::kLocal ? io::poseMessageTypes() : global_types;
 }
 
 StreamConverter::StreamConverter(StreamRole role, std::string topic, std::string parent_frame, std::string child_frame,
@@ -42,9 +24,7 @@ StreamConverter::StreamConverter(StreamRole role, std::string topic, std::string
       child_frame_(std::move(child_frame)),
       use_receipt_time_(use_receipt_time) {}
 
-bool StreamConverter::isPositionStream() const {
-  return type_ == "sensor_msgs/NavSatFix" || type_ == "geometry_msgs/PointStamped";
-}
+bool StreamConverter::isPositionStream() const { return io::isPositionMessageType(type_); }
 
 void StreamConverter::checkType(const std::string& type) {
   if (type_ == type) return;
@@ -55,15 +35,15 @@ void StreamConverter::checkType(const std::string& type) {
   if (std::find(supported.begin(), supported.end(), type) == supported.end()) {
     throw InvalidArgument("topic " + topic_ + " has type " + type + ", which is not a supported " +
                           (role_ == StreamRole::kLocal ? "local pose" : "global pose or position") +
-                          " type (supported: " + joined(supported) + ")");
+                          " type (supported: " + io::typeList(supported) + ")");
   }
-  if (type == "tf2_msgs/TFMessage") {
+  if (type == io::kTfMessageType) {
     if (parent_frame_.empty() || child_frame_.empty()) {
       const std::string prefix = role_ == StreamRole::kLocal ? "~local" : "~global";
       throw InvalidArgument("topic " + topic_ + " is a tf2_msgs/TFMessage topic: set " + prefix + "_parent_frame and " +
                             prefix + "_child_frame");
     }
-    tf_ = std::make_unique<TfChainSampler>(parent_frame_, child_frame_);
+    tf_ = std::make_unique<io::TfChainSampler>(parent_frame_, child_frame_);
     for (const tf2_msgs::TFMessage& s : statics_) tf_->addStatic(s);
   }
   statics_.clear();
@@ -107,59 +87,22 @@ std::vector<Sample> StreamConverter::convert(const topic_tools::ShapeShifter& me
     return samples;
   }
 
-  Sample s;
-  std::optional<SE3> T;
-  std::string why;
-  if (type_ == "nav_msgs/Odometry") {
-    const auto m = message.instantiate<nav_msgs::Odometry>();
-    T = io::poseFromRos(m->pose.pose, why);
-    s.t_ns = stampOf(m->header.stamp);
-    s.pose_covariance = io::poseCovarianceFromRos(m->pose.covariance);
-  } else if (type_ == "geometry_msgs/PoseStamped") {
-    const auto m = message.instantiate<geometry_msgs::PoseStamped>();
-    T = io::poseFromRos(m->pose, why);
-    s.t_ns = stampOf(m->header.stamp);
-  } else if (type_ == "geometry_msgs/PoseWithCovarianceStamped") {
-    const auto m = message.instantiate<geometry_msgs::PoseWithCovarianceStamped>();
-    T = io::poseFromRos(m->pose.pose, why);
-    s.t_ns = stampOf(m->header.stamp);
-    s.pose_covariance = io::poseCovarianceFromRos(m->pose.covariance);
-  } else if (type_ == "geometry_msgs/TransformStamped") {
-    const auto m = message.instantiate<geometry_msgs::TransformStamped>();
-    T = io::poseFromRos(m->transform, why);
-    s.t_ns = stampOf(m->header.stamp);
-  } else if (type_ == "sensor_msgs/NavSatFix") {
-    const auto m = message.instantiate<sensor_msgs::NavSatFix>();
-    s.is_position = true;
-    s.t_ns = stampOf(m->header.stamp);
-    const io::NavSatFixToEnu::Outcome outcome = enu_.convert(*m, s.r, s.position_covariance);
-    if (outcome == io::NavSatFixToEnu::Outcome::kNoFix) {
-      ++counts_.no_fix;
-      return {};
-    }
-    if (outcome == io::NavSatFixToEnu::Outcome::kInvalid) {
-      ++counts_.invalid;
-      return {};
-    }
-    ++counts_.samples;
-    return {s};
-  } else if (type_ == "geometry_msgs/PointStamped") {
-    const auto m = message.instantiate<geometry_msgs::PointStamped>();
-    s.is_position = true;
-    s.t_ns = stampOf(m->header.stamp);
-    s.r = Eigen::Vector3d(m->point.x, m->point.y, m->point.z);
-    if (!s.r.allFinite()) {
-      ++counts_.invalid;
-      return {};
-    }
-    ++counts_.samples;
-    return {s};
+  const io::RosSample m = io::sampleOf(message, enu_);
+  if (m.kind == io::RosSample::Kind::kNoFix) {
+    ++counts_.no_fix;
+    return {};
   }
-  if (!T) {
+  if (m.kind == io::RosSample::Kind::kInvalid) {
     ++counts_.invalid;
     return {};
   }
-  s.T = *T;
+  Sample s;
+  s.t_ns = stampOf(m.header_stamp);
+  s.is_position = m.kind == io::RosSample::Kind::kPosition;
+  s.T = m.T;
+  s.r = m.r;
+  s.pose_covariance = m.pose_covariance;
+  s.position_covariance = m.position_covariance;
   ++counts_.samples;
   return {s};
 }

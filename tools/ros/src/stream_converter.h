@@ -2,9 +2,10 @@
 // node accepts every type the offline tool reads without being told the type) into obscal samples.
 //
 // Types: local stream: nav_msgs/Odometry, geometry_msgs/PoseStamped, PoseWithCovarianceStamped,
-// TransformStamped, tf2_msgs/TFMessage (needs a parent and child frame; see tf_chain_sampler.h).
+// TransformStamped, tf2_msgs/TFMessage (needs a parent and child frame; obscal/io/tf_chain_sampler.h).
 // Global stream: any of those, or sensor_msgs/NavSatFix (ENU around the first valid fix) or
-// geometry_msgs/PointStamped. The conversions are the bag reader's (obscal/io/ros_message_conversion.h).
+// geometry_msgs/PointStamped. The type dispatch, conversions and TF chaining are the bag reader's
+// (obscal/io/ros_message_sample.h, tf_chain_sampler.h).
 // Stamps: header stamps, or the time of receipt (ros::Time::now(), the played clock under
 // use_sim_time) with use_record_time. An unsupported type, or a topic whose type changes, throws
 // InvalidArgument naming the topic and the supported types: a configuration error, not a bad sample.
@@ -25,7 +26,7 @@
 #include "obscal/core/time.h"
 #include "obscal/io/bag_reader.h"
 #include "obscal/io/ros_message_conversion.h"
-#include "tf_chain_sampler.h"
+#include "obscal/io/tf_chain_sampler.h"
 
 namespace obscal::ros_node {
 
@@ -76,7 +77,7 @@ class StreamConverter {
   std::string type_;
   StreamCounts counts_;
   io::NavSatFixToEnu enu_;
-  std::unique_ptr<TfChainSampler> tf_;
+  std::unique_ptr<io::TfChainSampler> tf_;
   std::vector<tf2_msgs::TFMessage> statics_;  // kept until the stream's type is known
 };
 

@@ -9,7 +9,7 @@
 #include "obscal/simulation/truth_yaml_writer.h"
 #include "obscal/simulation/tum_writer.h"
 #include "simulate_cli.h"
-#ifdef OBSCAL_SIMULATE_WITH_BAG
+#ifdef OBSCAL_WITH_ROS
 #include "obscal/simulation/bag_writer.h"
 #endif
 
@@ -19,7 +19,7 @@ constexpr int kExitSuccess = 0;
 constexpr int kExitWriteFailure = 1;
 constexpr int kExitUsage = 2;
 
-#ifdef OBSCAL_SIMULATE_WITH_BAG
+#ifdef OBSCAL_WITH_ROS
 constexpr bool kBagAvailable = true;
 #else
 constexpr bool kBagAvailable = false;
@@ -40,7 +40,7 @@ void run(const obscal::simulation::SimulateCommand& command) {
     sim::writeTum((directory / "global_poses.tum").string(), data.global_poses);
   }
   if (command.write_truth) sim::writeTruthYaml((directory / "truth.yaml").string(), command.scenario, data.motion);
-#ifdef OBSCAL_SIMULATE_WITH_BAG
+#ifdef OBSCAL_WITH_ROS
   if (command.write_bag) sim::writeBag((directory / "simulation.bag").string(), command.scenario, data);
 #endif
 }

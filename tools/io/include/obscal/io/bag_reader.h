@@ -78,6 +78,8 @@ struct BagPositionStream {
 };
 
 std::vector<BagTopicInfo> listBagTopics(const std::string& bag_path);
+// Whether readBagPositions reads a topic of this type (NavSatFix, PointStamped) rather than readBagPoses.
+bool isPositionTopicType(const std::string& message_type);
 
 std::vector<BagPose> readBagPoses(const std::string& bag_path, const std::string& topic,
                                   const BagReadOptions& options = {}, ReadReport* report = nullptr);

@@ -1,10 +1,10 @@
 // TfChainSampler: poses of a frame pair from a live TFMessage stream, joined through a static and
 // two dynamic links that arrive in separate messages (no master needed: tf2's BufferCore only).
-#include "tf_chain_sampler.h"
+#include "obscal/io/tf_chain_sampler.h"
 
 #include <gtest/gtest.h>
 
-namespace obscal::ros_node {
+namespace obscal::io {
 namespace {
 
 geometry_msgs::TransformStamped link(const std::string& parent, const std::string& child, double t_s, double x) {
@@ -56,4 +56,4 @@ TEST(TfChainSamplerTest, DropsStampsThatNeverResolve) {
 }
 
 }  // namespace
-}  // namespace obscal::ros_node
+}  // namespace obscal::io
