@@ -1,8 +1,17 @@
-# obscal_set_warnings and obscal_engine_library: the settings every obscal target shares.
+# obscal_set_warnings, obscal_use_ros and obscal_engine_library: the settings every obscal target shares.
 # obscal_set_warnings(target): the warning set every obscal target compiles with, clean by policy.
 function(obscal_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                            -Wold-style-cast -Woverloaded-virtual)
+endfunction()
+
+# obscal_use_ros(target LIBRARIES...): in a build with OBSCAL_WITH_ROS, links the given ROS adapters
+# and defines OBSCAL_WITH_ROS for the target's sources: the switch has one name, in CMake and in C++.
+function(obscal_use_ros target)
+  if(OBSCAL_WITH_ROS)
+    target_link_libraries(${target} PRIVATE ${ARGN})
+    target_compile_definitions(${target} PRIVATE OBSCAL_WITH_ROS)
+  endif()
 endfunction()
 
 # obscal_engine_library(name SOURCES ... [PUBLIC ...] [PRIVATE ...]): the engine library

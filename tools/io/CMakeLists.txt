@@ -26,13 +26,10 @@ endif()
 
 # obscal::io_streams -- loading one pose or position stream from a file or a bag topic
 # (stream_input.h): the input layer obscal_calibrate and obscal_degeneracy share. Reads bags when
-# built with OBSCAL_WITH_ROS (the same name as the compile definition).
+# built with OBSCAL_WITH_ROS.
 add_library(obscal_io_streams src/stream_input.cpp)
 add_library(obscal::io_streams ALIAS obscal_io_streams)
 set_target_properties(obscal_io_streams PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(obscal_io_streams PUBLIC obscal::io obscal::models)
-if(OBSCAL_WITH_ROS)
-  target_link_libraries(obscal_io_streams PRIVATE obscal::io_ros)
-  target_compile_definitions(obscal_io_streams PRIVATE OBSCAL_WITH_ROS)
-endif()
+obscal_use_ros(obscal_io_streams obscal::io_ros)
 obscal_set_warnings(obscal_io_streams)

@@ -5,36 +5,20 @@
 #include "obscal/io/input_error.h"
 
 namespace obscal::tools {
-namespace {
-
-io::StreamRequest request(const CalibrateConfig& c, const std::string& role) {
-  io::StreamRequest r;
-  r.role = role;
-  r.read.skip_invalid_lines = c.skip_invalid;
-  r.use_record_time = c.use_record_time;
-  r.bag = c.bag;
-  return r;
-}
-
-}  // namespace
-
 LoadedInput loadInput(const CalibrateConfig& c) {
-  io::StreamRequest local = request(c, "local");
-  io::StreamRequest global = request(c, "global");
+  io::StreamRequest local, global;
   if (!c.bag.empty()) {
-    local.topic = c.local_topic;
-    local.parent_frame = c.local_parent_frame;
-    local.child_frame = c.local_child_frame;
-    global.topic = c.global_topic;
-    global.parent_frame = c.global_parent_frame;
-    global.child_frame = c.global_child_frame;
+    local = io::bagTopicRequest("local", c.bag, c.local_topic, c.local_parent_frame, c.local_child_frame);
+    global = io::bagTopicRequest("global", c.bag, c.global_topic, c.global_parent_frame, c.global_child_frame);
     global.accept_positions = true;  // NavSatFix and PointStamped topics: a position sensor
   } else {
-    local.file = c.local_file;
-    local.format = c.local_format;
-    global.file_holds_positions = !c.global_position_file.empty();
-    global.file = global.file_holds_positions ? c.global_position_file : c.global_file;
-    global.format = c.global_format;
+    local = io::poseFileRequest("local", c.local_file, c.local_format);
+    global = c.global_position_file.empty() ? io::poseFileRequest("global", c.global_file, c.global_format)
+                                            : io::positionFileRequest("global", c.global_position_file);
+  }
+  for (io::StreamRequest* r : {&local, &global}) {
+    r->read.skip_invalid_lines = c.skip_invalid;
+    r->use_record_time = c.use_record_time;
   }
   LoadedInput in;
   in.local = io::loadStream(local);

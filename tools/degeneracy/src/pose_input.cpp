@@ -8,15 +8,9 @@ namespace obscal::degeneracy {
 
 LoadedPoses loadPoses(const PoseInput& input) {
   if (input.stride < 1) throw InvalidArgument("--stride must be >= 1, got " + std::to_string(input.stride));
-  io::StreamRequest request;
-  request.role = "pose";
-  request.file = input.trajectory_path;
-  request.format = input.format;
-  request.bag = input.bag_path;
-  request.topic = input.topic;
-  request.parent_frame = input.parent_frame;
-  request.child_frame = input.child_frame;
-  const io::LoadedStream stream = io::loadStream(request);
+  const io::LoadedStream stream = io::loadStream(
+      input.bag_path.empty() ? io::poseFileRequest("pose", input.trajectory_path, input.format)
+                             : io::bagTopicRequest("pose", input.bag_path, input.topic, input.parent_frame, input.child_frame));
   LoadedPoses loaded;
   loaded.source = stream.summary.source;
   loaded.format = input.bag_path.empty() ? stream.summary.report.format : "bag";  // docs/degeneracy.md

@@ -87,6 +87,26 @@ void forEachMessage(const std::string& path, rosbag::Bag& bag, const std::vector
   }
 }
 
+// Visits the samples of a pose or position topic (one sampleOf a message): counts every message in
+// report.data_lines, rejects the invalid ones naming the message (rejectLine), and passes the others,
+// no-fix NavSatFix messages included, to `use(sample, t_ns)`.
+template <typename Use>
+void forEachSample(const std::string& path, rosbag::Bag& bag, const std::string& topic, const BagReadOptions& options,
+                   NavSatFixToEnu& enu, ReadReport& report, Use use) {
+  const std::string source = path + " [" + topic + "]";
+  std::size_t index = 0;
+  forEachMessage(path, bag, {topic}, [&](const rosbag::MessageInstance& m) {
+    ++index;
+    ++report.data_lines;
+    const RosSample s = sampleOf(m, enu);
+    if (s.kind == RosSample::Kind::kInvalid) {
+      detail::rejectLine(source, 0, "message " + std::to_string(index) + ": " + s.why, options.read, report);
+      return;
+    }
+    use(s, stampOf(s.header_stamp, m, options.use_record_time));
+  });
+}
+
 // The poses of the frame pair at every stamp of the topic's dynamic transforms (TfChainSampler over
 // the whole recording; /tf_static joins the chain when the bag has it).
 std::vector<BagPose> readTfPoses(const std::string& path, rosbag::Bag& bag, const std::string& topic,
@@ -155,18 +175,10 @@ std::vector<BagPose> readBagPoses(const std::string& bag_path, const std::string
   if (type == kTfMessageType) {
     poses = readTfPoses(bag_path, *bag, topic, options, report);
   } else {
-    NavSatFixToEnu no_positions;  // a pose topic carries no fixes
-    std::size_t index = 0;
-    forEachMessage(bag_path, *bag, {topic}, [&](const rosbag::MessageInstance& m) {
-      ++index;
-      ++report.data_lines;
-      const RosSample s = sampleOf(m, no_positions);
-      if (s.kind != RosSample::Kind::kPose) {
-        detail::rejectLine(source, 0, "message " + std::to_string(index) + ": " + s.why, options.read, report);
-        return;
-      }
+    NavSatFixToEnu no_positions;  // a pose topic (its type checked above) carries no fixes
+    forEachSample(bag_path, *bag, topic, options, no_positions, report, [&](const RosSample& s, Timestamp t_ns) {
       BagPose out;
-      out.pose = {stampOf(s.header_stamp, m, options.use_record_time), s.T};
+      out.pose = {t_ns, s.T};
       out.has_covariance = s.pose_covariance.has_value();
       if (s.pose_covariance) out.covariance = *s.pose_covariance;
       out.has_twist = s.twist.has_value();
@@ -191,22 +203,14 @@ BagPositionStream readBagPositions(const std::string& bag_path, const std::strin
   report.format = type;
   BagPositionStream stream;
   NavSatFixToEnu enu(options.enu_origin);
-  std::size_t index = 0;
-  forEachMessage(bag_path, *bag, {topic}, [&](const rosbag::MessageInstance& m) {
-    ++index;
-    ++report.data_lines;
-    const RosSample s = sampleOf(m, enu);
+  forEachSample(bag_path, *bag, topic, options, enu, report, [&](const RosSample& s, Timestamp t_ns) {
     if (s.kind == RosSample::Kind::kNoFix) {
       ++stream.skipped_no_fix;
       --report.data_lines;
       return;
     }
-    if (s.kind != RosSample::Kind::kPosition) {
-      detail::rejectLine(source, 0, "message " + std::to_string(index) + ": " + s.why, options.read, report);
-      return;
-    }
     BagPosition out;
-    out.position = {stampOf(s.header_stamp, m, options.use_record_time), s.r};
+    out.position = {t_ns, s.r};
     out.has_covariance = s.position_covariance.has_value();
     if (s.position_covariance) out.covariance = *s.position_covariance;
     stream.positions.push_back(out);

@@ -70,6 +70,31 @@ void setSpan(StreamSummary& s, const Samples& samples) {
 
 }  // namespace
 
+StreamRequest poseFileRequest(const std::string& role, const std::string& path, const std::string& format) {
+  StreamRequest r;
+  r.role = role;
+  r.file = path;
+  r.format = format;
+  return r;
+}
+
+StreamRequest positionFileRequest(const std::string& role, const std::string& path) {
+  StreamRequest r = poseFileRequest(role, path, "auto");
+  r.file_holds_positions = true;
+  return r;
+}
+
+StreamRequest bagTopicRequest(const std::string& role, const std::string& bag, const std::string& topic,
+                              const std::string& parent_frame, const std::string& child_frame) {
+  StreamRequest r;
+  r.role = role;
+  r.bag = bag;
+  r.topic = topic;
+  r.parent_frame = parent_frame;
+  r.child_frame = child_frame;
+  return r;
+}
+
 LoadedStream loadStream(const StreamRequest& request) {
   LoadedStream out;
   out.summary.role = request.role;

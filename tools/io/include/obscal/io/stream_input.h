@@ -43,6 +43,12 @@ struct StreamRequest {
   bool use_record_time = false;   // bag topics: the bag's record time instead of header stamps
 };
 
+// The requests of the three sources (read options left at their defaults).
+StreamRequest poseFileRequest(const std::string& role, const std::string& path, const std::string& format);
+StreamRequest positionFileRequest(const std::string& role, const std::string& path);
+StreamRequest bagTopicRequest(const std::string& role, const std::string& bag, const std::string& topic,
+                              const std::string& parent_frame, const std::string& child_frame);
+
 // What was read and rejected, for the tools' summaries and result documents.
 struct StreamSummary {
   std::string role;
