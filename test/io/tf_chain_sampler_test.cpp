@@ -55,5 +55,23 @@ TEST(TfChainSamplerTest, DropsStampsThatNeverResolve) {
   EXPECT_EQ(sampler.dropped(), 1u);
 }
 
+// The bag reader's use: a whole recording inserted (links out of time order, a frame off the
+// chain), then resolved at once.
+TEST(TfChainSamplerTest, FinishResolvesAWholeRecordingInTimeOrder) {
+  TfChainSampler sampler("map", "base", 100.0);
+  sampler.insert(message(link("map", "odom", 20.0, 1.0)));
+  sampler.insert(message(link("odom", "base", 20.0, 0.1)));
+  sampler.insert(message(link("map", "odom", 10.0, 0.0)));  // recorded late
+  sampler.insert(message(link("odom", "base", 10.0, 0.1)));
+  sampler.insert(message(link("odom", "wheel", 25.0, 0.3)));  // another frame, after the chain: no sample
+  const auto poses = sampler.finish();
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_EQ(poses[0].first, ros::Time(10.0).toNSec());
+  EXPECT_NEAR(poses[0].second.translation().x(), 0.1, 1e-12);
+  EXPECT_EQ(poses[1].first, ros::Time(20.0).toNSec());
+  EXPECT_NEAR(poses[1].second.translation().x(), 1.1, 1e-12);
+  EXPECT_EQ(sampler.dropped(), 1u);
+}
+
 }  // namespace
 }  // namespace obscal::io
