@@ -1,8 +1,6 @@
 #include "obscal/io/bag_reader.h"
 
 #include <algorithm>
-#include <map>
-#include <cmath>
 #include <memory>
 #include <sstream>
 

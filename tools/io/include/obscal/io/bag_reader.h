@@ -10,6 +10,9 @@
 // converted to a local east-north-up frame with GeographicLib's LocalCartesian around the first
 // valid fix, or around BagReadOptions::enu_origin), geometry_msgs/PointStamped.
 // IMU: sensor_msgs/Imu.
+// Each message is converted by io::sampleOf (ros_message_sample.h) and TFMessage pairs are chained by
+// io::TfChainSampler (tf_chain_sampler.h), both shared with the ROS node: a message means the same
+// in a bag and on a live topic.
 //
 // Stamps: the header stamp, or the bag's record time with BagReadOptions::use_record_time.
 // Covariances: ROS orders pose covariance (x, y, z, rot_x, rot_y, rot_z); obscal's is rotation
