@@ -1,5 +1,5 @@
 # obscal::io -- trajectory, position and IMU file readers (ROS-free), and obscal::io_ros, the
-# rosbag reader (ROS adapter).
+# rosbag reader and the TF frame-pair sampler it shares with the ROS node (ROS adapter).
 add_library(obscal_io
   src/atomic_file.cpp
   src/printable_text.cpp
@@ -14,7 +14,7 @@ target_link_libraries(obscal_io PUBLIC obscal::core)
 obscal_set_warnings(obscal_io)
 
 if(OBSCAL_WITH_ROS)
-  add_library(obscal_io_ros src/bag_reader.cpp src/bag_validation.cpp)
+  add_library(obscal_io_ros src/bag_reader.cpp src/bag_validation.cpp src/tf_chain_sampler.cpp)
   add_library(obscal::io_ros ALIAS obscal_io_ros)
   target_include_directories(obscal_io_ros SYSTEM PRIVATE
     ${rosbag_INCLUDE_DIRS} ${tf2_INCLUDE_DIRS} ${tf2_msgs_INCLUDE_DIRS} ${nav_msgs_INCLUDE_DIRS}
@@ -23,3 +23,13 @@ if(OBSCAL_WITH_ROS)
     PRIVATE ${rosbag_LIBRARIES} ${tf2_LIBRARIES} ${GeographicLib_LIBRARIES} bz2 roslz4)
   obscal_set_warnings(obscal_io_ros)
 endif()
+
+# obscal::io_streams -- loading one pose or position stream from a file or a bag topic
+# (stream_input.h): the input layer obscal_calibrate and obscal_degeneracy share. Reads bags when
+# built with OBSCAL_WITH_ROS.
+add_library(obscal_io_streams src/stream_input.cpp)
+add_library(obscal::io_streams ALIAS obscal_io_streams)
+set_target_properties(obscal_io_streams PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(obscal_io_streams PUBLIC obscal::io obscal::models)
+obscal_use_ros(obscal_io_streams obscal::io_ros)
+obscal_set_warnings(obscal_io_streams)
