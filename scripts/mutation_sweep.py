@@ -34,7 +34,7 @@ def limit_memory():
 def make_seeds(bin_dir, work):
     seeds = os.path.join(work, "seeds")
     os.makedirs(seeds, exist_ok=True)
-    subprocess.run([os.path.join(bin_dir, "obscal_simulate"), "--tum", "--bag", "--duration", "6", "--local-rate", "50",
+    subprocess.run([os.path.join(bin_dir, "obscal_simulate"), "--write-tum", "--write-bag", "--duration", "6", "--local-rate", "50",
                     "--global-rate", "10", "--gps-rate", "5", "--imu-rate", "50", "-o", seeds],
                    check=True, stdout=subprocess.DEVNULL)
     local = open(os.path.join(seeds, "local_poses.tum")).read().splitlines()

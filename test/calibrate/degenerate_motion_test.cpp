@@ -17,7 +17,7 @@ namespace {
 
 TEST(DegenerateMotionTest, PlanarMotionLeavesVerticalLeverArmUntrustedAtThePrior) {
   const std::string dir = processDirectory() + "planar";
-  const std::string simulate = std::string(OBSCAL_SIMULATE_EXE) + " --motion planar --duration 30 --seed 3 --tum --truth -o " + dir;
+  const std::string simulate = std::string(OBSCAL_SIMULATE_EXE) + " --motion planar --duration 30 --seed 3 --write-tum --write-truth -o " + dir;
   ASSERT_EQ(std::system((simulate + " > /dev/null").c_str()), 0);
   const YAML::Node truth = YAML::LoadFile(dir + "/truth.yaml");
   const double z_truth = truth["extrinsic"]["r_body_sensor"][2].as<double>();

@@ -46,7 +46,7 @@ TEST(DegeneracyCliTest, PlanarTrajectoryNamesVerticalTranslation) {
   const std::string path =
       writeTum("planar.tum", {oneAxisRotation(SO3::Identity(), Eigen::Vector3d::UnitZ(), 0.3, 0.4),
                               wavyTranslation(Eigen::Vector3d(1.0, 2.0, 0.5), Eigen::Vector3d(1.0, 1.0, 0.0))});
-  const nlohmann::json j = runJson("--config A --trajectory " + path, 3);
+  const nlohmann::json j = runJson("--sensors A --trajectory " + path, 3);
   const nlohmann::json& t = j["overall"]["calibration"]["extrinsic_translation"];
   EXPECT_EQ(t["verdict"], "unobservable");
   ASSERT_EQ(t["unobservable_directions"].size(), 1u);
@@ -56,7 +56,7 @@ TEST(DegeneracyCliTest, PlanarTrajectoryNamesVerticalTranslation) {
   EXPECT_EQ(j["overall"]["motion_classes"][0], "one_axis_rotation");
   EXPECT_EQ(t["causes"][0]["advice"], "rotate about a second axis");
   // The text report names it too.
-  const ToolRun text = runTool("--config A --trajectory " + path);
+  const ToolRun text = runTool("--sensors A --trajectory " + path);
   EXPECT_EQ(text.exit_code, 3);
   EXPECT_NE(text.out.find("unobservable along (0.000, 0.000, 1.000)"), std::string::npos) << text.out;
 }
@@ -64,34 +64,65 @@ TEST(DegeneracyCliTest, PlanarTrajectoryNamesVerticalTranslation) {
 TEST(DegeneracyCliTest, GeneralMotionIsObservableInEveryWindow) {
   const std::string path = writeTum("general.tum", {generalRotation(), wavyTranslation(Eigen::Vector3d(1.0, 2.0, 0.5))});
   for (const char* config : {"A", "B"}) {
-    const nlohmann::json j = runJson(std::string("--config ") + config + " --trajectory " + path + " --window 10", 0);
+    const nlohmann::json j = runJson(std::string("--sensors ") + config + " --trajectory " + path + " --window-duration 10", 0);
     EXPECT_EQ(j["overall"]["nullity"], 0);
     EXPECT_EQ(j["windows"].size(), 2u);
     for (const nlohmann::json& w : j["windows"]) EXPECT_TRUE(w["all_observable"]) << w.dump();
   }
-  const nlohmann::json b = runJson("--config B --trajectory " + path, 0);
+  const nlohmann::json b = runJson("--sensors B --trajectory " + path, 0);
   EXPECT_EQ(b["overall"]["calibration"]["extrinsic_rotation"]["verdict"], "not_applicable");
 }
 
 TEST(DegeneracyCliTest, BadInputExitsTwoWithTheReason) {
-  const ToolRun missing = runTool("--config A --trajectory /nonexistent/traj.tum");
+  const ToolRun missing = runTool("--sensors A --trajectory /nonexistent/traj.tum");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.out.find("/nonexistent/traj.tum"), std::string::npos) << missing.out;
 
   const std::string garbage = ::testing::TempDir() + "garbage.tum";
   std::ofstream(garbage) << "0 1 2 3 0 0 0 1\n1 not a number here 0 0 1\n";
-  const ToolRun bad_line = runTool("--config A --trajectory " + garbage);
+  const ToolRun bad_line = runTool("--sensors A --trajectory " + garbage);
   EXPECT_EQ(bad_line.exit_code, 2);
   EXPECT_NE(bad_line.out.find(garbage + ":2"), std::string::npos) << bad_line.out;
 
-  EXPECT_EQ(runTool("--config Z --trajectory " + garbage).exit_code, 2);
-  EXPECT_EQ(runTool("--config A").exit_code, 2);
-  EXPECT_EQ(runTool("--config A --no-such-flag").exit_code, 2);
+  EXPECT_EQ(runTool("--sensors Z --trajectory " + garbage).exit_code, 2);
+  EXPECT_EQ(runTool("--sensors A").exit_code, 2);
+  EXPECT_EQ(runTool("--sensors A --no-such-flag").exit_code, 2);
+}
+
+// The spellings docs/degeneracy.md showed before the shared vocabulary (docs/naming.md) still work:
+// the same report as the new spellings (in their units: deg -> rad, ms -> s), with a note each.
+TEST(DegeneracyCliTest, DeprecatedSpellingsGiveTheSameReportWithANote) {
+  const std::string path = writeTum("deprecated.tum", {generalRotation(), wavyTranslation(Eigen::Vector3d(1.0, 2.0, 0.5))});
+  const std::string config = ::testing::TempDir() + "degeneracy_options.yaml";
+  std::ofstream(config) << "sensors: B\ntranslation-tolerance-m: 0.03\n";
+  char rotation_rad[32];  // 0.6 deg, as the old option's conversion gives it
+  std::snprintf(rotation_rad, sizeof(rotation_rad), "%.17g", 0.6 * (M_PI / 180.0));
+  const ToolRun old_run = runTool("--config A --trajectory " + path + " --tol-time-ms 4 --tol-rotation-deg 0.7 " +
+                                  "--tol-translation-m 0.03 --sigma-rotation-deg 0.6 --sigma-position-m 0.02 " +
+                                  "--time-offset 0.01 --extrinsic '0 0 0.1 0 0 0 1' --window 10 --json");
+  const ToolRun new_run = runTool("--sensors A --trajectory " + path + " --time-offset-tolerance-s 0.004 " +
+                                  "--rotation-tolerance-deg 0.7 --translation-tolerance-m 0.03 " +
+                                  "--global-rotation-noise " + rotation_rad + " --global-translation-noise 0.02 " +
+                                  "--initial-time-offset 0.01 --initial-extrinsic 0 0 0.1 0 0 0 1 --window-duration 10 --json");
+  ASSERT_EQ(old_run.exit_code, new_run.exit_code) << old_run.out;
+  const std::size_t json_start = old_run.out.find("\n{");
+  ASSERT_NE(json_start, std::string::npos) << old_run.out;
+  EXPECT_EQ(nlohmann::json::parse(old_run.out.substr(json_start)), nlohmann::json::parse(new_run.out));
+  EXPECT_EQ(nlohmann::json::parse(new_run.out)["tolerances"]["time_s"], 0.004);
+  for (const char* note : {"--config A is deprecated; use --sensors A", "--tol-time-ms is deprecated",
+                           "--sigma-rotation-deg is deprecated; use --global-rotation-noise (in rad)",
+                           "--window is deprecated; use --window-duration"}) {
+    EXPECT_NE(old_run.out.find(note), std::string::npos) << note << "\n" << old_run.out;
+  }
+  // --config now names a YAML file of options, as in the other tools.
+  const nlohmann::json from_file = runJson("--config " + config + " --trajectory " + path, 0);
+  EXPECT_EQ(from_file["configuration"], "B");
+  EXPECT_EQ(from_file["tolerances"]["translation_m"], 0.03);
 }
 
 TEST(DegeneracyCliTest, EurocGroundTruthIsObservable) {
   OBSCAL_REQUIRE_SHARED_FILE(kData + "/evo/V102_groundtruth.csv");
-  const nlohmann::json j = runJson("--config A --trajectory " + kData + "/evo/V102_groundtruth.csv --window 30", 0);
+  const nlohmann::json j = runJson("--sensors A --trajectory " + kData + "/evo/V102_groundtruth.csv --window-duration 30", 0);
   EXPECT_EQ(j["input"]["format"], "euroc");
   EXPECT_EQ(j["overall"]["nullity"], 0);
   EXPECT_EQ(j["overall"]["motion_classes"][0], "general");
@@ -105,8 +136,8 @@ TEST(DegeneracyCliTest, EurocGroundTruthIsObservable) {
 TEST(DegeneracyCliTest, TumTranslationIsNotOverclaimed) {
   OBSCAL_REQUIRE_SHARED_FILE(kData + "/evo/freiburg1_xyz-groundtruth.txt");
   const std::string path = kData + "/evo/freiburg1_xyz-groundtruth.txt";
-  for (const std::string& noise : {std::string("--sigma-position-m 0.01"), std::string("--sigma-position-m 0.05 --stride 10")}) {
-    const std::string args = "--config A --trajectory " + path + " " + noise;
+  for (const std::string& noise : {std::string("--global-translation-noise 0.01"), std::string("--global-translation-noise 0.05 --stride 10")}) {
+    const std::string args = "--sensors A --trajectory " + path + " " + noise;
     const ToolRun run = runTool(args + " --json");
     ASSERT_TRUE(run.exit_code == 0 || run.exit_code == 3) << run.out;
     const nlohmann::json j = nlohmann::json::parse(run.out);
@@ -151,19 +182,19 @@ TEST(DegeneracyCliTest, TumTranslationIsNotOverclaimed) {
 TEST(DegeneracyCliTest, BagOdometryTopicIsPlanar) {
   OBSCAL_REQUIRE_SHARED_FILE(kData + "/robot_localization/test2.bag");
   const nlohmann::json j =
-      runJson("--config A --bag " + kData + "/robot_localization/test2.bag --topic /jackal_velocity_controller/odom", 3);
+      runJson("--sensors A --bag " + kData + "/robot_localization/test2.bag --topic /jackal_velocity_controller/odom", 3);
   const nlohmann::json& t = j["overall"]["calibration"]["extrinsic_translation"];
   EXPECT_EQ(t["verdict"], "unobservable");
   ASSERT_EQ(t["unobservable_directions"].size(), 1u);
   EXPECT_NEAR(std::abs(t["unobservable_directions"][0][2].get<double>()), 1.0, 1e-6);
-  const ToolRun bad_topic = runTool("--config A --bag " + kData + "/robot_localization/test2.bag --topic /nope");
+  const ToolRun bad_topic = runTool("--sensors A --bag " + kData + "/robot_localization/test2.bag --topic /nope");
   EXPECT_EQ(bad_topic.exit_code, 2);
   EXPECT_NE(bad_topic.out.find("/nope"), std::string::npos) << bad_topic.out;
 }
 
 TEST(DegeneracyCliTest, ImuCameraStatesItsAssumptions) {
   const std::string path = writeTum("general_c.tum", {generalRotation(), wavyTranslation(Eigen::Vector3d(1.0, 2.0, 0.5))});
-  const nlohmann::json j = runJson("--config C --trajectory " + path, 0);
+  const nlohmann::json j = runJson("--sensors C --trajectory " + path, 0);
   EXPECT_EQ(j["overall"]["nullity"], 4);  // position and yaw
   EXPECT_EQ(j["overall"]["vins_cases"][0], "general");
   bool states_imu = false;

@@ -34,7 +34,7 @@ ls "$prefix"/share/obscal/launch/*.launch > /dev/null || fail "no launch files i
 
 # The demo: the bundled sample's recording, calibrated with the installed tools.
 "$prefix/bin/obscal_simulate" --motion planar --duration 60 --seed 7 \
-  --extrinsic "0.25 -0.1 0.4 0 0 0.3826834 0.9238795" --time-offset 0.035 -o "$work/sample" --bag --truth > /dev/null
+  --extrinsic "0.25 -0.1 0.4 0 0 0.3826834 0.9238795" --time-offset 0.035 -o "$work/sample" --write-bag --write-truth > /dev/null
 status=0
 "$prefix/bin/obscal_calibrate" --bag "$work/sample/simulation.bag" --local-topic /odom --global-topic /global/pose \
   -o "$work/result.yaml" --launch "$work/result.launch" > "$work/summary.txt" || status=$?

@@ -59,8 +59,8 @@ class ReportBrowserTest : public ::testing::Test {
   }
   static const ToolRun& degeneracy() {
     if (degeneracy_.exit_code == -1) {
-      degeneracy_ = runCommand(OBSCAL_DEGENERACY_EXE, "--config A --trajectory '" + std::string(OBSCAL_SAMPLE_DIR) +
-                                                          "/local_poses.tum' --window 10 --report '" + dir_ +
+      degeneracy_ = runCommand(OBSCAL_DEGENERACY_EXE, "--sensors A --trajectory '" + std::string(OBSCAL_SAMPLE_DIR) +
+                                                          "/local_poses.tum' --window-duration 10 --report '" + dir_ +
                                                           "degeneracy.html'");
     }
     return degeneracy_;

@@ -174,14 +174,14 @@ class RosNodeTest : public ::testing::Test {
   }
 
   static void simulate(const std::string& motion, const std::string& name) {
-    ChildProcess sim({OBSCAL_SIMULATE_EXE, "--motion", motion, "--duration", "30", "--bag", "--truth", "-o", dir_ + "/" + name},
+    ChildProcess sim({OBSCAL_SIMULATE_EXE, "--motion", motion, "--duration", "30", "--write-bag", "--write-truth", "-o", dir_ + "/" + name},
                      dir_ + "/simulate_" + name + ".log");
     const auto code = sim.waitFor(60s);
     ASSERT_TRUE(code && *code == 0) << sim.log();
   }
 
   static std::unique_ptr<ChildProcess> startNode(const std::string& name, const std::vector<std::string>& parameters) {
-    std::vector<std::string> argv = {OBSCAL_ROS_NODE_EXE, "__name:=" + name, "_estimate_period_s:=0.5"};
+    std::vector<std::string> argv = {OBSCAL_ROS_NODE_EXE, "__name:=" + name, "_estimate_rate:=2"};
     argv.insert(argv.end(), parameters.begin(), parameters.end());
     return std::make_unique<ChildProcess>(argv, dir_ + "/" + name + ".log");
   }
@@ -234,8 +234,9 @@ TEST_F(RosNodeTest, GeneralMotionPublishesTrustedExtrinsic) {
   auto gps_node = startNode("obscal_gps", {"_local_topic:=/odom", "_global_topic:=/gps/fix", "_sensor_frame:=gps",
                                            "_global_translation_noise:=0.02", "_json:=true",
                                            "_result_path:=" + gps_result});
+  // The old spelling of ~estimate_rate still works, with a note.
   auto bad_node = startNode("obscal_bad", {"_local_topic:=/imu", "_global_topic:=/global/pose",
-                                           "_result_path:=" + dir_ + "/bad.yaml"});
+                                           "_estimate_period_s:=0.5", "_result_path:=" + dir_ + "/bad.yaml"});
   ASSERT_TRUE(waitForNode("obscal_pose")) << pose_node->log();
   ASSERT_TRUE(waitForNode("obscal_gps")) << gps_node->log();
   ASSERT_TRUE(waitForNode("obscal_bad")) << bad_node->log();
@@ -246,6 +247,8 @@ TEST_F(RosNodeTest, GeneralMotionPublishesTrustedExtrinsic) {
   ASSERT_TRUE(bad_code.has_value()) << "a node with an unsupported topic type must stop by itself";
   EXPECT_EQ(*bad_code, 2);
   EXPECT_NE(bad_node->log().find("sensor_msgs/Imu"), std::string::npos) << bad_node->log();
+  EXPECT_NE(bad_node->log().find("~estimate_period_s is deprecated; use ~estimate_rate"), std::string::npos)
+      << bad_node->log();
   EXPECT_FALSE(fs::exists(dir_ + "/bad.yaml"));
 
   ASSERT_TRUE(waitUntil([&] { return recorder_->transform("mocap") && recorder_->transform("gps"); }, 20s))

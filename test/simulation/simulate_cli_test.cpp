@@ -79,7 +79,7 @@ TEST(SimulateCliTest, SameSeedGivesByteIdenticalFiles) {
 
 TEST(SimulateCliTest, SelectedOutputsOnly) {
   const TestDirectory directory;
-  ASSERT_EQ(runSimulate("--truth --duration 1 -o " + directory.file("t"), directory), 0);
+  ASSERT_EQ(runSimulate("--write-truth --duration 1 -o " + directory.file("t"), directory), 0);
   EXPECT_TRUE(std::filesystem::exists(directory.file("t/truth.yaml")));
   EXPECT_FALSE(std::filesystem::exists(directory.file("t/local_poses.tum")));
   EXPECT_FALSE(std::filesystem::exists(directory.file("t/simulation.bag")));

@@ -1,12 +1,11 @@
 # obscal_calibrate -- the offline calibration tool (files or ROS 1 bags in, YAML/JSON/launch out).
-find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-# The options of the offline tool and their mapping to CalibratorOptions, shared with the ROS node
-# so that both interpret every option identically.
-add_library(obscal_calibrate_config src/calibrate_config.cpp src/yaml_config.cpp)
+# The options of the offline tool (the calibration options are obscal::cli's), shared with the ROS
+# node so that both interpret every option identically.
+add_library(obscal_calibrate_config src/calibrate_config.cpp)
 add_library(obscal::calibrate_config ALIAS obscal_calibrate_config)
 target_include_directories(obscal_calibrate_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(obscal_calibrate_config PUBLIC obscal::calib CLI11::CLI11 PRIVATE yaml-cpp obscal::io)
+target_link_libraries(obscal_calibrate_config PUBLIC obscal::cli)
 obscal_set_warnings(obscal_calibrate_config)
 
 add_executable(obscal_calibrate

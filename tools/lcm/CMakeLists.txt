@@ -42,5 +42,5 @@ target_link_libraries(obscal_lcm PUBLIC obscal::lcm_types obscal::calib obscal::
 obscal_set_warnings(obscal_lcm)
 
 add_executable(obscal_lcm_live app/live_main.cpp app/live_config.cpp)
-target_link_libraries(obscal_lcm_live PRIVATE obscal::lcm obscal::io obscal::calibrate_config obscal::report_live)
+target_link_libraries(obscal_lcm_live PRIVATE obscal::lcm obscal::io obscal::cli obscal::report_live)
 obscal_set_warnings(obscal_lcm_live)

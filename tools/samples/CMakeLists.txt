@@ -7,7 +7,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -E make_directory ${OBSCAL_SAMPLE_DIR}
   COMMAND $<TARGET_FILE:obscal_simulate> --motion planar --duration 60 --seed 7
           --extrinsic "0.25 -0.1 0.4 0 0 0.3826834 0.9238795" --time-offset 0.035
-          -o ${OBSCAL_SAMPLE_DIR} --bag --truth --tum
+          -o ${OBSCAL_SAMPLE_DIR} --write-bag --write-truth --write-tum
   DEPENDS obscal_simulate
   COMMENT "Simulating the bundled sample recording (planar driving, known truth)")
 add_custom_target(obscal_sample_data ALL DEPENDS ${OBSCAL_SAMPLE_DIR}/simulation.bag)

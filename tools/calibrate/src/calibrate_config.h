@@ -1,7 +1,6 @@
 // The configuration of obscal_calibrate: every command-line option (and YAML config key, same
-// names) and its translation into the calibrator's options. The calibration options
-// (CalibrationSettings) are shared with obscal_lcm_live and obscal_ros_node, so that every tool
-// reads the same names with the same meaning.
+// names). The calibration options (cli::CalibrationSettings, tools/cli) are shared with
+// obscal_lcm_live and obscal_ros_node, so that every tool reads the same names with the same meaning.
 #pragma once
 
 #include <optional>
@@ -10,24 +9,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "obscal/calib/calibrator_options.h"
+#include "obscal/cli/calibration_settings.h"
 
 namespace obscal::tools {
-
-// Options of the calibration itself (group "Calibration" of every tool).
-struct CalibrationSettings {
-  std::vector<double> initial_extrinsic;  // x y z qx qy qz qw (body <- sensor)
-  // Unset: 0, or the middle of the search range when 0 lies outside it.
-  std::optional<double> initial_time_offset_s;
-  std::vector<double> time_offset_search{-5.0, 5.0};
-  bool wide_time_offset_search = false;  // [-600 s, 600 s] for clocks minutes apart
-  bool no_initialisation = false;
-  // Unset: estimated from the data (CalibratorOptions::estimate_noise_from_data).
-  std::optional<double> local_rotation_noise, local_translation_noise;
-  std::optional<double> global_rotation_noise, global_translation_noise;
-  double rotation_tolerance_deg = 0.5, translation_tolerance_m = 0.02, time_offset_tolerance_s = 0.002;
-  int window = 100;
-};
 
 struct CalibrateConfig {
   // Inputs: files...
@@ -41,7 +25,7 @@ struct CalibrateConfig {
   bool use_record_time = false;
   bool skip_invalid = false;
 
-  CalibrationSettings calibration;
+  cli::CalibrationSettings calibration;
   bool no_consistency_check = false;  // skip the split-half check (consistency_check.h)
 
   // Outputs.
@@ -53,12 +37,8 @@ struct CalibrateConfig {
   bool quiet = false, verbose = false;
 };
 
-// Registers the calibration options on `app` (group "Calibration").
-void addCalibrationOptions(CLI::App& app, CalibrationSettings& settings);
-// Checks what CLI11 cannot express; throws InvalidArgument naming the option at fault.
-void validate(const CalibrationSettings& settings);
-// The calibrator's options; `position_sensor` when the global stream has positions only.
-CalibratorOptions toCalibratorOptions(const CalibrationSettings& settings, bool position_sensor);
+// The ROS node builds the calibrator's options from a CalibrateConfig as this tool does.
+using cli::toCalibratorOptions;
 
 // Registers every option of obscal_calibrate on `app` (with the YAML config-file reader).
 void addOptions(CLI::App& app, CalibrateConfig& config);

@@ -57,7 +57,7 @@ static int runTool(int argc, char** argv) {
     validate(config);
     if (!config.quiet) std::cout << "# effective configuration\n" << app.config_to_str(true, false) << "\n";
     const LoadedInput input = loadInput(config);
-    CalibratorOptions options = toCalibratorOptions(config.calibration, input.position_sensor);
+    CalibratorOptions options = cli::toCalibratorOptions(config.calibration, input.position_sensor);
     options.consistency_check = !config.no_consistency_check;
     checkOverlap(input, options.time_offset_search_min_s, options.time_offset_search_max_s);
 

@@ -3,12 +3,18 @@
 // Exit codes: 0 every calibration parameter observable (whole input); 3 some are not; 2 bad input or
 // usage (the reason is printed); 1 the --report file could not be written.
 #include "obscal/io/guarded_main.h"
-#include <cmath>
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
-#include <sstream>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "obscal/cli/deprecated_option.h"
+#include "obscal/cli/shared_options.h"
+#include "obscal/cli/yaml_config.h"
 #include "obscal/core/errors.h"
 #include "obscal/io/input_error.h"
 #include "obscal/observability/degeneracy_check.h"
@@ -20,7 +26,6 @@
 
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 constexpr int kExitObservable = 0;
 constexpr int kExitWriteFailure = 1;  // the --report file could not be written
 constexpr int kExitBadInput = 2;
@@ -28,35 +33,44 @@ constexpr int kExitUnobservable = 3;
 // Configuration C analyses at most this many camera frames per window (the frame stride grows).
 constexpr std::size_t kMaxVinsFrames = 400;
 
-obscal::SE3 parseExtrinsic(const std::string& text) {
-  std::istringstream in(text);
-  double v[7];
-  for (double& x : v) {
-    if (!(in >> x)) {
-      throw obscal::InvalidArgument("--extrinsic needs 7 numbers 'x y z qx qy qz qw', got '" + text + "'");
+// `--config A|B|C` named the sensor pair before --config meant a YAML file (as in every tool): the
+// old spelling, a value A, B or C that is no file, becomes --sensors with a note.
+std::vector<std::string> withDeprecatedConfig(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string value;
+    if (args[i] == "--config" && i + 1 < args.size()) value = args[i + 1];
+    if (args[i].rfind("--config=", 0) == 0) value = args[i].substr(9);
+    const bool sensor_pair = value.size() == 1 && std::string("ABCabc").find(value) != std::string::npos;
+    if (!sensor_pair || std::filesystem::exists(value)) continue;
+    std::cerr << "obscal_degeneracy: note: --config " << value << " is deprecated; use --sensors " << value
+              << " (--config now names a YAML file of options)\n";
+    if (args[i] == "--config") {
+      args[i] = "--sensors";
+    } else {
+      args[i] = "--sensors=" + value;
     }
   }
-  const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
-  return obscal::SE3(obscal::SO3::fromQuaternion(q.normalized()), Eigen::Vector3d(v[0], v[1], v[2]));
+  std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector
+  return args;
 }
 
 }  // namespace
 
 static int runTool(int argc, char** argv) {
-  CLI::App app{"obscal_degeneracy: checks which extrinsic / time-offset parameters a trajectory can determine"};
+  CLI::App app{"obscal_degeneracy: checks which extrinsic / time-offset parameters a trajectory can determine",
+               "obscal_degeneracy"};
   obscal::degeneracy::PoseInput input;
-  std::string configuration = "A";
-  std::string extrinsic;
-  double tau_bc_s = 0.0;
-  double sigma_rotation_deg = 0.5, sigma_position_m = 0.01, pixel_sigma = 1.0, focal_px = 500.0;
-  double tol_rotation_deg = 0.5, tol_translation_m = 0.02, tol_time_ms = 2.0;
+  // Every default is the engine's (DegeneracyOptions); the options write into it.
+  obscal::DegeneracyOptions options;
+  std::string sensors = obscal::sensorConfigurationName(options.configuration);
+  std::vector<double> initial_extrinsic;
+  std::optional<double> initial_time_offset_s;
   double window_s = 0.0;
-  double data_precision = obscal::RankCriterion().data_precision;
-  int landmarks = obscal::VinsSceneOptions().landmark_count;
   bool json = false;
   std::string report_path;
 
-  app.add_option("--config", configuration, "A: odometry + global pose, B: odometry + GPS, C: IMU + camera")
+  app.add_option("--sensors", sensors, "A: odometry + global pose, B: odometry + GPS, C: IMU + camera")
       ->capture_default_str();
   auto* trajectory = app.add_option("--trajectory", input.trajectory_path, "TUM, EuRoC CSV or hand-eye CSV file");
   app.add_option("--format", input.format, "auto | tum | euroc | hand-eye")->capture_default_str();
@@ -65,25 +79,40 @@ static int runTool(int argc, char** argv) {
   app.add_option("--parent-frame", input.parent_frame, "for tf2_msgs/TFMessage topics");
   app.add_option("--child-frame", input.child_frame, "for tf2_msgs/TFMessage topics");
   app.add_option("--stride", input.stride, "use every N-th pose")->capture_default_str();
-  app.add_option("--extrinsic", extrinsic, "nominal T_bc as 'x y z qx qy qz qw' (default identity)");
-  app.add_option("--time-offset", tau_bc_s, "nominal tau_bc [s] (t_body = t_sensor + tau)")->capture_default_str();
-  app.add_option("--sigma-rotation-deg", sigma_rotation_deg, "global pose rotation noise [deg]")->capture_default_str();
-  app.add_option("--sigma-position-m", sigma_position_m, "global pose / GPS position noise [m]")->capture_default_str();
-  app.add_option("--pixel-sigma", pixel_sigma, "C: image noise [px]")->capture_default_str();
-  app.add_option("--focal-px", focal_px, "C: focal length [px]")->capture_default_str();
-  app.add_option("--landmarks", landmarks, "C: number of synthetic landmarks")->capture_default_str();
-  app.add_option("--window", window_s, "window length [s]; 0: the whole input only")->capture_default_str();
-  app.add_option("--tol-rotation-deg", tol_rotation_deg, "rotation tolerance [deg]")->capture_default_str();
-  app.add_option("--tol-translation-m", tol_translation_m, "translation tolerance [m]")->capture_default_str();
-  app.add_option("--tol-time-ms", tol_time_ms, "time-offset tolerance [ms]")->capture_default_str();
-  app.add_option("--data-precision", data_precision, "relative precision of the input (structural rank level)")
-      ->capture_default_str();
+  const std::string group = "Options";
+  obscal::cli::addPriorOptions(app, initial_extrinsic, initial_time_offset_s, group,
+                               obscal::cli::formatNumber(options.tau_bc_s));
+  // B's position noise is A's position noise: one option sets both.
+  obscal::cli::addGlobalNoiseOptions(app, options.pose_noise.rotation_rad, options.pose_noise.position_m, group);
+  app.add_option("--pixel-noise", options.camera.pixel_sigma, "C: image noise, px")->capture_default_str();
+  app.add_option("--focal-px", options.camera.focal_px, "C: focal length, px")->capture_default_str();
+  app.add_option("--landmarks", options.scene.landmark_count, "C: number of synthetic landmarks")->capture_default_str();
+  app.add_option("--window-duration", window_s, "length of the analysed windows, s; 0: the whole input only")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  obscal::cli::addToleranceOptions(app, options.tolerances, group);
+  app.add_option("--data-precision", options.rank.data_precision,
+                 "relative precision of the input (structural rank level)")->capture_default_str();
   app.add_flag("--json", json, "print the JSON report (docs/degeneracy.md) instead of text");
   app.add_option("--report", report_path, "also write the HTML report (FILE.html, self-contained; docs/report.md)");
   trajectory->excludes(bag);
+  // The spellings docs/degeneracy.md showed before the tools shared one vocabulary (docs/naming.md).
+  const char* tool = "obscal_degeneracy";
+  obscal::cli::addDeprecatedOption(app, tool, "--extrinsic", "--initial-extrinsic");
+  obscal::cli::addDeprecatedOption(app, tool, "--time-offset", "--initial-time-offset");
+  obscal::cli::addDeprecatedOption(app, tool, "--sigma-rotation-deg", "--global-rotation-noise", "(in rad)",
+                                   obscal::cli::scaleBy(obscal::cli::kRadiansPerDegree));
+  obscal::cli::addDeprecatedOption(app, tool, "--sigma-position-m", "--global-translation-noise");
+  obscal::cli::addDeprecatedOption(app, tool, "--pixel-sigma", "--pixel-noise");
+  obscal::cli::addDeprecatedOption(app, tool, "--window", "--window-duration",
+                                   "(--window is the calibrator's window in keyframes)");
+  obscal::cli::addDeprecatedOption(app, tool, "--tol-rotation-deg", "--rotation-tolerance-deg");
+  obscal::cli::addDeprecatedOption(app, tool, "--tol-translation-m", "--translation-tolerance-m");
+  obscal::cli::addDeprecatedOption(app, tool, "--tol-time-ms", "--time-offset-tolerance-s", "(in s)",
+                                   obscal::cli::scaleBy(1e-3));
+  obscal::cli::addConfigFileOption(app);
 
   try {
-    app.parse(argc, argv);
+    app.parse(withDeprecatedConfig(argc, argv));
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
@@ -96,22 +125,12 @@ static int runTool(int argc, char** argv) {
       throw obscal::InvalidArgument("give --trajectory FILE or --bag FILE --topic T");
     }
     if (!input.bag_path.empty() && input.topic.empty()) throw obscal::InvalidArgument("--bag needs --topic");
-    obscal::DegeneracyOptions options;
-    options.configuration = obscal::parseSensorConfiguration(configuration);
-    if (!extrinsic.empty()) options.T_bc = parseExtrinsic(extrinsic);
-    options.tau_bc_s = tau_bc_s;
-    options.pose_noise.rotation_rad = sigma_rotation_deg * kDegToRad;
-    options.pose_noise.position_m = sigma_position_m;
-    options.position_sigma_m = sigma_position_m;
-    options.camera.pixel_sigma = pixel_sigma;
-    options.camera.focal_px = focal_px;
-    options.scene.landmark_count = landmarks;
-    options.tolerances.rotation_rad = tol_rotation_deg * kDegToRad;
-    options.tolerances.translation_m = tol_translation_m;
-    options.tolerances.time_s = tol_time_ms * 1e-3;
+    options.configuration = obscal::parseSensorConfiguration(sensors);
+    if (!initial_extrinsic.empty()) options.T_bc = obscal::cli::extrinsicFromNumbers(initial_extrinsic);
+    if (initial_time_offset_s) options.tau_bc_s = *initial_time_offset_s;
+    options.position_sigma_m = options.pose_noise.position_m;
     options.motion.rotation_rad = options.tolerances.rotation_rad;
     options.motion.translation_m = options.tolerances.translation_m;
-    options.rank.data_precision = data_precision;
 
     const obscal::degeneracy::LoadedPoses loaded = obscal::degeneracy::loadPoses(input);
     obscal::degeneracy::RunDescription run{loaded.source, loaded.format, loaded.samples.size(), window_s, {}};
@@ -119,7 +138,7 @@ static int runTool(int argc, char** argv) {
     run.assumptions.push_back("odometry (relative motion) is exact; only the second sensor's noise is modelled");
     if (options.configuration == obscal::SensorConfiguration::kImuCamera) {
       run.assumptions.push_back("C: the IMU trajectory is the given poses (zero biases, inputs reproducing them)");
-      run.assumptions.push_back("C: " + std::to_string(landmarks) +
+      run.assumptions.push_back("C: " + std::to_string(options.scene.landmark_count) +
                                 " synthetic landmarks on a sphere 5 m beyond the trajectory, camera frames at the poses");
     }
 

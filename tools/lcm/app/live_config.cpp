@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "obscal/cli/yaml_config.h"
 #include "obscal/core/errors.h"
 
 namespace obscal::tools {
@@ -30,7 +31,7 @@ void addOptions(CLI::App& app, LiveConfig& c) {
                  "finish as on SIGINT once no message arrived for this many seconds (0: never; for log replay)")
       ->check(CLI::NonNegativeNumber)->capture_default_str()->group(lcm);
 
-  addCalibrationOptions(app, c.calibration);
+  cli::addCalibrationOptions(app, c.calibration);
 
   auto* outputs = "Outputs";
   app.add_option("--output,-o", c.output, "result file written on SIGINT/SIGTERM (default obscal_result.yaml, "
@@ -40,10 +41,11 @@ void addOptions(CLI::App& app, LiveConfig& c) {
       ->group(outputs);
   app.add_flag("--quiet,-q", c.quiet, "print only errors")->group(outputs);
   app.add_flag("--verbose,-v", c.verbose, "print every status as it is published")->group(outputs);
+  cli::addConfigFileOption(app);
 }
 
 void validate(const LiveConfig& c) {
-  validate(c.calibration);
+  cli::validate(c.calibration);
   if (c.quiet && c.verbose) throw InvalidArgument("--quiet and --verbose exclude each other");
   const std::string& global = c.global_kind == "position" ? c.live.global_position_channel : c.live.global_channel;
   if (c.live.local_channel.empty() || global.empty()) throw InvalidArgument("channel names must not be empty");
@@ -54,7 +56,7 @@ void validate(const LiveConfig& c) {
 }
 
 CalibratorOptions toCalibratorOptions(const LiveConfig& c) {
-  return toCalibratorOptions(c.calibration, c.global_kind == "position");
+  return cli::toCalibratorOptions(c.calibration, c.global_kind == "position");
 }
 
 }  // namespace obscal::tools

@@ -1,5 +1,5 @@
 // The command line of obscal_lcm_live. The calibration options are obscal_calibrate's own
-// (addCalibrationOptions); the LCM options are this tool's.
+// (cli::addCalibrationOptions); the LCM options are this tool's; --config reads them from YAML.
 #pragma once
 
 #include <string>
@@ -7,8 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "calibrate_config.h"
 #include "obscal/calib/calibrator_options.h"
+#include "obscal/cli/calibration_settings.h"
 #include "obscal/lcm/live_node.h"
 
 namespace obscal::tools {
@@ -20,8 +20,8 @@ struct LiveConfig {
   std::string global_kind = "pose";
   double idle_timeout_s = 0.0;
 
-  // Calibration: obscal_calibrate's options (tools/calibrate/src/calibrate_config.h).
-  CalibrationSettings calibration;
+  // Calibration: obscal_calibrate's options (tools/cli).
+  cli::CalibrationSettings calibration;
 
   // Outputs.
   std::string output;

@@ -41,7 +41,9 @@ static int runTool(int argc, char** argv) {
                  "~global_topic (poses or positions) live; publishes ~result (JSON), /diagnostics and the trusted\n"
                  "extrinsic on /tf_static; writes ~result_path on shutdown. Parameters: docs/ros.md.\n"
                  "Example: obscal_ros_node _local_topic:=/odom _global_topic:=/global/pose\n"
-                 "Exit codes: 0 trusted, 3 some parameter untrusted, 2 bad parameters, 1 result not written.\n";
+                 "Exit codes: 0 trusted, 3 some parameter untrusted, 2 bad parameters, 1 result not written.\n"
+                 "Calibration parameters (obscal_calibrate's options with underscores; unset: the default shown):\n"
+              << obscal::ros_node::calibrationParameterHelp();
     return kExitTrusted;
   }
   ros::init(argc, argv, "obscal", ros::init_options::NoSigintHandler);

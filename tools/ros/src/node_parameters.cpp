@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
+#include <ros/console.h>
+
+#include "obscal/cli/calibration_settings.h"
+#include "obscal/cli/shared_options.h"
 #include "obscal/core/errors.h"
 
 namespace obscal::ros_node {
@@ -26,14 +29,18 @@ void readPositive(const ros::NodeHandle& nh, const std::string& name, double& va
   }
 }
 
-// A noise level is optional: absent, the calibrator estimates it from the data.
-void readPositive(const ros::NodeHandle& nh, const std::string& name, std::optional<double>& value,
-                  std::vector<std::string>& known) {
-  known.push_back(name);
-  if (!nh.hasParam(name)) return;
-  double given = 0.0;
-  readPositive(nh, name, given, known);
-  value = given;
+// A noise level: absent, the calibrator estimates it from the data; present, it fixes every level.
+void readNoise(const ros::NodeHandle& nh, const std::string& name, double& value, bool& given,
+               std::vector<std::string>& known) {
+  if (nh.hasParam(name)) given = true;
+  readPositive(nh, name, value, known);
+}
+
+// A tolerance in degrees into the engine's radians.
+void readDegrees(const ros::NodeHandle& nh, const std::string& name, double& value_rad, std::vector<std::string>& known) {
+  double degrees = value_rad / cli::kRadiansPerDegree;
+  readPositive(nh, name, degrees, known);
+  value_rad = degrees * cli::kRadiansPerDegree;
 }
 
 }  // namespace
@@ -61,13 +68,14 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
   read(nh, "time_offset_search", c.calibration.time_offset_search, known);
   read(nh, "wide_time_offset_search", c.calibration.wide_time_offset_search, known);
   read(nh, "no_initialisation", c.calibration.no_initialisation, known);
-  readPositive(nh, "local_rotation_noise", c.calibration.local_rotation_noise, known);
-  readPositive(nh, "local_translation_noise", c.calibration.local_translation_noise, known);
-  readPositive(nh, "global_rotation_noise", c.calibration.global_rotation_noise, known);
-  readPositive(nh, "global_translation_noise", c.calibration.global_translation_noise, known);
-  readPositive(nh, "rotation_tolerance_deg", c.calibration.rotation_tolerance_deg, known);
-  readPositive(nh, "translation_tolerance_m", c.calibration.translation_tolerance_m, known);
-  readPositive(nh, "time_offset_tolerance_s", c.calibration.time_offset_tolerance_s, known);
+  bool& noise_given = c.calibration.noise_given;
+  readNoise(nh, "local_rotation_noise", c.calibration.local_rotation_noise, noise_given, known);
+  readNoise(nh, "local_translation_noise", c.calibration.local_translation_noise, noise_given, known);
+  readNoise(nh, "global_rotation_noise", c.calibration.global_rotation_noise, noise_given, known);
+  readNoise(nh, "global_translation_noise", c.calibration.global_translation_noise, noise_given, known);
+  readDegrees(nh, "rotation_tolerance_deg", c.calibration.tolerances.rotation_rad, known);
+  readPositive(nh, "translation_tolerance_m", c.calibration.tolerances.translation_m, known);
+  readPositive(nh, "time_offset_tolerance_s", c.calibration.tolerances.time_s, known);
   read(nh, "window", c.calibration.window, known);
 
   read(nh, "json", c.json, known);
@@ -75,7 +83,18 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
   read(nh, "sensor_frame", c.sensor_frame, known);
   read(nh, "result_path", p.result_path, known);
   read(nh, "report_path", p.report_path, known);
-  readPositive(nh, "estimate_period_s", p.estimate_period_s, known);
+  // ~estimate_rate in Hz, as obscal_lcm_live's --estimate-rate; ~estimate_period_s (s) is its old spelling.
+  double estimate_rate_hz = 1.0 / p.estimate_period_s;
+  readPositive(nh, "estimate_rate", estimate_rate_hz, known);
+  if (nh.hasParam("estimate_period_s")) {
+    ROS_WARN("obscal_ros_node: note: ~estimate_period_s is deprecated; use ~estimate_rate (in Hz)");
+    double period_s = 0.0;
+    readPositive(nh, "estimate_period_s", period_s, known);
+    estimate_rate_hz = 1.0 / period_s;
+  } else {
+    known.push_back("estimate_period_s");
+  }
+  p.estimate_period_s = 1.0 / estimate_rate_hz;
   read(nh, "publish_tf", p.publish_tf, known);
 
   if (c.local_topic.empty() || c.global_topic.empty()) {
@@ -101,6 +120,21 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
     if (std::find(known.begin(), known.end(), key) == known.end()) unknown.push_back(key);
   }
   return p;
+}
+
+std::string calibrationParameterHelp() {
+  CLI::App app;
+  cli::CalibrationSettings defaults;
+  cli::addCalibrationOptions(app, defaults);
+  std::string help;
+  for (const CLI::Option* option : app.get_options()) {
+    if (option->get_group() != "Calibration") continue;
+    std::string name = option->get_lnames().front();
+    std::replace(name.begin(), name.end(), '-', '_');
+    help += "  ~" + name + (option->get_default_str().empty() ? "" : " = " + option->get_default_str()) + "\n      " +
+            option->get_description() + "\n";
+  }
+  return help;
 }
 
 std::string resultPath(const NodeParameters& p) {

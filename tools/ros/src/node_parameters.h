@@ -2,9 +2,10 @@
 //
 // Names are obscal_calibrate's long option names (docs/calibrate.md) with underscores instead of
 // dashes (`--rotation-tolerance-deg` -> `~rotation_tolerance_deg`), and they map to the
-// calibrator's options through the same function (tools/calibrate/src/calibrate_config.cpp), so a
+// calibrator's options through the same function (tools/cli/src/calibration_settings.cpp), so a
 // value means the same in the offline tool and the node. Node-only parameters: ~result_path, ~report_path,
-// ~estimate_period_s, ~publish_tf. docs/ros.md lists them all.
+// ~estimate_rate (Hz, obscal_lcm_live's --estimate-rate; ~estimate_period_s in s is its deprecated
+// spelling), ~publish_tf. docs/ros.md lists them all.
 #pragma once
 
 #include <string>
@@ -23,7 +24,7 @@ struct NodeParameters {
   tools::CalibrateConfig calibrate;
   std::string result_path;        // written atomically on shutdown; empty: obscal_result.yaml/.json
   std::string report_path;        // HTML report written atomically on shutdown (docs/report.md); empty: none
-  double estimate_period_s = 2.0;  // wall-clock period of estimate() while data arrive
+  double estimate_period_s = 2.0;  // wall-clock period of estimate() while data arrive (1 / ~estimate_rate)
   bool publish_tf = true;          // broadcast the trusted extrinsic on /tf_static
 };
 
@@ -31,6 +32,10 @@ struct NodeParameters {
 // value has the wrong type or is out of range. Unknown private parameters are returned in
 // `unknown` (likely typos), so the caller can warn about them.
 NodeParameters readParameters(const ros::NodeHandle& private_nh, std::vector<std::string>& unknown);
+
+// The calibration parameters as --help lists them: `~name` (the shared option names of tools/cli
+// with underscores), the default (the engine's) and the meaning.
+std::string calibrationParameterHelp();
 
 // The result file's path (result_path, or the offline tool's default name).
 std::string resultPath(const NodeParameters& parameters);

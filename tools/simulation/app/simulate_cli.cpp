@@ -127,13 +127,20 @@ void defineOptions(CLI::App& app, SimulateArguments& a) {
                  "translation is also the GPS lever arm")
       ->capture_default_str();
   app.add_option("--time-offset", a.time_offset_s, "tau_bc in seconds: t_body = t_sensor + tau_bc")->capture_default_str();
-  app.add_option("--local-rot-noise", a.local_rotation_noise, "local pose rotation noise, rad: 's' or 'sx sy sz'")
+  // The noise names are the calibrator's (docs/naming.md): --global-*-noise is the global sensor's
+  // noise per measurement. --local-*-noise is the odometry's random walk there, not the white noise
+  // on each local pose simulated here, hence --local-white-*-noise.
+  app.add_option("--local-white-rotation-noise", a.local_rotation_noise,
+                 "white rotation noise on each local pose, rad: 's' or 'sx sy sz'")
       ->capture_default_str();
-  app.add_option("--local-pos-noise", a.local_position_noise, "local pose position noise, m: 's' or 'sx sy sz'")
+  app.add_option("--local-white-translation-noise", a.local_position_noise,
+                 "white position noise on each local pose, m: 's' or 'sx sy sz'")
       ->capture_default_str();
-  app.add_option("--global-rot-noise", a.global_rotation_noise, "global pose rotation noise, rad: 's' or 'sx sy sz'")
+  app.add_option("--global-rotation-noise", a.global_rotation_noise,
+                 "global pose rotation noise per measurement, rad: 's' or 'sx sy sz'")
       ->capture_default_str();
-  app.add_option("--global-pos-noise", a.global_position_noise, "global pose position noise, m: 's' or 'sx sy sz'")
+  app.add_option("--global-translation-noise", a.global_position_noise,
+                 "global pose position noise per measurement, m: 's' or 'sx sy sz'")
       ->capture_default_str();
   app.add_option("--gps-noise", a.gps_noise, "GPS position noise (ENU), m: 's' or 'sx sy sz'")->capture_default_str();
   app.add_option("--imu-gyro-noise-density", a.gyro_noise_density, "rad/s/sqrt(Hz)")
@@ -153,11 +160,13 @@ void defineOptions(CLI::App& app, SimulateArguments& a) {
   app.add_option("--gps-origin", a.gps_origin, "WGS84 origin of the ENU world frame: 'lat_deg lon_deg alt_m'")
       ->capture_default_str();
   app.add_option("--output,-o", a.output_directory, "output directory (created if missing)")->capture_default_str();
-  app.add_flag("--tum", a.tum, "write local_poses.tum (T_ab, body time) and global_poses.tum (T_ac, sensor time)");
-  app.add_flag("--bag", a.bag, "write simulation.bag (ROS 1: odometry, global pose, NavSatFix, IMU)");
-  app.add_flag("--truth", a.truth, "write truth.yaml (extrinsic, time offset, motion, rates, noise, seed)");
+  // --write-*: --bag names an input bag in the other tools.
+  app.add_flag("--write-tum", a.tum,
+               "write local_poses.tum (T_ab, body time) and global_poses.tum (T_ac, sensor time)");
+  app.add_flag("--write-bag", a.bag, "write simulation.bag (ROS 1: odometry, global pose, NavSatFix, IMU)");
+  app.add_flag("--write-truth", a.truth, "write truth.yaml (extrinsic, time offset, motion, rates, noise, seed)");
   app.footer(
-      "With none of --tum, --bag, --truth, every output is written.\n"
+      "With none of --write-tum, --write-bag, --write-truth, every output is written.\n"
       "Exit codes: 0 success, 1 an output could not be written, 2 bad usage or input.");
 }
 
@@ -185,11 +194,11 @@ SimulateCommand toCommand(const SimulateArguments& a, bool bag_available) {
   }
   s.extrinsic.tau_bc_s = a.time_offset_s;
   s.local_pose.rate_hz = a.local_rate_hz;
-  s.local_pose.noise = {parseSigma("--local-rot-noise", a.local_rotation_noise),
-                        parseSigma("--local-pos-noise", a.local_position_noise)};
+  s.local_pose.noise = {parseSigma("--local-white-rotation-noise", a.local_rotation_noise),
+                        parseSigma("--local-white-translation-noise", a.local_position_noise)};
   s.global_pose.rate_hz = a.global_rate_hz;
-  s.global_pose.noise = {parseSigma("--global-rot-noise", a.global_rotation_noise),
-                         parseSigma("--global-pos-noise", a.global_position_noise)};
+  s.global_pose.noise = {parseSigma("--global-rotation-noise", a.global_rotation_noise),
+                         parseSigma("--global-translation-noise", a.global_position_noise)};
   s.global_position.rate_hz = a.gps_rate_hz;
   s.global_position.noise_m = parseSigma("--gps-noise", a.gps_noise);
   s.imu.rate_hz = a.imu_rate_hz;
@@ -201,7 +210,7 @@ SimulateCommand toCommand(const SimulateArguments& a, bool bag_available) {
                  parseVector("--imu-accel-bias", a.accel_bias)};
   s.origin = parseOrigin(a.gps_origin);
 
-  if (a.bag && !bag_available) throw InvalidArgument("--bag: this obscal_simulate was built without ROS");
+  if (a.bag && !bag_available) throw InvalidArgument("--write-bag: this obscal_simulate was built without ROS");
   const bool all = !a.tum && !a.bag && !a.truth;
   command.output_directory = a.output_directory;
   command.write_tum = all || a.tum;

@@ -63,8 +63,8 @@ struct SimulateCommand {
 
 void defineOptions(CLI::App& app, SimulateArguments& arguments);
 
-// bag_available: whether this build can write bags (built with ROS). With none of --tum, --bag,
-// --truth every available output is written.
+// bag_available: whether this build can write bags (built with ROS). With none of --write-tum,
+// --write-bag, --write-truth every available output is written.
 SimulateCommand toCommand(const SimulateArguments& arguments, bool bag_available);
 
 }  // namespace simulation

@@ -12,7 +12,11 @@
 
 #include <CLI/CLI.hpp>
 
-namespace obscal::tools {
+namespace obscal::cli {
+
+// Registers --config FILE with a YamlConfig whose valid keys are the long names of the options
+// registered so far, deprecated spellings excepted (deprecated_option.h): call it last.
+void addConfigFileOption(CLI::App& app);
 
 class YamlConfig : public CLI::Config {
  public:
@@ -24,4 +28,4 @@ class YamlConfig : public CLI::Config {
   std::vector<std::string> valid_keys_;
 };
 
-}  // namespace obscal::tools
+}  // namespace obscal::cli

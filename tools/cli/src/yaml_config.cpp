@@ -1,13 +1,15 @@
-#include "yaml_config.h"
+#include "obscal/cli/yaml_config.h"
 
 #include <algorithm>
+#include <memory>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
+#include "obscal/cli/deprecated_option.h"
 #include "obscal/io/printable_text.h"
 
-namespace obscal::tools {
+namespace obscal::cli {
 namespace {
 
 std::size_t editDistance(const std::string& a, const std::string& b) {
@@ -81,7 +83,7 @@ std::string YamlConfig::to_config(const CLI::App* app, bool default_also, bool, 
   out << YAML::BeginMap;
   for (const CLI::Option* option : app->get_options()) {
     if (option->get_lnames().empty() || option->get_lnames().front() == "help" ||
-        option->get_lnames().front() == "config") {
+        option->get_lnames().front() == "config" || isDeprecated(*option)) {
       continue;
     }
     std::vector<std::string> values = option->results();
@@ -107,4 +109,16 @@ std::string YamlConfig::to_config(const CLI::App* app, bool default_also, bool, 
   return std::string(out.c_str()) + "\n";
 }
 
-}  // namespace obscal::tools
+void addConfigFileOption(CLI::App& app) {
+  auto formatter = std::make_shared<YamlConfig>();
+  // A key of the config file that is no option is refused, naming the nearest option.
+  std::vector<std::string> keys;
+  for (const CLI::Option* option : app.get_options()) {
+    if (!option->get_lnames().empty() && !isDeprecated(*option)) keys.push_back(option->get_lnames().front());
+  }
+  formatter->setValidKeys(keys);
+  app.config_formatter(formatter);
+  app.set_config("--config", "", "YAML file of options (keys: the long option names)");
+}
+
+}  // namespace obscal::cli
