@@ -22,26 +22,29 @@ constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
 struct HelpEntry {
   std::string default_text;  // after '=' in CLI11's type column (or the ROS node's "= value"); empty: none
-  std::string description;
+  std::string description;   // with CLI11's type column before it
 };
 
 // The options of a --help text by long name. CLI11 prints "  [-x,]--name TYPE[=DEFAULT]  description"
-// (the description may continue on the following, deeper indented lines); obscal_ros_node prints
+// (TYPE may hold spaces, "INT in [4 - 100000]"; the description may start after one space when the
+// column is full, and continue on the following, deeper indented lines); obscal_ros_node prints
 // "  ~name[ = DEFAULT]" with the description below, and its names are mapped back to --name.
 std::map<std::string, HelpEntry> parseHelp(const std::string& help) {
-  static const std::regex cli11(R"(^  (?:-[A-Za-z],)?(--[a-z0-9-]+)(?: ([^ ]+))?(?:  +(.*))?$)");
+  static const std::regex cli11(R"(^  (?:-[A-Za-z],)?(--[a-z0-9-]+)(.*)$)");
   static const std::regex ros(R"(^  ~([a-z0-9_]+)(?: = (.*))?$)");
+  static const std::regex default_value(R"(=([^ ]+))");
   std::map<std::string, HelpEntry> entries;
   HelpEntry* current = nullptr;
   std::istringstream lines(help);
   for (std::string line; std::getline(lines, line);) {
     std::smatch m;
     if (std::regex_match(line, m, cli11)) {
-      const std::string type = m[2];
-      const std::size_t equals = type.find('=');
+      const std::string rest = m[2];
+      const std::string type_column = rest.substr(0, rest.find("  ", 1));
       current = &entries[m[1]];
-      current->default_text = equals == std::string::npos ? "" : type.substr(equals + 1);
-      current->description = m[3];
+      std::smatch d;
+      current->default_text = std::regex_search(type_column, d, default_value) ? std::string(d[1]) : "";
+      current->description = rest;
     } else if (std::regex_match(line, m, ros)) {
       std::string name = m[1];
       for (char& c : name) c = c == '_' ? '-' : c;

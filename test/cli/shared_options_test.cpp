@@ -40,7 +40,7 @@ TEST(SharedOptionsTest, DefaultsShownAreTheBoundStructsValues) {
   tolerances.translation_m = 0.125;  // whatever the struct holds is the default, never a restated number
   addToleranceOptions(app, tolerances, "Calibration");
   EXPECT_EQ(app.get_option("--translation-tolerance-m")->get_default_str(), "0.125");
-  EXPECT_EQ(std::stod(app.get_option("--rotation-tolerance-deg")->get_default_str()) * kRadiansPerDegree,
+  EXPECT_DOUBLE_EQ(std::stod(app.get_option("--rotation-tolerance-deg")->get_default_str()) * kRadiansPerDegree,
             ParameterTolerances().rotation_rad);
 }
 

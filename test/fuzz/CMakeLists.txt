@@ -19,11 +19,12 @@ obscal_add_fuzzer(fuzz_tum SOURCES fuzz_pose_file.cpp LIBS obscal::io DEFINITION
 obscal_add_fuzzer(fuzz_euroc SOURCES fuzz_pose_file.cpp LIBS obscal::io DEFINITIONS OBSCAL_FUZZ_FORMAT=1)
 obscal_add_fuzzer(fuzz_hand_eye SOURCES fuzz_pose_file.cpp LIBS obscal::io DEFINITIONS OBSCAL_FUZZ_FORMAT=2)
 obscal_add_fuzzer(fuzz_positions SOURCES fuzz_pose_file.cpp LIBS obscal::io DEFINITIONS OBSCAL_FUZZ_FORMAT=3)
-# The config reader alone (not the calibrator the rest of obscal_calibrate_config needs).
+# The config reader alone (not the calibrator the rest of obscal::cli needs).
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-obscal_add_fuzzer(fuzz_yaml_config SOURCES fuzz_yaml_config.cpp ${PROJECT_SOURCE_DIR}/tools/calibrate/src/yaml_config.cpp
-                  LIBS obscal::io yaml-cpp CLI11::CLI11 INCLUDES ${PROJECT_SOURCE_DIR}/tools/calibrate/src)
+obscal_add_fuzzer(fuzz_yaml_config SOURCES fuzz_yaml_config.cpp ${PROJECT_SOURCE_DIR}/tools/cli/src/yaml_config.cpp
+                  ${PROJECT_SOURCE_DIR}/tools/cli/src/deprecated_option.cpp
+                  LIBS obscal::io yaml-cpp CLI11::CLI11 INCLUDES ${PROJECT_SOURCE_DIR}/tools/cli/include)
 if(TARGET obscal_io_ros)
   obscal_add_fuzzer(fuzz_bag SOURCES fuzz_bag.cpp LIBS obscal::io_ros)
 endif()

@@ -1,4 +1,4 @@
-// libFuzzer target: obscal_calibrate's YAML config reader (tools/calibrate/src/yaml_config.h). The
+// libFuzzer target: the tools' YAML config reader (tools/cli/include/obscal/cli/yaml_config.h). The
 // property: every input gives config items or CLI::ParseError (which the tool turns into exit 2);
 // any other exception (YAML::TypedBadConversion from a nested list, say) or a crash is a bug.
 #include <cstddef>
@@ -6,10 +6,10 @@
 #include <sstream>
 #include <string>
 
-#include "yaml_config.h"
+#include "obscal/cli/yaml_config.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  obscal::tools::YamlConfig config;
+  obscal::cli::YamlConfig config;
   config.setValidKeys({"local", "global", "global-position", "bag", "local-topic", "time-offset-search", "json"});
   std::istringstream input(std::string(reinterpret_cast<const char*>(data), size));
   try {

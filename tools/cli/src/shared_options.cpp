@@ -19,14 +19,15 @@ const CLI::Validator kPositiveFinite(
     },
     "POSITIVE");
 
-// A positive number converted by `scale` into `target`, showing `target / scale` as the default.
-CLI::Option* addScaledOption(CLI::App& app, const std::string& name, double& target, double scale,
+// A positive number in the option's unit, stored in the engine's unit: `target` = value * `to_engine`
+// (/ `divisor`), showing the default back in the option's unit.
+CLI::Option* addScaledOption(CLI::App& app, const std::string& name, double& target, double to_engine, double divisor,
                              const std::string& description, const std::string& group) {
   return app
       .add_option_function<double>(
-          name, [&target, scale](double value) { target = value * scale; }, description)
+          name, [&target, to_engine, divisor](double value) { target = value * to_engine / divisor; }, description)
       ->check(kPositiveFinite)
-      ->default_str(formatNumber(target / scale))
+      ->default_str(formatNumber(target * divisor / to_engine))
       ->group(group);
 }
 
@@ -34,7 +35,7 @@ CLI::Option* addScaledOption(CLI::App& app, const std::string& name, double& tar
 // `given` records that the user chose one.
 CLI::Option* addNoiseOption(CLI::App& app, const std::string& name, double& target, const std::string& description,
                             const std::string& group, const std::string& estimated_note, bool* given) {
-  if (estimated_note.empty()) return addScaledOption(app, name, target, 1.0, description, group);
+  if (estimated_note.empty()) return addScaledOption(app, name, target, 1.0, 1.0, description, group);
   return app
       .add_option_function<double>(
           name,
@@ -58,11 +59,12 @@ std::string formatNumber(double value) {
 
 void addToleranceOptions(CLI::App& app, ParameterTolerances& t, const std::string& group) {
   const std::string note = "; a standard deviation above it is weakly observable, not trusted";
-  addScaledOption(app, "--rotation-tolerance-deg", t.rotation_rad, kRadiansPerDegree,
+  // deg * pi / 180, the engine's own expression of its default (parameters.h).
+  addScaledOption(app, "--rotation-tolerance-deg", t.rotation_rad, kPi, 180.0,
                   "trust tolerance of the extrinsic rotation, deg" + note, group);
-  addScaledOption(app, "--translation-tolerance-m", t.translation_m, 1.0,
+  addScaledOption(app, "--translation-tolerance-m", t.translation_m, 1.0, 1.0,
                   "trust tolerance of the extrinsic translation, m" + note, group);
-  addScaledOption(app, "--time-offset-tolerance-s", t.time_s, 1.0, "trust tolerance of the time offset, s" + note,
+  addScaledOption(app, "--time-offset-tolerance-s", t.time_s, 1.0, 1.0, "trust tolerance of the time offset, s" + note,
                   group);
 }
 

@@ -40,7 +40,7 @@ void readNoise(const ros::NodeHandle& nh, const std::string& name, double& value
 void readDegrees(const ros::NodeHandle& nh, const std::string& name, double& value_rad, std::vector<std::string>& known) {
   double degrees = value_rad / cli::kRadiansPerDegree;
   readPositive(nh, name, degrees, known);
-  value_rad = degrees * cli::kRadiansPerDegree;
+  if (nh.hasParam(name)) value_rad = degrees * cli::kPi / 180.0;
 }
 
 }  // namespace

@@ -59,6 +59,7 @@ SE3 extrinsicFromNumbers(const std::vector<double>& numbers);
 
 std::string formatNumber(double value);
 
-constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180.0;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRadiansPerDegree = kPi / 180.0;
 
 }  // namespace obscal::cli
