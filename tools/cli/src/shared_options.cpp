@@ -106,6 +106,7 @@ void addPriorOptions(CLI::App& app, std::vector<double>& initial_extrinsic, std:
                  "motion cannot determine stay here")
       ->expected(1, 7)
       ->delimiter(' ')
+      ->type_name("FLOAT x 7")
       ->group(group);
   app.add_option("--initial-time-offset", initial_time_offset_s,
                  "prior time offset, s (t_body = t_sensor + offset); default " + time_offset_default)
