@@ -37,6 +37,7 @@ endif()
 obscal_add_test(output_test SOURCES output/verdict_text_test.cpp LIBS obscal::output)
 
 add_subdirectory(calibrate)
+add_subdirectory(cli)
 add_subdirectory(report)
 if(OBSCAL_WITH_ROS)
   add_subdirectory(ros)
