@@ -5,9 +5,13 @@
 //   - lag: how long after the last message the node had received everything (it keeps up when this
 //     stays near zero), and the largest backlog of the node's worker;
 //   - latency from publishing global message k to receiving the first status whose
-//     last_global_t_ns >= t_k (median, 99th percentile, max), overall and after the first valid estimate.
+//     last_global_t_ns >= t_k, i.e. whose estimate was made after the calibrator had accepted
+//     message k (median, 99th percentile, max), overall and after the first valid estimate;
+//   - how many estimates the node made and how long they took (the Ceres solves behind the latency);
+//   - the load average, since the machine may be shared.
 // --udpm re-runs the bench inside `unshare -n` (a private network namespace with only a loopback)
 // over udpm://; it refuses to run over UDP if it sees any other interface.
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -49,19 +53,32 @@ struct StatusLog {
   }
 };
 
+std::string loadAverage() {
+  double load[3] = {NAN, NAN, NAN};
+  if (getloadavg(load, 3) < 0) return "unknown";
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.1f %.1f %.1f", load[0], load[1], load[2]);
+  return text;
+}
+
 bool onlyLoopback() { return std::system("[ \"$(ip -o link show | wc -l)\" = 1 ]") == 0; }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"lcm_bench: sustained input rate and global-to-status latency of obscal_lcm's live node"};
-  double local_rate = 1000.0, global_rate = 100.0, duration = 15.0, status_rate = 10.0, estimate_rate = 10.0;
-  bool udpm = false, in_namespace = false;
+  // 40 s: in this case the calibrator's time-offset search settles (and it initialises) after
+  // about 20 s of data, so the second half measures the live estimates.
+  double local_rate = 1000.0, global_rate = 100.0, duration = 40.0;
+  double status_rate = 10.0, estimate_rate = obscal::lcm_bridge::LiveOptions().estimate_rate_hz;
+  bool udpm = false, in_namespace = false, no_consistency_check = false;
   app.add_option("--local-rate", local_rate, "local messages per second")->capture_default_str();
   app.add_option("--global-rate", global_rate, "global messages per second")->capture_default_str();
   app.add_option("--duration", duration, "seconds of real-time input")->capture_default_str();
   app.add_option("--status-rate", status_rate, "node's status rate")->capture_default_str();
   app.add_option("--estimate-rate", estimate_rate, "node's estimate rate")->capture_default_str();
+  app.add_flag("--no-consistency-check", no_consistency_check,
+               "switch the calibrator's split-half check off, to see the latency without its replays");
   app.add_flag("--udpm", udpm, "UDP multicast inside a private network namespace instead of memq://");
   app.add_flag("--in-namespace", in_namespace)->group("");  // internal: set by the re-exec below
   CLI11_PARSE(app, argc, argv);
@@ -101,6 +118,7 @@ int main(int argc, char** argv) {
   obscal::CalibratorOptions options;
   options.local_rotation_noise_rad_per_sqrt_s = std::sqrt(2.0 * global_rate) * c.local_rotation_sigma_rad;
   options.local_translation_noise_m_per_sqrt_s = std::sqrt(2.0 * global_rate) * c.local_position_sigma_m;
+  options.consistency_check = !no_consistency_check;
   obscal::lcm_bridge::LiveOptions live;
   live.status_rate_hz = status_rate;
   live.estimate_rate_hz = estimate_rate;
@@ -128,14 +146,18 @@ int main(int argc, char** argv) {
     if (e.global) global_sent[g++] = Clock::now();
     publisher.publish(e.channel, e.data.data(), static_cast<unsigned>(e.data.size()));
   }
+  const std::string load_during = loadAverage();
   const auto published = Clock::now();
-  while (node.messagesProcessed() < events.size() && Clock::now() - published < std::chrono::seconds(5)) {
+  // Generous: a split-half consistency check inside an estimate can hold the worker for seconds.
+  while (node.messagesProcessed() < events.size() && Clock::now() - published < std::chrono::seconds(30)) {
     std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
   const double lag_ms = std::chrono::duration<double, std::milli>(Clock::now() - published).count();
   std::this_thread::sleep_for(std::chrono::duration<double>(2.0 / status_rate));
   stop = true;
   loop.join();
+  const std::size_t estimates_during = node.estimatesMade(), statuses_during = node.statusesPublished();
+  const double estimate_s_during = node.estimateSeconds(), longest_s_during = node.longestEstimateSeconds();
 
   // Latency of each global message to the first status that includes it.
   std::vector<double> latency_ms, steady_ms;  // steady: globals sent after the first valid estimate
@@ -154,16 +176,20 @@ int main(int argc, char** argv) {
     }
   }
   const obscal::CalibrationEstimate estimate = node.finish();
-  std::printf("transport %s, %.0f Hz local + %.0f Hz global for %.0f s, status %.0f Hz, estimate %.0f Hz\n",
-              udpm ? "udpm (private netns)" : "memq", local_rate, global_rate, duration, status_rate, estimate_rate);
+  std::printf("transport %s, %.0f Hz local + %.0f Hz global for %.0f s, status %.0f Hz, estimate %.0f Hz%s\n",
+              udpm ? "udpm (private netns)" : "memq", local_rate, global_rate, duration, status_rate, estimate_rate,
+              no_consistency_check ? ", no split-half check" : "");
   std::printf("  published %zu, received %zu, dropped %zu; all processed %.1f ms after the last was sent "
-              "(5000 = gave up); largest backlog %zu messages\n",
+              "(30000 = gave up); largest backlog %zu messages\n",
               events.size(), node.messagesReceived(), events.size() - node.messagesReceived(), lag_ms, max_backlog);
   std::printf("  global -> status latency over %zu messages: median %.1f ms, p99 %.1f ms, max %.1f ms\n",
               latency_ms.size(), percentile(latency_ms, 0.5), percentile(latency_ms, 0.99),
               latency_ms.empty() ? NAN : *std::max_element(latency_ms.begin(), latency_ms.end()));
   std::printf("  after the first valid estimate (%zu messages): median %.1f ms, p99 %.1f ms\n", steady_ms.size(),
               percentile(steady_ms, 0.5), percentile(steady_ms, 0.99));
+  std::printf("  %zu estimates during the run, mean %.1f ms, longest %.1f ms; %zu statuses; load average %s\n",
+              estimates_during, 1e3 * estimate_s_during / std::max<std::size_t>(1, estimates_during),
+              1e3 * longest_s_during, statuses_during, load_during.c_str());
   std::printf("  final: %s, all trusted %s\n", estimate.status.c_str(), estimate.allTrusted() ? "yes" : "no");
   return 0;
 }

@@ -134,7 +134,6 @@ void LiveNode::run() {
 }
 
 void LiveNode::process(const Raw& raw) {
-  dirty_ = true;
   if (raw.global) {
     ++global_.received;
     processGlobal(raw);
@@ -206,22 +205,31 @@ void LiveNode::processGlobal(const Raw& raw) {
     t_ns = in.t_ns;
     status = calibrator_.addGlobalPose(in.t_ns, in.T, in.covariance ? &*in.covariance : nullptr);
   }
-  if (status.accepted) last_global_t_ns_ = t_ns;
+  if (status.accepted) {
+    last_global_t_ns_ = t_ns;
+    new_global_ = true;
+  }
   record(global_, status, before);
 }
 
 void LiveNode::estimateNow(ConsistencyRefresh refresh) {
+  const Clock::time_point start = Clock::now();
+  estimate_global_t_ns_ = last_global_t_ns_;
   estimate_ = calibrator_.estimate(refresh);
-  dirty_ = false;
+  new_global_ = false;
+  const std::int64_t ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start).count();
+  estimate_ns_ += ns;
+  if (ns > longest_estimate_ns_) longest_estimate_ns_ = ns;
+  ++estimates_;
 }
 
-void LiveNode::publish(bool trust_changed) {
+void LiveNode::publish() {
   obscal_lcm::calibration_status_t s = toStatusMessage(estimate_, position_sensor_);
   s.wall_time_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                        std::chrono::system_clock::now().time_since_epoch()).count();
   s.sequence = static_cast<int64_t>(published_.load());
-  s.last_global_t_ns = last_global_t_ns_;
-  s.trust_changed = trust_changed;
+  s.last_global_t_ns = estimate_global_t_ns_;
+  s.trust_changed = trustOf(estimate_) != published_trust_;
   const MeasurementCounts& c = calibrator_.counts();
   obscal_lcm::message_counts_t& m = s.counts;
   m.local_received = static_cast<int64_t>(local_.received);
@@ -242,11 +250,12 @@ void LiveNode::publish(bool trust_changed) {
   if (!options_.status_channel.empty()) lcm_.publish(options_.status_channel, &s);
   ++published_;
   published_trust_ = trustOf(estimate_);
+  next_status_ = Clock::now() + status_period_;
 }
 
 LiveNode::Clock::time_point LiveNode::nextDue() const {
   Clock::time_point next = next_status_;
-  if (dirty_ && calibrator_.initialised()) next = std::min(next, next_estimate_);
+  if (new_global_ && calibrator_.initialised()) next = std::min(next, next_estimate_);
   return next;
 }
 
@@ -259,15 +268,17 @@ void LiveNode::schedule(Clock::time_point now) {
     estimate_.status = "waiting for data: the calibrator initialises after " +
                        std::to_string(calibrator_.options().initialisation_duration_s) +
                        " s of overlapping local and global data";
+    estimate_global_t_ns_ = last_global_t_ns_;
   }
-  if (initialised && dirty_ && now >= next_estimate_) {
-    estimateNow(ConsistencyRefresh::kIfStale);
+  // kIfStale: an intermediate estimate (the split-half check is reused until the data have grown
+  // by a quarter). The cap counts from the start of an estimate, so a solve slower than the
+  // period is followed at once by the next one when new global data came meanwhile.
+  if (initialised && new_global_ && now >= next_estimate_) {
     next_estimate_ = now + estimate_period_;
-    if (trustOf(estimate_) != published_trust_) publish(true);
-  }
-  if (now >= next_status_) {
-    publish(false);
-    next_status_ = now + status_period_;
+    estimateNow(ConsistencyRefresh::kIfStale);
+    publish();
+  } else if (now >= next_status_) {
+    publish();
   }
 }
 
@@ -281,7 +292,7 @@ CalibrationEstimate LiveNode::finish() {
   stopWorker(true);
   if (worker_error_) std::rethrow_exception(worker_error_);
   estimateNow(ConsistencyRefresh::kFresh);  // the final verdict, as the offline tool's
-  publish(false);
+  publish();
   return estimate_;
 }
 

@@ -11,11 +11,18 @@
 //     finite unit quaternion, is counted by reason and dropped; every other message goes to the
 //     calibrator, whose rejections (out of order, non-finite, bad covariance, ...) are counted by
 //     reason per stream. No message can stop the node.
-//   - The calibrator is asked for an estimate at most estimate_rate_hz times per second, only when
-//     messages arrived since the last one, and only once it has initialised by itself (its first
-//     keyframe): estimate() would force an early initialisation from too little data.
-//   - A status goes out every 1 / status_rate_hz seconds (with the latest estimate) and immediately
-//     after an estimate whose trusted flags differ from the ones last published (trust_changed).
+//   - The estimate changes only when the calibrator accepted a global message since the last one
+//     (a local message alone adds no keyframe). The worker then estimates right after the batch of
+//     queued messages that contained it, at most estimate_rate_hz times per second, and only once
+//     the calibrator has initialised by itself (estimate() would force an early initialisation
+//     from too little data). Messages that arrive during an estimate (a Ceres solve) wait in the
+//     queue and are processed together before the next one, so estimates never fall behind the
+//     input: at most one per batch, however slow the solve.
+//   - Every estimate is published at once. A status also goes out when none was published for
+//     1 / status_rate_hz seconds (liveness: the latest estimate with the current counts), and
+//     trust_changed marks a status whose trusted flags differ from the ones last published.
+//   - A status's last_global_t_ns is the newest global stamp the calibrator had accepted when its
+//     estimate was made (before the first estimate: when the status was formed), never newer.
 //   - finish() processes every queued message, stops the worker, estimates with everything
 //     received, publishes that status and returns the estimate. localCounts(), globalCounts() and
 //     inputDocument() are meant for after finish().
@@ -50,7 +57,7 @@ struct LiveOptions {
   std::string global_position_channel = "OBSCAL_GLOBAL_POSITION";  // positions (kPosition)
   std::string status_channel = "OBSCAL_STATUS";
   double status_rate_hz = 1.0;
-  double estimate_rate_hz = 2.0;
+  double estimate_rate_hz = 100.0;  // a cap: estimates follow accepted global messages
 };
 
 // What happened to the messages of one stream, by reason.
@@ -85,6 +92,10 @@ class LiveNode {
   std::size_t messagesProcessed() const { return processed_; }
   Clock::time_point lastMessageTime() const { return Clock::time_point(Clock::duration(last_arrival_.load())); }
   std::size_t statusesPublished() const { return published_; }
+  // Thread-safe: estimates made so far, and the wall time they took (the Ceres solves).
+  std::size_t estimatesMade() const { return estimates_; }
+  double estimateSeconds() const { return estimate_ns_.load() * 1e-9; }
+  double longestEstimateSeconds() const { return longest_estimate_ns_.load() * 1e-9; }
   bool positionSensor() const { return position_sensor_; }
   // The "input" section of the result document: channels and the per-stream counts.
   output::Document inputDocument(const std::string& lcm_url) const;
@@ -105,7 +116,7 @@ class LiveNode {
   void schedule(Clock::time_point now);
   Clock::time_point nextDue() const;
   void estimateNow(ConsistencyRefresh refresh);
-  void publish(bool trust_changed);
+  void publish();  // the latest estimate with the current counts; restarts the liveness period
   void stopWorker(bool drain);
 
   lcm::LCM& lcm_;
@@ -120,13 +131,15 @@ class LiveNode {
   std::deque<Raw> queue_;
   bool stopping_ = false;
   std::exception_ptr worker_error_;
-  std::atomic<std::size_t> arrived_{0}, processed_{0}, published_{0};
+  std::atomic<std::size_t> arrived_{0}, processed_{0}, published_{0}, estimates_{0};
+  std::atomic<std::int64_t> estimate_ns_{0}, longest_estimate_ns_{0};
   std::atomic<Clock::rep> last_arrival_{0};
 
   // The worker's own state.
   StreamCounts local_, global_;
-  Timestamp last_global_t_ns_ = -1;
-  bool dirty_ = false;  // messages processed since the last estimate
+  Timestamp last_global_t_ns_ = -1;      // newest global stamp the calibrator accepted
+  Timestamp estimate_global_t_ns_ = -1;  // last_global_t_ns_ when estimate_ was formed
+  bool new_global_ = false;              // a global message accepted since the last estimate
   CalibrationEstimate estimate_;
   std::array<bool, 3> published_trust_{};  // rotation, translation, time offset
   Clock::duration estimate_period_, status_period_;
