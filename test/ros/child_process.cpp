@@ -75,6 +75,10 @@ int ChildProcess::stop(std::chrono::milliseconds grace) {
   return exit_code_.value_or(-1);
 }
 
+void ChildProcess::interrupt() const {
+  if (pid_ > 0) ::kill(-pid_, SIGINT);
+}
+
 std::string ChildProcess::log() const {
   std::ifstream in(log_path_);
   std::ostringstream out;

@@ -24,6 +24,9 @@ class ChildProcess {
   std::optional<int> waitFor(std::chrono::milliseconds timeout);
   // SIGINT to the group (ROS tools shut down cleanly on it), then SIGKILL after `grace`; the exit code.
   int stop(std::chrono::milliseconds grace = std::chrono::seconds(10));
+  // SIGINT to the group and return at once. Safe from another thread: it touches only the pid,
+  // which stays the child's (a zombie until reaped) even after the child exited.
+  void interrupt() const;
   bool running();
   const std::string& logPath() const { return log_path_; }
   std::string log() const;

@@ -13,6 +13,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -28,6 +29,7 @@
 
 #include <Eigen/Geometry>
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
@@ -200,10 +202,31 @@ class RosNodeTest : public ::testing::Test {
         20s);
   }
 
-  static int play(const std::string& bag) {
-    ChildProcess player({"/usr/bin/rosbag", "play", "--clock", "-q", "-r", "3", bag}, dir_ + "/rosbag_play.log");
+  // The player's outgoing queue is as generous as the node's subscriber queues (rosbag's default of
+  // 100 drops the oldest messages when the subscriber's process is starved for a moment). It starts
+  // once every played topic has a subscriber connected, and 2 s later, so that the other nodes
+  // subscribed to the same topic are connected too (a message published before a subscriber's
+  // connection exists never reaches it), however slowly a loaded machine sets them up.
+  static int play(const std::string& bag, const std::string& rate = "3", const std::vector<std::string>& topics = {}) {
+    std::vector<std::string> argv = {"/usr/bin/rosbag", "play", "--clock", "-q", "--queue=100000", "--wait-for-subscribers",
+                                     "-d", "2", "-r", rate, bag};
+    if (!topics.empty()) argv.push_back("--topics");
+    argv.insert(argv.end(), topics.begin(), topics.end());
+    ChildProcess player(argv, dir_ + "/rosbag_play.log");
     const auto code = player.waitFor(45s);
     return code ? *code : -1;
+  }
+
+  // Messages per topic in a bag, from `rosbag info --yaml`.
+  static std::map<std::string, int> topicCounts(const std::string& bag) {
+    const std::string log = dir_ + "/rosbag_info.yaml";
+    fs::remove(log);
+    ChildProcess info({"/usr/bin/rosbag", "info", "--yaml", "--key=topics", bag}, log);
+    const auto code = info.waitFor(30s);
+    std::map<std::string, int> counts;
+    if (!code || *code != 0) return counts;
+    for (const YAML::Node& t : YAML::LoadFile(log)) counts[t["topic"].as<std::string>()] = t["messages"].as<int>();
+    return counts;
   }
 
   static std::string dir_, master_uri_;
@@ -270,11 +293,7 @@ TEST_F(RosNodeTest, GeneralMotionPublishesTrustedExtrinsic) {
   EXPECT_EQ(recorder_->diagnostic("/obscal_gps: extrinsic_translation", "trusted"), "true");
   EXPECT_EQ(recorder_->diagnostic("/obscal_gps: extrinsic_rotation", "trusted"), "") << "no rotation block for GPS";
 
-  // rosbag play has returned, but the node's single-threaded spinner may still hold the last
-  // messages behind a running estimate: stop it once its diagnostics count every global message
-  // (a message really lost still fails the count below).
-  waitUntil([&] { return recorder_->diagnostic("/obscal_pose: calibration", "global_accepted") == "600"; }, 20s);
-  EXPECT_EQ(pose_node->stop(15s), 0) << pose_node->log();
+  EXPECT_EQ(pose_node->stop(60s), 0) << pose_node->log();
   const YAML::Node pose = YAML::LoadFile(pose_result);
   EXPECT_TRUE(pose["all_trusted"].as<bool>());
   EXPECT_EQ(pose["sensor"].as<std::string>(), "global_pose");
@@ -297,6 +316,44 @@ TEST_F(RosNodeTest, GeneralMotionPublishesTrustedExtrinsic) {
   EXPECT_EQ(gps_doc["sensor"].as<std::string>(), "global_position");
   EXPECT_TRUE(gps_doc["parameters"]["extrinsic_translation"]["trusted"].as<bool>());
   EXPECT_TRUE(gps_doc["input"]["global"]["enu_origin_lat_lon_alt"].IsSequence());
+}
+
+// SIGINT the moment the test itself receives the last global message, with the bag played at 10x and
+// estimates back to back (every 0.05 s while data arrive), so that messages queue behind them; the
+// player still sends the last odometry messages after it. The node handles every message it has
+// received and still receives from the open connection before its final estimate, and its result
+// counts all of them (they were lost when roscpp's shutdown cleared the callback queue).
+TEST_F(RosNodeTest, StopRightAfterTheLastMessageCountsEveryMessage) {
+  const std::string bag = dir_ + "/general/simulation.bag";
+  const std::map<std::string, int> in_bag = topicCounts(bag);
+  ASSERT_EQ(in_bag.count("/odom"), 1u);
+  ASSERT_EQ(in_bag.count("/global/pose"), 1u);
+  const std::string result = dir_ + "/stop_right_after.yaml";
+  auto node = startNode("obscal_stop", {"_local_topic:=/odom", "_global_topic:=/global/pose",
+                                        "_sensor_frame:=mocap_stop", "_estimate_period_s:=0.05",
+                                        "_result_path:=" + result});
+  ASSERT_TRUE(waitForNode("obscal_stop")) << node->log();
+  const int global_count = in_bag.at("/global/pose");
+  std::atomic<int> globals_seen{0};
+  const ChildProcess* target = node.get();
+  ros::Subscriber last_global = nh_->subscribe<geometry_msgs::PoseStamped>(
+      "/global/pose", 1000, [&globals_seen, global_count, target](const geometry_msgs::PoseStamped::ConstPtr&) {
+        if (++globals_seen == global_count) target->interrupt();
+      });
+  ASSERT_EQ(play(bag, "10", {"/odom", "/global/pose"}), 0);
+  last_global.shutdown();
+  EXPECT_EQ(globals_seen.load(), global_count) << "the test's own subscriber missed a message";
+  const int code = node->stop(60s);
+
+  ASSERT_TRUE(fs::exists(result)) << node->log();
+  const YAML::Node doc = YAML::LoadFile(result);
+  EXPECT_EQ(doc["input"]["local"]["messages"].as<int>(), in_bag.at("/odom")) << node->log();
+  EXPECT_EQ(doc["input"]["global"]["messages"].as<int>(), in_bag.at("/global/pose")) << node->log();
+  EXPECT_EQ(doc["input"]["global"]["messages"].as<int>(), 600);
+  EXPECT_EQ(doc["calibrator_counts"]["local_accepted"].as<int>(), in_bag.at("/odom"));
+  EXPECT_EQ(doc["calibrator_counts"]["global_accepted"].as<int>(), 600);
+  EXPECT_EQ(code, doc["all_trusted"].as<bool>() ? 0 : 3) << node->log();
+  EXPECT_TRUE(doc["all_trusted"].as<bool>()) << node->log();
 }
 
 // Planar motion, through the replay launch file: the translation along the rotation axis is

@@ -1,6 +1,7 @@
 #include "calibration_node.h"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <ros/callback_queue.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <std_msgs/String.h>
 
@@ -18,6 +19,10 @@ namespace {
 // milliseconds, during which a bag played fast must not overflow the queues (dropped messages
 // would silently thin the data).
 constexpr uint32_t kQueueSize = 100000;
+// drain(): how long the connections must stay silent once the queue is empty, and the bound on
+// the whole drain (both wall time: the played clock stops with the player).
+const ros::WallDuration kDrainQuiet(1.0);
+const ros::WallDuration kDrainLimit(30.0);
 
 // A trusted extrinsic is re-broadcast only when it moved by a tenth of its tolerance, so that
 // /tf_static does not churn with every estimate.
@@ -66,6 +71,7 @@ void CalibrationNode::failConfiguration(const std::string& why) {
 }
 
 void CalibrationNode::onLocal(const topic_tools::ShapeShifter::ConstPtr& message) {
+  ++inputs_handled_;
   if (configuration_failed_) return;
   try {
     for (const Sample& s : local_.convert(*message, ros::Time::now())) feedLocal(s);
@@ -75,6 +81,7 @@ void CalibrationNode::onLocal(const topic_tools::ShapeShifter::ConstPtr& message
 }
 
 void CalibrationNode::onGlobal(const topic_tools::ShapeShifter::ConstPtr& message) {
+  ++inputs_handled_;
   if (configuration_failed_) return;
   try {
     const std::vector<Sample> samples = global_.convert(*message, ros::Time::now());
@@ -173,6 +180,31 @@ void CalibrationNode::publish(const CalibrationEstimate& estimate) {
   diagnostics.status = diagnosticsOf(estimate, ros::this_node::getName(), parameters_.calibrate.sensor_frame,
                                      published_T_bc_.has_value());
   diagnostics_pub_.publish(diagnostics);
+}
+
+std::size_t CalibrationNode::drain() {
+  timer_.stop();
+  ros::CallbackQueue& queue = *ros::getGlobalCallbackQueue();
+  const std::size_t before = inputs_handled_;
+  const ros::WallTime deadline = ros::WallTime::now() + kDrainLimit;
+  std::size_t seen = inputs_handled_;
+  ros::WallTime last_input = ros::WallTime::now();
+  while (ros::ok() && ros::WallTime::now() < deadline) {
+    queue.callAvailable(ros::WallDuration(0.02));
+    const ros::WallTime now = ros::WallTime::now();
+    if (inputs_handled_ != seen) {
+      seen = inputs_handled_;
+      last_input = now;
+    }
+    if (!queue.isEmpty()) continue;
+    const bool senders_gone = local_sub_.getNumPublishers() == 0 && global_sub_.getNumPublishers() == 0;
+    if (senders_gone || now - last_input > kDrainQuiet) break;
+  }
+  if (ros::WallTime::now() >= deadline) {
+    ROS_WARN("obscal_ros_node: inputs still arriving after %.0f s of shutdown; finishing with what was received",
+             kDrainLimit.toSec());
+  }
+  return inputs_handled_ - before;
 }
 
 CalibrationEstimate CalibrationNode::finish() {

@@ -13,6 +13,9 @@
 // the extrinsic on /tf_static (~body_frame -> ~sensor_frame; for a position sensor the rotation is
 // identity: only the lever arm is estimated). finish() makes the final estimate and writes the result
 // file (and, with ~report_path, the HTML report) atomically.
+// Shutdown: drain() first processes every message already received (what waits in the callback
+// queue, and what the transport still delivers from the open connections), so that a SIGINT right
+// after the last message was published loses nothing; then finish().
 #pragma once
 
 #include <cstddef>
@@ -39,6 +42,11 @@ class CalibrationNode {
 
   CalibrationNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, NodeParameters parameters);
 
+  // Stops the periodic estimates and handles every queued input callback on the calling thread,
+  // until the queue is empty and either no input publisher is connected any more (a player that
+  // exited: its connection was read to the end) or no input arrived for kDrainQuiet; at most
+  // kDrainLimit (a publisher that never pauses). Returns the number of input messages handled.
+  std::size_t drain();
   // Final estimate (no publishing: the node may be shutting down) and the result file.
   // Returns the estimate; throws obscal::Error if the file cannot be written.
   CalibrationEstimate finish();
@@ -62,6 +70,7 @@ class CalibrationNode {
   std::vector<Sample> held_local_;
   std::size_t dropped_held_local_ = 0;
   bool new_data_ = false;
+  std::size_t inputs_handled_ = 0;  // local and global messages, for drain()
   bool configuration_failed_ = false;
 
   ros::Subscriber local_sub_, global_sub_, tf_static_sub_;

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <iostream>
 
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include "calibration_node.h"
@@ -23,8 +24,11 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitUntrusted = 3;
 
 // SIGINT (roslaunch, Ctrl-C) and SIGTERM (process managers) both end the spin, so that the result
-// file is written either way. requestShutdown only sets a flag: safe in a signal handler.
-void onSignal(int) { ros::requestShutdown(); }
+// file is written either way. The handler only sets a flag: ros::requestShutdown would make roscpp
+// shut down and clear the callback queue, losing the messages received but not yet handled; the
+// node drains them first and roscpp shuts down after (on return from main).
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void onSignal(int) { g_stop = 1; }
 
 bool wantsHelp(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
@@ -61,8 +65,11 @@ static int runTool(int argc, char** argv) {
     return kExitBadInput;
   }
 
-  ros::spin();
+  ros::CallbackQueue& queue = *ros::getGlobalCallbackQueue();
+  while (ros::ok() && !g_stop) queue.callAvailable(ros::WallDuration(0.1));
   if (node->configurationFailed()) return kExitBadInput;
+  const std::size_t drained = node->drain();
+  if (drained > 0) ROS_INFO("obscal_ros_node: %zu input messages handled after the stop request", drained);
   try {
     const obscal::CalibrationEstimate estimate = node->finish();
     return estimate.valid && estimate.allTrusted() ? kExitTrusted : kExitUntrusted;
