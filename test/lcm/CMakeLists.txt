@@ -24,6 +24,10 @@ target_compile_definitions(lcm_test PRIVATE
   OBSCAL_LCM_PROBE_EXE="$<TARGET_FILE:lcm_status_probe>")
 add_dependencies(lcm_test obscal_lcm_live lcm_test_publisher lcm_status_probe)
 
+obscal_add_test(lcm_node_test
+  SOURCES live_node_test.cpp
+  LIBS obscal_lcm_test_data)
+
 obscal_add_test(lcm_decode_test
   SOURCES safe_decode_test.cpp
   LIBS obscal::lcm_types)
