@@ -149,7 +149,14 @@ int main(int argc, char** argv) {
   const std::string load_during = loadAverage();
   const auto published = Clock::now();
   // Generous: a split-half consistency check inside an estimate can hold the worker for seconds.
-  while (node.messagesProcessed() < events.size() && Clock::now() - published < std::chrono::seconds(30)) {
+  // Over UDP a datagram the kernel dropped never arrives: then done once everything received is
+  // processed and nothing arrived for 0.5 s.
+  const auto caught_up = [&] {
+    if (node.messagesProcessed() >= events.size()) return true;
+    return node.messagesProcessed() == node.messagesReceived() &&
+           Clock::now() - node.lastMessageTime() > std::chrono::milliseconds(500);
+  };
+  while (!caught_up() && Clock::now() - published < std::chrono::seconds(30)) {
     std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
   const double lag_ms = std::chrono::duration<double, std::milli>(Clock::now() - published).count();
