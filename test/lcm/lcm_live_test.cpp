@@ -27,6 +27,10 @@ constexpr double kRotationToleranceRad = 0.5 * M_PI / 180.0;
 constexpr double kTranslationToleranceM = 0.02;
 constexpr double kTimeToleranceS = 0.002;
 constexpr const char* kMulticastUrl = "udpm://239.255.76.67:7667?ttl=0";
+// For the paced run that must lose nothing: a 4 MB socket buffer (docs/lcm.md) instead of the
+// kernel's default 208 kB, which overflows when the receiving process is starved for about half a
+// second (seen at load average 16 on 2 cores: 2991 of 3001 local messages).
+constexpr const char* kBufferedMulticastUrl = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304";
 
 class TempDir {
  public:
@@ -196,7 +200,7 @@ TEST(LcmMulticastTest, ConvergesLiveOverUdpMulticastInAPrivateNetworkNamespace) 
   std::ostringstream script;
   script << "timeout -k 2 40 " << OBSCAL_LCM_PROBE_EXE << " --lcm-url '" << kMulticastUrl << "' --output '"
          << (dir / "status.jsonl") << "' --max-seconds 35 & PROBE=$!\n"
-         << "timeout -k 2 40 " << liveCommand(kMulticastUrl, dir / "result.json", "--status-rate 4 --estimate-rate 4")
+         << "timeout -k 2 40 " << liveCommand(kBufferedMulticastUrl, dir / "result.json", "--status-rate 4 --estimate-rate 4")
          << " & LIVE=$!\n"
          << "sleep 0.5\n"
          << "timeout -k 2 30 " << OBSCAL_LCM_PUBLISHER_EXE << " --lcm-url '" << kMulticastUrl << "' --speed 3 >/dev/null"
