@@ -15,6 +15,10 @@ namespace {
 constexpr std::size_t kIssuesKept = 5;
 // Upper bound on how long the loop may sleep, so that a stop flag is seen promptly.
 constexpr std::chrono::milliseconds kMaxWait{100};
+// Messages LCM may hold for a subscription until the loop handles them. LCM's default of 30 drops
+// whatever arrives while the loop thread is descheduled for 30 ms at 1 kHz (seen on a loaded
+// machine: 154 to 981 of 43998 over udpm); LCM's own receive buffers (about 1 MB) still bound it.
+constexpr int kSubscriptionQueueCapacity = 100000;
 
 LiveNode::Clock::duration periodOf(double rate_hz, const char* option) {
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
@@ -74,6 +78,7 @@ LiveNode::LiveNode(lcm::LCM& lcm, const LiveOptions& options, const CalibratorOp
       stopWorker(false);
       throw InvalidArgument("LCM refused a subscription (channel name not a valid regex?)");
     }
+    s->setQueueCapacity(kSubscriptionQueueCapacity);
   }
 }
 

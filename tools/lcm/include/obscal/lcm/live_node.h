@@ -3,7 +3,9 @@
 //
 // Contract
 //   The caller runs the LCM loop (lcm.handleTimeout) on one thread and calls tick() between
-//   handles. LCM's callbacks only copy each message into a queue; a worker thread owned by the node
+//   handles. LCM may queue up to 100000 messages per subscription for that loop (its default, 30,
+//   drops messages whenever the loop thread is descheduled briefly). LCM's callbacks only copy
+//   each message into a queue; a worker thread owned by the node
 //   decodes, feeds the calibrator, estimates and publishes. So a long calibrator step (the
 //   initialisation, a marginalisation) never stops the LCM thread from draining its socket, and a
 //   UDP receive buffer does not overflow behind it.
