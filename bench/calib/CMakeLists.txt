@@ -8,11 +8,18 @@ add_executable(calib_bench
   calib_bench.cpp
   accuracy_bench.cpp
   cramer_rao.cpp
+  drift_bench.cpp
   hand_eye_bench.cpp
   noise_runs.cpp
-  speed_bench.cpp)
-# calibration_data.h (the simulated cases the calibrator tests use) lives with the tests.
+  opencv_hand_eye.cpp
+  relative_motion_fit.cpp
+  speed_bench.cpp
+  ${PROJECT_SOURCE_DIR}/test/calib/drift_bound.cpp)
+# calibration_data.h and drift_cases.h / drift_bound.* (the simulated cases the calibrator tests
+# use, and the drift cases' Cramer-Rao bound) live with the tests.
 target_include_directories(calib_bench PRIVATE ${PROJECT_SOURCE_DIR}/test/calib)
 target_include_directories(calib_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(calib_bench PRIVATE obscal::calib obscal::simulation ${OpenCV_LIBS} CLI11::CLI11)
+target_link_libraries(calib_bench PRIVATE obscal::calib obscal::simulation obscal::io ${OpenCV_LIBS} CLI11::CLI11)
+get_filename_component(OBSCAL_BENCH_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+target_compile_definitions(calib_bench PRIVATE OBSCAL_BENCH_SHARED_DATA_DIR="${OBSCAL_BENCH_SHARED_DATA_DIR}")
 obscal_set_warnings(calib_bench)

@@ -1,7 +1,9 @@
 // calib_bench: the benchmarks of issue 5 for the sliding-window calibrator. Prints plain-text tables:
 //   accuracy  Monte Carlo RMSE against the Cramer-Rao bound, NEES against its chi-square bounds;
 //   handeye   error against OpenCV's hand-eye methods at time offsets of 0, 20 and 50 ms;
-//   speed     update latency per window size, throughput, peak memory, flatness over a long run.
+//   speed     update latency per window size, throughput, peak memory, flatness over a long run;
+//   drift     issue 10's simulated drift cases against their Cramer-Rao bounds, a relative-motion
+//             hand-eye fit and OpenCV beside them, then both estimators on EuRoC V1_02.
 // Not a test (no ctest): run the Release build. Every seed is fixed; --quick shortens every section.
 #include <algorithm>
 #include <chrono>
@@ -11,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "accuracy_bench.h"
+#include "drift_bench.h"
 #include "hand_eye_bench.h"
 #include "speed_bench.h"
 
@@ -21,6 +24,10 @@ int main(int argc, char** argv) {
   int pairs = 200;
   double latency_duration_s = 120.0;
   double throughput_duration_s = 600.0;
+  int drift_runs = 100;
+  double drift_duration_s = 60.0;
+  std::string drift_case = "all";
+  std::string data_dir = OBSCAL_BENCH_SHARED_DATA_DIR;
   bool quick = false;
   std::string section = "all";
   app.add_option("--runs", runs, "Monte Carlo runs of the accuracy section")->check(CLI::PositiveNumber);
@@ -31,12 +38,19 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--throughput-duration", throughput_duration_s, "seconds of data of the throughput run")
       ->check(CLI::Range(30.0, 1e5));
-  app.add_flag("--quick", quick, "20 runs, 3 hand-eye runs, 60 s latency and 120 s throughput data");
+  app.add_option("--drift-runs", drift_runs, "Monte Carlo runs per case of the drift section")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--drift-duration", drift_duration_s, "seconds of data per drift run")->check(CLI::Range(20.0, 1e4));
+  app.add_option("--drift-case", drift_case, "only this drift case")
+      ->check(CLI::IsMember({"all", "world", "scale", "white"}));
+  app.add_option("--data-dir", data_dir, "the shared data directory (EuRoC V1_02 under evo/)");
+  app.add_flag("--quick", quick, "20 runs (also per drift case), 3 hand-eye runs, 60 s latency and 120 s throughput data");
   app.add_option("--section", section, "which section to run")
-      ->check(CLI::IsMember({"all", "accuracy", "handeye", "speed"}));
+      ->check(CLI::IsMember({"all", "accuracy", "handeye", "speed", "drift"}));
   CLI11_PARSE(app, argc, argv);
   if (quick) {
     runs = std::min(runs, 20);
+    drift_runs = std::min(drift_runs, 20);
     hand_eye_runs = std::min(hand_eye_runs, 3);
     latency_duration_s = std::min(latency_duration_s, 60.0);
     throughput_duration_s = std::min(throughput_duration_s, 120.0);
@@ -46,6 +60,10 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   if (section == "all" || section == "accuracy") obscal::bench::runAccuracyBench(runs);
   if (section == "all" || section == "handeye") obscal::bench::runHandEyeBench(hand_eye_runs, pairs);
+  if (section == "all" || section == "drift") {
+    obscal::bench::runDriftBench(drift_runs, drift_duration_s, pairs, drift_case);
+    obscal::bench::runV102Comparison(data_dir);
+  }
   if (section == "all" || section == "speed") obscal::bench::runSpeedBench(latency_duration_s, throughput_duration_s);
   std::printf("\ncalib_bench finished in %.0f s\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

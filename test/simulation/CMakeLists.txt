@@ -5,7 +5,8 @@ list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 
 obscal_add_test(simulation_test
-  SOURCES motion_constraints_test.cpp motion_derivatives_test.cpp sensor_streams_test.cpp writers_test.cpp
+  SOURCES motion_constraints_test.cpp motion_derivatives_test.cpp sensor_streams_test.cpp stream_drift_test.cpp
+          writers_test.cpp
           simulate_cli_test.cpp
   LIBS obscal::simulation yaml-cpp)
 target_compile_definitions(simulation_test PRIVATE OBSCAL_SIMULATE_EXECUTABLE="$<TARGET_FILE:obscal_simulate>")

@@ -9,6 +9,7 @@ add_library(obscal_simulation
   src/motion_model.cpp
   src/motion.cpp
   src/sensor_streams.cpp
+  src/stream_drift.cpp
   src/scenario.cpp
   src/tum_writer.cpp
   src/truth_yaml_writer.cpp)

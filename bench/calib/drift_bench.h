@@ -1,0 +1,19 @@
+// Drift robustness (issue 10): Monte Carlo over the noise and drift of the simulated drift cases
+// (test/calib/drift_cases.h: world-alignment random walk, odometry scale drift, white pose noise on
+// both streams), each against the Cramer-Rao bound of its true noise and drift model
+// (test/calib/drift_bound.h), with the NEES of the reported covariance, a relative-motion hand-eye
+// fit (relative_motion_fit.h) and OpenCV's five hand-eye methods beside it; then the same two
+// estimators on EuRoC V1_02 (VIO against ground truth, identity expected).
+#pragma once
+
+#include <string>
+
+namespace obscal::bench {
+
+// `only`: "all", or the case whose name starts with it ("world", "scale", "white").
+void runDriftBench(int runs, double duration_s, int pairs, const std::string& only = "all");
+
+// V1_02 from `data_dir` (the shared data directory); says so and returns if the files are missing.
+void runV102Comparison(const std::string& data_dir);
+
+}  // namespace obscal::bench
