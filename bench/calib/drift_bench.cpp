@@ -42,6 +42,7 @@ struct RmsNorm {
 
 struct CaseResult {
   std::array<RmsNorm, 3> obscal;       // per group
+  Vector7d mean_error = Vector7d::Zero();
   std::array<double, 3> crb{};         // sqrt(trace) of the bound's group block
   std::array<double, 3> reported{};    // mean over runs of sqrt(trace) of the reported covariance
   std::array<double, 7> axis_ratio{};  // RMSE / CRB per axis
@@ -107,6 +108,7 @@ CaseResult runCase(const test::DriftCase& d, int runs, int pairs) {
         std::sqrt(sum / std::max<std::size_t>(1, errors.size())) / std::sqrt(bound(i, i));
   }
   out.mean_nees = mean(nees);
+  for (const Vector7d& e : errors) out.mean_error += e / static_cast<double>(errors.size());
   const double valid = static_cast<double>(std::max<std::size_t>(1, errors.size()));
   out.noise.local_rotation_rad_per_sqrt_s /= valid;
   out.noise.local_translation_m_per_sqrt_s /= valid;
@@ -121,14 +123,15 @@ void printCase(const test::DriftCase& d, const CaseResult& r, double seconds) {
   const double runs = static_cast<double>(r.runs - r.invalid);
   std::printf("\n--- %s: %d runs (%d invalid), %.0f s each, %.0f s wall\n", d.name.c_str(), r.runs, r.invalid,
               d.base.duration_s, seconds);
-  std::printf("%-12s %6s %12s %12s %8s %12s %20s\n", "group", "unit", "obscal RMSE", "CRB", "ratio", "reported sd",
-              "per-axis ratios");
+  std::printf("%-12s %6s %12s %12s %8s %12s %10s %20s\n", "group", "unit", "obscal RMSE", "CRB", "ratio",
+              "reported sd", "|bias|", "per-axis ratios");
   bool within = true;
   for (std::size_t g = 0; g < kGroups.size(); ++g) {
     const Group& k = kGroups[g];
     const double ratio = r.obscal[g].value() / r.crb[g];
-    std::printf("%-12s %6s %12.4f %12.4f %8.2f %12.4f  ", k.name, k.unit, k.scale * r.obscal[g].value(),
-                k.scale * r.crb[g], ratio, k.scale * r.reported[g] * r.runs / std::max(1, r.runs - r.invalid));
+    std::printf("%-12s %6s %12.4f %12.4f %8.2f %12.4f %10.4f  ", k.name, k.unit, k.scale * r.obscal[g].value(),
+                k.scale * r.crb[g], ratio, k.scale * r.reported[g] * r.runs / std::max(1, r.runs - r.invalid),
+                k.scale * r.mean_error.segment(k.offset, k.size).norm());
     for (int i = 0; i < k.size; ++i) {
       const double axis = r.axis_ratio[static_cast<std::size_t>(k.offset + i)];
       within = within && axis <= 1.2;
