@@ -7,3 +7,9 @@ obscal_add_test(marginalization_test
   SOURCES marginalization_test.cpp
   LIBS obscal::calib)
 target_include_directories(marginalization_test PRIVATE ${PROJECT_SOURCE_DIR}/calib/calibrator/src)
+
+# The drift cases of issue 10 against their Cramer-Rao bound (a few Monte Carlo runs; calib_bench
+# runs 100).
+obscal_add_test(calib_drift_test
+  SOURCES drift_monte_carlo_test.cpp
+  LIBS obscal_test_support)

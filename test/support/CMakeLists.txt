@@ -4,8 +4,9 @@
 # The header-only helpers beside them (random_elements.h, numerical_jacobian.h, shared_data.h,
 # run_command.h) come with the include directory.
 
-# obscal_test_support: the calibrator's simulated cases (calibration_data.h).
-add_library(obscal_test_support STATIC calibration_data.cpp)
+# obscal_test_support: the calibrator's simulated cases (calibration_data.h) and the drift cases
+# with their Cramer-Rao bound (drift_cases.h, drift_bound.h).
+add_library(obscal_test_support STATIC calibration_data.cpp drift_bound.cpp)
 target_include_directories(obscal_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(obscal_test_support PUBLIC obscal::calib obscal::simulation)
 obscal_set_warnings(obscal_test_support)
