@@ -21,7 +21,7 @@ add_dependencies(lcm_test obscal_lcm_live lcm_test_publisher lcm_status_probe)
 
 obscal_add_test(lcm_node_test
   SOURCES live_node_test.cpp
-  LIBS obscal_lcm_test_data)
+  LIBS obscal_test_support_lcm)
 
 obscal_add_test(lcm_decode_test
   SOURCES safe_decode_test.cpp
