@@ -2,6 +2,7 @@
 obscal_engine_library(calib
   SOURCES
   src/calibrator.cpp
+  src/gated_solver.cpp
   src/global_sensor_model.cpp
   src/initialiser.cpp
   src/local_stream.cpp

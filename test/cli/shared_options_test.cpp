@@ -127,7 +127,7 @@ TEST(DeprecatedOptionTest, HiddenFromHelpAndFromConfigKeys) {
 TEST(CalibrationSettingsTest, DefaultsAreTheCalibratorsAndNoiseIsEstimatedUnlessGiven) {
   const CalibratorOptions engine;
   CalibrationSettings settings;
-  CalibratorOptions options = toCalibratorOptions(settings, false);
+  CalibratorOptions options = toCalibratorOptions(settings, GlobalSensorKind::kPose);
   EXPECT_EQ(options.time_offset_search_min_s, engine.time_offset_search_min_s);
   EXPECT_EQ(options.time_offset_search_max_s, engine.time_offset_search_max_s);
   EXPECT_EQ(options.window_keyframes, engine.window_keyframes);
@@ -137,7 +137,7 @@ TEST(CalibrationSettingsTest, DefaultsAreTheCalibratorsAndNoiseIsEstimatedUnless
   CLI::App app;
   addCalibrationOptions(app, settings);
   parse(app, {"--local-rotation-noise", "0.03", "--wide-time-offset-search"});
-  options = toCalibratorOptions(settings, true);
+  options = toCalibratorOptions(settings, GlobalSensorKind::kPosition);
   EXPECT_FALSE(options.estimate_noise_from_data);
   EXPECT_EQ(options.local_rotation_noise_rad_per_sqrt_s, 0.03);
   EXPECT_EQ(options.global_translation_noise_m, engine.global_translation_noise_m);

@@ -43,7 +43,7 @@ CalibratorOptions optionsFor(const CalibrationCase& c) {
 
 MeasurementLog measurementLog(const CalibrationCase& c, const simulation::SimulatedData& data) {
   MeasurementLog log;
-  log.position_sensor = c.position_sensor;
+  log.sensor = c.position_sensor ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
   log.local.reserve(data.local_poses.size());
   for (const StampedPose& p : data.local_poses) log.local.push_back({p.t_ns, c.T_oa * p.T_ab});
   if (c.position_sensor) {

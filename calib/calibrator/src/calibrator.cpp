@@ -9,31 +9,30 @@
 #include <limits>
 #include <optional>
 
-#include "calibration_pin.h"
+#include "gated_solver.h"
 #include "global_sensor_model.h"
 #include "initialiser.h"
 #include "local_stream.h"
 #include "options_validation.h"
 #include "sliding_window.h"
-#include "obscal/calib/calibration_gate.h"
 #include "obscal/calib/consistency_check.h"
 #include "obscal/calib/measurement_log.h"
 #include "obscal/calib/cost_functions.h"
 #include "obscal/core/errors.h"
-#include "obscal/observability/motion_classes.h"
-#include "obscal/observability/null_directions.h"
 
 namespace obscal {
+
 struct Calibrator::Impl {
   explicit Impl(const CalibratorOptions& o)
       : options(o),
         model(detail::GlobalSensorModel::make(options)),
         local(o.max_local_gap_s),
         initialiser(options, *model),
-        window(options, *model) {
+        window(options, *model),
+        gated(options, *model, window) {
     noise = {o.local_rotation_noise_rad_per_sqrt_s, o.local_translation_noise_m_per_sqrt_s, o.global_rotation_noise_rad,
              o.global_translation_noise_m};
-    log.position_sensor = model->kind() == GlobalSensorKind::kPosition;
+    log.sensor = model->kind();
   }
 
   bool tryInitialise(bool force) {
@@ -96,7 +95,7 @@ struct Calibrator::Impl {
     window.add(m, t_k, here->first, here->second, T_ao, noise);
     ++counts.keyframes;
     if (window.overfull()) {
-      solveGated();
+      gated.solve(noise);
       window.marginalizeOldest();
       counts.marginalized = window.marginalized();
     }
@@ -108,53 +107,6 @@ struct Calibrator::Impl {
     Timestamp keep_from = window.empty() ? local.frontTime() : window.newestTime();
     if (!pending.empty()) keep_from = std::min(keep_from, pending.front().t_c_ns + fromSeconds(tau_ref));
     local.trimBefore(keep_from - fromSeconds(1.0));
-  }
-
-  // --- the gate ---
-  // The analytic null directions of the motion classes of all data so far (within the sensor
-  // model's motion tolerances), from obscal::observability.
-  // More data can only break a motion constraint, never restore one: once the motion is general,
-  // it stays general and the classification (linear in the data) is not repeated.
-  // The motion is classified on the estimated body poses (fused with the global sensor), not on the
-  // raw odometry, whose drift alone could break a constraint such as a fixed rotation axis.
-  std::vector<NullDirection> analyticNullDirections() {
-    if (motion_is_general) return {};
-    const std::vector<MotionSample> motion = window.motionSamples();
-    const double span_s = motion.empty() ? 0.0 : toSeconds(motion.back().t_ns - motion.front().t_ns);
-    const MotionClassification classes = classifyMotion(motion, model->motionTolerances(options.tolerances, noise, span_s));
-    motion_is_general = classes.classes.size() == 1 && classes.classes.front() == MotionClass::kGeneral;
-    return model->nullDirections(motion, classes);
-  }
-
-  GateResult gate() {
-    return applyObservabilityGate(window.calibrationInformation(), analyticNullDirections(), model->kind(),
-                                  options.tolerances);
-  }
-
-  // Solves, gates, and when the unobservable subspace changed, holds the new one at the prior and
-  // solves again: unobservable directions never drift with the solver.
-  GateResult solveGated() {
-    last_solve = window.solve(options.max_iterations, pin.get());
-    GateResult result = gate();
-    if (!sameSubspace(result.held_directions, held)) {
-      held = result.held_directions;
-      pin = held.empty() ? nullptr
-                         : std::make_shared<detail::CalibrationPinCost>(model->calibrationBlocks(), model->priorValues(),
-                                                                        held, result.scale);
-      last_solve = window.solve(options.max_iterations, pin.get());
-      result = gate();
-    }
-    return result;
-  }
-
-  static bool sameSubspace(const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen::VectorXd>& b) {
-    if (a.size() != b.size()) return false;
-    for (const Eigen::VectorXd& v : a) {
-      double inside = 0.0;
-      for (const Eigen::VectorXd& w : b) inside += std::pow(v.dot(w), 2);
-      if (inside < 0.99) return false;
-    }
-    return true;
   }
 
   // The split-half check replays the whole log twice; live tools ask for estimates often, so a
@@ -175,15 +127,7 @@ struct Calibrator::Impl {
       last_check_size = log.global.size();
       return;
     }
-    out.consistency = last_check->consistency;
-    for (ParameterReport& p : out.parameters) {
-      for (const ParameterReport& q : last_check->parameters) {
-        if (q.block == p.block && p.trusted && !q.trusted && q.halves_disagreement) {
-          p.trusted = false;
-          p.halves_disagreement = q.halves_disagreement;
-        }
-      }
-    }
+    carryOverConsistency(*last_check, out);
   }
 
   CalibrationEstimate estimate(ConsistencyRefresh refresh) {
@@ -204,7 +148,7 @@ struct Calibrator::Impl {
     }
     GateResult result;
     try {
-      result = solveGated();
+      result = gated.solve(noise);
     } catch (const NumericalFailure& e) {
       out.status = e.what();
       out.counts = counts;
@@ -214,8 +158,8 @@ struct Calibrator::Impl {
     out.time_offset_search = initialiser.timeOffsetSearch();
     out.noise = noise;
     out.noise_estimated = noise_estimated;
-    if (last_solve.failed) {
-      out.status = last_solve.reason;
+    if (gated.lastSolve().failed) {
+      out.status = gated.lastSolve().reason;
       return out;
     }
     out.valid = true;
@@ -224,10 +168,10 @@ struct Calibrator::Impl {
     out.tau_bc_s = model->timeOffsetValue();
     out.covariance = result.covariance;
     out.parameters = result.parameters;
-    if (!last_solve.converged) {
+    if (!gated.lastSolve().converged) {
       for (ParameterReport& p : out.parameters) {
         p.trusted = false;
-        p.solver_issue = last_solve.reason;
+        p.solver_issue = gated.lastSolve().reason;
       }
     }
     applyConsistencyCheck(out, refresh);
@@ -264,6 +208,7 @@ struct Calibrator::Impl {
   detail::GlobalMeasurements pending;  // global measurements not yet placed in the window
   detail::Initialiser initialiser;
   detail::SlidingWindow window;
+  detail::GatedSolver gated;
   bool initialised = false;
   SE3 T_ao;
   double tau_ref = 0.0;  // the initial offset: keyframes are placed at t_c + tau_ref
@@ -271,10 +216,6 @@ struct Calibrator::Impl {
   NoiseLevels noise;  // the levels in use: configured, then estimated at initialisation
   bool noise_estimated = false;
   bool translation_frame_free = false;
-  bool motion_is_general = false;
-  std::vector<Eigen::VectorXd> held;  // the directions the pin holds at the prior
-  std::shared_ptr<detail::CalibrationPinCost> pin;
-  detail::SolveOutcome last_solve;
   Timestamp last_global_ns = std::numeric_limits<Timestamp>::min();
   MeasurementLog log;  // every accepted measurement, for the consistency check
   std::optional<CalibrationEstimate> last_check;

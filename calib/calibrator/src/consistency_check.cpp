@@ -93,4 +93,15 @@ void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOption
   result.note = "split-half distances: " + summary.str();
 }
 
+void carryOverConsistency(const CalibrationEstimate& checked, CalibrationEstimate& estimate) {
+  estimate.consistency = checked.consistency;
+  for (ParameterReport& p : estimate.parameters) {
+    const ParameterReport* q = checked.find(p.block);
+    if (q && p.trusted && !q->trusted && q->halves_disagreement) {
+      p.trusted = false;
+      p.halves_disagreement = q->halves_disagreement;
+    }
+  }
+}
+
 }  // namespace obscal

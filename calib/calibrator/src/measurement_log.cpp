@@ -20,7 +20,7 @@ void replay(const MeasurementLog& log, Calibrator& calibrator,
       ++i;
     } else {
       const GlobalMeasurement& g = log.global[j];
-      if (log.position_sensor) {
+      if (log.sensor == GlobalSensorKind::kPosition) {
         const Eigen::Matrix3d covariance = g.covariance.size() == 9 ? Eigen::Matrix3d(g.covariance) : Eigen::Matrix3d();
         calibrator.addGlobalPosition(g.t_c_ns, g.r_ca_a, g.covariance.size() == 9 ? &covariance : nullptr);
       } else {
@@ -35,7 +35,7 @@ void replay(const MeasurementLog& log, Calibrator& calibrator,
 
 MeasurementLog slice(const MeasurementLog& log, Timestamp begin, Timestamp end, Timestamp margin) {
   MeasurementLog out;
-  out.position_sensor = log.position_sensor;
+  out.sensor = log.sensor;
   for (const StampedPose& p : log.local) {
     if (p.t_ns >= begin - margin && p.t_ns < end + margin) out.local.push_back(p);
   }

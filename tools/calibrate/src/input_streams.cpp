@@ -23,7 +23,7 @@ LoadedInput loadInput(const CalibrateConfig& c) {
   LoadedInput in;
   in.local = io::loadStream(local);
   in.global = io::loadStream(global);
-  in.position_sensor = in.global.holdsPositions();
+  in.sensor = in.global.holdsPositions() ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
   return in;
 }
 
@@ -47,7 +47,7 @@ void checkOverlap(const LoadedInput& in, double min_s, double max_s) {
 
 MeasurementLog measurementLog(const LoadedInput& in) {
   MeasurementLog log;
-  log.position_sensor = in.position_sensor;
+  log.sensor = in.sensor;
   log.local = in.local.poses;
   const io::LoadedStream& g = in.global;
   for (std::size_t j = 0; j < g.positions.size(); ++j) {

@@ -15,7 +15,7 @@ namespace obscal::tools {
 struct LoadedInput {
   io::LoadedStream local;   // odometry poses T_ob
   io::LoadedStream global;  // poses T_ac, or positions r_ca_a
-  bool position_sensor = false;  // the global stream holds positions
+  GlobalSensorKind sensor = GlobalSensorKind::kPose;  // kPosition: the global stream holds positions
 };
 
 LoadedInput loadInput(const CalibrateConfig& config);

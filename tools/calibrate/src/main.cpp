@@ -57,7 +57,7 @@ static int runTool(int argc, char** argv) {
     validate(config);
     if (!config.quiet) std::cout << "# effective configuration\n" << app.config_to_str(true, false) << "\n";
     const LoadedInput input = loadInput(config);
-    CalibratorOptions options = cli::toCalibratorOptions(config.calibration, input.position_sensor);
+    CalibratorOptions options = cli::toCalibratorOptions(config.calibration, input.sensor);
     options.consistency_check = !config.no_consistency_check;
     checkOverlap(input, options.time_offset_search_min_s, options.time_offset_search_max_s);
 
@@ -77,7 +77,7 @@ static int runTool(int argc, char** argv) {
                                       consistency);
     }
 
-    output::Document document = output::calibrationDocument(estimate, input.position_sensor);
+    output::Document document = output::calibrationDocument(estimate);
     document["consistency_check"] = consistency;
     document["input"] = inputDocument(input);
     const std::string output_path = config.output.empty() ? (config.json ? "obscal_result.json" : "obscal_result.yaml")

@@ -133,7 +133,7 @@ report::ReportData calibrationReport(const LoadedInput& input, const CalibratorO
   } else {
     data.trajectories_unavailable = data.residuals_unavailable = data.observability_unavailable = why_not;
   }
-  data.time_offset = timeOffsetCurve(estimate, input.position_sensor, data.time_offset_unavailable);
+  data.time_offset = timeOffsetCurve(estimate, data.time_offset_unavailable);
   if (consistency && consistency->checked && consistency->halves.size() == 2) {
     data.consistency = consistencySection(estimate, *consistency, t0);
   } else {

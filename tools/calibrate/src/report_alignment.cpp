@@ -111,7 +111,7 @@ std::optional<AlignedView> alignedView(const LoadedInput& input, const Calibrato
   std::vector<Sample> samples;
   try {
     AlignmentEstimate alignment;
-    if (input.position_sensor) {
+    if (input.sensor == GlobalSensorKind::kPosition) {
       alignment = estimateAlignmentAndLeverArm(local, input.global.positions, tau);
     } else {
       alignment = estimateAlignmentAndTranslation(local, Trajectory(input.global.poses), tau, estimate.T_bc.rotation());
@@ -128,11 +128,11 @@ std::optional<AlignedView> alignedView(const LoadedInput& input, const Calibrato
 
   const Matrix6d default_pose_cov =
       globalPoseCovariance(options.global_rotation_noise_rad, options.global_translation_noise_m);
-  const std::size_t n = input.position_sensor ? input.global.positions.size() : input.global.poses.size();
+  const std::size_t n = input.sensor == GlobalSensorKind::kPosition ? input.global.positions.size() : input.global.poses.size();
   const Timestamp max_gap = fromSeconds(options.max_local_gap_s);
   std::size_t in_gap = 0, outside = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const Timestamp t_c = input.position_sensor ? input.global.positions[k].t_ns : input.global.poses[k].t_ns;
+    const Timestamp t_c = input.sensor == GlobalSensorKind::kPosition ? input.global.positions[k].t_ns : input.global.poses[k].t_ns;
     if (!local.contains(t_c + shift)) {
       ++outside;
       continue;
@@ -147,7 +147,7 @@ std::optional<AlignedView> alignedView(const LoadedInput& input, const Calibrato
     const SE3 T_ab = view.T_ao.compose(local.poseAt(t_c + shift));
     Sample s;
     s.t_c_ns = t_c;
-    if (input.position_sensor) {
+    if (input.sensor == GlobalSensorKind::kPosition) {
       const Eigen::Vector3d predicted = predictGlobalPosition(T_ab, BodyTwist{}, 0.0, estimate.T_bc.translation());
       s.measured_position = input.global.positions[k].r;
       s.predicted_position = predicted;
@@ -171,7 +171,7 @@ std::optional<AlignedView> alignedView(const LoadedInput& input, const Calibrato
   }
 
   // Move the world origin by the mean position residual (the alignment fitted its own lever arm).
-  const int p0 = input.position_sensor ? 0 : 3;
+  const int p0 = input.sensor == GlobalSensorKind::kPosition ? 0 : 3;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const Sample& s : samples) mean += s.error.segment<3>(p0);
   mean /= static_cast<double>(samples.size());
@@ -185,18 +185,18 @@ std::optional<AlignedView> alignedView(const LoadedInput& input, const Calibrato
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const Sample& s = samples[k];
     t.push_back(toSeconds(s.t_c_ns - t0_ns));
-    if (!input.position_sensor) rotation_deg.push_back(s.error.head<3>().norm() * kRadToDeg);
+    if (input.sensor != GlobalSensorKind::kPosition) rotation_deg.push_back(s.error.head<3>().norm() * kRadToDeg);
     position_cm.push_back(s.error.segment<3>(p0).norm() * 100.0);
     measured.push_back(s.measured_position);
     predicted.push_back(s.predicted_position);
     outlier_count += flags[k] ? 1 : 0;
   }
-  if (!input.position_sensor) view.residuals.series.push_back(thinned("rotation", "deg", t, rotation_deg, flags));
+  if (input.sensor != GlobalSensorKind::kPosition) view.residuals.series.push_back(thinned("rotation", "deg", t, rotation_deg, flags));
   view.residuals.series.push_back(thinned("position", "cm", t, position_cm, flags));
   view.residuals.note =
       "Model error of each of the " + std::to_string(samples.size()) +
       " global samples against the local trajectory at the estimate (T_bc, tau_bc), aligned to the world once for "
-      "the whole recording (" + std::string(input.position_sensor ? "models/global_position.h" : "models/global_pose.h") +
+      "the whole recording (" + std::string(input.sensor == GlobalSensorKind::kPosition ? "models/global_position.h" : "models/global_pose.h") +
       "). Slow trends are odometry drift relative to the global sensor; the calibrator absorbs it in its keyframe "
       "states. Not shown: " + std::to_string(outside) + " samples outside the local stream's span and " +
       std::to_string(in_gap) + " in a gap of it at the final time offset (the calibrator, which placed them at its "

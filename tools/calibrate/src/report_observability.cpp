@@ -23,10 +23,10 @@ std::optional<report::ObservabilitySection> observabilityOverTime(const LoadedIn
   const Trajectory local(input.local.poses);
   const Timestamp shift = fromSeconds(estimate.tau_bc_s);
   std::vector<MotionSample> samples;
-  const std::size_t n = input.position_sensor ? input.global.positions.size() : input.global.poses.size();
+  const std::size_t n = input.sensor == GlobalSensorKind::kPosition ? input.global.positions.size() : input.global.poses.size();
   for (std::size_t k = 0; k < n; ++k) {
     const Timestamp t_b =
-        (input.position_sensor ? input.global.positions[k].t_ns : input.global.poses[k].t_ns) + shift;
+        (input.sensor == GlobalSensorKind::kPosition ? input.global.positions[k].t_ns : input.global.poses[k].t_ns) + shift;
     if (!local.contains(t_b) || (!samples.empty() && t_b <= samples.back().t_ns)) continue;
     MotionSample s;
     s.t_ns = t_b;
@@ -43,7 +43,7 @@ std::optional<report::ObservabilitySection> observabilityOverTime(const LoadedIn
   const double window_s = windowLength(duration_s);
 
   DegeneracyOptions base;
-  base.configuration = input.position_sensor ? SensorConfiguration::kGlobalPosition : SensorConfiguration::kGlobalPose;
+  base.configuration = input.sensor == GlobalSensorKind::kPosition ? SensorConfiguration::kGlobalPosition : SensorConfiguration::kGlobalPose;
   base.T_bc = estimate.T_bc;
   base.tau_bc_s = estimate.tau_bc_s;
   base.tolerances = options.tolerances;

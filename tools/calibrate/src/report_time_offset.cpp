@@ -2,7 +2,7 @@
 
 namespace obscal::tools {
 
-std::optional<report::CorrelationCurve> timeOffsetCurve(const CalibrationEstimate& estimate, bool position_sensor,
+std::optional<report::CorrelationCurve> timeOffsetCurve(const CalibrationEstimate& estimate,
                                                         std::string& why_not) {
   if (!estimate.time_offset_search) {
     why_not = "the time offset was not searched (--no-initialisation, or the calibrator did not initialise): it starts "
@@ -25,7 +25,7 @@ std::optional<report::CorrelationCurve> timeOffsetCurve(const CalibrationEstimat
     curve.runner_up_tau_s = search.runner_up->tau_bc_s;
     curve.runner_up_ncc = search.runner_up->ncc;
   }
-  curve.note = std::string(position_sensor ? "speed" : "rotation-rate") + " cross-correlation on the calibrator's "
+  curve.note = std::string(estimate.sensor == GlobalSensorKind::kPosition ? "speed" : "rotation-rate") + " cross-correlation on the calibrator's "
                "initialisation data: " + (search.ok ? "accepted" : "refused") + " (" + search.reason + ")";
   return curve;
 }

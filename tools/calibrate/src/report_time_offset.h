@@ -16,7 +16,7 @@ namespace obscal::tools {
 
 // The curve of the estimate's search; empty, with `why_not`, when no search ran (--no-initialisation)
 // or it produced no curve (refused before correlating).
-std::optional<report::CorrelationCurve> timeOffsetCurve(const CalibrationEstimate& estimate, bool position_sensor,
+std::optional<report::CorrelationCurve> timeOffsetCurve(const CalibrationEstimate& estimate,
                                                         std::string& why_not);
 
 }  // namespace obscal::tools

@@ -71,9 +71,9 @@ void validate(const CalibrationSettings& c) {
   }
 }
 
-CalibratorOptions toCalibratorOptions(const CalibrationSettings& c, bool position_sensor) {
+CalibratorOptions toCalibratorOptions(const CalibrationSettings& c, GlobalSensorKind sensor) {
   CalibratorOptions o;
-  o.global_kind = position_sensor ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
+  o.global_kind = sensor;
   if (!c.initial_extrinsic.empty()) o.prior_T_bc = extrinsicFromNumbers(c.initial_extrinsic);
   std::tie(o.time_offset_search_min_s, o.time_offset_search_max_s) = searchRange(c);
   const bool zero_in_range = o.time_offset_search_min_s <= 0.0 && 0.0 <= o.time_offset_search_max_s;

@@ -56,7 +56,7 @@ void validate(const LiveConfig& c) {
 }
 
 CalibratorOptions toCalibratorOptions(const LiveConfig& c) {
-  return cli::toCalibratorOptions(c.calibration, c.global_kind == "position");
+  return cli::toCalibratorOptions(c.calibration, c.global_kind == "position" ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose);
 }
 
 }  // namespace obscal::tools

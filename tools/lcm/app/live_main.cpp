@@ -93,14 +93,14 @@ static int runTool(int argc, char** argv) {
     }
 
     const CalibrationEstimate estimate = node.finish();
-    output::Document document = output::calibrationDocument(estimate, node.positionSensor());
+    output::Document document = output::calibrationDocument(estimate);
     document["input"] = node.inputDocument(config.lcm_url);
     const std::string path = config.output.empty() ? (config.json ? "obscal_result.json" : "obscal_result.yaml")
                                                    : config.output;
     try {
       io::writeTextFileAtomically(path, config.json ? output::renderJson(document) : output::renderYaml(document));
       if (!config.report.empty()) {
-        const std::string& global = node.positionSensor() ? config.live.global_position_channel : config.live.global_channel;
+        const std::string& global = node.sensor() == GlobalSensorKind::kPosition ? config.live.global_position_channel : config.live.global_channel;
         report::writeHtmlReport(config.report, report::liveReport("obscal_lcm_live",
                                                                   "obscal_lcm_live: " + config.live.local_channel + " vs " + global,
                                                                   estimate, document["input"]));

@@ -59,14 +59,15 @@ output::Document streamDocument(const std::string& channel, const StreamCounts& 
 LiveNode::LiveNode(lcm::LCM& lcm, const LiveOptions& options, const CalibratorOptions& calibrator_options)
     : lcm_(lcm),
       options_(options),
-      position_sensor_(calibrator_options.global_kind == GlobalSensorKind::kPosition),
+      sensor_(calibrator_options.global_kind),
       calibrator_(calibrator_options),
       estimate_period_(periodOf(options.estimate_rate_hz, "estimate rate")),
       status_period_(periodOf(options.status_rate_hz, "status rate")) {
   if (!lcm_.good()) throw InvalidArgument("LCM is not initialised (bad --lcm-url?)");
-  const std::string& global_channel = position_sensor_ ? options_.global_position_channel : options_.global_channel;
+  const std::string& global_channel = sensor_ == GlobalSensorKind::kPosition ? options_.global_position_channel : options_.global_channel;
   if (options_.local_channel.empty() || global_channel.empty()) throw InvalidArgument("channel names must not be empty");
   if (options_.local_channel == global_channel) throw InvalidArgument("the local and global channels must differ");
+  estimate_.sensor = sensor_;
   estimate_.status = "waiting for data: no message received yet";
   next_status_ = Clock::now() + status_period_;
   worker_ = std::thread([this] { run(); });
@@ -184,7 +185,7 @@ void LiveNode::processGlobal(const Raw& raw) {
   const MeasurementCounts before = calibrator_.counts();
   MeasurementStatus status;
   Timestamp t_ns = 0;
-  if (position_sensor_) {
+  if (sensor_ == GlobalSensorKind::kPosition) {
     obscal_lcm::position_with_covariance_t message;
     if (!safeDecode(message, raw.bytes.data(), static_cast<int>(raw.bytes.size()))) {
       ++global_.undecodable;
@@ -229,7 +230,7 @@ void LiveNode::estimateNow(ConsistencyRefresh refresh) {
 }
 
 void LiveNode::publish() {
-  obscal_lcm::calibration_status_t s = toStatusMessage(estimate_, position_sensor_);
+  obscal_lcm::calibration_status_t s = toStatusMessage(estimate_);
   s.wall_time_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                        std::chrono::system_clock::now().time_since_epoch()).count();
   s.sequence = static_cast<int64_t>(published_.load());
@@ -306,7 +307,7 @@ output::Document LiveNode::inputDocument(const std::string& lcm_url) const {
   d["source"] = "lcm";
   d["lcm_url"] = lcm_url.empty() ? "(LCM default)" : lcm_url;
   d["local"] = streamDocument(options_.local_channel, local_);
-  d["global"] = streamDocument(position_sensor_ ? options_.global_position_channel : options_.global_channel, global_);
+  d["global"] = streamDocument(sensor_ == GlobalSensorKind::kPosition ? options_.global_position_channel : options_.global_channel, global_);
   const MeasurementCounts& c = calibrator_.counts();
   d["global"]["rejected"]["outside_local_span"] = c.rejected_outside_local_span;
   d["global"]["rejected"]["in_local_gap"] = c.rejected_in_local_gap;

@@ -84,11 +84,11 @@ obscal_lcm::position_with_covariance_t toMessage(Timestamp t_ns, const Eigen::Ve
   return m;
 }
 
-obscal_lcm::calibration_status_t toStatusMessage(const CalibrationEstimate& e, bool position_sensor) {
+obscal_lcm::calibration_status_t toStatusMessage(const CalibrationEstimate& e) {
   obscal_lcm::calibration_status_t s{};
   s.valid = e.valid;
   s.status = e.status;
-  s.position_sensor = position_sensor;
+  s.position_sensor = e.sensor == GlobalSensorKind::kPosition;
   Eigen::Map<Eigen::Vector3d>(s.translation) = e.T_bc.translation();
   Eigen::Map<Eigen::Vector4d>(s.orientation_xyzw) = e.T_bc.rotation().quaternion().coeffs();
   s.time_offset_s = e.tau_bc_s;

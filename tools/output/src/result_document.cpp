@@ -93,7 +93,8 @@ void emit(YAML::Emitter& out, const Document& j) {
 
 }  // namespace
 
-Document calibrationDocument(const CalibrationEstimate& e, bool position_sensor) {
+Document calibrationDocument(const CalibrationEstimate& e) {
+  const bool position_sensor = e.sensor == GlobalSensorKind::kPosition;
   Document doc;
   doc["obscal_version"] = "0.1.0";
   doc["valid"] = e.valid;

@@ -55,7 +55,7 @@ CalibrationNode::CalibrationNode(ros::NodeHandle& nh, ros::NodeHandle& private_n
               parameters_.calibrate.use_record_time) {
   // The calibrator's options are validated now (pose-sensor variant), so a bad value fails at start
   // and not at the first global message.
-  Calibrator check(tools::toCalibratorOptions(parameters_.calibrate.calibration, false));
+  Calibrator check(tools::toCalibratorOptions(parameters_.calibrate.calibration, GlobalSensorKind::kPose));
   local_sub_ = nh.subscribe(local_.topic(), kQueueSize, &CalibrationNode::onLocal, this);
   global_sub_ = nh.subscribe(global_.topic(), kQueueSize, &CalibrationNode::onGlobal, this);
   tf_static_sub_ = nh.subscribe("/tf_static", 100, &CalibrationNode::onTfStatic, this);
@@ -86,7 +86,8 @@ void CalibrationNode::onGlobal(const topic_tools::ShapeShifter::ConstPtr& messag
   try {
     const std::vector<Sample> samples = global_.convert(*message, ros::Time::now());
     if (!calibrator_) {
-      calibrator_ = std::make_unique<Calibrator>(tools::toCalibratorOptions(parameters_.calibrate.calibration, global_.isPositionStream()));
+      calibrator_ = std::make_unique<Calibrator>(tools::toCalibratorOptions(parameters_.calibrate.calibration,
+                                                                         global_.isPositionStream() ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose));
       ROS_INFO("obscal_ros_node: global stream %s is %s (%s); calibrating", global_.topic().c_str(),
                global_.isPositionStream() ? "positions" : "poses", global_.type().c_str());
       for (const Sample& s : held_local_) calibrator_->addLocalPose(s.t_ns, s.T);
@@ -118,7 +119,7 @@ void CalibrationNode::feedLocal(const Sample& s) {
 }
 
 void CalibrationNode::feedGlobal(const Sample& s) {
-  if (s.is_position) {
+  if (s.kind == GlobalSensorKind::kPosition) {
     calibrator_->addGlobalPosition(s.t_ns, s.r, s.position_covariance ? &*s.position_covariance : nullptr);
   } else {
     calibrator_->addGlobalPose(s.t_ns, s.T, s.pose_covariance ? &*s.pose_covariance : nullptr);
@@ -134,6 +135,7 @@ void CalibrationNode::onTimer(const ros::WallTimerEvent&) {
   // calibrator has initialised itself, only the waiting state is reported.
   if (!calibrator_->initialised()) {
     CalibrationEstimate waiting;
+    waiting.sensor = calibrator_->options().global_kind;
     waiting.status = "waiting for data: the calibrator initialises after initialisation_duration_s (" +
                      std::to_string(calibrator_->options().initialisation_duration_s) + " s) of overlapping data";
     waiting.counts = calibrator_->counts();
@@ -144,7 +146,7 @@ void CalibrationNode::onTimer(const ros::WallTimerEvent&) {
 }
 
 output::Document CalibrationNode::document(const CalibrationEstimate& estimate) const {
-  output::Document doc = output::calibrationDocument(estimate, global_.isPositionStream());
+  output::Document doc = output::calibrationDocument(estimate);
   output::Document input;
   input["local"] = streamDocument(local_);
   input["global"] = streamDocument(global_);
@@ -213,6 +215,7 @@ CalibrationEstimate CalibrationNode::finish() {
   if (calibrator_) {
     estimate = calibrator_->estimate(ConsistencyRefresh::kFresh);  // the final verdict, as the offline tool's
   } else {
+    estimate.sensor = global_.isPositionStream() ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
     estimate.status = "waiting for data: no global message received on " + global_.topic();
   }
   const output::Document doc = document(estimate);

@@ -98,7 +98,7 @@ std::vector<Sample> StreamConverter::convert(const topic_tools::ShapeShifter& me
   }
   Sample s;
   s.t_ns = stampOf(m.header_stamp);
-  s.is_position = m.kind == io::RosSample::Kind::kPosition;
+  s.kind = m.kind == io::RosSample::Kind::kPosition ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
   s.T = m.T;
   s.r = m.r;
   s.pose_covariance = m.pose_covariance;

@@ -22,6 +22,7 @@
 #include <tf2_msgs/TFMessage.h>
 #include <topic_tools/shape_shifter.h>
 
+#include "obscal/calib/calibrator_options.h"
 #include "obscal/core/se3.h"
 #include "obscal/core/time.h"
 #include "obscal/io/bag_reader.h"
@@ -34,7 +35,7 @@ enum class StreamRole { kLocal, kGlobal };
 
 struct Sample {
   Timestamp t_ns = 0;
-  bool is_position = false;  // a position (GPS, point) rather than a pose
+  GlobalSensorKind kind = GlobalSensorKind::kPose;  // kPosition: a position (GPS, point), not a pose
   SE3 T;                     // pose samples
   Eigen::Vector3d r = Eigen::Vector3d::Zero();  // position samples
   std::optional<Eigen::Matrix<double, 6, 6>> pose_covariance;  // (rotation, position)

@@ -27,6 +27,11 @@ namespace obscal {
 void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOptions& options,
                                CalibrationEstimate& estimate);
 
+// Applies an earlier check's outcome to a newer estimate without running it again: the outcome is
+// copied, and every block the earlier check found inconsistent is untrusted again (live tools reuse
+// a check until the data have grown; Calibrator::estimate with ConsistencyRefresh::kIfStale).
+void carryOverConsistency(const CalibrationEstimate& checked, CalibrationEstimate& estimate);
+
 // The squared distance above which a block of `dimension` (1 or 3) is rejected: 99.9 % quantile.
 double splitHalfQuantile(int dimension);
 

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "obscal/calib/calibrator_options.h"
 #include "obscal/core/se3.h"
 #include "obscal/core/time.h"
 #include "obscal/core/trajectory.h"
@@ -29,7 +30,7 @@ struct GlobalMeasurement {
 };
 
 struct MeasurementLog {
-  bool position_sensor = false;
+  GlobalSensorKind sensor = GlobalSensorKind::kPose;  // what the global samples hold
   std::vector<StampedPose> local;     // T_ob
   std::vector<GlobalMeasurement> global;
 };

@@ -42,6 +42,6 @@ struct CalibrationSettings {
 void addCalibrationOptions(CLI::App& app, CalibrationSettings& settings);
 void validate(const CalibrationSettings& settings);
 // `position_sensor` when the global stream has positions only.
-CalibratorOptions toCalibratorOptions(const CalibrationSettings& settings, bool position_sensor);
+CalibratorOptions toCalibratorOptions(const CalibrationSettings& settings, GlobalSensorKind sensor);
 
 }  // namespace obscal::cli

@@ -98,7 +98,7 @@ class LiveNode {
   std::size_t estimatesMade() const { return estimates_; }
   double estimateSeconds() const { return estimate_ns_.load() * 1e-9; }
   double longestEstimateSeconds() const { return longest_estimate_ns_.load() * 1e-9; }
-  bool positionSensor() const { return position_sensor_; }
+  GlobalSensorKind sensor() const { return sensor_; }
   // The "input" section of the result document: channels and the per-stream counts.
   output::Document inputDocument(const std::string& lcm_url) const;
 
@@ -123,7 +123,7 @@ class LiveNode {
 
   lcm::LCM& lcm_;
   LiveOptions options_;
-  bool position_sensor_;
+  GlobalSensorKind sensor_;
   Calibrator calibrator_;
   std::vector<lcm::Subscription*> subscriptions_;
 

@@ -44,6 +44,6 @@ obscal_lcm::position_with_covariance_t toMessage(Timestamp t_ns, const Eigen::Ve
                                                  const Eigen::Matrix3d* covariance = nullptr);
 
 // Fills everything of the status except the counts, stamps and sequence (the live node's).
-obscal_lcm::calibration_status_t toStatusMessage(const CalibrationEstimate& estimate, bool position_sensor);
+obscal_lcm::calibration_status_t toStatusMessage(const CalibrationEstimate& estimate);
 
 }  // namespace obscal::lcm_bridge

@@ -19,7 +19,7 @@ namespace obscal::output {
 
 using Document = nlohmann::ordered_json;
 
-Document calibrationDocument(const CalibrationEstimate& estimate, bool position_sensor);
+Document calibrationDocument(const CalibrationEstimate& estimate);
 std::string renderYaml(const Document& document);
 std::string renderJson(const Document& document);
 
