@@ -18,12 +18,10 @@ struct DriftCase {
   bool estimate_noise;
 };
 
-class PlanarDriftGateTest : public ::testing::TestWithParam<DriftCase> {};
-
-TEST_P(PlanarDriftGateTest, HoldsTheLeverArmHeightAtThePrior) {
-  const DriftCase& d = GetParam();
+// Two minutes of a robot with GPS (2 cm) at 10 Hz and odometry drifting as `d` says.
+test::CalibrationCase driveOf(simulation::MotionType motion, const DriftCase& d) {
   test::CalibrationCase c;
-  c.motion = simulation::MotionType::kPlanar;
+  c.motion = motion;
   c.position_sensor = true;
   c.duration_s = 120.0;
   c.global_rate_hz = 10.0;
@@ -31,11 +29,27 @@ TEST_P(PlanarDriftGateTest, HoldsTheLeverArmHeightAtThePrior) {
   c.local_rotation_drift_rad_per_sqrt_s = d.rotation_drift_rad_per_sqrt_s;
   c.local_position_drift_m_per_sqrt_s = d.position_drift_m_per_sqrt_s;
   c.global_position_sigma_m = 0.02;
+  return c;
+}
+
+CalibratorOptions optionsOf(const test::CalibrationCase& c, const DriftCase& d) {
   CalibratorOptions options = test::optionsFor(c);
   options.estimate_noise_from_data = d.estimate_noise;
+  return options;
+}
+
+CalibrationEstimate calibrate(const test::CalibrationCase& c, const CalibratorOptions& options) {
   Calibrator calibrator(options);
   test::feed(calibrator, c, test::simulateCase(c));
-  const CalibrationEstimate e = calibrator.estimate();
+  return calibrator.estimate();
+}
+
+class PlanarDriftGateTest : public ::testing::TestWithParam<DriftCase> {};
+
+TEST_P(PlanarDriftGateTest, HoldsTheLeverArmHeightAtThePrior) {
+  const test::CalibrationCase c = driveOf(simulation::MotionType::kPlanar, GetParam());
+  const CalibratorOptions options = optionsOf(c, GetParam());
+  const CalibrationEstimate e = calibrate(c, options);
   ASSERT_TRUE(e.valid) << e.status;
   ASSERT_EQ(e.parameters.size(), 2u);
   ASSERT_NE(e.find(CalibrationBlock::kExtrinsicTranslation), nullptr);
@@ -57,20 +71,8 @@ TEST_P(PlanarDriftGateTest, HoldsTheLeverArmHeightAtThePrior) {
 // The control: with the same drift, motion that tilts the body determines the height, so the
 // widened motion tolerance does not hold what the data determine.
 TEST_P(PlanarDriftGateTest, GeneralMotionStillDeterminesTheHeight) {
-  const DriftCase& d = GetParam();
-  test::CalibrationCase c;
-  c.position_sensor = true;
-  c.duration_s = 120.0;
-  c.global_rate_hz = 10.0;
-  c.odometry_drifts = true;
-  c.local_rotation_drift_rad_per_sqrt_s = d.rotation_drift_rad_per_sqrt_s;
-  c.local_position_drift_m_per_sqrt_s = d.position_drift_m_per_sqrt_s;
-  c.global_position_sigma_m = 0.02;
-  CalibratorOptions options = test::optionsFor(c);
-  options.estimate_noise_from_data = d.estimate_noise;
-  Calibrator calibrator(options);
-  test::feed(calibrator, c, test::simulateCase(c));
-  const CalibrationEstimate e = calibrator.estimate();
+  const test::CalibrationCase c = driveOf(simulation::MotionType::kGeneral, GetParam());
+  const CalibrationEstimate e = calibrate(c, optionsOf(c, GetParam()));
   ASSERT_TRUE(e.valid) << e.status;
   ASSERT_NE(e.find(CalibrationBlock::kExtrinsicTranslation), nullptr);
   const ParameterReport& lever = *e.find(CalibrationBlock::kExtrinsicTranslation);

@@ -35,6 +35,6 @@ if(OBSCAL_WITH_ROS)
 endif()
 
 add_executable(obscal_simulate app/simulate_main.cpp app/simulate_cli.cpp)
-target_link_libraries(obscal_simulate PRIVATE obscal::simulation CLI11::CLI11)
+target_link_libraries(obscal_simulate PRIVATE obscal::simulation obscal::cli CLI11::CLI11)
 obscal_use_ros(obscal_simulate obscal::simulation_ros)
 obscal_set_warnings(obscal_simulate)

@@ -9,15 +9,7 @@
 namespace obscal::cli {
 namespace {
 
-// > 0 and finite, with a message that says so (CLI11's PositiveNumber prints the double range).
-const CLI::Validator kPositiveFinite(
-    [](std::string& text) {
-      double value = 0.0;
-      return CLI::detail::lexical_cast(text, value) && value > 0.0 && std::isfinite(value)
-                 ? std::string()
-                 : "must be a number > 0, got '" + text + "'";
-    },
-    "POSITIVE");
+const CLI::Validator& kPositiveFinite = positiveNumber();
 
 // A positive number in the option's unit, stored in the engine's unit: `target` = value * `to_engine`
 // (/ `divisor`), showing the default back in the option's unit.
@@ -124,6 +116,19 @@ SE3 extrinsicFromNumbers(const std::vector<double>& e) {
   } catch (const InvalidArgument& error) {
     throw InvalidArgument(std::string("--initial-extrinsic: ") + error.what());
   }
+}
+
+const CLI::Validator& positiveNumber() {
+  // CLI11's PositiveNumber prints the whole double range in its message; this one says what is wanted.
+  static const CLI::Validator validator(
+      [](std::string& text) {
+        double value = 0.0;
+        return CLI::detail::lexical_cast(text, value) && value > 0.0 && std::isfinite(value)
+                   ? std::string()
+                   : "must be a number > 0, got '" + text + "'";
+      },
+      "POSITIVE");
+  return validator;
 }
 
 }  // namespace obscal::cli

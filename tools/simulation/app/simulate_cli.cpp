@@ -4,6 +4,7 @@
 #include <sstream>
 #include <vector>
 
+#include "obscal/cli/shared_options.h"
 #include "obscal/core/errors.h"
 
 namespace obscal {
@@ -66,15 +67,7 @@ GeodeticOrigin parseOrigin(const std::string& text) {
   return GeodeticOrigin{v[0], v[1], v[2]};
 }
 
-// CLI11's PositiveNumber prints the whole double range in its message; this one says what is wanted.
-const CLI::Validator kPositive(
-    [](std::string& text) {
-      double value = 0.0;
-      return CLI::detail::lexical_cast(text, value) && value > 0.0 && std::isfinite(value)
-                 ? std::string()
-                 : "must be a number > 0, got '" + text + "'";
-    },
-    "POSITIVE");
+const CLI::Validator& kPositive = cli::positiveNumber();
 
 const CLI::Validator kNonNegative(
     [](std::string& text) {

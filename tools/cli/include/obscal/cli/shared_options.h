@@ -57,6 +57,9 @@ void addPriorOptions(CLI::App& app, std::vector<double>& initial_extrinsic, std:
 // are 7 finite numbers within +-1e6 and a unit quaternion (to 1e-3, then normalised).
 SE3 extrinsicFromNumbers(const std::vector<double>& numbers);
 
+// A CLI11 check: a finite number > 0, with a message that says so.
+const CLI::Validator& positiveNumber();
+
 std::string formatNumber(double value);
 
 constexpr double kPi = 3.14159265358979323846;
