@@ -6,10 +6,11 @@
 #include <limits>
 #include <sstream>
 
+#include "grid_correlation.h"
+
 namespace obscal::detail {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
 // Finer levels search this many lags either side of the doubled coarse peak: a box-averaged
 // level's correlation is the finer one smoothed over about one coarse step, so its peak moves by
@@ -17,125 +18,9 @@ constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
 constexpr std::int64_t kRefineHalfWidth = 3;
 // See the ambiguity rule in searchLag.
 constexpr double kComparableOverlap = 0.5;
-// Significance test (see searchLag): autocorrelations summed up to at most this time, and the
-// margin above the expected maximum of the chance significance over the independent shifts.
-constexpr double kMaxCorrelationTime_s = 10.0;
+// Significance test (see searchLag): the margin above the expected maximum of the chance
+// significance over the independent shifts.
 constexpr double kSignificanceMargin = 2.0;
-
-std::int64_t floorDiv2(std::int64_t v) { return v >= 0 ? v / 2 : -((-v + 1) / 2); }
-
-// Halves the rate: sample m averages samples 2m and 2m+1 of the finer level (both grids shift by
-// half a fine step, so lags keep their meaning: a lag L here is lag 2L below). A missing (NaN)
-// parent makes the average missing.
-GridSignal decimate(const GridSignal& s) {
-  GridSignal out;
-  const std::int64_t begin = s.first;
-  const std::int64_t end = s.first + static_cast<std::int64_t>(s.values.size());
-  out.first = floorDiv2(begin + 1);
-  for (std::int64_t m = out.first; 2 * m + 1 < end; ++m) {
-    out.values.push_back(0.5 * (s.values[static_cast<std::size_t>(2 * m - begin)] +
-                                s.values[static_cast<std::size_t>(2 * m + 1 - begin)]));
-  }
-  return out;
-}
-
-// Removes the mean of the present samples so the running sums of squares do not lose precision.
-GridSignal centred(GridSignal s) {
-  double sum = 0.0;
-  std::size_t count = 0;
-  for (double v : s.values) {
-    if (!std::isnan(v)) {
-      sum += v;
-      ++count;
-    }
-  }
-  const double mean = count > 0 ? sum / static_cast<double>(count) : 0.0;
-  for (double& v : s.values) v -= mean;
-  return s;
-}
-
-struct Correlation {
-  double ncc = kNaN;  // NaN: overlap shorter than the minimum, or a constant signal over it
-  double overlap_s = 0.0;
-  bool valid() const { return !std::isnan(ncc); }
-};
-
-// Fisher's z of the correlation times sqrt(overlap): ranks shifts by how unlikely their
-// correlation is by chance, so short overlaps do not win with chance correlations.
-double evidence(double ncc, double overlap_s) {
-  if (std::isnan(ncc) || ncc <= -1.0) return kMinusInfinity;
-  return std::atanh(std::min(ncc, 1.0 - 1e-12)) * std::sqrt(overlap_s);
-}
-
-double evidence(const Correlation& c) { return c.valid() ? evidence(c.ncc, c.overlap_s) : kMinusInfinity; }
-
-// NCC of x and y at one lag over the pairs present in both, with the means and variances of those
-// pairs only.
-class Correlator {
- public:
-  Correlator(const GridSignal& x, const GridSignal& y, double spacing_s, double min_overlap_s)
-      : x_(x), y_(y), spacing_s_(spacing_s),
-        min_count_(std::max<std::int64_t>(2, static_cast<std::int64_t>(std::ceil(min_overlap_s / spacing_s)))) {}
-
-  Correlation at(std::int64_t lag) const {
-    const std::int64_t x_end = x_.first + static_cast<std::int64_t>(x_.values.size());
-    const std::int64_t y_end = y_.first + static_cast<std::int64_t>(y_.values.size());
-    const std::int64_t j0 = std::max(y_.first, x_.first - lag);
-    const std::int64_t j1 = std::min(y_end, x_end - lag);
-    if (j1 - j0 < min_count_) return {};
-    double sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
-    std::int64_t n = 0;
-    const double* xv = x_.values.data() + (j0 + lag - x_.first);
-    const double* yv = y_.values.data() + (j0 - y_.first);
-    for (std::int64_t k = 0; k < j1 - j0; ++k) {
-      const double a = xv[k], b = yv[k];
-      if (std::isnan(a) || std::isnan(b)) continue;
-      sx += a;
-      sy += b;
-      sxx += a * a;
-      syy += b * b;
-      sxy += a * b;
-      ++n;
-    }
-    if (n < min_count_) return {};
-    const double dn = static_cast<double>(n);
-    const double mx = sx / dn, my = sy / dn;
-    const double vx = sxx / dn - mx * mx, vy = syy / dn - my * my;
-    if (!(vx > 0.0) || !(vy > 0.0)) return {};
-    return {std::clamp((sxy / dn - mx * my) / std::sqrt(vx * vy), -1.0, 1.0), dn * spacing_s_};
-  }
-
- private:
-  const GridSignal& x_;
-  const GridSignal& y_;
-  double spacing_s_;
-  std::int64_t min_count_;
-};
-
-// Lag-k autocorrelation of a centred signal over the pairs present, relative to its variance.
-double autocorrelation(const std::vector<double>& v, std::size_t k) {
-  double sum = 0.0, sq = 0.0;
-  for (std::size_t i = 0; i + k < v.size(); ++i) {
-    if (std::isnan(v[i]) || std::isnan(v[i + k])) continue;
-    sum += v[i] * v[i + k];
-    sq += 0.5 * (v[i] * v[i] + v[i + k] * v[i + k]);
-  }
-  return sq > 0.0 ? sum / sq : 0.0;
-}
-
-// Seconds per independent sample of the NCC of x and y (Bartlett's formula for the variance of a
-// correlation of two autocorrelated series): h (1 + 2 sum_k rho_x(k) rho_y(k)), summed while the
-// product stays positive (noise beyond the first zero would only add noise to the sum).
-double independenceTime(const GridSignal& x, const GridSignal& y, double h) {
-  double sum = 0.0;
-  const std::size_t max_k = static_cast<std::size_t>(kMaxCorrelationTime_s / h);
-  for (std::size_t k = 1; k <= max_k; ++k) {
-    const double product = autocorrelation(x.values, k) * autocorrelation(y.values, k);
-    if (!(product > 0.0)) break;
-    sum += product;
-  }
-  return h * (1.0 + 2.0 * sum);
-}
 
 std::string seconds(double s) {
   std::ostringstream o;

@@ -1,5 +1,6 @@
 // Coarse-to-fine search for the integer-grid lag best aligning two uniformly sampled signals with
-// missing samples (used by time_offset.cpp; see time_offset.h for the method and the rules).
+// missing samples (used by time_offset.cpp and off_grid_refinement.cpp; see time_offset.h for the
+// method and the rules). The correlation and evidence per lag are grid_correlation.h's.
 #pragma once
 
 #include <cstddef>
@@ -8,16 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "grid_signal.h"
 #include "obscal/initialization/time_offset.h"
 
 namespace obscal::detail {
-
-// Samples values[k] at grid index first + k (spacing and origin known to the caller); NaN marks a
-// missing sample (its window touched a gap).
-struct GridSignal {
-  std::int64_t first = 0;
-  std::vector<double> values;
-};
 
 struct LagSearchSettings {
   double spacing_s = 0.0;       // finest grid spacing h0

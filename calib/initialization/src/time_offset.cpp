@@ -2,72 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <iomanip>
-#include <limits>
-#include <optional>
 #include <sstream>
 
 #include "lag_search.h"
+#include "off_grid_refinement.h"
 #include "obscal/core/errors.h"
+#include "signal_stream.h"
 #include "time_arithmetic.h"
 
 namespace obscal {
 namespace {
-
-// The signal over the window [from, to], both inside one gap-free run of the stream.
-using WindowedSignal = std::function<double(Timestamp from, Timestamp to)>;
-
-// A gap-free stretch of stamps.
-struct Run {
-  Timestamp begin;
-  Timestamp end;
-};
-
-struct Stream {
-  const char* name;  // for messages, e.g. "|omega_b|"
-  double median_period_s;
-  std::vector<Run> runs;  // gap-free stretches at least one window long, in time order
-  Timestamp usable_begin_ns;  // first and last time a window fits: runs.front().begin + w/2, ...
-  Timestamp usable_end_ns;
-  WindowedSignal value;
-};
-
-double medianPeriod(const std::vector<Timestamp>& stamps) {
-  std::vector<double> periods;
-  for (std::size_t k = 1; k < stamps.size(); ++k) periods.push_back(detail::secondsBetween(stamps[k], stamps[k - 1]));
-  std::nth_element(periods.begin(), periods.begin() + static_cast<std::ptrdiff_t>(periods.size() / 2), periods.end());
-  return periods[periods.size() / 2];
-}
-
-std::vector<Timestamp> stampsOf(const Trajectory& trajectory) {
-  std::vector<Timestamp> stamps;
-  for (const StampedPose& p : trajectory.poses()) stamps.push_back(p.t_ns);
-  return stamps;
-}
-
-// Splits the stamps at gaps (steps longer than max_gap_s) and keeps the runs at least window_s long.
-std::vector<Run> gapFreeRuns(const std::vector<Timestamp>& stamps, double max_gap_s, double window_s) {
-  std::vector<Run> runs;
-  std::size_t first = 0;
-  for (std::size_t k = 1; k <= stamps.size(); ++k) {
-    if (k < stamps.size() && detail::secondsBetween(stamps[k], stamps[k - 1]) <= max_gap_s) continue;
-    if (detail::secondsBetween(stamps[k - 1], stamps[first]) >= window_s) runs.push_back({stamps[first], stamps[k - 1]});
-    first = k;
-  }
-  return runs;
-}
-
-Stream makeStream(const char* name, const std::vector<Timestamp>& stamps, double median_period_s, double window_s,
-                  WindowedSignal value) {
-  Stream s{name, median_period_s, {}, 0, 0, std::move(value)};
-  s.runs = gapFreeRuns(stamps, kGapPeriods * s.median_period_s, window_s);
-  if (!s.runs.empty()) {
-    s.usable_begin_ns = detail::addSeconds(s.runs.front().begin, 0.5 * window_s);
-    s.usable_end_ns = detail::addSeconds(s.runs.back().end, -0.5 * window_s);
-  }
-  return s;
-}
 
 void validate(const TimeOffsetSearch& s) {
   auto finite = [](double v) { return std::isfinite(v); };
@@ -95,91 +40,6 @@ void validate(const TimeOffsetSearch& s) {
   }
 }
 
-// Samples a stream at origin + offset_s + i h for i in [first, last]; NaN where the window
-// [t - w/2, t + w/2] does not fit inside one gap-free run (so also outside the usable span).
-detail::GridSignal sample(const Stream& stream, Timestamp origin_ns, double offset_s, double h, std::int64_t first,
-                          std::int64_t last, double window_s) {
-  detail::GridSignal g;
-  g.first = first;
-  g.values.reserve(static_cast<std::size_t>(std::max<std::int64_t>(0, last - first + 1)));
-  std::size_t run = 0;
-  for (std::int64_t i = first; i <= last; ++i) {
-    const Timestamp t = detail::addSeconds(origin_ns, offset_s + static_cast<double>(i) * h);
-    const Timestamp from = detail::addSeconds(t, -0.5 * window_s), to = detail::addSeconds(t, 0.5 * window_s);
-    while (run < stream.runs.size() && stream.runs[run].end < to) ++run;
-    const bool inside = run < stream.runs.size() && stream.runs[run].begin <= from;
-    g.values.push_back(inside ? stream.value(from, to) : std::numeric_limits<double>::quiet_NaN());
-  }
-  return g;
-}
-
-// Refines tau off the grid: the body signal is resampled at exactly origin + tau + j h and
-// correlated with the global grid y. Each step keeps the best of tau - d, tau, tau + d and halves
-// d, from h/2 down to h/128, then a parabola through the last three gives the vertex. A 3-point
-// parabola on grid lags is biased by a few % of h where the peak is not a parabola (0.8 ms at
-// 33 Hz); at h/128 that bias is negligible. tau stays in [lo, hi].
-std::optional<detail::LagPoint> refineOffGrid(const Stream& b, Timestamp origin, const detail::GridSignal& y, double h,
-                                              double window_s, double min_overlap_s, double tau, double lo, double hi) {
-  const std::int64_t j_end = y.first + static_cast<std::int64_t>(y.values.size()) - 1;
-  auto at = [&](double t) -> std::optional<detail::LagPoint> {
-    const detail::GridSignal x = sample(b, origin, t, h, y.first, j_end, window_s);
-    auto p = detail::correlationAt(x, y, 0, h, min_overlap_s);
-    if (p) p->lag = t;
-    return p;
-  };
-  auto better = [](const std::optional<detail::LagPoint>& a, const std::optional<detail::LagPoint>& c) {
-    return a && (!c || a->ncc > c->ncc);
-  };
-  std::optional<detail::LagPoint> best = at(tau);
-  if (!best) return std::nullopt;
-  double d = 0.5 * h;
-  std::optional<detail::LagPoint> left, right;
-  for (int step = 0; step < 7; ++step, d *= 0.5) {
-    left = at(std::max(lo, best->lag - d));
-    right = at(std::min(hi, best->lag + d));
-    if (better(left, best) && !better(right, left)) {
-      best = left;
-    } else if (better(right, best)) {
-      best = right;
-    }
-  }
-  left = at(std::max(lo, best->lag - d));
-  right = at(std::min(hi, best->lag + d));
-  if (left && right && best->lag - d >= lo && best->lag + d <= hi) {
-    const double curvature = left->ncc - 2.0 * best->ncc + right->ncc;
-    if (curvature < 0.0) {
-      const double vertex = best->lag + d * std::clamp(0.5 * (left->ncc - right->ncc) / curvature, -1.0, 1.0);
-      if (const auto v = at(vertex)) best = v;
-    }
-  }
-  return best;
-}
-
-// Standard deviation after a moving average over `window` samples (windows with a missing sample
-// skipped), so white sensor noise does not pass for excitation.
-double smoothedStd(const std::vector<double>& v, std::size_t window) {
-  window = std::max<std::size_t>(1, std::min(window, v.size()));
-  std::vector<double> prefix(v.size() + 1, 0.0);
-  std::vector<std::size_t> present(v.size() + 1, 0);
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    const bool ok = !std::isnan(v[k]);
-    prefix[k + 1] = prefix[k] + (ok ? v[k] : 0.0);
-    present[k + 1] = present[k] + (ok ? 1 : 0);
-  }
-  std::vector<double> smooth;
-  for (std::size_t k = 0; k + window <= v.size(); ++k) {
-    if (present[k + window] - present[k] == window) {
-      smooth.push_back((prefix[k + window] - prefix[k]) / static_cast<double>(window));
-    }
-  }
-  if (smooth.size() < 2) return 0.0;
-  double mean = 0.0, sq = 0.0;
-  for (double s : smooth) mean += s;
-  mean /= static_cast<double>(smooth.size());
-  for (double s : smooth) sq += (s - mean) * (s - mean);
-  return std::sqrt(sq / static_cast<double>(smooth.size()));
-}
-
 // Spans in seconds relative to a common origin: body [b0, b1], global [c0, c1].
 struct Spans {
   double b0, b1, c0, c1;
@@ -198,7 +58,7 @@ struct Spans {
 
 CorrelationPoint atTau(const detail::LagPoint& p, double lo, double h) { return {lo + p.lag * h, p.ncc, p.overlap_s}; }
 
-TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSearch& search, double window_s) {
+TimeOffsetEstimate estimate(const detail::SignalStream& b, const detail::SignalStream& c, const TimeOffsetSearch& search, double window_s) {
   TimeOffsetEstimate out;
   const double h = search.resolution_s > 0.0 ? search.resolution_s : std::min(b.median_period_s, c.median_period_s);
   out.resolution_s = h;
@@ -256,11 +116,11 @@ TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSe
     return out;
   }
   const auto index = [](double v) { return static_cast<std::int64_t>(v); };
-  const detail::GridSignal x = sample(b, origin, lo, h, index(i0), index(i1), window_s);
-  const detail::GridSignal y = sample(c, origin, 0.0, h, index(j0), index(j1), window_s);
+  const detail::GridSignal x = detail::sampleSignal(b, origin, lo, h, index(i0), index(i1), window_s);
+  const detail::GridSignal y = detail::sampleSignal(c, origin, 0.0, h, index(j0), index(j1), window_s);
   const std::size_t flatness = static_cast<std::size_t>(std::llround(search.flatness_window_s / h));
   for (const auto& [stream, signal] : {std::pair{&b, &x}, std::pair{&c, &y}}) {
-    const double std_dev = smoothedStd(signal->values, flatness);
+    const double std_dev = detail::smoothedStd(signal->values, flatness);
     if (std_dev < search.min_signal_std) {
       std::ostringstream o;
       o << "signal too flat: std of " << stream->name << " (after a " << search.flatness_window_s
@@ -287,7 +147,8 @@ TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSe
   out.correlation = lag.peak ? lag.peak->ncc : 0.0;
   out.refusal = lag.refusal;
   if (lag.refusal == TimeOffsetRefusal::kNone) {
-    if (const auto refined = refineOffGrid(b, origin, y, h, window_s, m, out.peak->tau_bc_s, lo, lo + lag_count * h)) {
+    if (const auto refined =
+            detail::refineOffGrid(b, origin, y, h, window_s, m, out.peak->tau_bc_s, lo, lo + lag_count * h)) {
       out.peak = CorrelationPoint{refined->lag, refined->ncc, refined->overlap_s};
       out.correlation = refined->ncc;
     }
@@ -329,18 +190,14 @@ TimeOffsetEstimate estimate(const Stream& b, const Stream& c, const TimeOffsetSe
   return out;
 }
 
-double signalWindow(const TimeOffsetSearch& search, double period_b, double period_c) {
-  return std::max(search.rate_window_s, 2.0 * std::max(period_b, period_c));
-}
-
 }  // namespace
 
 TimeOffsetEstimate estimateTimeOffsetFromRotationRates(const Trajectory& local_T_ob, const Trajectory& global_T_ac,
                                                        const TimeOffsetSearch& search) {
   validate(search);
-  const std::vector<Timestamp> stamps_b = stampsOf(local_T_ob), stamps_c = stampsOf(global_T_ac);
-  const double period_b = medianPeriod(stamps_b), period_c = medianPeriod(stamps_c);
-  const double window_s = signalWindow(search, period_b, period_c);
+  const std::vector<Timestamp> stamps_b = detail::stampsOf(local_T_ob), stamps_c = detail::stampsOf(global_T_ac);
+  const double period_b = detail::medianPeriod(stamps_b), period_c = detail::medianPeriod(stamps_c);
+  const double window_s = detail::signalWindow(search, period_b, period_c);
   // |Log(C(from)^T C(to))| / (to - from): the mean rate magnitude over the window.
   const auto rate = [](const Trajectory& T) {
     return [&T](Timestamp from, Timestamp to) {
@@ -348,8 +205,8 @@ TimeOffsetEstimate estimateTimeOffsetFromRotationRates(const Trajectory& local_T
              detail::secondsBetween(to, from);
     };
   };
-  const Stream b = makeStream("|omega_b|", stamps_b, period_b, window_s, rate(local_T_ob));
-  const Stream c = makeStream("|omega_c|", stamps_c, period_c, window_s, rate(global_T_ac));
+  const detail::SignalStream b = detail::makeSignalStream("|omega_b|", stamps_b, period_b, window_s, rate(local_T_ob));
+  const detail::SignalStream c = detail::makeSignalStream("|omega_c|", stamps_c, period_c, window_s, rate(global_T_ac));
   return estimate(b, c, search, window_s);
 }
 
@@ -365,17 +222,17 @@ TimeOffsetEstimate estimateTimeOffsetFromSpeeds(const Trajectory& local_T_ob,
   std::vector<StampedPose> poses;
   for (const StampedPosition& p : global_r_ca_a) poses.push_back({p.t_ns, SE3(SO3::Identity(), p.r)});
   const Trajectory positions(std::move(poses));
-  const std::vector<Timestamp> stamps_b = stampsOf(local_T_ob), stamps_c = stampsOf(positions);
-  const double period_b = medianPeriod(stamps_b), period_c = medianPeriod(stamps_c);
-  const double window_s = signalWindow(search, period_b, period_c);
+  const std::vector<Timestamp> stamps_b = detail::stampsOf(local_T_ob), stamps_c = detail::stampsOf(positions);
+  const double period_b = detail::medianPeriod(stamps_b), period_c = detail::medianPeriod(stamps_c);
+  const double window_s = detail::signalWindow(search, period_b, period_c);
   // |r(to) - r(from)| / (to - from): the mean speed over the window (a lower bound on it).
   const auto speed = [](const Trajectory& T) {
     return [&T](Timestamp from, Timestamp to) {
       return (T.poseAt(to).translation() - T.poseAt(from).translation()).norm() / detail::secondsBetween(to, from);
     };
   };
-  const Stream b = makeStream("|v_bo_o|", stamps_b, period_b, window_s, speed(local_T_ob));
-  const Stream c = makeStream("|v_ca_a|", stamps_c, period_c, window_s, speed(positions));
+  const detail::SignalStream b = detail::makeSignalStream("|v_bo_o|", stamps_b, period_b, window_s, speed(local_T_ob));
+  const detail::SignalStream c = detail::makeSignalStream("|v_ca_a|", stamps_c, period_c, window_s, speed(positions));
   return estimate(b, c, search, window_s);
 }
 
