@@ -18,6 +18,8 @@ namespace {
 constexpr CalibrationBlock kRot = CalibrationBlock::kExtrinsicRotation;
 constexpr CalibrationBlock kTrans = CalibrationBlock::kExtrinsicTranslation;
 constexpr CalibrationBlock kTime = CalibrationBlock::kTimeOffset;
+constexpr NullDirectionKind kAlongAxis = NullDirectionKind::kPositionAlongRotationAxis;  // D51
+constexpr NullDirectionKind kAlongTwist = NullDirectionKind::kTimeOffsetAlongBodyTwist;   // D52
 constexpr int kBodyColumns = 6;  // the observability systems' body pose columns before the calibration
 
 const ParameterTolerances kTolerances;  // 0.5 deg, 2 cm, 2 ms
@@ -37,11 +39,10 @@ Eigen::VectorXd tolerancesOf(GlobalSensorKind kind) {
 }
 
 // An analytic null direction with the given calibration part (physical units).
-NullDirection analytic(MotionClass cause, const std::string& meaning, const Eigen::VectorXd& calibration) {
+NullDirection analytic(MotionClass cause, NullDirectionKind kind, const Eigen::VectorXd& calibration) {
   NullDirection d;
   d.cause = cause;
-  d.meaning = meaning;
-  d.advice = "advice for " + meaning;
+  d.kind = kind;
   d.vector = Eigen::VectorXd::Zero(kBodyColumns + calibration.size());
   d.vector.tail(calibration.size()) = calibration;
   d.vector(0) = 0.3;  // a body component, which the gate ignores
@@ -55,7 +56,7 @@ struct ExpectedBlock {
   std::vector<Eigen::VectorXd> unobservable;  // expected directions (canonical sign)
   std::vector<int> infinite_axes;
   std::optional<int> weak_axis;               // the worst weak axis
-  std::vector<std::string> causes;            // meanings of the causing analytic directions
+  std::vector<NullDirectionKind> causes;      // kinds of the causing analytic directions
 };
 
 struct GateCase {
@@ -129,8 +130,8 @@ TEST_P(CalibrationGateTest, GivesTheKnownVerdicts) {
     } else {
       EXPECT_TRUE(p.weak_axes.empty());
     }
-    std::vector<std::string> causes;
-    for (const NullDirection& d : p.unobservable_causes) causes.push_back(d.meaning);
+    std::vector<NullDirectionKind> causes;
+    for (const NullDirection& d : p.unobservable_causes) causes.push_back(d.kind);
     EXPECT_EQ(causes, e.causes);
   }
 }
@@ -149,9 +150,9 @@ INSTANTIATE_TEST_SUITE_P(
         GateCase{"OneNullDirectionInOneBlock",
                  GlobalSensorKind::kPose,
                  {0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1},
-                 {analytic(MotionClass::kOneAxisRotation, "along z", vec({0, 0, 0, 0, 0, -1, 0}))},
+                 {analytic(MotionClass::kOneAxisRotation, kAlongAxis, vec({0, 0, 0, 0, 0, -1, 0}))},
                  {{kRot, 0, Verdict::kObservable, {}, {}, {}, {}},
-                  {kTrans, 3, Verdict::kUnobservable, {vec({0, 0, 1})}, {2}, {}, {"along z"}},
+                  {kTrans, 3, Verdict::kUnobservable, {vec({0, 0, 1})}, {2}, {}, {kAlongAxis}},
                   {kTime, 6, Verdict::kObservable, {}, {}, {}, {}}},
                  1},
         // A constant body twist without rotation (velocity v_b): tau trades against the lever arm
@@ -160,20 +161,20 @@ INSTANTIATE_TEST_SUITE_P(
         GateCase{"CoupledTimeOffsetAndTranslation",
                  GlobalSensorKind::kPose,
                  {0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1},
-                 {analytic(MotionClass::kConstantAngularAndLinearVelocity, "fast", vec({0, 0, 0, -10.0, 0, 0, 1}))},
+                 {analytic(MotionClass::kConstantAngularAndLinearVelocity, kAlongTwist, vec({0, 0, 0, -10.0, 0, 0, 1}))},
                  {{kRot, 0, Verdict::kObservable, {}, {}, {}, {}},
-                  {kTrans, 3, Verdict::kUnobservable, {vec({1, 0, 0})}, {0}, {}, {"fast"}},
-                  {kTime, 6, Verdict::kUnobservable, {vec({1})}, {0}, {}, {"fast"}}},
+                  {kTrans, 3, Verdict::kUnobservable, {vec({1, 0, 0})}, {0}, {}, {kAlongTwist}},
+                  {kTime, 6, Verdict::kUnobservable, {vec({1})}, {0}, {}, {kAlongTwist}}},
                  1},
         // At 0.5 m/s the same direction is 0.05 of a translation tolerance per time tolerance:
         // below the block share, so only the time offset is unobservable; translation x stays finite.
         GateCase{"CoupledDirectionBelowTheBlockShare",
                  GlobalSensorKind::kPose,
                  {0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1},
-                 {analytic(MotionClass::kConstantAngularAndLinearVelocity, "slow", vec({0, 0, 0, -0.5, 0, 0, 1}))},
+                 {analytic(MotionClass::kConstantAngularAndLinearVelocity, kAlongTwist, vec({0, 0, 0, -0.5, 0, 0, 1}))},
                  {{kRot, 0, Verdict::kObservable, {}, {}, {}, {}},
                   {kTrans, 3, Verdict::kObservable, {}, {}, {}, {}},
-                  {kTime, 6, Verdict::kUnobservable, {vec({1})}, {0}, {}, {"slow"}}},
+                  {kTime, 6, Verdict::kUnobservable, {vec({1})}, {0}, {}, {kAlongTwist}}},
                  1,
                  3e-3},  // the held direction leans 0.05 into translation x: sqrt(1 - 0.05^2)
         GateCase{"WeakAxis",
@@ -197,8 +198,8 @@ INSTANTIATE_TEST_SUITE_P(
         GateCase{"PositionSensorLayout",
                  GlobalSensorKind::kPosition,
                  {0.1, 0.1, 0.1, 1.5},
-                 {analytic(MotionClass::kOneAxisRotation, "height", vec({0, 0, 1, 0}))},
-                 {{kTrans, 0, Verdict::kUnobservable, {vec({0, 0, 1})}, {2}, {}, {"height"}},
+                 {analytic(MotionClass::kOneAxisRotation, kAlongAxis, vec({0, 0, 1, 0}))},
+                 {{kTrans, 0, Verdict::kUnobservable, {vec({0, 0, 1})}, {2}, {}, {kAlongAxis}},
                   {kTime, 3, Verdict::kWeaklyObservable, {}, {}, 0, {}}},
                  1}),
     [](const ::testing::TestParamInfo<GateCase>& param_info) { return std::string(param_info.param.name); });

@@ -35,7 +35,7 @@ TEST_P(MotionClassesTest, GlobalPoseNullDirectionsExplainTheNullspace) {
   const ObservabilityAnalysis analysis = analyseObservability(system, ParameterTolerances());
   std::vector<NullDirection> directions = globalPoseNullDirections(window_, classifyMotion(window_));
   EXPECT_EQ(matchNullDirections(analysis, &directions), 0);
-  for (const NullDirection& d : directions) EXPECT_TRUE(d.in_nullspace) << d.meaning;
+  for (const NullDirection& d : directions) EXPECT_TRUE(d.in_nullspace) << motionClassName(d.cause) << ", kind " << static_cast<int>(d.kind);
 }
 
 TEST_P(MotionClassesTest, GlobalPositionNullDirectionsExplainTheNullspace) {
@@ -44,7 +44,7 @@ TEST_P(MotionClassesTest, GlobalPositionNullDirectionsExplainTheNullspace) {
   const ObservabilityAnalysis analysis = analyseObservability(system, ParameterTolerances());
   std::vector<NullDirection> directions = globalPositionNullDirections(window_, classifyMotion(window_), r_cb_b);
   EXPECT_EQ(matchNullDirections(analysis, &directions), 0);
-  for (const NullDirection& d : directions) EXPECT_TRUE(d.in_nullspace) << d.meaning;
+  for (const NullDirection& d : directions) EXPECT_TRUE(d.in_nullspace) << motionClassName(d.cause) << ", kind " << static_cast<int>(d.kind);
 }
 
 INSTANTIATE_TEST_SUITE_P(Rows, MotionClassesTest,

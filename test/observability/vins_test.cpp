@@ -117,7 +117,7 @@ VinsScene sceneFrom(const AnalyticMotion& motion) {
 void expectExplained(const VinsCase& c) {
   std::vector<NullDirection> directions = vinsNullDirections(c.scene, c.used, kTbc, c.classification);
   EXPECT_EQ(matchNullDirections(c.analysis, &directions), 0);
-  for (const NullDirection& d : directions) EXPECT_TRUE(d.in_nullspace) << d.meaning;
+  for (const NullDirection& d : directions) EXPECT_TRUE(d.in_nullspace) << motionClassName(d.cause) << ", kind " << static_cast<int>(d.kind);
 }
 
 TEST(VinsTest, GeneralMotionLeavesPositionAndYaw) {

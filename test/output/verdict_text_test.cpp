@@ -21,10 +21,10 @@ ParameterReport report(CalibrationBlock block, Verdict verdict, Eigen::VectorXd 
   return p;
 }
 
-NullDirection cause(const std::string& meaning, const std::string& advice) {
+NullDirection cause(NullDirectionKind kind, const Eigen::Vector3d& axis) {
   NullDirection d;
-  d.meaning = meaning;
-  d.advice = advice;
+  d.kind = kind;
+  d.axis = axis;
   return d;
 }
 
@@ -48,9 +48,9 @@ ParameterReport unobservableByTwoCauses() {
   ParameterReport p = report(CalibrationBlock::kExtrinsicTranslation, Verdict::kUnobservable,
                              Eigen::Vector3d(0.001, 0.001, kInf), 0.02);
   // Repeats (two windows of the same class) are worded once.
-  p.unobservable_causes = {cause("along the axis", "rotate about a second axis"),
-                           cause("along the axis", "rotate about a second axis"),
-                           cause("with the time offset", "rotate about a second axis")};
+  p.unobservable_causes = {cause(NullDirectionKind::kPositionAlongRotationAxis, Eigen::Vector3d::UnitZ()),
+                           cause(NullDirectionKind::kPositionAlongRotationAxis, Eigen::Vector3d::UnitZ()),
+                           cause(NullDirectionKind::kImuPositionAlongRotationAxis, Eigen::Vector3d::Zero())};
   return p;
 }
 
@@ -90,7 +90,9 @@ const std::string kWeakAdvice =
 INSTANTIATE_TEST_SUITE_P(
     Cases, VerdictTextTest,
     ::testing::Values(
-        TextCase{"Unobservable", unobservableByTwoCauses(), "along the axis; with the time offset",
+        TextCase{"Unobservable", unobservableByTwoCauses(),
+                 "robot position and extrinsic translation shift together along the rotation axis (0.000, 0.000, "
+                 "1.000) (body); IMU position and extrinsic translation shift together along the rotation axis (body)",
                  "rotate about a second axis"},
         TextCase{"NumericallyNull",
                  report(CalibrationBlock::kTimeOffset, Verdict::kUnobservable, Eigen::VectorXd::Constant(1, kInf),

@@ -7,6 +7,6 @@ add_executable(obscal_degeneracy
   src/report_json.cpp
   src/report_text.cpp
   src/report_html.cpp)
-target_link_libraries(obscal_degeneracy PRIVATE obscal::observability obscal::cli obscal::io_streams obscal::report CLI11::CLI11
-                                                nlohmann_json::nlohmann_json)
+target_link_libraries(obscal_degeneracy PRIVATE obscal::observability obscal::cli obscal::io_streams obscal::report
+                                                obscal::output CLI11::CLI11 nlohmann_json::nlohmann_json)
 obscal_set_warnings(obscal_degeneracy)

@@ -1,8 +1,5 @@
 #include "obscal/observability/null_directions.h"
 
-#include <cmath>
-#include <cstdio>
-
 #include <Eigen/SVD>
 
 #include "obscal/core/skew.h"
@@ -19,15 +16,19 @@ Vector13d stack(const Eigen::Vector3d& phi_b, const Eigen::Vector3d& r_b, const 
   return n;
 }
 
-std::string vec(const Eigen::Vector3d& v) {
-  // Components that round to zero print as 0.000, not -0.000.
-  const auto clean = [](double x) { return std::abs(x) < 5e-4 ? 0.0 : x; };
-  char buf[96];
-  std::snprintf(buf, sizeof(buf), "(%.3f, %.3f, %.3f)", clean(v.x()), clean(v.y()), clean(v.z()));
-  return buf;
-}
-
 }  // namespace
+
+const std::vector<NullDirectionKind>& allNullDirectionKinds() {
+  using Kind = NullDirectionKind;
+  static const std::vector<NullDirectionKind> kinds{
+      Kind::kPositionAlongRotationAxis,     Kind::kTimeOffsetAlongBodyTwist,     Kind::kRotationAboutScrewAxis,
+      Kind::kTimeOffsetAlongVelocityAndRotation, Kind::kPositionAlongBodyAxis, Kind::kOrientationAboutLineOfTravel,
+      Kind::kTimeOffsetAlongVelocity,       Kind::kOrientationAboutRotationAxis, Kind::kTimeOffsetAboutRotationAxis,
+      Kind::kTimeOffsetWithoutMotion,       Kind::kOrientationAboutBodyAxis,     Kind::kScenePosition,
+      Kind::kSceneYaw,                      Kind::kScale,                        Kind::kSceneAttitude,
+      Kind::kImuPositionAlongBodyAxis,      Kind::kImuPositionAlongRotationAxis, Kind::kVerticalTurn};
+  return kinds;
+}
 
 std::vector<NullDirection> globalPoseNullDirections(const std::vector<MotionSample>& window,
                                                     const MotionClassification& classification) {
@@ -38,11 +39,14 @@ std::vector<NullDirection> globalPoseNullDirections(const std::vector<MotionSamp
   const Eigen::Vector3d& k_a = c.rotation_axis_a;
   const Eigen::Vector3d& omega = c.mean_omega_ba_b;
   std::vector<NullDirection> out;
-  auto add = [&out](MotionClass cause, const std::string& meaning, const std::string& advice, const Vector13d& n) {
+  using Kind = NullDirectionKind;
+  auto add = [&out](MotionClass cause, Kind kind, const Eigen::Vector3d& axis, const Eigen::Vector3d& other,
+                    const Vector13d& n) {
     NullDirection d;
     d.cause = cause;
-    d.meaning = meaning;
-    d.advice = advice;
+    d.kind = kind;
+    d.axis = axis;
+    d.other = other;
     d.vector = n;
     out.push_back(d);
   };
@@ -50,60 +54,46 @@ std::vector<NullDirection> globalPoseNullDirections(const std::vector<MotionSamp
   for (MotionClass cls : classification.classes) {
     switch (cls) {
       case MotionClass::kOneAxisRotation:
-        add(cls, "robot position and extrinsic translation shift together along the rotation axis " + vec(k_b) + " (body)",
-            "rotate about a second axis", stack(z, -k_a, z, k_b, 0.0));
+        add(cls, Kind::kPositionAlongRotationAxis, k_b, z, stack(z, -k_a, z, k_b, 0.0));
         break;
       case MotionClass::kConstantAngularAndLinearVelocity:
         if (c.constant_body_velocity) {
           // T_ab(t + tau) = T_ab(t) Exp(xi tau): a time shift equals moving the sensor along the twist.
-          add(cls, "time offset trades against moving the extrinsic along the constant body twist (rotation about " +
-                       vec(omega) + ", translation along " + vec(c.mean_v_ba_b) + ")",
-              "change speed and turn rate", stack(z, z, -omega, -c.mean_v_ba_b, 1.0));
+          add(cls, Kind::kTimeOffsetAlongBodyTwist, omega, c.mean_v_ba_b, stack(z, z, -omega, -c.mean_v_ba_b, 1.0));
           const Eigen::Vector3d p_b = omega.cross(c.mean_v_ba_b) / omega.squaredNorm();
           const Eigen::Vector3d p_a = C0 * p_b;
-          add(cls, "robot pose and extrinsic rotate against each other about the screw axis through " + vec(p_b) +
-                       " along " + vec(k_b) + " (body)",
-              "vary the turn rate relative to the speed, or rotate about a second axis",
-              stack(k_a, p_a.cross(k_a), -k_b, -p_b.cross(k_b), 0.0));
+          add(cls, Kind::kRotationAboutScrewAxis, k_b, p_b, stack(k_a, p_a.cross(k_a), -k_b, -p_b.cross(k_b), 0.0));
         }
         if (c.constant_world_velocity) {
-          add(cls, "time offset trades against robot position along the velocity " + vec(c.mean_v_ba_a) +
-                       " and extrinsic rotation about " + vec(omega),
-              "change speed", stack(z, -c.mean_v_ba_a, -omega, z, 1.0));
+          add(cls, Kind::kTimeOffsetAlongVelocityAndRotation, c.mean_v_ba_a, omega,
+              stack(z, -c.mean_v_ba_a, -omega, z, 1.0));
         }
         break;
       case MotionClass::kConstantRotation:
         for (int i = 0; i < 3; ++i) {
           const Eigen::Vector3d e = Eigen::Vector3d::Unit(i);
-          add(cls, "robot position and extrinsic translation shift together along body axis " + vec(e) +
-                       ": without rotation the lever arm is not seen",
-              "rotate, about at least two axes", stack(z, C0 * e, z, -e, 0.0));
+          add(cls, Kind::kPositionAlongBodyAxis, e, z, stack(z, C0 * e, z, -e, 0.0));
         }
         break;
       case MotionClass::kOneAxisTranslationWithoutRotation: {
         const Eigen::Vector3d& k = c.translation_axis_a;
-        add(cls, "robot orientation and extrinsic rotation turn opposite ways about the line of travel " + vec(k) + " (world)",
-            "rotate, or leave the line", stack(k, z, -(C0.transpose() * k), z, 0.0));
+        add(cls, Kind::kOrientationAboutLineOfTravel, k, z, stack(k, z, -(C0.transpose() * k), z, 0.0));
         break;
       }
       case MotionClass::kConstantVelocityWithoutRotation:
-        add(cls, "time offset trades against robot position along the velocity " + vec(c.mean_v_ba_a),
-            "change speed", stack(z, -c.mean_v_ba_a, z, z, 1.0));
+        add(cls, Kind::kTimeOffsetAlongVelocity, c.mean_v_ba_a, z, stack(z, -c.mean_v_ba_a, z, z, 1.0));
         break;
       case MotionClass::kOneAxisRotationWithoutTranslation:
-        add(cls, "robot orientation and extrinsic rotation turn opposite ways about the rotation axis " + vec(k_b) + " (body)",
-            "translate", stack(-k_a, z, k_b, z, 0.0));
+        add(cls, Kind::kOrientationAboutRotationAxis, k_b, z, stack(-k_a, z, k_b, z, 0.0));
         break;
       case MotionClass::kConstantAngularVelocityWithoutTranslation:
-        add(cls, "time offset trades against robot orientation about the rotation axis " + vec(k_b) + " (body)",
-            "change the rotation rate", stack(-(C0 * omega), z, z, z, 1.0));
+        add(cls, Kind::kTimeOffsetAboutRotationAxis, k_b, z, stack(-(C0 * omega), z, z, z, 1.0));
         break;
       case MotionClass::kNoMotion:
-        add(cls, "time offset: nothing moves, so no delay is seen", "move", stack(z, z, z, z, 1.0));
+        add(cls, Kind::kTimeOffsetWithoutMotion, z, z, stack(z, z, z, z, 1.0));
         for (int i = 0; i < 3; ++i) {
           const Eigen::Vector3d e = Eigen::Vector3d::Unit(i);
-          add(cls, "robot orientation and extrinsic rotation turn opposite ways about body axis " + vec(e),
-              "move: translate and rotate", stack(C0 * e, z, -e, z, 0.0));
+          add(cls, Kind::kOrientationAboutBodyAxis, e, z, stack(C0 * e, z, -e, z, 0.0));
         }
         break;
       case MotionClass::kGeneral:

@@ -30,11 +30,13 @@ std::vector<NullDirection> vinsNullDirections(const VinsScene& scene, const std:
   const Eigen::Matrix3d C0 = x0.C_ab().matrix();
   const Eigen::Vector3d g = scene.imu.g_a;
   std::vector<NullDirection> out;
-  auto add = [&out](MotionClass cause, const std::string& meaning, const std::string& advice, const VinsVector& v) {
+  using Kind = NullDirectionKind;
+  auto add = [&out](MotionClass cause, Kind kind, const VinsVector& v,
+                    const Eigen::Vector3d& axis = Eigen::Vector3d::Zero()) {
     NullDirection d;
     d.cause = cause;
-    d.meaning = meaning;
-    d.advice = advice;
+    d.kind = kind;
+    d.axis = axis;
     d.vector = v.n;
     out.push_back(d);
   };
@@ -43,15 +45,13 @@ std::vector<NullDirection> vinsNullDirections(const VinsScene& scene, const std:
     VinsVector v(L);
     v.r() = Eigen::Vector3d::Unit(i);
     for (std::size_t j = 0; j < L; ++j) v.l(j) = Eigen::Vector3d::Unit(i);
-    add(MotionClass::kGeneral, "global position of the scene (inherent to VINS, no calibration parameter involved)",
-        "none needed", v);
+    add(MotionClass::kGeneral, Kind::kScenePosition, v);
   }
   {
     VinsVector v(L);
     v.phi() = g.normalized();
     for (std::size_t j = 0; j < L; ++j) v.l(j) = g.normalized().cross(scene.landmarks_a[used[j]]);
-    add(MotionClass::kGeneral, "yaw of the scene about gravity (inherent to VINS, no calibration parameter involved)",
-        "none needed", v);
+    add(MotionClass::kGeneral, Kind::kSceneYaw, v);
   }
   if (classification.has(MotionClass::kConstantBodyAcceleration)) {
     VinsVector v(L);
@@ -61,10 +61,7 @@ std::vector<NullDirection> vinsNullDirections(const VinsScene& scene, const std:
     v.ba() = -a_b;
     for (std::size_t j = 0; j < L; ++j) v.l(j) = scene.landmarks_a[used[j]];
     v.r_c() = T_bc.translation();
-    add(MotionClass::kConstantBodyAcceleration,
-        "scale: positions, velocity, landmarks and the extrinsic translation scale together, the accelerometer bias "
-        "absorbs the change",
-        "change the acceleration: speed up and slow down, turn", v);
+    add(MotionClass::kConstantBodyAcceleration, Kind::kScale, v);
   }
   if (classification.has(MotionClass::kConstantRotation)) {
     for (int i = 0; i < 3; ++i) {
@@ -73,17 +70,11 @@ std::vector<NullDirection> vinsNullDirections(const VinsScene& scene, const std:
       attitude.phi() = u;
       attitude.ba() = C0.transpose() * skew(g) * u;
       for (std::size_t j = 0; j < L; ++j) attitude.l(j) = u.cross(scene.landmarks_a[used[j]]);
-      add(MotionClass::kConstantRotation,
-          "attitude of the scene about world axis " + std::to_string(i) +
-              ": at constant attitude the accelerometer bias absorbs the gravity direction",
-          "rotate", attitude);
+      add(MotionClass::kConstantRotation, Kind::kSceneAttitude, attitude, u);
       VinsVector lever(L);
       lever.r() = -C0 * u;
       lever.r_c() = u;
-      add(MotionClass::kConstantRotation,
-          "IMU position and extrinsic translation shift together along body axis " + std::to_string(i) +
-              ": without rotation the lever arm is not seen",
-          "rotate, about at least two axes", lever);
+      add(MotionClass::kConstantRotation, Kind::kImuPositionAlongBodyAxis, lever, u);
     }
   } else if (classification.has(MotionClass::kOneAxisRotation)) {
     const MotionConstraints& c = classification.constraints;
@@ -99,17 +90,12 @@ std::vector<NullDirection> vinsNullDirections(const VinsScene& scene, const std:
       turn.r() = c.rotation_axis_a.cross(x0.r_ba_a());
       turn.ba() = -c.rotation_axis_b.cross(f);
       turn.phi_c() = c.rotation_axis_b;
-      add(MotionClass::kConstantBodyAcceleration,
-          "IMU orientation about the vertical rotation axis trades against the extrinsic rotation about it; the "
-          "accelerometer bias absorbs the turned specific force",
-          "change the acceleration, or rotate about a second axis", turn);
+      add(MotionClass::kConstantBodyAcceleration, Kind::kVerticalTurn, turn);
     }
     VinsVector lever(L);
     lever.r() = -c.rotation_axis_a;
     lever.r_c() = c.rotation_axis_b;
-    add(MotionClass::kOneAxisRotation,
-        "IMU position and extrinsic translation shift together along the rotation axis (body)", "rotate about a second axis",
-        lever);
+    add(MotionClass::kOneAxisRotation, Kind::kImuPositionAlongRotationAxis, lever);
   }
   return out;
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "obscal/output/null_direction_text.h"
 #include "obscal/report/html_report.h"
 #include "obscal/report/display_units.h"
 
@@ -31,8 +32,10 @@ report::ParameterRow parameterRow(CalibrationBlock block, const WindowReport& ov
   }
   if (b->verdict != Verdict::kObservable) {
     for (const NullDirection* d : overall.causesOf(block)) {
-      row.reason += (row.reason.empty() ? "" : "; ") + d->meaning + " (" + motionClassDescription(d->cause) + ")";
-      if (row.advice.find(d->advice) == std::string::npos) row.advice += (row.advice.empty() ? "" : "; ") + d->advice;
+      const std::string advice = output::nullDirectionAdvice(*d);
+      row.reason += (row.reason.empty() ? "" : "; ") + output::nullDirectionMeaning(*d) + " (" +
+                    motionClassDescription(d->cause) + ")";
+      if (row.advice.find(advice) == std::string::npos) row.advice += (row.advice.empty() ? "" : "; ") + advice;
     }
     if (row.reason.empty()) {
       row.reason = b->verdict == Verdict::kWeaklyObservable

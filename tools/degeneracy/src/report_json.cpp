@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "obscal/output/null_direction_text.h"
+
 namespace obscal::degeneracy {
 namespace {
 
@@ -19,8 +21,8 @@ nlohmann::json vectorJson(const Eigen::VectorXd& v) {
 
 nlohmann::json directionJson(const NullDirection& d) {
   return {{"motion_class", motionClassName(d.cause)},
-          {"meaning", d.meaning},
-          {"advice", d.advice},
+          {"meaning", output::nullDirectionMeaning(d)},
+          {"advice", output::nullDirectionAdvice(d)},
           {"structural", d.in_nullspace}};
 }
 

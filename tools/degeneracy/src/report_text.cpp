@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iomanip>
 
+#include "obscal/output/null_direction_text.h"
 #include "obscal/report/display_units.h"
 
 namespace obscal::degeneracy {
@@ -62,7 +63,7 @@ void printWindow(std::ostream& out, const std::string& title, const WindowReport
     if (b->verdict == Verdict::kObservable) continue;
     for (const NullDirection* d : report.causesOf(block)) {
       out << "      because (" << motionClassDescription(d->cause) << (d->in_nullspace ? "" : ", nearly") << "): "
-          << d->meaning << "\n         -> " << d->advice << "\n";
+          << output::nullDirectionMeaning(*d) << "\n         -> " << output::nullDirectionAdvice(*d) << "\n";
     }
   }
   if (report.unexplained_nullity > 0) {

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <vector>
 
+#include "obscal/output/null_direction_text.h"
+
 namespace obscal::output {
 namespace {
 
@@ -36,7 +38,7 @@ std::string verdictReason(const ParameterReport& p) {
   switch (p.verdict) {
     case Verdict::kUnobservable: {
       std::vector<std::string> meanings;
-      for (const NullDirection& d : p.unobservable_causes) meanings.push_back(d.meaning);
+      for (const NullDirection& d : p.unobservable_causes) meanings.push_back(nullDirectionMeaning(d));
       return meanings.empty() ? "the data carry no information along this direction" : joinUnique(meanings);
     }
     case Verdict::kWeaklyObservable: {
@@ -82,7 +84,7 @@ std::string parameterAdvice(const ParameterReport& p) {
   switch (p.verdict) {
     case Verdict::kUnobservable: {
       std::vector<std::string> advice;
-      for (const NullDirection& d : p.unobservable_causes) advice.push_back(d.advice);
+      for (const NullDirection& d : p.unobservable_causes) advice.push_back(nullDirectionAdvice(d));
       return advice.empty() ? "move the body with rotation about several axes and varying speed" : joinUnique(advice);
     }
     case Verdict::kWeaklyObservable:

@@ -1,5 +1,5 @@
-// The analytic null directions of each motion class, their physical meaning and the motion that
-// removes them (docs/derivations.md Table 1 and (D51)-(D61): configuration A, its images for B, with
+// The analytic null directions of each motion class, each named by its kind and the vectors its
+// physical meaning refers to (docs/derivations.md Table 1 and (D51)-(D61): configuration A, its images for B, with
 // the test that verifies each vector and the corrections of the source derivation).
 //
 // Contract
@@ -21,9 +21,10 @@
 //   maps each to the columns of buildGlobalPositionSystem: (dphi_b, dr_b, dr_c + dphi_c x r_cb_b, dtau) (D61).
 //   A direction is exact when the class's constraint holds exactly and approximate when it holds only
 //   within the motion tolerances; matchNullDirections tells which lie in a computed nullspace.
+//   The engine writes no prose: the sentences users read (the meaning and the motion that removes a
+//   direction) are the output layer's, made from kind, axis and other (tools/output/null_direction_text.h).
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -35,10 +36,39 @@
 
 namespace obscal {
 
+// Which analytic null vector a direction is, and what `axis` and `other` of NullDirection hold for it
+// (body: body frame, world: world frame; unset vectors are zero).
+enum class NullDirectionKind {
+  // Configurations A and B (globalPoseNullDirections, globalPositionNullDirections).
+  kPositionAlongRotationAxis,           // D51: position and lever arm along axis = k_b (body)
+  kTimeOffsetAlongBodyTwist,            // D52: time against the twist, axis = omega, other = v_b (body)
+  kRotationAboutScrewAxis,              // D53: axis = k_b, other = the point p_b the screw axis passes (body)
+  kTimeOffsetAlongVelocityAndRotation,  // D54: axis = v_a (world), other = omega (body)
+  kPositionAlongBodyAxis,               // D55: position and lever arm along the body axis axis = e_i
+  kOrientationAboutLineOfTravel,        // D56: axis = the line of travel k (world)
+  kTimeOffsetAlongVelocity,             // D57: axis = v_a (world)
+  kOrientationAboutRotationAxis,        // D58: axis = k_b (body)
+  kTimeOffsetAboutRotationAxis,         // D59: axis = k_b (body)
+  kTimeOffsetWithoutMotion,             // D60: the time offset alone
+  kOrientationAboutBodyAxis,            // D60: orientation and extrinsic rotation about axis = e_i (body)
+  // Configuration C (vins_null_directions.h).
+  kScenePosition,                       // D62
+  kSceneYaw,                            // D63
+  kScale,                               // D64
+  kSceneAttitude,                       // D65: about the world axis axis = e_i
+  kImuPositionAlongBodyAxis,            // D65: IMU position and lever arm along the body axis axis = e_i
+  kImuPositionAlongRotationAxis,        // D66
+  kVerticalTurn,                        // D67
+};
+
+// Every kind, in enum order.
+const std::vector<NullDirectionKind>& allNullDirectionKinds();
+
 struct NullDirection {
   MotionClass cause = MotionClass::kGeneral;
-  std::string meaning;     // e.g. "robot position and extrinsic translation shift together along ..."
-  std::string advice;      // e.g. "rotate about a second axis"
+  NullDirectionKind kind = NullDirectionKind::kTimeOffsetWithoutMotion;
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();   // see NullDirectionKind
+  Eigen::Vector3d other = Eigen::Vector3d::Zero();  // see NullDirectionKind
   Eigen::VectorXd vector;  // in the system's columns, physical units
   bool in_nullspace = false;  // set by matchNullDirections
 };

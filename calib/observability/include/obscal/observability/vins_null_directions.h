@@ -1,5 +1,6 @@
-// Analytic null directions of configuration C (vins_system.h columns, physical units), with their
-// meaning and the motion that removes them. Established and verified in test/observability/
+// Analytic null directions of configuration C (vins_system.h columns, physical units), each with its
+// NullDirectionKind (null_directions.h; the body or world axis e_i in `axis` where the kind names one,
+// the sentences users read are the output layer's). Established and verified in test/observability/
 // vins_test.cpp; docs/observability.md "VINS" and docs/derivations.md (D62)-(D67) give the derivations.
 //
 //   always      position: dr = e_i, dl_j = e_i                                  (D62)

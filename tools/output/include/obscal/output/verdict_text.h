@@ -9,7 +9,8 @@
 //       describe the data";
 //     otherwise the verdict's reason, prefixed by the solver's note and "; " when the solve stopped at
 //     its iteration limit:
-//       unobservable: the meanings of the null directions that cause it, each once, joined by "; "
+//       unobservable: the meanings of the null directions that cause it (null_direction_text.h), each once,
+//         joined by "; "
 //         ("the data carry no information along this direction" when it is only numerically null);
 //       weakly observable: "posterior standard deviation S exceeds the tolerance T along axis a" for
 //         the worst axis (rotations in deg, translations in m, the time offset in s);
