@@ -85,7 +85,7 @@ INSTANTIATE_TEST_SUITE_P(
     WheelOdometry, PlanarDriftGateTest,
     ::testing::Values(DriftCase{"Mild", 1e-3, 3e-3, false}, DriftCase{"Strong", 5e-3, 0.03, false},
                       DriftCase{"StrongNoiseFromData", 5e-3, 0.03, true}),
-    [](const ::testing::TestParamInfo<DriftCase>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<DriftCase>& param_info) { return std::string(param_info.param.name); });
 
 }  // namespace
 }  // namespace obscal
