@@ -1,5 +1,6 @@
 obscal_add_test(observability_test
   SOURCES table1_test.cpp motion_classes_test.cpp vins_test.cpp weak_observability_test.cpp seed_vectors_test.cpp
+          odometry_noise_test.cpp
   LIBS obscal::observability obscal::stm)
 
 # End-to-end tests of the checker executable (needs the ROS build for the bag test).

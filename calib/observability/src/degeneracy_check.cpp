@@ -55,12 +55,13 @@ WindowReport checkWindow(const std::vector<MotionSample>& window, const Degenera
   ObservabilitySystem system;
   switch (options.configuration) {
     case SensorConfiguration::kGlobalPose:
-      system = buildGlobalPoseSystem(window, options.T_bc, options.tau_bc_s, options.pose_noise);
+      system = buildGlobalPoseSystem(window, options.T_bc, options.tau_bc_s, options.pose_noise, options.odometry_noise);
       report.motion = classifyMotion(window, options.motion);
       report.directions = globalPoseNullDirections(window, report.motion);
       break;
     case SensorConfiguration::kGlobalPosition:
-      system = buildGlobalPositionSystem(window, options.T_bc.translation(), options.tau_bc_s, options.position_sigma_m);
+      system = buildGlobalPositionSystem(window, options.T_bc.translation(), options.tau_bc_s, options.position_sigma_m,
+                                         options.odometry_noise);
       report.motion = classifyMotion(window, options.motion);
       report.directions = globalPositionNullDirections(window, report.motion, options.T_bc.translation());
       break;

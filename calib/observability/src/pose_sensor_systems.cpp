@@ -3,7 +3,10 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/QR>
+
 #include "obscal/core/errors.h"
+#include "obscal/core/schur_complement.h"
 #include "obscal/models/global_pose.h"
 #include "obscal/models/global_position.h"
 
@@ -21,6 +24,77 @@ SE3 relativeToWindowOrigin(const MotionSample& sample, const Eigen::Vector3d& or
   return SE3(sample.T_ab.rotation(), sample.T_ab.translation() - origin_a);
 }
 
+// The whitened global rows of one sample: on its position-additive body pose error eps_k (6 columns)
+// and on the calibration.
+struct SampleRows {
+  Eigen::MatrixXd body;
+  Eigen::MatrixXd calibration;
+};
+
+// S = d(split perturbation)/d(eps) = [[I, 0], [r^x, I]] at a pose with position r: (Exp(dphi) C, r + dr_eps)
+// is the split (Exp(dphi) C, dr_split + Exp(dphi) r) with dr_split = dr_eps - dphi x r = dr_eps + r^x dphi.
+Matrix6d positionAdditiveToSplit(const Eigen::Vector3d& r) {
+  Matrix6d S = Matrix6d::Identity();
+  S.bottomLeftCorner<3, 3>() = SO3::hat(r);
+  return S;
+}
+
+// Householder QR: an upper-trapezoidal matrix with the same Gram matrix (at most cols rows).
+Eigen::MatrixXd compress(const Eigen::MatrixXd& M) {
+  if (M.rows() <= M.cols()) return M;
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(M);
+  return qr.matrixQR().topRows(M.cols()).triangularView<Eigen::Upper>();
+}
+
+// The marginal square-root information of (eps_0, calibration) of the chain of samples (header,
+// D76): global rows per sample, odometry increment rows between neighbours, the errors eps_1..eps_n-1
+// eliminated one by one. R's columns while running: (eps_0 | eps_k | calibration).
+Eigen::MatrixXd eliminateBodyChain(const std::vector<MotionSample>& window, const std::vector<SampleRows>& rows,
+                                   const OdometryNoise& odometry, const Eigen::Vector3d& origin_a) {
+  const Eigen::Index nc = rows.front().calibration.cols();
+  const Eigen::Index cols = 12 + nc;
+  Eigen::MatrixXd R(0, cols);
+  for (std::size_t k = 0; k + 1 < window.size(); ++k) {
+    const SampleRows& here = rows[k];
+    const SampleRows& next = rows[k + 1];
+    const double dt = toSeconds(window[k + 1].t_ns - window[k].t_ns);
+    Vector6d w;
+    w << Eigen::Vector3d::Constant(1.0 / (odometry.rotation_rad_per_sqrt_s * std::sqrt(dt))),
+        Eigen::Vector3d::Constant(1.0 / (odometry.translation_m_per_sqrt_s * std::sqrt(dt)));
+    const IncrementJacobians J = odometryIncrementJacobians(relativeToWindowOrigin(window[k], origin_a),
+                                                           relativeToWindowOrigin(window[k + 1], origin_a));
+    // Columns of this step: (eps_k | eps_0, eps_k+1, calibration); at k = 0, eps_k is eps_0 itself.
+    const Eigen::Index mg = here.body.rows();
+    const Eigen::Index prior_rows = k == 0 ? mg : R.rows();
+    Eigen::MatrixXd stack = Eigen::MatrixXd::Zero(prior_rows + 6 + next.body.rows(), 6 + cols);
+    if (k == 0) {
+      stack.block(0, 0, mg, 6) = here.body;
+      stack.block(0, 18, mg, nc) = here.calibration;
+    } else {
+      stack.block(0, 0, prior_rows, 6) = R.middleCols(6, 6);
+      stack.block(0, 6, prior_rows, 6) = R.leftCols(6);
+      stack.block(0, 18, prior_rows, nc) = R.rightCols(nc);
+    }
+    stack.block<6, 6>(prior_rows, 0) = w.asDiagonal() * J.J_e_eps_k;
+    stack.block<6, 6>(prior_rows, 12) = w.asDiagonal() * J.J_e_eps_k1;
+    stack.block(prior_rows + 6, 12, next.body.rows(), 6) = next.body;
+    stack.block(prior_rows + 6, 18, next.body.rows(), nc) = next.calibration;
+    if (k == 0) {
+      // eps_k is eps_0: fold its columns into eps_0's, nothing to eliminate yet.
+      Eigen::MatrixXd folded = stack.rightCols(cols);
+      folded.leftCols(6) += stack.leftCols(6);
+      R = compress(folded);
+    } else {
+      // eps_k's block always has full rank (the increment rows), so no level is needed.
+      R = compress(schurComplementSqrt(stack.leftCols(6), stack.rightCols(cols), 0.0));
+    }
+  }
+  // Eliminate the last sample's error: the columns (eps_n-1 | eps_0, calibration).
+  Eigen::MatrixXd kept(R.rows(), 6 + nc);
+  kept << R.leftCols(6), R.rightCols(nc);
+  return compress(schurComplementSqrt(R.middleCols(6, 6), kept, 0.0));
+}
+
 std::vector<ParameterBlock> bodyPoseBlocks() {
   return {{"body_rotation", 0, 3, ParameterKind::kRotation, std::nullopt},
           {"body_position", 3, 3, ParameterKind::kPosition, std::nullopt}};
@@ -28,27 +102,69 @@ std::vector<ParameterBlock> bodyPoseBlocks() {
 
 }  // namespace
 
+void OdometryNoise::validate() const {
+  const bool zero = rotation_rad_per_sqrt_s == 0.0 && translation_m_per_sqrt_s == 0.0;
+  const bool positive = std::isfinite(rotation_rad_per_sqrt_s) && std::isfinite(translation_m_per_sqrt_s) &&
+                        rotation_rad_per_sqrt_s > 0.0 && translation_m_per_sqrt_s > 0.0;
+  if (!zero && !positive) {
+    throw InvalidArgument("OdometryNoise: the rotation and translation random walks must both be 0 (exact odometry) "
+                          "or both finite and > 0, got " + std::to_string(rotation_rad_per_sqrt_s) + " rad/sqrt(s), " +
+                          std::to_string(translation_m_per_sqrt_s) + " m/sqrt(s)");
+  }
+}
+
+IncrementJacobians odometryIncrementJacobians(const SE3& T_ab_k, const SE3& T_ab_k1) {
+  // e = -(Ad(T_k^-1)) (delta_k+1 - delta_k) to first order (relative_pose.h: J_e_pred = -I at e = 0,
+  // J_y_T_j = -J_y_T_i = Ad(T_k^-1)), delta = S eps; Ad(T_k^-1) S(r_k) = blockdiag(C_k^T, C_k^T).
+  const Eigen::Matrix3d Ct = T_ab_k.rotation().matrix().transpose();
+  IncrementJacobians J;
+  J.J_e_eps_k.setZero();
+  J.J_e_eps_k.topLeftCorner<3, 3>() = Ct;
+  J.J_e_eps_k.bottomRightCorner<3, 3>() = Ct;
+  J.J_e_eps_k1 = -J.J_e_eps_k * positionAdditiveToSplit(T_ab_k1.translation() - T_ab_k.translation());
+  return J;
+}
+
 ObservabilitySystem buildGlobalPoseSystem(const std::vector<MotionSample>& window, const SE3& T_bc, double tau_bc_s,
-                                          const GlobalPoseNoise& noise) {
+                                          const GlobalPoseNoise& noise, const OdometryNoise& odometry) {
   validateWindow(window);
   checkSigma(noise.rotation_rad, "GlobalPoseNoise::rotation_rad");
   checkSigma(noise.position_m, "GlobalPoseNoise::position_m");
+  odometry.validate();
   if (!std::isfinite(tau_bc_s)) throw InvalidArgument("buildGlobalPoseSystem: tau_bc is not finite");
 
   ObservabilitySystem system;
   const Eigen::Index n = static_cast<Eigen::Index>(window.size());
-  system.matrix.resize(6 * n, 13);
-  system.row_sigma.resize(6 * n);
   const Eigen::Vector3d origin_a = window.front().T_ab.translation();
+  Vector6d whitening;
+  whitening << Eigen::Vector3d::Constant(1.0 / noise.rotation_rad), Eigen::Vector3d::Constant(1.0 / noise.position_m);
+  std::vector<SampleRows> rows;
+  if (odometry.modelled()) rows.reserve(window.size());
+  else {
+    system.matrix.resize(6 * n, 13);
+    system.row_sigma.resize(6 * n);
+  }
   for (Eigen::Index k = 0; k < n; ++k) {
     GlobalPoseJacobians J;
-    predictGlobalPose(relativeToWindowOrigin(window[k], origin_a), window[k].twist, tau_bc_s, T_bc, &J);
+    const SE3 T_ab = relativeToWindowOrigin(window[k], origin_a);
+    predictGlobalPose(T_ab, window[k].twist, tau_bc_s, T_bc, &J);
+    if (odometry.modelled()) {
+      SampleRows r{whitening.asDiagonal() * J.J_y_T_ab * positionAdditiveToSplit(T_ab.translation()),
+                   Eigen::MatrixXd(6, 7)};
+      r.calibration << whitening.asDiagonal() * J.J_y_T_bc, whitening.asDiagonal() * J.J_y_dt;
+      rows.push_back(std::move(r));
+      continue;
+    }
     // M_k = C_k Phi(t_k, t_0) with Phi = I (docs/derivations.md (D47), configuration A).
     system.matrix.block<6, 6>(6 * k, 0) = J.J_y_T_ab;
     system.matrix.block<6, 6>(6 * k, 6) = J.J_y_T_bc;
     system.matrix.block<6, 1>(6 * k, 12) = J.J_y_dt;
     system.row_sigma.segment<3>(6 * k).setConstant(noise.rotation_rad);
     system.row_sigma.segment<3>(6 * k + 3).setConstant(noise.position_m);
+  }
+  if (odometry.modelled()) {
+    system.matrix = eliminateBodyChain(window, rows, odometry, origin_a);
+    system.row_sigma = Eigen::VectorXd::Ones(system.matrix.rows());
   }
   system.blocks = bodyPoseBlocks();
   system.blocks.push_back({"extrinsic_rotation", 6, 3, ParameterKind::kRotation, CalibrationBlock::kExtrinsicRotation});
@@ -60,26 +176,43 @@ ObservabilitySystem buildGlobalPoseSystem(const std::vector<MotionSample>& windo
 }
 
 ObservabilitySystem buildGlobalPositionSystem(const std::vector<MotionSample>& window, const Eigen::Vector3d& r_cb_b,
-                                              double tau_bc_s, double position_sigma_m) {
+                                              double tau_bc_s, double position_sigma_m,
+                                              const OdometryNoise& odometry) {
   validateWindow(window);
   checkSigma(position_sigma_m, "global position sigma");
+  odometry.validate();
   if (!std::isfinite(tau_bc_s) || !r_cb_b.allFinite()) {
     throw InvalidArgument("buildGlobalPositionSystem: lever arm or tau_bc is not finite");
   }
 
   ObservabilitySystem system;
   const Eigen::Index n = static_cast<Eigen::Index>(window.size());
-  system.matrix.resize(3 * n, 10);
-  system.row_sigma = Eigen::VectorXd::Constant(3 * n, position_sigma_m);
   const Eigen::Vector3d origin_a = window.front().T_ab.translation();
+  std::vector<SampleRows> rows;
+  if (odometry.modelled()) rows.reserve(window.size());
+  else {
+    system.matrix.resize(3 * n, 10);
+    system.row_sigma = Eigen::VectorXd::Constant(3 * n, position_sigma_m);
+  }
   for (Eigen::Index k = 0; k < n; ++k) {
     GlobalPositionJacobians J;
-    predictGlobalPosition(relativeToWindowOrigin(window[k], origin_a), window[k].twist, tau_bc_s, r_cb_b, &J);
+    const SE3 T_ab = relativeToWindowOrigin(window[k], origin_a);
+    predictGlobalPosition(T_ab, window[k].twist, tau_bc_s, r_cb_b, &J);
+    if (odometry.modelled()) {
+      SampleRows r{J.J_y_T_ab * positionAdditiveToSplit(T_ab.translation()) / position_sigma_m, Eigen::MatrixXd(3, 4)};
+      r.calibration << J.J_y_r_cb_b / position_sigma_m, J.J_y_dt / position_sigma_m;
+      rows.push_back(std::move(r));
+      continue;
+    }
     // M_k = C_k (docs/derivations.md (D47), configuration B): the position rows, lever arm instead of
     // the full extrinsic.
     system.matrix.block<3, 6>(3 * k, 0) = J.J_y_T_ab;
     system.matrix.block<3, 3>(3 * k, 6) = J.J_y_r_cb_b;
     system.matrix.block<3, 1>(3 * k, 9) = J.J_y_dt;
+  }
+  if (odometry.modelled()) {
+    system.matrix = eliminateBodyChain(window, rows, odometry, origin_a);
+    system.row_sigma = Eigen::VectorXd::Ones(system.matrix.rows());
   }
   system.blocks = bodyPoseBlocks();
   system.blocks.push_back(

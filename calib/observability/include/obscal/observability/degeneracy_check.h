@@ -5,8 +5,9 @@
 // Contract
 //   checkWindow(window, options) validates the options and the window (InvalidArgument naming the
 //   problem) and returns a WindowReport:
-//     A (kGlobalPose): buildGlobalPoseSystem at options.T_bc, tau_bc, pose_noise;
-//     B (kGlobalPosition): buildGlobalPositionSystem with the lever arm T_bc.translation();
+//     A (kGlobalPose): buildGlobalPoseSystem at options.T_bc, tau_bc, pose_noise, odometry_noise;
+//     B (kGlobalPosition): buildGlobalPositionSystem with the lever arm T_bc.translation() and
+//       odometry_noise (zero, the default: exact odometry; the tool sets the calibrator's levels);
 //     C (kImuCamera): vinsSceneFromPoses(window, options.scene) -- the IMU trajectory IS the given
 //       poses and the landmarks are synthetic (vins_system.h states the assumptions) -- then
 //       buildVinsSystem; the motion is classified on the camera frames.
@@ -46,6 +47,7 @@ struct DegeneracyOptions {
   double tau_bc_s = 0.0;
   GlobalPoseNoise pose_noise;
   double position_sigma_m = 0.01;
+  OdometryNoise odometry_noise;  // A and B; zero: the odometry is exact
   VinsCamera camera;
   VinsSceneOptions scene;
   ParameterTolerances tolerances;

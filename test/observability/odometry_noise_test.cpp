@@ -1,0 +1,185 @@
+// Odometry noise in configurations A and B (pose_sensor_systems.h, docs/derivations.md (D76)): the
+// increment Jacobians against finite differences, the exact system as the limit of vanishing noise,
+// and the structural nullspace of every Table 1 row unchanged by the noise.
+#include <cmath>
+#include <random>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include "nullspace_expectations.h"
+#include "numerical_jacobian.h"
+#include "obscal/core/errors.h"
+#include "obscal/models/relative_pose.h"
+#include "obscal/observability/observability_analysis.h"
+#include "obscal/observability/pose_sensor_systems.h"
+#include "random_elements.h"
+#include "table1_cases.h"
+
+namespace obscal::test {
+namespace {
+
+constexpr double kDuration = 10.0;
+constexpr int kSamples = 101;
+
+// The calibrator's default random walk (CalibratorOptions): 1 mrad and 2 mm per sqrt(s).
+const OdometryNoise kCalibratorDefaultOdometry{1e-3, 2e-3};
+
+// The position-additive pose perturbation of the header: (Exp(dphi) C, r + dr).
+SE3 perturbAdditive(const SE3& T, const Vector6d& eps) {
+  return SE3(SO3::Exp(eps.head<3>()) * T.rotation(), T.translation() + eps.tail<3>());
+}
+
+TEST(OdometryNoiseTest, IncrementJacobiansMatchFiniteDifferences) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 5; ++trial) {
+    const SE3 T_k(SO3::Exp(randomVector(rng, 3, 1.0)), randomVector(rng, 3, 30.0));
+    const SE3 T_k1 = T_k * SE3(SO3::Exp(randomVector(rng, 3, 0.3)), randomVector(rng, 3, 2.0));
+    const SE3 measured = T_k.inverse() * T_k1;
+    const IncrementJacobians J = odometryIncrementJacobians(T_k, T_k1);
+    const auto e_of_k = [&](const Vector6d& eps) {
+      return Vector6d(relativePoseError(measured, predictRelativePose(perturbAdditive(T_k, eps), T_k1)));
+    };
+    const auto e_of_k1 = [&](const Vector6d& eps) {
+      return Vector6d(relativePoseError(measured, predictRelativePose(T_k, perturbAdditive(T_k1, eps))));
+    };
+    EXPECT_JACOBIAN_NEAR(J.J_e_eps_k, centralDifferenceJacobian(e_of_k, Vector6d(Vector6d::Zero())), 1e-7);
+    EXPECT_JACOBIAN_NEAR(J.J_e_eps_k1, centralDifferenceJacobian(e_of_k1, Vector6d(Vector6d::Zero())), 1e-7);
+  }
+}
+
+TEST(OdometryNoiseTest, NoiseMustBeBothZeroOrBothPositive) {
+  const auto window = table1Cases(Table1Nominal()).front().motion.sample(kDuration, kSamples);
+  EXPECT_THROW(buildGlobalPoseSystem(window, SE3(), 0.0, GlobalPoseNoise(), OdometryNoise{1e-3, 0.0}),
+               InvalidArgument);
+  EXPECT_THROW(buildGlobalPositionSystem(window, Eigen::Vector3d::Zero(), 0.0, 0.01, OdometryNoise{-1e-3, 1e-3}),
+               InvalidArgument);
+  EXPECT_THROW(buildGlobalPoseSystem(window, SE3(), 0.0, GlobalPoseNoise(), OdometryNoise{NAN, 1e-3}), InvalidArgument);
+  // Zero is the exact system, bit for bit.
+  const ObservabilitySystem exact = buildGlobalPoseSystem(window, SE3(), 0.0, GlobalPoseNoise());
+  const ObservabilitySystem zero = buildGlobalPoseSystem(window, SE3(), 0.0, GlobalPoseNoise(), OdometryNoise{});
+  EXPECT_EQ(exact.matrix, zero.matrix);
+  EXPECT_EQ(exact.row_sigma, zero.row_sigma);
+}
+
+// The marginal covariance of the calibration in physical units, all of it (the analysis' blocks).
+Eigen::VectorXd standardDeviations(const ObservabilityAnalysis& analysis) {
+  Eigen::VectorXd sd(0);
+  for (const CalibrationBlockReport& b : analysis.blocks) {
+    Eigen::VectorXd joined(sd.size() + b.standard_deviation.size());
+    joined << sd, b.standard_deviation;
+    sd = joined;
+  }
+  return sd;
+}
+
+// General motion (the Table 1 "general" row): as the random walk vanishes, the information
+// converges to the exact system's; with the calibrator's levels it can only be smaller.
+TEST(OdometryNoiseTest, VanishingNoiseGivesTheExactSystemAndNoiseOnlyRemovesInformation) {
+  const Table1Nominal nominal;
+  for (const Table1Case& c : table1Cases(nominal)) {
+    if (c.name != "General") continue;
+    const auto window = c.motion.sample(kDuration, kSamples);
+    for (const bool position : {false, true}) {
+      SCOPED_TRACE(position ? "B" : "A");
+      const auto build = [&](const OdometryNoise& odometry) {
+        return position ? buildGlobalPositionSystem(window, nominal.T_bc.translation(), 0.0, 0.01, odometry)
+                        : buildGlobalPoseSystem(window, nominal.T_bc, 0.0, GlobalPoseNoise(), odometry);
+      };
+      const ParameterTolerances tolerances;
+      const ObservabilityAnalysis exact = analyseObservability(build(OdometryNoise{}), tolerances);
+      const ObservabilitySystem tiny_system = build(OdometryNoise{1e-9, 1e-9});
+      EXPECT_LE(tiny_system.matrix.rows(), tiny_system.matrix.cols());
+      EXPECT_EQ(tiny_system.matrix.cols(), position ? 10 : 13);
+      const ObservabilityAnalysis tiny = analyseObservability(tiny_system, tolerances);
+      const ObservabilityAnalysis noisy = analyseObservability(build(kCalibratorDefaultOdometry), tolerances);
+      const Eigen::VectorXd sd_exact = standardDeviations(exact);
+      const Eigen::VectorXd sd_tiny = standardDeviations(tiny);
+      const Eigen::VectorXd sd_noisy = standardDeviations(noisy);
+      ASSERT_TRUE(sd_exact.allFinite());
+      for (Eigen::Index i = 0; i < sd_exact.size(); ++i) {
+        EXPECT_NEAR(sd_tiny(i), sd_exact(i), 1e-4 * sd_exact(i)) << "axis " << i;
+        EXPECT_GT(sd_noisy(i), sd_exact(i)) << "axis " << i;
+      }
+      // The whole information, eps_0 included: exact minus noisy is positive semi-definite.
+      const auto information = [&](const ObservabilitySystem& s) {
+        const Eigen::MatrixXd W = s.row_sigma.cwiseInverse().asDiagonal() * s.matrix;
+        return Eigen::MatrixXd(W.transpose() * W);
+      };
+      const Eigen::MatrixXd F_exact = information(build(OdometryNoise{}));
+      const Eigen::MatrixXd F_noisy = information(build(kCalibratorDefaultOdometry));
+      const Eigen::VectorXd loss = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(F_exact - F_noisy).eigenvalues();
+      EXPECT_GT(loss.minCoeff(), -1e-9 * F_exact.norm());
+    }
+  }
+}
+
+class OdometryNoiseTable1Test : public ::testing::TestWithParam<std::size_t> {
+ protected:
+  Table1Nominal nominal_;
+  Table1Case case_ = table1Cases(nominal_).at(GetParam());
+};
+
+// The structural nullspace with the calibrator's odometry noise is the exact system's: the analytic
+// null vectors of every satisfied constraint span it, and each block has the same unobservable
+// directions.
+void expectSameStructure(const ObservabilityAnalysis& exact, const ObservabilityAnalysis& noisy,
+                         const std::vector<Eigen::VectorXd>& expected) {
+  EXPECT_EQ(noisy.nullity, exact.nullity) << "normalised singular values: "
+                                          << noisy.normalized_singular_values.transpose();
+  EXPECT_EQ(noisy.nullity, spanDimension(expected, noisy.column_scale));
+  for (std::size_t j = 0; j < expected.size(); ++j) {
+    EXPECT_LT(distanceFromNullspace(noisy, expected[j]), 1e-7) << "expected vector " << j;
+  }
+  ASSERT_EQ(noisy.blocks.size(), exact.blocks.size());
+  for (std::size_t b = 0; b < exact.blocks.size(); ++b) {
+    const CalibrationBlockReport& e = exact.blocks[b];
+    const CalibrationBlockReport& n = noisy.blocks[b];
+    SCOPED_TRACE(calibrationBlockName(e.block));
+    ASSERT_EQ(n.unobservable_directions.size(), e.unobservable_directions.size());
+    for (Eigen::Index i = 0; i < e.standard_deviation.size(); ++i) {
+      EXPECT_EQ(std::isinf(n.standard_deviation(i)), std::isinf(e.standard_deviation(i))) << "axis " << i;
+    }
+    if (e.unobservable_directions.empty()) continue;
+    Eigen::MatrixXd E(e.standard_deviation.size(), static_cast<Eigen::Index>(e.unobservable_directions.size()));
+    for (std::size_t j = 0; j < e.unobservable_directions.size(); ++j) {
+      E.col(static_cast<Eigen::Index>(j)) = e.unobservable_directions[j];
+    }
+    for (const Eigen::VectorXd& d : n.unobservable_directions) {
+      EXPECT_LT((d - E * (E.transpose() * d)).norm(), 1e-6) << "direction " << d.transpose();
+    }
+  }
+}
+
+TEST_P(OdometryNoiseTable1Test, GlobalPoseKeepsTheStructuralNullspace) {
+  const auto window = case_.motion.sample(kDuration, kSamples);
+  const ParameterTolerances tolerances;
+  const ObservabilityAnalysis exact =
+      analyseObservability(buildGlobalPoseSystem(window, nominal_.T_bc, 0.0, GlobalPoseNoise()), tolerances);
+  const ObservabilityAnalysis noisy = analyseObservability(
+      buildGlobalPoseSystem(window, nominal_.T_bc, 0.0, GlobalPoseNoise(), kCalibratorDefaultOdometry), tolerances);
+  std::vector<Eigen::VectorXd> expected;
+  for (const NullVector& v : case_.expected) expected.push_back(v.n);
+  expectSameStructure(exact, noisy, expected);
+}
+
+TEST_P(OdometryNoiseTable1Test, GlobalPositionKeepsTheStructuralNullspace) {
+  const auto window = case_.motion.sample(kDuration, kSamples);
+  const Eigen::Vector3d r_cb_b = nominal_.T_bc.translation();
+  const ParameterTolerances tolerances;
+  const ObservabilityAnalysis exact =
+      analyseObservability(buildGlobalPositionSystem(window, r_cb_b, 0.0, 0.01), tolerances);
+  const ObservabilityAnalysis noisy = analyseObservability(
+      buildGlobalPositionSystem(window, r_cb_b, 0.0, 0.01, kCalibratorDefaultOdometry), tolerances);
+  std::vector<Eigen::VectorXd> expected;
+  for (const NullVector& v : case_.expected) expected.push_back(toPositionConfiguration(v.n, r_cb_b));
+  expectSameStructure(exact, noisy, expected);
+}
+
+std::string rowName(const ::testing::TestParamInfo<std::size_t>& row) { return table1Cases(Table1Nominal()).at(row.param).name; }
+
+INSTANTIATE_TEST_SUITE_P(Rows, OdometryNoiseTable1Test,
+                         ::testing::Range<std::size_t>(0, table1Cases(Table1Nominal()).size()), rowName);
+
+}  // namespace
+}  // namespace obscal::test
