@@ -14,3 +14,8 @@ if(OBSCAL_WITH_ROS)
     OBSCAL_DEGENERACY_EXE="$<TARGET_FILE:obscal_degeneracy>"
     OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
 endif()
+
+# The car drive of issue 10: the check with odometry noise against the calibrator's own posterior.
+obscal_add_test(car_drive_test
+  SOURCES car_drive_test.cpp
+  LIBS obscal::observability obscal::calib)

@@ -10,6 +10,8 @@
 #include "nullspace_expectations.h"
 #include "numerical_jacobian.h"
 #include "obscal/core/errors.h"
+#include "obscal/core/schur_complement.h"
+#include "obscal/models/global_pose.h"
 #include "obscal/models/relative_pose.h"
 #include "obscal/observability/observability_analysis.h"
 #include "obscal/observability/pose_sensor_systems.h"
@@ -111,6 +113,62 @@ TEST(OdometryNoiseTest, VanishingNoiseGivesTheExactSystemAndNoiseOnlyRemovesInfo
       const Eigen::VectorXd loss = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(F_exact - F_noisy).eigenvalues();
       EXPECT_GT(loss.minCoeff(), -1e-9 * F_exact.norm());
     }
+  }
+}
+
+// The same information built the calibrator's way, without the reduction: one split-perturbed pose
+// per sample (SE3::plus), RelativePoseCost's rows (predictRelativePose, relativePoseError, D26) and the
+// global rows, dense; then the Schur complement of every pose but the first. The reduced system must
+// have this Gram matrix.
+Eigen::MatrixXd fullChainInformation(const std::vector<MotionSample>& window, const SE3& T_bc,
+                                     const GlobalPoseNoise& noise, const OdometryNoise& odometry) {
+  const Eigen::Index n = static_cast<Eigen::Index>(window.size());
+  const Eigen::Index cols = 6 * n + 7;
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6 * n + 6 * (n - 1), cols);
+  const Eigen::Vector3d origin = window.front().T_ab.translation();
+  const auto pose = [&](Eigen::Index k) {
+    return SE3(window[static_cast<std::size_t>(k)].T_ab.rotation(), window[static_cast<std::size_t>(k)].T_ab.translation() - origin);
+  };
+  Vector6d w_global;
+  w_global << Eigen::Vector3d::Constant(1.0 / noise.rotation_rad), Eigen::Vector3d::Constant(1.0 / noise.position_m);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    GlobalPoseJacobians G;
+    predictGlobalPose(pose(k), window[static_cast<std::size_t>(k)].twist, 0.0, T_bc, &G);
+    J.block<6, 6>(6 * k, 6 * k) = w_global.asDiagonal() * G.J_y_T_ab;
+    J.block<6, 6>(6 * k, 6 * n) = w_global.asDiagonal() * G.J_y_T_bc;
+    J.block<6, 1>(6 * k, 6 * n + 6) = w_global.asDiagonal() * G.J_y_dt;
+  }
+  for (Eigen::Index k = 0; k + 1 < n; ++k) {
+    const double dt = toSeconds(window[static_cast<std::size_t>(k + 1)].t_ns - window[static_cast<std::size_t>(k)].t_ns);
+    Vector6d w;
+    w << Eigen::Vector3d::Constant(1.0 / (odometry.rotation_rad_per_sqrt_s * std::sqrt(dt))),
+        Eigen::Vector3d::Constant(1.0 / (odometry.translation_m_per_sqrt_s * std::sqrt(dt)));
+    RelativePoseJacobians R;
+    const SE3 predicted = predictRelativePose(pose(k), pose(k + 1), &R);
+    Matrix6d J_e_pred;
+    relativePoseError(predicted, predicted, &J_e_pred);
+    const Eigen::Index row = 6 * n + 6 * k;
+    J.block<6, 6>(row, 6 * k) = w.asDiagonal() * J_e_pred * R.J_y_T_i;
+    J.block<6, 6>(row, 6 * (k + 1)) = w.asDiagonal() * J_e_pred * R.J_y_T_j;
+  }
+  // Keep the first pose and the calibration: move them to the end, eliminate the rest.
+  Eigen::MatrixXd ordered(J.rows(), cols);
+  ordered << J.middleCols(6, 6 * (n - 1)), J.leftCols(6), J.rightCols(7);
+  const Eigen::MatrixXd H = ordered.transpose() * ordered;
+  return schurComplement(H, Eigen::VectorXd::Zero(cols), static_cast<int>(6 * (n - 1))).information;
+}
+
+TEST(OdometryNoiseTest, ReducedSystemHasTheFullChainsMarginalInformation) {
+  const Table1Nominal nominal;
+  for (const Table1Case& c : table1Cases(nominal)) {
+    if (c.name != "General" && c.name != "OneAxisRotation") continue;
+    SCOPED_TRACE(c.name);
+    const auto window = c.motion.sample(kDuration, 41);
+    const ObservabilitySystem reduced =
+        buildGlobalPoseSystem(window, nominal.T_bc, 0.0, GlobalPoseNoise(), kCalibratorDefaultOdometry);
+    const Eigen::MatrixXd F_reduced = reduced.matrix.transpose() * reduced.matrix;
+    const Eigen::MatrixXd F_full = fullChainInformation(window, nominal.T_bc, GlobalPoseNoise(), kCalibratorDefaultOdometry);
+    EXPECT_LT((F_reduced - F_full).norm(), 1e-8 * F_full.norm()) << "reduced\n" << F_reduced << "\nfull\n" << F_full;
   }
 }
 
