@@ -61,6 +61,50 @@ TEST(DegeneracyCliTest, PlanarTrajectoryNamesVerticalTranslation) {
   EXPECT_NE(text.out.find("unobservable along (0.000, 0.000, 1.000)"), std::string::npos) << text.out;
 }
 
+// A car-like drive (yaw, roll and pitch of 0.3 deg) at 200 Hz: the tool models the odometry as the
+// calibrator's random walk by default, and the lever-arm height is weak; --exact-odometry gives the
+// old answer, "observable", from information the odometry does not have.
+TEST(DegeneracyCliTest, OdometryNoiseIsModelledByDefault) {
+  const double tilt = 0.3 * M_PI / 180.0;
+  const AnalyticMotion drive{
+      [tilt](double t) {
+        const auto C = [tilt](double s) {
+          return SO3::Exp(Eigen::Vector3d(0.0, 0.0, 0.3 * s + 0.4 * std::sin(0.5 * s))) *
+                 SO3::Exp(Eigen::Vector3d(tilt * std::sin(0.7 * s + 0.3), tilt * std::sin(0.45 * s + 1.1), 0.0));
+        };
+        constexpr double h = 1e-4;
+        return RotationState{C(t), (C(t - h).inverse() * C(t + h)).Log() / (2.0 * h)};
+      },
+      wavyTranslation(Eigen::Vector3d(1.0, 2.0, 0.5), Eigen::Vector3d(1.0, 1.0, 0.0))};
+  const std::string path = ::testing::TempDir() + "drive.tum";
+  {
+    std::ofstream out(path);
+    for (const MotionSample& s : drive.sample(20.0, 4001)) {
+      const Eigen::Quaterniond q = s.T_ab.rotation().quaternion();
+      const Eigen::Vector3d& r = s.T_ab.translation();
+      char line[512];
+      std::snprintf(line, sizeof(line), "%.9f %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", 100.0 + toSeconds(s.t_ns),
+                    r.x(), r.y(), r.z(), q.x(), q.y(), q.z(), q.w());
+      out << line;
+    }
+  }
+  const std::string args = "--sensors B --trajectory " + path + " --global-translation-noise 0.002";
+  const nlohmann::json noisy = runJson(args, 3);
+  EXPECT_EQ(noisy["overall"]["calibration"]["extrinsic_translation"]["verdict"], "weakly_observable");
+  EXPECT_GT(noisy["overall"]["calibration"]["extrinsic_translation"]["standard_deviation"][2].get<double>(), 0.02);
+  EXPECT_EQ(noisy["odometry_noise"]["rotation_rad_per_sqrt_s"], 0.001);  // the calibrator's defaults
+  EXPECT_EQ(noisy["odometry_noise"]["translation_m_per_sqrt_s"], 0.002);
+  EXPECT_NE(noisy["assumptions"].dump().find("random walk"), std::string::npos) << noisy["assumptions"].dump();
+  const nlohmann::json exact = runJson(args + " --exact-odometry", 0);
+  EXPECT_EQ(exact["overall"]["calibration"]["extrinsic_translation"]["verdict"], "observable");
+  EXPECT_EQ(exact["odometry_noise"]["rotation_rad_per_sqrt_s"], 0.0);
+  // A larger random walk only weakens it further.
+  const nlohmann::json worse = runJson(args + " --local-translation-noise 0.02 --local-rotation-noise 0.01", 3);
+  EXPECT_GT(worse["overall"]["calibration"]["extrinsic_translation"]["standard_deviation"][2].get<double>(),
+            noisy["overall"]["calibration"]["extrinsic_translation"]["standard_deviation"][2].get<double>());
+  EXPECT_EQ(runTool(args + " --exact-odometry --local-rotation-noise 0.01").exit_code, 2);
+}
+
 TEST(DegeneracyCliTest, GeneralMotionIsObservableInEveryWindow) {
   const std::string path = writeTum("general.tum", {generalRotation(), wavyTranslation(Eigen::Vector3d(1.0, 2.0, 0.5))});
   for (const char* config : {"A", "B"}) {

@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "obscal/calib/calibrator_options.h"
 #include "obscal/cli/deprecated_option.h"
 #include "obscal/cli/shared_options.h"
 #include "obscal/cli/yaml_config.h"
@@ -63,6 +64,12 @@ static int runTool(int argc, char** argv) {
   obscal::degeneracy::PoseInput input;
   // Every default is the engine's (DegeneracyOptions); the options write into it.
   obscal::DegeneracyOptions options;
+  // The odometry's random walk: the calibrator's own default levels (the engine's DegeneracyOptions
+  // default is exact odometry, which --exact-odometry restores).
+  const obscal::CalibratorOptions calibrator_defaults;
+  options.odometry_noise = {calibrator_defaults.local_rotation_noise_rad_per_sqrt_s,
+                            calibrator_defaults.local_translation_noise_m_per_sqrt_s};
+  bool exact_odometry = false;
   std::string sensors = obscal::sensorConfigurationName(options.configuration);
   std::vector<double> initial_extrinsic;
   std::optional<double> initial_time_offset_s;
@@ -84,6 +91,11 @@ static int runTool(int argc, char** argv) {
                                obscal::cli::formatNumber(options.tau_bc_s));
   // B's position noise is A's position noise: one option sets both.
   obscal::cli::addGlobalNoiseOptions(app, options.pose_noise.rotation_rad, options.pose_noise.position_m, group);
+  obscal::cli::addLocalNoiseOptions(app, options.odometry_noise.rotation_rad_per_sqrt_s,
+                                    options.odometry_noise.translation_m_per_sqrt_s, group);
+  auto* exact = app.add_flag("--exact-odometry", exact_odometry,
+                             "A, B: take the odometry as exact (no random walk; the check before issue 10)")
+                    ->group(group);
   app.add_option("--pixel-noise", options.camera.pixel_sigma, "C: image noise, px")->capture_default_str();
   app.add_option("--focal-px", options.camera.focal_px, "C: focal length, px")->capture_default_str();
   app.add_option("--landmarks", options.scene.landmark_count, "C: number of synthetic landmarks")->capture_default_str();
@@ -95,6 +107,7 @@ static int runTool(int argc, char** argv) {
   app.add_flag("--json", json, "print the JSON report (docs/degeneracy.md) instead of text");
   app.add_option("--report", report_path, "also write the HTML report (FILE.html, self-contained; docs/report.md)");
   trajectory->excludes(bag);
+  exact->excludes("--local-rotation-noise")->excludes("--local-translation-noise");
   // The spellings docs/degeneracy.md showed before the tools shared one vocabulary (docs/naming.md).
   const char* tool = "obscal_degeneracy";
   obscal::cli::addDeprecatedOption(app, tool, "--extrinsic", "--initial-extrinsic");
@@ -135,7 +148,16 @@ static int runTool(int argc, char** argv) {
     const obscal::degeneracy::LoadedPoses loaded = obscal::degeneracy::loadPoses(input);
     obscal::degeneracy::RunDescription run{loaded.source, loaded.format, loaded.samples.size(), window_s, {}};
     run.assumptions.push_back("the global sensor measures at every pose used");
-    run.assumptions.push_back("odometry (relative motion) is exact; only the second sensor's noise is modelled");
+    if (exact_odometry) options.odometry_noise = {};
+    if (options.configuration != obscal::SensorConfiguration::kImuCamera) {
+      run.assumptions.push_back(
+          exact_odometry ? "odometry (relative motion) is exact; only the second sensor's noise is modelled"
+                         : "odometry is a random walk of " +
+                               obscal::cli::formatNumber(options.odometry_noise.rotation_rad_per_sqrt_s) +
+                               " rad/sqrt(s) and " +
+                               obscal::cli::formatNumber(options.odometry_noise.translation_m_per_sqrt_s) +
+                               " m/sqrt(s) between the poses used (the calibrator's model)");
+    }
     if (options.configuration == obscal::SensorConfiguration::kImuCamera) {
       run.assumptions.push_back("C: the IMU trajectory is the given poses (zero biases, inputs reproducing them)");
       run.assumptions.push_back("C: " + std::to_string(options.scene.landmark_count) +
