@@ -1,6 +1,8 @@
 // observability_bench: time of one degeneracy check (checkWindow: build the system, SVD, Schur
 // marginal, classification, explanations) per window, as a function of the window length, for
-// configurations A and C. Not a test; prints a table. Run the Release build on an idle core.
+// configurations A (odometry exact, and with the calibrator's random walk: one body-pose error per
+// sample eliminated in square-root form) and C. Not a test; prints a table, and the ratio of A with
+// odometry noise to A exact. Run the Release build on an idle core.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -46,13 +48,18 @@ double secondsPerCheck(const std::vector<obscal::MotionSample>& window, const ob
 int main() {
   obscal::DegeneracyOptions a;
   a.T_bc = obscal::SE3(obscal::SO3::Exp(Eigen::Vector3d(0.1, 0.2, -0.3)), Eigen::Vector3d(0.3, -0.2, 0.15));
+  obscal::DegeneracyOptions noisy = a;
+  noisy.odometry_noise = {1e-3, 2e-3};  // CalibratorOptions' defaults
   obscal::DegeneracyOptions c = a;
   c.configuration = obscal::SensorConfiguration::kImuCamera;
   std::printf("observability_bench: time per checkWindow, general motion at 100 Hz\n");
-  std::printf("%8s %14s %14s\n", "poses", "A [ms]", "C [ms]");
-  for (int poses : {10, 30, 100, 300, 1000}) {
+  std::printf("%8s %14s %18s %10s %14s\n", "poses", "A [ms]", "A odo noise [ms]", "ratio", "C [ms]");
+  for (int poses : {10, 30, 100, 300, 1000, 10000}) {
     const std::vector<obscal::MotionSample> window = generalWindow(poses);
-    std::printf("%8d %14.3f %14.3f\n", poses, 1e3 * secondsPerCheck(window, a), 1e3 * secondsPerCheck(window, c));
+    const double exact = secondsPerCheck(window, a);
+    const double with_noise = secondsPerCheck(window, noisy);
+    const double vins = poses <= 1000 ? 1e3 * secondsPerCheck(window, c) : NAN;  // C caps its frames in the tool
+    std::printf("%8d %14.3f %18.3f %10.2f %14.3f\n", poses, 1e3 * exact, 1e3 * with_noise, with_noise / exact, vins);
   }
   return 0;
 }

@@ -1,7 +1,9 @@
 #include "obscal/observability/pose_sensor_systems.h"
 
 #include <cmath>
+#include <functional>
 #include <string>
+#include <utility>
 
 #include <Eigen/QR>
 
@@ -49,14 +51,17 @@ Eigen::MatrixXd compress(const Eigen::MatrixXd& M) {
 // The marginal square-root information of (eps_0, calibration) of the chain of samples (header,
 // D76): global rows per sample, odometry increment rows between neighbours, the errors eps_1..eps_n-1
 // eliminated one by one. R's columns while running: (eps_0 | eps_k | calibration).
-Eigen::MatrixXd eliminateBodyChain(const std::vector<MotionSample>& window, const std::vector<SampleRows>& rows,
-                                   const OdometryNoise& odometry, const Eigen::Vector3d& origin_a) {
-  const Eigen::Index nc = rows.front().calibration.cols();
+// rowsAt(k) gives sample k's rows, built as the elimination reaches them: memory O(1) in the window.
+Eigen::MatrixXd eliminateBodyChain(const std::vector<MotionSample>& window,
+                                   const std::function<SampleRows(std::size_t)>& rowsAt, const OdometryNoise& odometry,
+                                   const Eigen::Vector3d& origin_a) {
+  SampleRows next = rowsAt(0);
+  const Eigen::Index nc = next.calibration.cols();
   const Eigen::Index cols = 12 + nc;
   Eigen::MatrixXd R(0, cols);
   for (std::size_t k = 0; k + 1 < window.size(); ++k) {
-    const SampleRows& here = rows[k];
-    const SampleRows& next = rows[k + 1];
+    const SampleRows here = std::move(next);
+    next = rowsAt(k + 1);
     const double dt = toSeconds(window[k + 1].t_ns - window[k].t_ns);
     Vector6d w;
     w << Eigen::Vector3d::Constant(1.0 / (odometry.rotation_rad_per_sqrt_s * std::sqrt(dt))),
@@ -136,35 +141,33 @@ ObservabilitySystem buildGlobalPoseSystem(const std::vector<MotionSample>& windo
   ObservabilitySystem system;
   const Eigen::Index n = static_cast<Eigen::Index>(window.size());
   const Eigen::Vector3d origin_a = window.front().T_ab.translation();
-  Vector6d whitening;
-  whitening << Eigen::Vector3d::Constant(1.0 / noise.rotation_rad), Eigen::Vector3d::Constant(1.0 / noise.position_m);
-  std::vector<SampleRows> rows;
-  if (odometry.modelled()) rows.reserve(window.size());
-  else {
-    system.matrix.resize(6 * n, 13);
-    system.row_sigma.resize(6 * n);
-  }
-  for (Eigen::Index k = 0; k < n; ++k) {
-    GlobalPoseJacobians J;
-    const SE3 T_ab = relativeToWindowOrigin(window[k], origin_a);
-    predictGlobalPose(T_ab, window[k].twist, tau_bc_s, T_bc, &J);
-    if (odometry.modelled()) {
+  if (odometry.modelled()) {
+    Vector6d whitening;
+    whitening << Eigen::Vector3d::Constant(1.0 / noise.rotation_rad), Eigen::Vector3d::Constant(1.0 / noise.position_m);
+    const auto rowsAt = [&](std::size_t k) {
+      GlobalPoseJacobians J;
+      const SE3 T_ab = relativeToWindowOrigin(window[k], origin_a);
+      predictGlobalPose(T_ab, window[k].twist, tau_bc_s, T_bc, &J);
       SampleRows r{whitening.asDiagonal() * J.J_y_T_ab * positionAdditiveToSplit(T_ab.translation()),
                    Eigen::MatrixXd(6, 7)};
       r.calibration << whitening.asDiagonal() * J.J_y_T_bc, whitening.asDiagonal() * J.J_y_dt;
-      rows.push_back(std::move(r));
-      continue;
-    }
-    // M_k = C_k Phi(t_k, t_0) with Phi = I (docs/derivations.md (D47), configuration A).
-    system.matrix.block<6, 6>(6 * k, 0) = J.J_y_T_ab;
-    system.matrix.block<6, 6>(6 * k, 6) = J.J_y_T_bc;
-    system.matrix.block<6, 1>(6 * k, 12) = J.J_y_dt;
-    system.row_sigma.segment<3>(6 * k).setConstant(noise.rotation_rad);
-    system.row_sigma.segment<3>(6 * k + 3).setConstant(noise.position_m);
-  }
-  if (odometry.modelled()) {
-    system.matrix = eliminateBodyChain(window, rows, odometry, origin_a);
+      return r;
+    };
+    system.matrix = eliminateBodyChain(window, rowsAt, odometry, origin_a);
     system.row_sigma = Eigen::VectorXd::Ones(system.matrix.rows());
+  } else {
+    system.matrix.resize(6 * n, 13);
+    system.row_sigma.resize(6 * n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      GlobalPoseJacobians J;
+      predictGlobalPose(relativeToWindowOrigin(window[k], origin_a), window[k].twist, tau_bc_s, T_bc, &J);
+      // M_k = C_k Phi(t_k, t_0) with Phi = I (docs/derivations.md (D47), configuration A).
+      system.matrix.block<6, 6>(6 * k, 0) = J.J_y_T_ab;
+      system.matrix.block<6, 6>(6 * k, 6) = J.J_y_T_bc;
+      system.matrix.block<6, 1>(6 * k, 12) = J.J_y_dt;
+      system.row_sigma.segment<3>(6 * k).setConstant(noise.rotation_rad);
+      system.row_sigma.segment<3>(6 * k + 3).setConstant(noise.position_m);
+    }
   }
   system.blocks = bodyPoseBlocks();
   system.blocks.push_back({"extrinsic_rotation", 6, 3, ParameterKind::kRotation, CalibrationBlock::kExtrinsicRotation});
@@ -188,31 +191,29 @@ ObservabilitySystem buildGlobalPositionSystem(const std::vector<MotionSample>& w
   ObservabilitySystem system;
   const Eigen::Index n = static_cast<Eigen::Index>(window.size());
   const Eigen::Vector3d origin_a = window.front().T_ab.translation();
-  std::vector<SampleRows> rows;
-  if (odometry.modelled()) rows.reserve(window.size());
-  else {
-    system.matrix.resize(3 * n, 10);
-    system.row_sigma = Eigen::VectorXd::Constant(3 * n, position_sigma_m);
-  }
-  for (Eigen::Index k = 0; k < n; ++k) {
-    GlobalPositionJacobians J;
-    const SE3 T_ab = relativeToWindowOrigin(window[k], origin_a);
-    predictGlobalPosition(T_ab, window[k].twist, tau_bc_s, r_cb_b, &J);
-    if (odometry.modelled()) {
+  if (odometry.modelled()) {
+    const auto rowsAt = [&](std::size_t k) {
+      GlobalPositionJacobians J;
+      const SE3 T_ab = relativeToWindowOrigin(window[k], origin_a);
+      predictGlobalPosition(T_ab, window[k].twist, tau_bc_s, r_cb_b, &J);
       SampleRows r{J.J_y_T_ab * positionAdditiveToSplit(T_ab.translation()) / position_sigma_m, Eigen::MatrixXd(3, 4)};
       r.calibration << J.J_y_r_cb_b / position_sigma_m, J.J_y_dt / position_sigma_m;
-      rows.push_back(std::move(r));
-      continue;
-    }
-    // M_k = C_k (docs/derivations.md (D47), configuration B): the position rows, lever arm instead of
-    // the full extrinsic.
-    system.matrix.block<3, 6>(3 * k, 0) = J.J_y_T_ab;
-    system.matrix.block<3, 3>(3 * k, 6) = J.J_y_r_cb_b;
-    system.matrix.block<3, 1>(3 * k, 9) = J.J_y_dt;
-  }
-  if (odometry.modelled()) {
-    system.matrix = eliminateBodyChain(window, rows, odometry, origin_a);
+      return r;
+    };
+    system.matrix = eliminateBodyChain(window, rowsAt, odometry, origin_a);
     system.row_sigma = Eigen::VectorXd::Ones(system.matrix.rows());
+  } else {
+    system.matrix.resize(3 * n, 10);
+    system.row_sigma = Eigen::VectorXd::Constant(3 * n, position_sigma_m);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      GlobalPositionJacobians J;
+      predictGlobalPosition(relativeToWindowOrigin(window[k], origin_a), window[k].twist, tau_bc_s, r_cb_b, &J);
+      // M_k = C_k (docs/derivations.md (D47), configuration B): the position rows, lever arm instead of
+      // the full extrinsic.
+      system.matrix.block<3, 6>(3 * k, 0) = J.J_y_T_ab;
+      system.matrix.block<3, 3>(3 * k, 6) = J.J_y_r_cb_b;
+      system.matrix.block<3, 1>(3 * k, 9) = J.J_y_dt;
+    }
   }
   system.blocks = bodyPoseBlocks();
   system.blocks.push_back(
