@@ -24,11 +24,11 @@ nlohmann::json runJson(const std::string& arguments, int expected_exit) {
   return nlohmann::json::parse(run.out);
 }
 
-// A TUM file of an analytic motion, written with full precision.
-std::string writeTum(const std::string& name, const AnalyticMotion& motion) {
+// A TUM file of an analytic motion over 20 s, written with full precision.
+std::string writeTum(const std::string& name, const AnalyticMotion& motion, int poses = 401) {
   const std::string path = ::testing::TempDir() + name;
   std::ofstream out(path);
-  for (const MotionSample& s : motion.sample(20.0, 401)) {
+  for (const MotionSample& s : motion.sample(20.0, poses)) {
     const Eigen::Quaterniond q = s.T_ab.rotation().quaternion();
     const Eigen::Vector3d& r = s.T_ab.translation();
     char line[512];
@@ -76,18 +76,7 @@ TEST(DegeneracyCliTest, OdometryNoiseIsModelledByDefault) {
         return RotationState{C(t), (C(t - h).inverse() * C(t + h)).Log() / (2.0 * h)};
       },
       wavyTranslation(Eigen::Vector3d(1.0, 2.0, 0.5), Eigen::Vector3d(1.0, 1.0, 0.0))};
-  const std::string path = ::testing::TempDir() + "drive.tum";
-  {
-    std::ofstream out(path);
-    for (const MotionSample& s : drive.sample(20.0, 4001)) {
-      const Eigen::Quaterniond q = s.T_ab.rotation().quaternion();
-      const Eigen::Vector3d& r = s.T_ab.translation();
-      char line[512];
-      std::snprintf(line, sizeof(line), "%.9f %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", 100.0 + toSeconds(s.t_ns),
-                    r.x(), r.y(), r.z(), q.x(), q.y(), q.z(), q.w());
-      out << line;
-    }
-  }
+  const std::string path = writeTum("drive.tum", drive, 4001);
   const std::string args = "--sensors B --trajectory " + path + " --global-translation-noise 0.002";
   const nlohmann::json noisy = runJson(args, 3);
   EXPECT_EQ(noisy["overall"]["calibration"]["extrinsic_translation"]["verdict"], "weakly_observable");
