@@ -94,7 +94,7 @@ static int runTool(int argc, char** argv) {
   obscal::cli::addLocalNoiseOptions(app, options.odometry_noise.rotation_rad_per_sqrt_s,
                                     options.odometry_noise.translation_m_per_sqrt_s, group);
   auto* exact = app.add_flag("--exact-odometry", exact_odometry,
-                             "A, B: take the odometry as exact (no random walk; the check before issue 10)")
+                             "A, B: take the odometry as exact (no random walk: as if the relative motion were known perfectly)")
                     ->group(group);
   app.add_option("--pixel-noise", options.camera.pixel_sigma, "C: image noise, px")->capture_default_str();
   app.add_option("--focal-px", options.camera.focal_px, "C: focal length, px")->capture_default_str();
