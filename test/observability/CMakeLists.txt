@@ -1,5 +1,6 @@
 obscal_add_test(observability_test
   SOURCES table1_test.cpp motion_classes_test.cpp vins_test.cpp weak_observability_test.cpp seed_vectors_test.cpp
+          odometry_noise_test.cpp
   LIBS obscal::observability obscal::stm)
 
 # End-to-end tests of the checker executable (needs the ROS build for the bag test).
@@ -13,3 +14,8 @@ if(OBSCAL_WITH_ROS)
     OBSCAL_DEGENERACY_EXE="$<TARGET_FILE:obscal_degeneracy>"
     OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
 endif()
+
+# The car drive of issue 10: the check with odometry noise against the calibrator's own posterior.
+obscal_add_test(car_drive_test
+  SOURCES car_drive_test.cpp
+  LIBS obscal::observability obscal::calib)
