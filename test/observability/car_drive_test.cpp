@@ -109,7 +109,7 @@ MeasurementLog simulateStreams(const Drive& drive, bool position_sensor, const N
   std::normal_distribution<double> n01(0.0, 1.0);
   const auto gaussian3 = [&](double sigma) { return Eigen::Vector3d(sigma * n01(rng), sigma * n01(rng), sigma * n01(rng)); };
   MeasurementLog log;
-  log.position_sensor = position_sensor;
+  log.sensor = position_sensor ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
   const double dt = 1.0 / (kGlobalRateHz * kLocalPerGlobal);
   const int local_count = static_cast<int>(kDurationS * kGlobalRateHz) * kLocalPerGlobal;
   SE3 odometry = drive.pose(0.0);
@@ -143,8 +143,8 @@ MeasurementLog simulateStreams(const Drive& drive, bool position_sensor, const N
 // change nothing else in the covariance).
 CalibrationEstimate calibrate(const MeasurementLog& log, const Noise& noise) {
   CalibratorOptions o;
-  o.global_kind = log.position_sensor ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
-  o.prior_T_bc = log.position_sensor ? SE3(SO3(), kTbc.translation()) : kTbc;
+  o.global_kind = log.sensor;
+  o.prior_T_bc = log.sensor == GlobalSensorKind::kPosition ? SE3(SO3(), kTbc.translation()) : kTbc;
   o.initialise_from_data = false;
   o.estimate_noise_from_data = false;
   o.consistency_check = false;
