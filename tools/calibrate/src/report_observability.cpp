@@ -49,6 +49,9 @@ std::optional<report::ObservabilitySection> observabilityOverTime(const LoadedIn
   base.tolerances = options.tolerances;
   base.motion.rotation_rad = options.tolerances.rotation_rad;
   base.motion.translation_m = options.tolerances.translation_m;
+  // The noise levels the calibrator used (estimated from the data, or as configured), for the
+  // odometry too: the analysis then weighs the data as the estimate did.
+  base.odometry_noise = {estimate.noise.local_rotation_rad_per_sqrt_s, estimate.noise.local_translation_m_per_sqrt_s};
 
   report::ObservabilitySection section;
   for (const ParameterReport& p : estimate.parameters) {
@@ -63,9 +66,11 @@ std::optional<report::ObservabilitySection> observabilityOverTime(const LoadedIn
     if (window.size() < 2) continue;
     DegeneracyOptions o = base;
     const double thin = std::sqrt(static_cast<double>(std::max<std::size_t>(1, stride)));
-    o.pose_noise.rotation_rad = options.global_rotation_noise_rad / thin;
-    o.pose_noise.position_m = options.global_translation_noise_m / thin;
-    o.position_sigma_m = options.global_translation_noise_m / thin;
+    // Thinning keeps every stride-th global sample, each standing for `stride` of them (the odometry
+    // increments span the thinned spacing, so their variance already covers it).
+    o.pose_noise.rotation_rad = estimate.noise.global_rotation_rad / thin;
+    o.pose_noise.position_m = estimate.noise.global_translation_m / thin;
+    o.position_sigma_m = estimate.noise.global_translation_m / thin;
     WindowReport analysed;
     try {
       analysed = checkWindow(window, o);
