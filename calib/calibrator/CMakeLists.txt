@@ -5,6 +5,8 @@ obscal_engine_library(calib
   src/gated_solver.cpp
   src/global_sensor_model.cpp
   src/initialiser.cpp
+  src/imu_initialisation.cpp
+  src/imu_stream.cpp
   src/local_stream.cpp
   src/pose_sensor_model.cpp
   src/position_sensor_model.cpp

@@ -2,6 +2,11 @@ obscal_add_test(calib_test
   SOURCES calibrator_test.cpp cost_functions_test.cpp noise_levels_test.cpp calibration_gate_test.cpp planar_drift_gate_test.cpp
   LIBS obscal_test_support obscal::output)
 
+# The IMU as the body sensor (issue 12).
+obscal_add_test(imu_calibrator_test
+  SOURCES imu_calibrator_test.cpp
+  LIBS obscal_test_support obscal::output)
+
 # Marginalisation is internal to the calibrator (its src/ detail header), tested on its own here.
 obscal_add_test(marginalization_test
   SOURCES marginalization_test.cpp

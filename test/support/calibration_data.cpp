@@ -24,6 +24,8 @@ simulation::SimulatedData simulateCase(const CalibrationCase& c) {
   s.global_pose.noise.position_m.setConstant(c.global_position_sigma_m);
   s.global_position.rate_hz = c.global_rate_hz;
   s.global_position.noise_m.setConstant(c.global_position_sigma_m);
+  s.imu.rate_hz = c.imu_rate_hz;
+  s.imu.noise = c.imu_noise;
   s.seed = c.seed;
   return simulation::simulate(s);
 }
@@ -38,14 +40,25 @@ CalibratorOptions optionsFor(const CalibrationCase& c) {
   o.global_rotation_noise_rad = c.global_rotation_sigma_rad;
   o.global_translation_noise_m = c.global_position_sigma_m;
   o.estimate_noise_from_data = false;  // the true levels, as a user who knows them would fix them
+  if (c.imu_body) {
+    o.body_kind = BodySensorKind::kImu;
+    o.imu_noise = {c.imu_noise.gyroscope_noise_density, c.imu_noise.gyroscope_random_walk,
+                   c.imu_noise.accelerometer_noise_density, c.imu_noise.accelerometer_random_walk};
+  }
   return o;
 }
 
 MeasurementLog measurementLog(const CalibrationCase& c, const simulation::SimulatedData& data) {
   MeasurementLog log;
   log.sensor = c.position_sensor ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
-  log.local.reserve(data.local_poses.size());
-  for (const StampedPose& p : data.local_poses) log.local.push_back({p.t_ns, c.T_oa * p.T_ab});
+  if (c.imu_body) {
+    log.body = BodySensorKind::kImu;
+    log.imu.reserve(data.imu.size());
+    for (const simulation::ImuSample& u : data.imu) log.imu.push_back({u.t_ns, {u.gyro_b, u.accel_b}});
+  } else {
+    log.local.reserve(data.local_poses.size());
+    for (const StampedPose& p : data.local_poses) log.local.push_back({p.t_ns, c.T_oa * p.T_ab});
+  }
   if (c.position_sensor) {
     for (const simulation::GlobalPositionSample& g : data.global_positions) log.global.push_back({g.t_c_ns, SE3(), g.r_ca_a, {}});
   } else {

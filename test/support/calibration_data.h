@@ -31,6 +31,12 @@ struct CalibrationCase {
   double global_rotation_sigma_rad = 2e-3;
   double global_position_sigma_m = 5e-3;
   bool position_sensor = false;
+  // The body is an IMU (the simulator's, at imu_rate_hz with these Kalibr densities and initial
+  // biases) instead of the odometry.
+  bool imu_body = false;
+  double imu_rate_hz = 200.0;
+  simulation::ImuNoise imu_noise{1.7e-4, 1.9e-5, 2.0e-3, 3.0e-3, Eigen::Vector3d(0.003, -0.002, 0.001),
+                                 Eigen::Vector3d(0.05, -0.03, 0.08)};
   std::uint32_t seed = 1;
 };
 
@@ -43,7 +49,8 @@ simulation::SimulatedData simulateCase(const CalibrationCase& c);
 // The calibrator's options with the simulation's true noise levels, fixed.
 CalibratorOptions optionsFor(const CalibrationCase& c);
 
-// The streams a calibrator receives from the case: the odometry in its own frame (T_oa * T_ab) and
+// The streams a calibrator receives from the case: the odometry in its own frame (T_oa * T_ab) or,
+// with c.imu_body, the IMU samples, and
 // the global poses or, with c.position_sensor, positions, without covariances.
 MeasurementLog measurementLog(const CalibrationCase& c, const simulation::SimulatedData& data);
 

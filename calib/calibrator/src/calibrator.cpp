@@ -1,7 +1,8 @@
 // The calibrator: buffers the two streams, initialises (initialiser.h), places one keyframe per
 // used global measurement in the sliding window (sliding_window.h), and gates every solve
 // (calibration_gate.h): unobservable directions are pinned at the prior. Everything that depends
-// on the kind of global sensor is in its model (global_sensor_model.h).
+// on the kind of global sensor is in its model (global_sensor_model.h); the body stream is an
+// odometry (local_stream.h) or an IMU (imu_stream.h).
 #include "obscal/calib/calibrator.h"
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 
 #include "gated_solver.h"
 #include "global_sensor_model.h"
+#include "imu_stream.h"
 #include "initialiser.h"
 #include "local_stream.h"
 #include "options_validation.h"
@@ -27,15 +29,41 @@ struct Calibrator::Impl {
       : options(o),
         model(detail::GlobalSensorModel::make(options)),
         local(o.max_local_gap_s),
+        imu(o.max_local_gap_s),
         initialiser(options, *model),
         window(options, *model),
         gated(options, *model, window) {
     noise = {o.local_rotation_noise_rad_per_sqrt_s, o.local_translation_noise_m_per_sqrt_s, o.global_rotation_noise_rad,
              o.global_translation_noise_m};
+    if (imuBody()) {
+      // The body's levels are the IMU's: the attitude and velocity random walks of its white noise.
+      noise.local_rotation_rad_per_sqrt_s = o.imu_noise.gyroscope_noise_density;
+      noise.local_translation_m_per_sqrt_s = o.imu_noise.accelerometer_noise_density;
+    }
     log.sensor = model->kind();
+    log.body = o.body_kind;
+  }
+
+  bool imuBody() const { return options.body_kind == BodySensorKind::kImu; }
+  bool bodyEmpty() const { return imuBody() ? imu.empty() : local.empty(); }
+  Timestamp bodyFront() const { return imuBody() ? imu.frontTime() : local.frontTime(); }
+  Timestamp bodyBack() const { return imuBody() ? imu.backTime() : local.backTime(); }
+
+  bool tryInitialiseImu(bool force) {
+    std::optional<detail::ImuInitialState> state = initialiser.tryInitialiseImu(imu, pending, noise, force);
+    if (!state) return false;
+    tau_ref = state->tau_bc_s;
+    keyframe_spacing = state->keyframe_spacing;
+    noise = state->noise;
+    C_ao = state->C_ao;
+    b_gyro_init = state->b_gyro;
+    window.setGravityReference(state->g_ref_a_unit);
+    initialised = true;
+    return true;
   }
 
   bool tryInitialise(bool force) {
+    if (imuBody()) return tryInitialiseImu(force);
     std::optional<detail::InitialState> state = initialiser.tryInitialise(local, pending, noise, force);
     if (!state) return false;
     T_ao = state->T_ao;
@@ -54,11 +82,12 @@ struct Calibrator::Impl {
     // A keyframe waits until the local stream covers its twist window on both sides: a window cut
     // short at the newest local sample would centre the difference quotient off the keyframe and
     // turn the body velocity by omega * (the shift).
-    const Timestamp margin = flush ? 0 : fromSeconds(detail::LocalStream::kTwistHalfWindow + 0.01);
+    // An IMU keyframe needs the sample after it (its rate is interpolated).
+    const Timestamp margin = flush ? 0 : imuBody() ? 1 : fromSeconds(detail::LocalStream::kTwistHalfWindow + 0.01);
     while (!pending.empty()) {
       const GlobalMeasurement& m = pending.front();
       const Timestamp t_k = m.t_c_ns + fromSeconds(tau_ref);
-      if (t_k < local.frontTime() || (!window.empty() && t_k <= window.newestTime())) {
+      if (bodyEmpty() || t_k < bodyFront() || (!window.empty() && t_k <= window.newestTime())) {
         ++counts.rejected_outside_local_span;
         pending.pop_front();
         continue;
@@ -68,7 +97,7 @@ struct Calibrator::Impl {
         pending.pop_front();
         continue;
       }
-      if (local.backTime() < t_k + margin) {
+      if (bodyBack() < t_k + margin) {
         if (flush) {
           ++counts.rejected_outside_local_span;
           pending.pop_front();
@@ -83,16 +112,7 @@ struct Calibrator::Impl {
   }
 
   void addKeyframe(const GlobalMeasurement& m, Timestamp t_k) {
-    if (local.inGap(t_k)) {
-      ++counts.rejected_in_local_gap;
-      return;
-    }
-    const auto here = local.at(t_k);
-    if (!here) {
-      ++counts.rejected_outside_local_span;
-      return;
-    }
-    window.add(m, t_k, here->first, here->second, T_ao, noise);
+    if (!(imuBody() ? addImuKeyframe(m, t_k) : addOdometryKeyframe(m, t_k))) return;
     ++counts.keyframes;
     if (window.overfull()) {
       gated.solve(noise);
@@ -101,9 +121,67 @@ struct Calibrator::Impl {
     }
   }
 
+  bool addOdometryKeyframe(const GlobalMeasurement& m, Timestamp t_k) {
+    if (local.inGap(t_k)) {
+      ++counts.rejected_in_local_gap;
+      return;
+    }
+    const auto here = local.at(t_k);
+    if (!here) {
+      ++counts.rejected_outside_local_span;
+      return false;
+    }
+    window.add(m, t_k, here->first, here->second, T_ao, noise);
+    return true;
+  }
+
+  // The IMU keyframe's state starts where the global measurement puts it (its pose, or its
+  // position at the propagated attitude), with the velocity of the path between the keyframes
+  // corrected by half the propagated velocity change (exact for constant acceleration), and the
+  // previous biases. After a gap in the IMU data the keyframe starts a new segment: no increment
+  // ties it to the previous one.
+  bool addImuKeyframe(const GlobalMeasurement& m, Timestamp t_k) {
+    if (imu.gapBetween(t_k, t_k)) {
+      ++counts.rejected_in_local_gap;
+      return false;
+    }
+    ImuState x;
+    std::shared_ptr<ImuPreintegration> increment;
+    std::optional<ImuState> previous;
+    if (window.empty()) {
+      x.X_ab = SE23(C_ao * imu.attitudeTrajectory(b_gyro_init).poseAt(t_k).rotation(), Eigen::Vector3d::Zero(),
+                    Eigen::Vector3d::Zero());
+      x.b_gyro = b_gyro_init;
+    } else {
+      previous = window.newestImuState();
+      increment = imu.preintegrate(window.newestTime(), t_k, previous->b_gyro, previous->b_accel, options.imu_noise);
+      x = increment->predict(*previous, window.gravity());
+      if (imu.gapBetween(window.newestTime(), t_k)) increment.reset();
+    }
+    const SE3 T_bc = model->extrinsic();
+    SO3 C_ab = x.C_ab();
+    if (model->kind() == GlobalSensorKind::kPose) C_ab = m.T_ac.rotation() * T_bc.rotation().inverse();
+    const Eigen::Vector3d r_ca_a = model->kind() == GlobalSensorKind::kPose ? m.T_ac.translation() : m.r_ca_a;
+    const Eigen::Vector3d r_ba_a = r_ca_a - C_ab * T_bc.translation();
+    Eigen::Vector3d v_ba_a = x.v_ba_a();
+    if (previous && increment) {
+      const double dt = toSeconds(t_k - window.newestTime());
+      v_ba_a = (r_ba_a - previous->r_ba_a()) / dt + 0.5 * (x.v_ba_a() - previous->v_ba_a());
+    }
+    x.X_ab = SE23(C_ab, v_ba_a, r_ba_a);
+    window.addImuKeyframe(m, t_k, imu.gyroAt(t_k), x, increment, noise);
+    return true;
+  }
+
   void trimLocal() {
+    if (!initialised) return;
+    if (imuBody()) {
+      // The next increment starts at the newest keyframe.
+      if (!window.empty()) imu.trimBefore(window.newestTime());
+      return;
+    }
     // Keep the local samples that future keyframes may still need (around the next body time).
-    if (!initialised || local.size() < detail::LocalStream::kMinimumKept) return;
+    if (local.size() < detail::LocalStream::kMinimumKept) return;
     Timestamp keep_from = window.empty() ? local.frontTime() : window.newestTime();
     if (!pending.empty()) keep_from = std::min(keep_from, pending.front().t_c_ns + fromSeconds(tau_ref));
     local.trimBefore(keep_from - fromSeconds(1.0));
@@ -205,12 +283,15 @@ struct Calibrator::Impl {
   std::unique_ptr<detail::GlobalSensorModel> model;
   MeasurementCounts counts;
   detail::LocalStream local;
+  detail::ImuStream imu;
   detail::GlobalMeasurements pending;  // global measurements not yet placed in the window
   detail::Initialiser initialiser;
   detail::SlidingWindow window;
   detail::GatedSolver gated;
   bool initialised = false;
   SE3 T_ao;
+  SO3 C_ao;  // IMU body: the dead-reckoned attitude's frame in a, at initialisation
+  Eigen::Vector3d b_gyro_init = Eigen::Vector3d::Zero();
   double tau_ref = 0.0;  // the initial offset: keyframes are placed at t_c + tau_ref
   Timestamp keyframe_spacing = 0;
   NoiseLevels noise;  // the levels in use: configured, then estimated at initialisation
@@ -231,6 +312,7 @@ Calibrator::~Calibrator() = default;
 
 MeasurementStatus Calibrator::addLocalPose(Timestamp t_ns, const SE3& T_ob) {
   Impl& s = *impl_;
+  if (s.imuBody()) throw InvalidArgument("Calibrator: configured for an IMU body, got a local pose");
   if (!T_ob.translation().allFinite() || !T_ob.rotation().matrix().allFinite()) {
     ++s.counts.rejected_non_finite;
     return {false, "local pose is not finite"};
@@ -241,6 +323,24 @@ MeasurementStatus Calibrator::addLocalPose(Timestamp t_ns, const SE3& T_ob) {
   }
   s.local.push({t_ns, T_ob});
   if (s.options.consistency_check) s.log.local.push_back({t_ns, T_ob});
+  ++s.counts.local_accepted;
+  if (s.initialised) s.processPending(false);
+  return {true, {}};
+}
+
+MeasurementStatus Calibrator::addImu(Timestamp t_ns, const ImuSample& sample) {
+  Impl& s = *impl_;
+  if (!s.imuBody()) throw InvalidArgument("Calibrator: configured for a local odometry body, got an IMU sample");
+  if (!sample.gyro.allFinite() || !sample.accel.allFinite()) {
+    ++s.counts.rejected_non_finite;
+    return {false, "IMU sample is not finite"};
+  }
+  if (!s.imu.empty() && t_ns <= s.imu.backTime()) {
+    ++s.counts.rejected_out_of_order;
+    return {false, "IMU stamp " + std::to_string(t_ns) + " ns is not after the previous one"};
+  }
+  s.imu.push({t_ns, sample});
+  if (s.options.consistency_check) s.log.imu.push_back({t_ns, sample});
   ++s.counts.local_accepted;
   if (s.initialised) s.processPending(false);
   return {true, {}};

@@ -48,6 +48,9 @@ struct WorldAlignment {
 
 using GlobalMeasurements = std::deque<GlobalMeasurement>;
 
+// The poses T_ac of pose measurements as a trajectory (stamps in c's clock).
+Trajectory globalTrajectory(const GlobalMeasurements& globals);
+
 class GlobalSensorModel {
  public:
   static std::unique_ptr<GlobalSensorModel> make(const CalibratorOptions& options);
@@ -61,6 +64,8 @@ class GlobalSensorModel {
   double timeOffsetValue() const { return tau_[0]; }
   // T_bc; for a position sensor the rotation is identity and the translation the lever arm.
   virtual SE3 extrinsic() const = 0;
+  // Sets the extrinsic's value (a position sensor takes the translation as its lever arm).
+  virtual void setExtrinsic(const SE3& T_bc) = 0;
   // Renormalises stored quaternions after a solve.
   virtual void normalise() = 0;
 

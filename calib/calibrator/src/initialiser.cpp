@@ -30,25 +30,12 @@ std::optional<InitialState> Initialiser::tryInitialise(const LocalStream& local,
     status_ = "waiting for data: need local and global measurements";
     return std::nullopt;
   }
-  const double overlap_s = bestShiftOverlap(local, globals);
-  if (!force && overlap_s < options_.initialisation_duration_s) {
-    status_ = "waiting for data: " + std::to_string(overlap_s) +
-              " s of data overlap at the best time offset in the search range so far";
-    return std::nullopt;
-  }
-  // A refused search is retried once the global data have grown by a quarter (a search costs up
-  // to a few hundred ms), until estimate() forces the initialisation.
-  if (!force && globals.size() < next_attempt_size_) return std::nullopt;
   const Trajectory local_traj = local.trajectory();
-  InitialState state;
-  state.tau_bc_s = options_.prior_tau_bc_s;
   std::ostringstream notes;
-  if (options_.initialise_from_data) {
-    const TimeOffsetEstimate t = model_.searchTimeOffset(local_traj, globals);
-    time_offset_search_ = t;
-    if (!force && mayResolveWithMoreData(t, overlap_s, globals.size())) return std::nullopt;
-    state.tau_bc_s = initialOffset(t, overlap_s, notes);
-  }
+  const std::optional<double> tau = initialTimeOffset(local_traj, globals, force, true, notes);
+  if (!tau) return std::nullopt;
+  InitialState state;
+  state.tau_bc_s = *tau;
   const WorldAlignment alignment = model_.initialise(local_traj, globals, state.tau_bc_s, notes);
   if (!alignment.ok) {
     status_ = "initialisation refused: " + alignment.reason + " (" + notes.str() + ")";
@@ -57,11 +44,7 @@ std::optional<InitialState> Initialiser::tryInitialise(const LocalStream& local,
   state.T_ao = alignment.T_ao;
   state.translation_frame_free = alignment.translation_frame_free;
   *model_.timeOffset() = state.tau_bc_s;
-  std::vector<Timestamp> global_stamps;
-  for (const GlobalMeasurement& m : globals) global_stamps.push_back(m.t_c_ns);
-  state.keyframe_spacing = options_.min_keyframe_spacing_s > 0.0
-                               ? fromSeconds(options_.min_keyframe_spacing_s)
-                               : std::max(medianSpacing(local.stamps()), medianSpacing(global_stamps));
+  state.keyframe_spacing = keyframeSpacing(local.stamps(), globals);
   state.noise = configured;
   if (options_.estimate_noise_from_data) notes << "; " << estimateNoise(local, globals, state);
   state.note = notes.str();
@@ -69,11 +52,36 @@ std::optional<InitialState> Initialiser::tryInitialise(const LocalStream& local,
   return state;
 }
 
+std::optional<double> Initialiser::initialTimeOffset(const Trajectory& body, const GlobalMeasurements& globals,
+                                                     bool force, bool search, std::ostream& notes) {
+  const double overlap_s = bestShiftOverlap(body.startTime(), body.endTime(), globals);
+  if (!force && overlap_s < options_.initialisation_duration_s) {
+    status_ = "waiting for data: " + std::to_string(overlap_s) +
+              " s of data overlap at the best time offset in the search range so far";
+    return std::nullopt;
+  }
+  // A refused search is retried once the global data have grown by a quarter (a search costs up
+  // to a few hundred ms), until estimate() forces the initialisation.
+  if (!force && globals.size() < next_attempt_size_) return std::nullopt;
+  if (!options_.initialise_from_data || !search) return options_.prior_tau_bc_s;
+  const TimeOffsetEstimate t = model_.searchTimeOffset(body, globals);
+  time_offset_search_ = t;
+  if (!force && mayResolveWithMoreData(t, overlap_s, globals.size())) return std::nullopt;
+  return initialOffset(t, overlap_s, notes);
+}
+
+Timestamp Initialiser::keyframeSpacing(const std::vector<Timestamp>& body_stamps, const GlobalMeasurements& globals) const {
+  if (options_.min_keyframe_spacing_s > 0.0) return fromSeconds(options_.min_keyframe_spacing_s);
+  std::vector<Timestamp> global_stamps;
+  for (const GlobalMeasurement& m : globals) global_stamps.push_back(m.t_c_ns);
+  return std::max(medianSpacing(body_stamps), medianSpacing(global_stamps));
+}
+
 // The longest overlap of the two buffered spans over time offsets in the search range: the overlap
 // is piecewise linear in tau, so its maximum lies at a range bound or where an end of one span
 // meets the same end of the other.
-double Initialiser::bestShiftOverlap(const LocalStream& local, const GlobalMeasurements& globals) const {
-  const double l0 = toSeconds(local.frontTime()), l1 = toSeconds(local.backTime());
+double Initialiser::bestShiftOverlap(Timestamp body_front, Timestamp body_back, const GlobalMeasurements& globals) const {
+  const double l0 = toSeconds(body_front), l1 = toSeconds(body_back);
   const double g0 = toSeconds(globals.front().t_c_ns), g1 = toSeconds(globals.back().t_c_ns);
   const double lo = options_.time_offset_search_min_s, hi = options_.time_offset_search_max_s;
   double best = -std::numeric_limits<double>::infinity();

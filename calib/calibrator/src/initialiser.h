@@ -7,12 +7,16 @@
 //   and retries a time-offset search that more data may resolve (too short, weak or ambiguous) once
 //   the global data have grown by a quarter. With `force` (a final estimate) it does not wait. The
 //   offset never leaves the search range. A refused alignment returns nothing with the reason.
+//   tryInitialiseImu (imu_initialisation.cpp) does the same for an IMU body: the time offset from
+//   the rotation rates of the gyro (pose sensor), the extrinsic rotation by hand-eye on the
+//   dead-reckoned attitude, and the gravity direction and attitude alignment the keyframes start from.
 #pragma once
 
 #include <optional>
 #include <string>
 
 #include "global_sensor_model.h"
+#include "imu_stream.h"
 #include "local_stream.h"
 #include "obscal/calib/calibrator_options.h"
 
@@ -28,18 +32,39 @@ struct InitialState {
   std::string note;   // what the initialisation did, for the status
 };
 
+// The IMU body's initial state: offset, spacing and noise as above; the extrinsic is set in the
+// sensor model. Keyframes start at the attitude C_ao C_ob(t) dead-reckoned from the gyro (bias
+// b_gyro removed, ImuStream::attitudeTrajectory) where the global sensor gives no attitude, and
+// gravity starts along g_ref_a_unit.
+struct ImuInitialState {
+  double tau_bc_s = 0.0;
+  SO3 C_ao;
+  Eigen::Vector3d b_gyro = Eigen::Vector3d::Zero();
+  Eigen::Vector3d g_ref_a_unit = -Eigen::Vector3d::UnitZ();
+  Timestamp keyframe_spacing = 0;
+  NoiseLevels noise;
+  std::string note;
+};
+
 class Initialiser {
  public:
   Initialiser(const CalibratorOptions& options, GlobalSensorModel& model) : options_(options), model_(model) {}
 
   std::optional<InitialState> tryInitialise(const LocalStream& local, const GlobalMeasurements& globals,
                                             const NoiseLevels& configured, bool force);
+  std::optional<ImuInitialState> tryInitialiseImu(const ImuStream& imu, const GlobalMeasurements& globals,
+                                                  const NoiseLevels& configured, bool force);
   const std::string& status() const { return status_; }
   // The last time-offset search (correlation curve, peak), for the report.
   const std::optional<TimeOffsetEstimate>& timeOffsetSearch() const { return time_offset_search_; }
 
  private:
-  double bestShiftOverlap(const LocalStream& local, const GlobalMeasurements& globals) const;
+  // The initial offset once the data suffice (nothing while waiting; status() says why): with
+  // `search`, searched on the body trajectory's signal against the global measurements, else the prior.
+  std::optional<double> initialTimeOffset(const Trajectory& body, const GlobalMeasurements& globals, bool force,
+                                          bool search, std::ostream& notes);
+  Timestamp keyframeSpacing(const std::vector<Timestamp>& body_stamps, const GlobalMeasurements& globals) const;
+  double bestShiftOverlap(Timestamp body_front, Timestamp body_back, const GlobalMeasurements& globals) const;
   bool mayResolveWithMoreData(const TimeOffsetEstimate& t, double overlap_s, std::size_t global_count);
   bool acceptWeakEvidence(const TimeOffsetEstimate& t, double overlap_s) const;
   double initialOffset(const TimeOffsetEstimate& t, double overlap_s, std::ostream& notes) const;

@@ -17,12 +17,6 @@ namespace {
 
 const Se3Manifold kSe3Manifold;
 
-Trajectory globalTrajectory(const GlobalMeasurements& globals) {
-  std::vector<StampedPose> poses;
-  for (const GlobalMeasurement& m : globals) poses.push_back({m.t_c_ns, m.T_ac});
-  return Trajectory(std::move(poses));
-}
-
 class PoseSensorModel final : public GlobalSensorModel {
  public:
   explicit PoseSensorModel(const CalibratorOptions& options) : GlobalSensorModel(options) {
@@ -36,6 +30,7 @@ class PoseSensorModel final : public GlobalSensorModel {
     return {std::vector<double>(prior_T_bc_.begin(), prior_T_bc_.end()), {options_.prior_tau_bc_s}};
   }
   SE3 extrinsic() const override { return se3FromParameters(T_bc_.data()); }
+  void setExtrinsic(const SE3& T_bc) override { toParameters(T_bc, T_bc_.data()); }
   void normalise() override { Eigen::Map<Eigen::Vector4d>(T_bc_.data()).normalize(); }
 
   std::shared_ptr<ceres::CostFunction> measurementCost(const GlobalMeasurement& m, const Eigen::MatrixXd& covariance,

@@ -29,6 +29,7 @@ class PositionSensorModel final : public GlobalSensorModel {
     return {{r.x(), r.y(), r.z()}, {options_.prior_tau_bc_s}};
   }
   SE3 extrinsic() const override { return SE3(SO3(), lever_); }
+  void setExtrinsic(const SE3& T_bc) override { lever_ = T_bc.translation(); }
   void normalise() override {}
 
   std::shared_ptr<ceres::CostFunction> measurementCost(const GlobalMeasurement& m, const Eigen::MatrixXd& covariance,

@@ -5,10 +5,12 @@
 #include <set>
 
 #include <ceres/ceres.h>
+#include <ceres/normal_prior.h>
 #include <Eigen/SparseCore>
 
 #include "marginalization.h"
 #include "obscal/calib/cost_functions.h"
+#include "obscal/calib/imu_cost_functions.h"
 #include "obscal/core/ceres_manifolds.h"
 #include "obscal/core/errors.h"
 #include "obscal/core/schur_complement.h"
@@ -19,6 +21,16 @@ namespace {
 const Se3Manifold kSe3Manifold;
 
 Block poseBlock(std::array<double, 7>& pose) { return {pose.data(), 7, 6, &kSe3Manifold}; }
+Block vectorBlock(double* data, int size) { return {data, size, size, nullptr}; }
+
+// A weak prior on the first IMU keyframe's biases, at zero with the standard deviations below: a
+// MEMS IMU's biases are well inside them, so the prior adds no information the data would
+// contradict, but it fixes the biases' scale when the motion leaves them unobservable (at rest, an
+// accelerometer bias and a gravity tilt are one direction), which keeps the normal equations
+// regular without touching the calibration. Each segment of IMU data (the first, and every one
+// after a gap) starts with it.
+constexpr double kGyroBiasPriorSigma = 0.1;    // rad/s
+constexpr double kAccelBiasPriorSigma = 1.0;   // m/s^2
 
 // At the iteration limit, a solve whose last step changed the cost by less than this fraction is
 // creeping along a flat valley, not still descending: its estimate is usable (EuRoC V1_02's final
@@ -73,13 +85,84 @@ void SlidingWindow::add(const GlobalMeasurement& m, Timestamp t_k, const SE3& T_
   keyframes_.push_back(std::move(kf));
 }
 
+void SlidingWindow::setGravityReference(const Eigen::Vector3d& g_ref_a_unit) {
+  imu_ = true;
+  g_ref_a_ = g_ref_a_unit.normalized();
+  gravity_tilt_[0] = gravity_tilt_[1] = 0.0;
+}
+
+void SlidingWindow::addImuKeyframe(const GlobalMeasurement& m, Timestamp t_k, const Eigen::Vector3d& gyro,
+                                   const ImuState& initial, std::shared_ptr<const ImuPreintegration> from_previous,
+                                   const NoiseLevels& noise) {
+  auto kf = std::make_unique<Keyframe>();
+  kf->imu = true;
+  kf->t_k_ns = t_k;
+  kf->gyro = gyro;
+  toParameters(SE3(initial.C_ab(), initial.r_ba_a()), kf->pose.data());
+  Eigen::Map<Eigen::Vector3d>(kf->velocity.data()) = initial.v_ba_a();
+  Eigen::Map<Eigen::Vector3d>(kf->bias.data()) = initial.b_gyro;
+  Eigen::Map<Eigen::Vector3d>(kf->bias.data() + 3) = initial.b_accel;
+  if (!from_previous) {
+    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+    A.diagonal() << Eigen::Vector3d::Constant(1.0 / kGyroBiasPriorSigma), Eigen::Vector3d::Constant(1.0 / kAccelBiasPriorSigma);
+    kf->odometry.cost = std::make_shared<ceres::NormalPrior>(A, Eigen::VectorXd::Zero(6));
+    kf->odometry.blocks = {vectorBlock(kf->bias.data(), 6)};
+  } else {
+    Keyframe& prev = *keyframes_.back();
+    kf->odometry.cost = std::make_shared<ImuPreintegrationCost>(std::move(from_previous), g_ref_a_);
+    kf->odometry.blocks = {poseBlock(prev.pose),     vectorBlock(prev.velocity.data(), 3),
+                           vectorBlock(prev.bias.data(), 6), poseBlock(kf->pose),
+                           vectorBlock(kf->velocity.data(), 3), vectorBlock(kf->bias.data(), 6),
+                           vectorBlock(gravity_tilt_, 2)};
+  }
+  kf->measurement = m;
+  kf->covariance = m.covariance.size() > 0 ? m.covariance : model_.defaultCovariance(noise);
+  kf->twist = imuTwist(*kf);
+  kf->global.cost = model_.measurementCost(m, kf->covariance, kf->twist, t_k);
+  kf->global.blocks = {poseBlock(kf->pose)};
+  for (const Block& b : model_.calibrationBlocks()) kf->global.blocks.push_back(b);
+  kf->global.robust = true;
+  keyframes_.push_back(std::move(kf));
+}
+
+BodyTwist SlidingWindow::imuTwist(const Keyframe& kf) const {
+  const SO3 C_ab = se3FromParameters(kf.pose.data()).rotation();
+  return {kf.gyro - Eigen::Map<const Eigen::Vector3d>(kf.bias.data()),
+          C_ab.inverse() * Eigen::Map<const Eigen::Vector3d>(kf.velocity.data())};
+}
+
+void SlidingWindow::refreshImuTwists() {
+  for (auto& kf : keyframes_) {
+    if (!kf->imu) continue;
+    kf->twist = imuTwist(*kf);
+    kf->global.cost = model_.measurementCost(kf->measurement, kf->covariance, kf->twist, kf->t_k_ns);
+  }
+}
+
+ImuState SlidingWindow::newestImuState() const {
+  const Keyframe& kf = *keyframes_.back();
+  const SE3 T_ab = se3FromParameters(kf.pose.data());
+  ImuState x;
+  x.X_ab = SE23(T_ab.rotation(), Eigen::Map<const Eigen::Vector3d>(kf.velocity.data()), T_ab.translation());
+  x.b_gyro = Eigen::Map<const Eigen::Vector3d>(kf.bias.data());
+  x.b_accel = Eigen::Map<const Eigen::Vector3d>(kf.bias.data() + 3);
+  return x;
+}
+
+Eigen::Vector3d SlidingWindow::gravity() const { return gravityFromTilt(g_ref_a_, gravity_tilt_, standardGravity().norm()); }
+
+std::vector<double*> SlidingWindow::stateBlocks(Keyframe& kf) const {
+  if (!kf.imu) return {kf.pose.data()};
+  return {kf.pose.data(), kf.velocity.data(), kf.bias.data()};
+}
+
 void SlidingWindow::marginalizeOldest() {
   const std::size_t count = batch();
   std::vector<Factor> to_eliminate;
   std::set<const double*> removed;
   for (std::size_t k = 0; k < count; ++k) {
     Keyframe& kf = *keyframes_[k];
-    removed.insert(kf.pose.data());
+    for (double* block : stateBlocks(kf)) removed.insert(block);
     to_eliminate.push_back(kf.global);
     if (kf.odometry.cost) to_eliminate.push_back(kf.odometry);
     marginalized_motion_.push_back({kf.t_k_ns, se3FromParameters(kf.pose.data()), kf.twist});
@@ -127,6 +210,7 @@ std::vector<ceres::ResidualBlockId> SlidingWindow::buildProblem(ceres::Problem& 
 }
 
 SolveOutcome SlidingWindow::solve(int iterations, ceres::CostFunction* pin) {
+  refreshImuTwists();
   ceres::Problem problem(unownedProblem());
   buildProblem(problem, pin);
   ceres::Solver::Options solver_options;
@@ -154,8 +238,11 @@ Eigen::MatrixXd SlidingWindow::calibrationInformation() {
   ceres::Problem problem(unownedProblem());
   ceres::Problem::EvaluateOptions evaluate;
   evaluate.residual_blocks = buildProblem(problem, nullptr);
-  for (const auto& kf : keyframes_) evaluate.parameter_blocks.push_back(kf->pose.data());
+  for (const auto& kf : keyframes_) {
+    for (double* block : stateBlocks(*kf)) evaluate.parameter_blocks.push_back(block);
+  }
   if (translation_frame_free_) evaluate.parameter_blocks.push_back(translation_frame_);  // a nuisance, eliminated
+  if (imu_ && keyframes_.size() > 1) evaluate.parameter_blocks.push_back(gravity_tilt_);  // a nuisance, eliminated
   for (const Block& b : model_.calibrationBlocks()) evaluate.parameter_blocks.push_back(b.data);
   ceres::CRSMatrix crs;
   double cost = 0.0;
@@ -170,7 +257,7 @@ Eigen::MatrixXd SlidingWindow::calibrationInformation() {
   Eigen::SparseMatrix<double> J(crs.num_rows, crs.num_cols);
   J.setFromTriplets(triplets.begin(), triplets.end());
   const Eigen::SparseMatrix<double> H = J.transpose() * J;
-  // Eliminates the leading columns (body poses, translation frame): core/schur_complement.h.
+  // Eliminates the leading columns (body states, translation frame, gravity): core/schur_complement.h.
   return schurComplement(H, crs.num_cols - model_.calibrationTangentSize());
 }
 

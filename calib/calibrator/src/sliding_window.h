@@ -9,7 +9,16 @@
 //   RelativePoseInFrameCost on a free translation frame): the increment T_ob(k-1)^-1 T_ob(k) with
 //   the random-walk variance q^2 dt per axis (docs/derivations.md (D32)). When the window exceeds
 //   window_keyframes by half of it, the caller solves and marginalises that oldest half
-//   (marginalization.h). Memory: a few kB per keyframe. Parameter storage lives in the keyframes
+//   (marginalization.h).
+//   IMU body (addImuKeyframe, docs/calibrator.md "The IMU as the body"): keyframe k also has the
+//   velocity v_ba_a (3) and the biases (b_gyro, b_accel) (6) at t_k; consecutive keyframes are tied
+//   by the preintegrated IMU increment and the bias random walk (ImuPreintegrationCost) on one
+//   window-wide gravity tilt block (2, about the reference direction of setGravityReference). The
+//   body twist of its global factor (omega = gyro - b_gyro, v_b = C_ab^T v_ba_a) comes from the
+//   current estimates and is refreshed before every solve; marginalised keyframes keep the twist of
+//   their last solve. Velocities, biases and gravity are nuisances of the calibration's marginal
+//   information, as the body poses are.
+//   Memory: a few kB per keyframe. Parameter storage lives in the keyframes
 //   and the sensor model; pointers to it stay valid for the window's life.
 #pragma once
 
@@ -25,6 +34,8 @@
 #include <Eigen/Core>
 
 #include "factor.h"
+#include "obscal/stm/imu_preintegration.h"
+#include "obscal/stm/imu_state.h"
 #include "global_sensor_model.h"
 #include "obscal/calib/calibrator_options.h"
 #include "obscal/calib/noise_levels.h"
@@ -49,6 +60,19 @@ class SlidingWindow {
   // twist `twist`; the first keyframe's pose starts at T_ao T_ob, later ones follow the odometry.
   void add(const GlobalMeasurement& m, Timestamp t_k, const SE3& T_ob, const BodyTwist& twist, const SE3& T_ao,
            const NoiseLevels& noise);
+
+  // IMU body: the gravity reference direction (unit, in a) of the tilt block; set before the first
+  // IMU keyframe.
+  void setGravityReference(const Eigen::Vector3d& g_ref_a_unit);
+  // Adds the IMU keyframe of measurement `m` at body time t_k with the raw gyro reading there, its
+  // state starting at `initial`, tied to the previous keyframe by `from_previous` (the increment
+  // over [t_(k-1), t_k]; ignored for the first keyframe).
+  void addImuKeyframe(const GlobalMeasurement& m, Timestamp t_k, const Eigen::Vector3d& gyro, const ImuState& initial,
+                      std::shared_ptr<const ImuPreintegration> from_previous, const NoiseLevels& noise);
+  // The current estimate of the newest keyframe's IMU state (IMU body only).
+  ImuState newestImuState() const;
+  // The current gravity estimate in a (IMU body only).
+  Eigen::Vector3d gravity() const;
   bool empty() const { return keyframes_.empty(); }
   std::size_t size() const { return keyframes_.size(); }
   Timestamp newestTime() const { return keyframes_.back()->t_k_ns; }
@@ -73,8 +97,20 @@ class SlidingWindow {
     SE3 T_ob;                      // odometry pose at t_k
     BodyTwist twist;               // odometry twist at t_k
     Factor global;
-    Factor odometry;  // to the previous keyframe; empty for the first or after marginalisation
+    Factor odometry;  // to the previous keyframe (odometry or IMU); empty for the first or after marginalisation
+    // IMU body only: the state beyond the pose, the raw gyro at t_k, and what the global factor is
+    // rebuilt from when the twist is refreshed.
+    bool imu = false;
+    std::array<double, 3> velocity{};  // v_ba_a
+    std::array<double, 6> bias{};      // b_gyro, b_accel
+    Eigen::Vector3d gyro = Eigen::Vector3d::Zero();
+    GlobalMeasurement measurement;
+    Eigen::MatrixXd covariance;
   };
+  BodyTwist imuTwist(const Keyframe& kf) const;
+  void refreshImuTwists();
+  // The blocks of keyframe k that are not the calibration's: pose, and for the IMU velocity and biases.
+  std::vector<double*> stateBlocks(Keyframe& kf) const;
   std::size_t batch() const { return std::max<std::size_t>(1, options_.window_keyframes / 2); }
   std::vector<Factor> factors() const;
   std::vector<ceres::ResidualBlockId> buildProblem(ceres::Problem& problem, ceres::CostFunction* pin);
@@ -87,6 +123,9 @@ class SlidingWindow {
   std::size_t marginalized_ = 0;
   bool translation_frame_free_ = false;
   double translation_frame_[3] = {0.0, 0.0, 0.0};
+  bool imu_ = false;
+  Eigen::Vector3d g_ref_a_ = -Eigen::Vector3d::UnitZ();
+  double gravity_tilt_[2] = {0.0, 0.0};
 };
 
 }  // namespace obscal::detail

@@ -43,6 +43,7 @@
 #include "obscal/core/se3.h"
 #include "obscal/core/time.h"
 #include "obscal/models/global_pose.h"
+#include "obscal/stm/imu_state.h"
 
 namespace obscal {
 
@@ -64,7 +65,10 @@ class Calibrator {
   Calibrator(const Calibrator&) = delete;
   Calibrator& operator=(const Calibrator&) = delete;
 
+  // The body stream: local odometry poses (options.body_kind kOdometry) or IMU samples (kImu); the
+  // other kind throws InvalidArgument.
   MeasurementStatus addLocalPose(Timestamp t_ns, const SE3& T_ob);
+  MeasurementStatus addImu(Timestamp t_ns, const ImuSample& sample);
   // Covariance in the order of globalPoseError (rotation, position); nullptr: options' default.
   MeasurementStatus addGlobalPose(Timestamp t_c_ns, const SE3& T_ac, const Matrix6d* covariance = nullptr);
   MeasurementStatus addGlobalPosition(Timestamp t_c_ns, const Eigen::Vector3d& r_ca_a,

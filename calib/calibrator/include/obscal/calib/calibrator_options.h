@@ -5,13 +5,20 @@
 
 #include "obscal/core/se3.h"
 #include "obscal/observability/parameters.h"  // ParameterTolerances: 0.5 deg, 2 cm, 2 ms
+#include "obscal/stm/imu_preintegration.h"     // ImuNoiseDensities
 
 namespace obscal {
 
 enum class GlobalSensorKind { kPose, kPosition };
+// The body sensor b: a local odometry (addLocalPose) or an IMU (addImu).
+enum class BodySensorKind { kOdometry, kImu };
 
 struct CalibratorOptions {
   GlobalSensorKind global_kind = GlobalSensorKind::kPose;
+  BodySensorKind body_kind = BodySensorKind::kOdometry;
+  // The IMU's noise (Kalibr imu.yaml), used when body_kind is kImu. The defaults are those of a
+  // MEMS IMU of the ADIS16448 class (EuRoC's), inflated twofold as Kalibr's users do.
+  ImuNoiseDensities imu_noise{2 * 1.7e-4, 2 * 1.9e-5, 2 * 2.0e-3, 2 * 3.0e-3};
 
   // Prior (and the value unobservable directions are held at): the nominal extrinsic and offset.
   SE3 prior_T_bc;

@@ -16,6 +16,7 @@
 #include "obscal/core/se3.h"
 #include "obscal/core/time.h"
 #include "obscal/core/trajectory.h"
+#include "obscal/stm/imu_state.h"
 
 namespace obscal {
 
@@ -31,11 +32,14 @@ struct GlobalMeasurement {
 
 struct MeasurementLog {
   GlobalSensorKind sensor = GlobalSensorKind::kPose;  // what the global samples hold
+  BodySensorKind body = BodySensorKind::kOdometry;    // which of local / imu holds the body stream
   std::vector<StampedPose> local;     // T_ob
+  std::vector<StampedImuSample> imu;  // raw gyro and accelerometer readings
   std::vector<GlobalMeasurement> global;
 };
 
-// How far a replay has come: the local poses and global samples fed so far, of `total`.
+// How far a replay has come: the body samples (local poses or IMU samples) and global samples fed
+// so far, of `total`.
 struct ReplayProgress {
   std::size_t local = 0;
   std::size_t global = 0;
@@ -44,14 +48,14 @@ struct ReplayProgress {
   std::size_t done() const { return local + global; }
 };
 
-// Feeds the log to `calibrator` in time order (a local pose before a global sample of the same
+// Feeds the log to `calibrator` in time order (a body sample before a global sample of the same
 // stamp), as a live system receives them: the one replay of the tools, tests and benchmarks.
 // `after_each(progress)` is called after each measurement (a progress bar, a live tool asking for
 // estimates as it goes, a benchmark timing each call).
 void replay(const MeasurementLog& log, Calibrator& calibrator,
             const std::function<void(const ReplayProgress&)>& after_each = {});
 
-// The part of the log whose global samples fall in [begin, end); the local stream keeps `margin`
+// The part of the log whose global samples fall in [begin, end); the body stream keeps `margin`
 // on both sides so that every global sample can be placed at its body time.
 MeasurementLog slice(const MeasurementLog& log, Timestamp begin, Timestamp end, Timestamp margin);
 
