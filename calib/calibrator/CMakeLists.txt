@@ -12,6 +12,7 @@ obscal_engine_library(calib
   src/calibration_gate.cpp
   src/calibration_pin.cpp
   src/cost_functions.cpp
+  src/imu_cost_functions.cpp
   src/factor.cpp
   src/consistency_check.cpp
   src/marginalization.cpp
@@ -19,4 +20,4 @@ obscal_engine_library(calib
   src/noise_levels.cpp
   src/options_validation.cpp
   src/translation_frame.cpp
-  PUBLIC obscal::models obscal::initialization obscal::observability Ceres::ceres)
+  PUBLIC obscal::models obscal::stm obscal::initialization obscal::observability Ceres::ceres)

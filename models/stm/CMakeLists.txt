@@ -7,5 +7,6 @@ obscal_engine_library(stm
   src/imu_error_dynamics.cpp
   src/imu_state_transition.cpp
   src/imu_process_noise.cpp
+  src/imu_preintegration.cpp
   src/se3_kinematics.cpp
   PUBLIC obscal::core)

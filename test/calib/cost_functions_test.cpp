@@ -6,66 +6,25 @@
 
 #include <gtest/gtest.h>
 
-#include "numerical_jacobian.h"
-#include "obscal/core/ceres_manifolds.h"
+#include "cost_function_jacobians.h"
 #include "random_elements.h"
 
 namespace obscal {
 namespace {
 
-using test::centralDifferenceJacobian;
-using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-std::array<double, 7> parametersOf(const SE3& T) {
-  std::array<double, 7> x{};
-  toParameters(T, x.data());
-  return x;
-}
-
-// Residual of `cost` with one block replaced by `x_block`.
-Eigen::VectorXd residualWith(const ceres::CostFunction& cost, std::vector<const double*> blocks, std::size_t k,
-                             const double* x_block) {
-  blocks[k] = x_block;
-  Eigen::VectorXd r(cost.num_residuals());
-  cost.Evaluate(blocks.data(), r.data(), nullptr);
-  return r;
-}
-
-// Tangent Jacobian that Ceres computes for block k: J_ambient * PlusJacobian (pose blocks).
-Eigen::MatrixXd ceresTangentJacobian(const ceres::CostFunction& cost, const std::vector<const double*>& blocks,
-                                     std::size_t k, bool pose_block) {
-  const int rows = cost.num_residuals();
-  std::vector<RowMajor> ambient;
-  std::vector<double*> pointers;
-  for (int size : cost.parameter_block_sizes()) ambient.emplace_back(rows, size);
-  for (RowMajor& a : ambient) pointers.push_back(a.data());
-  Eigen::VectorXd r(rows);
-  cost.Evaluate(blocks.data(), r.data(), pointers.data());
-  if (!pose_block) return ambient[k];
-  RowMajor plus(7, 6);
-  Se3Manifold().PlusJacobian(blocks[k], plus.data());
-  return ambient[k] * plus;
-}
-
-// Numerical Jacobian of the residual with respect to a pose block, through SE3::plus.
-Eigen::MatrixXd numericPoseJacobian(const ceres::CostFunction& cost, const std::vector<const double*>& blocks,
-                                    std::size_t k) {
-  const SE3 X = se3FromParameters(blocks[k]);
-  return centralDifferenceJacobian([&](const SE3& Y) {
-    const auto y = parametersOf(Y);
-    return residualWith(cost, blocks, k, y.data());
-  }, X);
-}
+using test::ceresTangentJacobian;
+using test::numericPoseJacobian;
+using test::parametersOf;
+using test::residualWith;
 
 Eigen::MatrixXd numericLeverJacobian(const ceres::CostFunction& cost, const std::vector<const double*>& blocks,
                                      std::size_t k) {
-  const Eigen::Vector3d x = Eigen::Map<const Eigen::Vector3d>(blocks[k]);
-  return centralDifferenceJacobian([&](const Eigen::Vector3d& y) { return residualWith(cost, blocks, k, y.data()); }, x);
+  return test::numericEuclideanJacobian<3>(cost, blocks, k);
 }
 
 Eigen::MatrixXd numericScalarJacobian(const ceres::CostFunction& cost, const std::vector<const double*>& blocks,
                                       std::size_t k) {
-  return centralDifferenceJacobian([&](double y) { return residualWith(cost, blocks, k, &y); }, *blocks[k]);
+  return test::numericEuclideanJacobian<1>(cost, blocks, k);
 }
 
 struct Poses {

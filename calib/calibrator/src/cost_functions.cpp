@@ -6,26 +6,11 @@
 #include "obscal/core/errors.h"
 #include "obscal/models/global_position.h"
 #include "obscal/models/relative_pose.h"
+#include "pose_block_jacobian.h"
 
 namespace obscal {
-namespace {
 
-using RowMajor67 = Eigen::Matrix<double, 6, 7, Eigen::RowMajor>;
-
-const Se3Manifold& se3Manifold() {
-  static const Se3Manifold manifold;
-  return manifold;
-}
-
-// Writes J_tangent (rows x 6) as the ambient Jacobian (rows x 7, row-major) of a pose block at x.
-template <int Rows>
-void writePoseJacobian(const Eigen::Matrix<double, Rows, 6>& J_tangent, const double* x, double* out) {
-  RowMajor67 minus_jacobian;
-  se3Manifold().MinusJacobian(x, minus_jacobian.data());
-  Eigen::Map<Eigen::Matrix<double, Rows, 7, Eigen::RowMajor>>{out} = J_tangent * minus_jacobian;
-}
-
-}  // namespace
+using detail::writePoseJacobian;
 
 Eigen::MatrixXd sqrtInformation(const Eigen::MatrixXd& covariance, const char* what) {
   validateCovariance(covariance, what);
