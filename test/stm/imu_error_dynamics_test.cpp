@@ -11,7 +11,7 @@ namespace obscal {
 namespace {
 
 // d/dt (x(t) [-] xbar(t)) at t = 0, x(0) = xbar [+] dxi, x driven by noise w and xbar by none:
-// a central difference in time over +-tau of the true kinematics (RK4 steps, test/stm/imu_test_motion.h).
+// a central difference in time over +-tau of the true kinematics (RK4 steps, test/support/imu_test_motion.h).
 ImuErrorVector trueErrorRate(const ImuState& xbar, const ImuSample& u, const Eigen::Vector3d& g,
                              const ImuErrorVector& dxi, const ImuNoiseVector& w) {
   constexpr double kTau = 1e-4;
