@@ -5,6 +5,7 @@
 
 #include "calibration_data.h"
 #include "obscal/calib/calibrator.h"
+#include "obscal/core/errors.h"
 #include "obscal/output/verdict_text.h"
 
 namespace obscal {

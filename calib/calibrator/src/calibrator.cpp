@@ -124,7 +124,7 @@ struct Calibrator::Impl {
   bool addOdometryKeyframe(const GlobalMeasurement& m, Timestamp t_k) {
     if (local.inGap(t_k)) {
       ++counts.rejected_in_local_gap;
-      return;
+      return false;
     }
     const auto here = local.at(t_k);
     if (!here) {
@@ -162,14 +162,14 @@ struct Calibrator::Impl {
     SO3 C_ab = x.C_ab();
     if (model->kind() == GlobalSensorKind::kPose) C_ab = m.T_ac.rotation() * T_bc.rotation().inverse();
     const Eigen::Vector3d r_ca_a = model->kind() == GlobalSensorKind::kPose ? m.T_ac.translation() : m.r_ca_a;
-    const Eigen::Vector3d r_ba_a = r_ca_a - C_ab * T_bc.translation();
+    const Eigen::Vector3d r_ba_a = r_ca_a - C_ab.act(T_bc.translation());
     Eigen::Vector3d v_ba_a = x.v_ba_a();
     if (previous && increment) {
       const double dt = toSeconds(t_k - window.newestTime());
       v_ba_a = (r_ba_a - previous->r_ba_a()) / dt + 0.5 * (x.v_ba_a() - previous->v_ba_a());
     }
     x.X_ab = SE23(C_ab, v_ba_a, r_ba_a);
-    window.addImuKeyframe(m, t_k, imu.gyroAt(t_k), x, increment, noise);
+    window.addImuKeyframe(m, t_k, imu.at(t_k).gyro, x, increment, noise);
     return true;
   }
 

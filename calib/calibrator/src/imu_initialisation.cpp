@@ -80,7 +80,7 @@ std::optional<ImuInitialState> Initialiser::tryInitialiseImu(const ImuStream& im
       const Timestamp t_b = m.t_c_ns + shift;
       if (!imu.covers(t_b)) continue;
       const SO3 C_ab = m.T_ac.rotation() * C_bc.inverse();
-      mean_force += C_ab * imu.accelAt(t_b);
+      mean_force += C_ab.act(imu.at(t_b).accel);
       alignments.push_back((C_ab * attitude.poseAt(t_b).rotation().inverse()).matrix());
     }
     if (alignments.empty() || mean_force.norm() < 1e-6) {
@@ -113,7 +113,7 @@ std::optional<ImuInitialState> Initialiser::tryInitialiseImu(const ImuStream& im
       const auto v_i = velocityAt(i), v_j = velocityAt(j);
       if (imu.covers(t_i) && imu.covers(t_j) && v_i && v_j && !imu.gapBetween(t_i, t_j)) {
         const auto increment = imu.preintegrate(t_i, t_j, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), options_.imu_noise);
-        pairs.emplace_back(attitude.poseAt(t_i).rotation() * increment->deltaVelocity(),
+        pairs.emplace_back(attitude.poseAt(t_i).rotation().act(increment->deltaVelocity()),
                            *v_j - *v_i - g_a * toSeconds(t_j - t_i));
       }
       i = j;

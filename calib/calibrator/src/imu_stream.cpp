@@ -32,24 +32,19 @@ std::shared_ptr<ImuPreintegration> ImuStream::preintegrate(Timestamp t_i, Timest
   Timestamp t = t_i;
   for (std::size_t k = indexAt(t_i); t < t_j; ++k) {
     const Timestamp end = k + 1 < samples_.size() ? std::min(samples_[k + 1].t_ns, t_j) : t_j;
-    out->integrate(samples_[k].sample, toSeconds(end - t));
+    out->integrate(at(t + (end - t) / 2), toSeconds(end - t));
     t = end;
   }
   return out;
 }
 
-Eigen::Vector3d ImuStream::gyroAt(Timestamp t) const {
+ImuSample ImuStream::at(Timestamp t) const {
   const std::size_t k = indexAt(t);
-  if (k + 1 >= samples_.size()) return samples_[k].sample.gyro;
+  if (k + 1 >= samples_.size() || t <= samples_[k].t_ns) return samples_[k].sample;
   const double s = toSeconds(t - samples_[k].t_ns) / toSeconds(samples_[k + 1].t_ns - samples_[k].t_ns);
-  return (1.0 - s) * samples_[k].sample.gyro + s * samples_[k + 1].sample.gyro;
-}
-
-Eigen::Vector3d ImuStream::accelAt(Timestamp t) const {
-  const std::size_t k = indexAt(t);
-  if (k + 1 >= samples_.size()) return samples_[k].sample.accel;
-  const double s = toSeconds(t - samples_[k].t_ns) / toSeconds(samples_[k + 1].t_ns - samples_[k].t_ns);
-  return (1.0 - s) * samples_[k].sample.accel + s * samples_[k + 1].sample.accel;
+  const ImuSample& a = samples_[k].sample;
+  const ImuSample& b = samples_[k + 1].sample;
+  return {(1.0 - s) * a.gyro + s * b.gyro, (1.0 - s) * a.accel + s * b.accel};
 }
 
 Trajectory ImuStream::attitudeTrajectory(const Eigen::Vector3d& b_gyro) const {
@@ -59,7 +54,8 @@ Trajectory ImuStream::attitudeTrajectory(const Eigen::Vector3d& b_gyro) const {
   for (std::size_t k = 0; k < samples_.size(); ++k) {
     if (k > 0) {
       const double dt = toSeconds(samples_[k].t_ns - samples_[k - 1].t_ns);
-      C = C.compose(SO3::Exp((samples_[k - 1].sample.gyro - b_gyro) * dt));
+      const Eigen::Vector3d midpoint = 0.5 * (samples_[k - 1].sample.gyro + samples_[k].sample.gyro);
+      C = C.compose(SO3::Exp((midpoint - b_gyro) * dt));
     }
     poses.push_back({samples_[k].t_ns, SE3(C, Eigen::Vector3d::Zero())});
   }

@@ -3,11 +3,14 @@
 // attitude dead-reckoned from the gyro for the initialisation.
 //
 // Contract
-//   push() takes samples in strictly increasing time (the caller rejects the rest). Inputs are held
-//   over each sample interval (zero-order hold, as models/stm imu_kinematics.h): the sample stamped
-//   t_k drives [t_k, t_{k+1}), so the buffer covers [front, back] and a time t is covered when
-//   front <= t <= back. preintegrate(t_i, t_j) integrates exactly those pieces of the intervals that
-//   fall in [t_i, t_j] (a partial first and last interval included). trimBefore(t) keeps the sample
+//   push() takes samples in strictly increasing time (the caller rejects the rest). A sample is the
+//   reading at its instant (as IMUs report and the simulator makes them), and the input between two
+//   samples is their linear interpolation. Each piece [a, b) of a sample interval that falls in
+//   [t_i, t_j] is integrated by preintegrate(t_i, t_j) with the interpolated input at its midpoint
+//   held over it (the exact ZOH step of models/stm): the midpoint rule, second order in the sample
+//   period. Holding the sample at t_k over [t_k, t_{k+1}) instead would lag the integrated motion by
+//   half a sample period (2.5 ms at 200 Hz), which the time offset would absorb. The buffer covers
+//   [front, back]: a time t is covered when front <= t <= back. trimBefore(t) keeps the sample
 //   that drives t and everything after it, and at least kMinimumKept samples.
 //   Memory: one StampedImuSample (56 bytes) per buffered sample.
 #pragma once
@@ -45,14 +48,10 @@ class ImuStream {
   std::shared_ptr<ImuPreintegration> preintegrate(Timestamp t_i, Timestamp t_j, const Eigen::Vector3d& b_gyro,
                                                   const Eigen::Vector3d& b_accel,
                                                   const ImuNoiseDensities& noise) const;
-  // The raw gyro reading at t (covered), linear between the two samples around it: the rate is
-  // smooth where the ZOH input is a staircase, and the time shift of a keyframe needs the rate
-  // at its instant.
-  Eigen::Vector3d gyroAt(Timestamp t) const;
-  // The raw accelerometer reading at t (covered), linear as gyroAt.
-  Eigen::Vector3d accelAt(Timestamp t) const;
-  // The attitude C_ob dead-reckoned from the gyro (bias b_gyro removed) from C = I at the first
-  // sample, one pose per sample, positions zero: the rotation-only odometry whose rates and
+  // The reading at t (covered), linear between the two samples around it.
+  ImuSample at(Timestamp t) const;
+  // The attitude C_ob dead-reckoned from the gyro (bias b_gyro removed, midpoint rule) from C = I
+  // at the first sample, one pose per sample, positions zero: the rotation-only odometry whose rates and
   // relative rotations the initialisation correlates and aligns (they do not depend on the frame o).
   Trajectory attitudeTrajectory(const Eigen::Vector3d& b_gyro) const;
   std::vector<Timestamp> stamps() const;

@@ -128,7 +128,7 @@ void SlidingWindow::addImuKeyframe(const GlobalMeasurement& m, Timestamp t_k, co
 BodyTwist SlidingWindow::imuTwist(const Keyframe& kf) const {
   const SO3 C_ab = se3FromParameters(kf.pose.data()).rotation();
   return {kf.gyro - Eigen::Map<const Eigen::Vector3d>(kf.bias.data()),
-          C_ab.inverse() * Eigen::Map<const Eigen::Vector3d>(kf.velocity.data())};
+          C_ab.inverse().act(Eigen::Map<const Eigen::Vector3d>(kf.velocity.data()))};
 }
 
 void SlidingWindow::refreshImuTwists() {
