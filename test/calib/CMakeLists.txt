@@ -6,6 +6,10 @@ obscal_add_test(calib_test
 obscal_add_test(imu_calibrator_test
   SOURCES imu_calibrator_test.cpp
   LIBS obscal_test_support obscal::output)
+obscal_add_test(imu_real_data_test
+  SOURCES imu_real_data_test.cpp
+  LIBS obscal_test_support obscal::io obscal::output)
+target_compile_definitions(imu_real_data_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
 
 # Marginalisation is internal to the calibrator (its src/ detail header), tested on its own here.
 obscal_add_test(marginalization_test

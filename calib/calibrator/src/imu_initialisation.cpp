@@ -38,6 +38,13 @@ SO3 chordalMean(const std::vector<Eigen::Matrix3d>& rotations) {
 // twice, is small against the change, short enough that the dead-reckoned attitude barely drifts.
 constexpr double kVelocityHorizon_s = 1.0;
 
+// IMU keyframes are at least this far apart by default (CalibratorOptions::min_keyframe_spacing_s
+// = 0): the increment between them is exact whatever its length, so denser keyframes only add
+// global samples, and those of a 200 Hz motion-capture or filtered ground truth are correlated over
+// several samples (treating them as independent makes the covariance optimistic). At 200 Hz they
+// also made EuRoC MH_01's window too stiff to converge in the iteration limit.
+constexpr double kImuKeyframeSpacing_s = 0.05;
+
 }  // namespace
 
 std::optional<ImuInitialState> Initialiser::tryInitialiseImu(const ImuStream& imu, const GlobalMeasurements& globals,
@@ -56,7 +63,7 @@ std::optional<ImuInitialState> Initialiser::tryInitialiseImu(const ImuStream& im
   ImuInitialState state;
   state.tau_bc_s = *tau;
   *model_.timeOffset() = state.tau_bc_s;
-  state.keyframe_spacing = keyframeSpacing(imu.stamps(), globals);
+  state.keyframe_spacing = keyframeSpacing(imu.stamps(), globals, fromSeconds(kImuKeyframeSpacing_s));
   state.noise = configured;
   const Timestamp shift = fromSeconds(state.tau_bc_s);
 

@@ -44,7 +44,7 @@ std::optional<InitialState> Initialiser::tryInitialise(const LocalStream& local,
   state.T_ao = alignment.T_ao;
   state.translation_frame_free = alignment.translation_frame_free;
   *model_.timeOffset() = state.tau_bc_s;
-  state.keyframe_spacing = keyframeSpacing(local.stamps(), globals);
+  state.keyframe_spacing = keyframeSpacing(local.stamps(), globals, 0);
   state.noise = configured;
   if (options_.estimate_noise_from_data) notes << "; " << estimateNoise(local, globals, state);
   state.note = notes.str();
@@ -70,11 +70,12 @@ std::optional<double> Initialiser::initialTimeOffset(const Trajectory& body, con
   return initialOffset(t, overlap_s, notes);
 }
 
-Timestamp Initialiser::keyframeSpacing(const std::vector<Timestamp>& body_stamps, const GlobalMeasurements& globals) const {
+Timestamp Initialiser::keyframeSpacing(const std::vector<Timestamp>& body_stamps, const GlobalMeasurements& globals,
+                                       Timestamp minimum) const {
   if (options_.min_keyframe_spacing_s > 0.0) return fromSeconds(options_.min_keyframe_spacing_s);
   std::vector<Timestamp> global_stamps;
   for (const GlobalMeasurement& m : globals) global_stamps.push_back(m.t_c_ns);
-  return std::max(medianSpacing(body_stamps), medianSpacing(global_stamps));
+  return std::max({medianSpacing(body_stamps), medianSpacing(global_stamps), minimum});
 }
 
 // The longest overlap of the two buffered spans over time offsets in the search range: the overlap

@@ -63,7 +63,9 @@ class Initialiser {
   // `search`, searched on the body trajectory's signal against the global measurements, else the prior.
   std::optional<double> initialTimeOffset(const Trajectory& body, const GlobalMeasurements& globals, bool force,
                                           bool search, std::ostream& notes);
-  Timestamp keyframeSpacing(const std::vector<Timestamp>& body_stamps, const GlobalMeasurements& globals) const;
+  // The configured spacing, or the longer median sample period of the streams, at least `minimum`.
+  Timestamp keyframeSpacing(const std::vector<Timestamp>& body_stamps, const GlobalMeasurements& globals,
+                            Timestamp minimum) const;
   double bestShiftOverlap(Timestamp body_front, Timestamp body_back, const GlobalMeasurements& globals) const;
   bool mayResolveWithMoreData(const TimeOffsetEstimate& t, double overlap_s, std::size_t global_count);
   bool acceptWeakEvidence(const TimeOffsetEstimate& t, double overlap_s) const;

@@ -57,7 +57,8 @@ struct CalibratorOptions {
   // Keyframes are at least this far apart; 0 selects the longer median sample period of the two
   // streams, so that two keyframes never share the same local samples (interpolating a slow local
   // stream at a fast global rate would make consecutive residuals correlated, and the covariance
-  // optimistic). Global samples closer to the previous keyframe are skipped (counted).
+  // optimistic), and for an IMU body at least 0.05 s. Global samples closer to the previous
+  // keyframe are skipped (counted).
   double min_keyframe_spacing_s = 0.0;
 
   // Huber loss on the whitened global residuals (in standard deviations).
