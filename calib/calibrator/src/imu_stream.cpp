@@ -29,8 +29,18 @@ std::shared_ptr<ImuPreintegration> ImuStream::preintegrate(Timestamp t_i, Timest
                           "] ns is not inside the buffered IMU data");
   }
   auto out = std::make_shared<ImuPreintegration>(b_gyro, b_accel, noise);
+  const std::size_t first = indexAt(t_i);
+  const bool one_piece = first + 1 >= samples_.size() || samples_[first + 1].t_ns >= t_j;
+  if (one_piece) {
+    // Inside one sample interval: two halves, each by its own midpoint, so that the increment has
+    // the two pieces its covariance needs to be regular (imu_preintegration.h).
+    const Timestamp middle = t_i + (t_j - t_i) / 2;
+    out->integrate(at(t_i + (middle - t_i) / 2), toSeconds(middle - t_i));
+    out->integrate(at(middle + (t_j - middle) / 2), toSeconds(t_j - middle));
+    return out;
+  }
   Timestamp t = t_i;
-  for (std::size_t k = indexAt(t_i); t < t_j; ++k) {
+  for (std::size_t k = first; t < t_j; ++k) {
     const Timestamp end = k + 1 < samples_.size() ? std::min(samples_[k + 1].t_ns, t_j) : t_j;
     out->integrate(at(t + (end - t) / 2), toSeconds(end - t));
     t = end;

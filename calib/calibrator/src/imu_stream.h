@@ -8,8 +8,9 @@
 //   samples is their linear interpolation. Each piece [a, b) of a sample interval that falls in
 //   [t_i, t_j] is integrated by preintegrate(t_i, t_j) with the interpolated input at its midpoint
 //   held over it (the exact ZOH step of models/stm): the midpoint rule, second order in the sample
-//   period. Holding the sample at t_k over [t_k, t_{k+1}) instead would lag the integrated motion by
-//   half a sample period (2.5 ms at 200 Hz), which the time offset would absorb. The buffer covers
+//   period (an increment inside one interval is integrated as two halves). Holding the sample at
+//   t_k over [t_k, t_{k+1}) instead would lag the integrated motion by half a sample period
+//   (2.5 ms at 200 Hz), which the time offset would absorb (docs/derivations.md (D105)). The buffer covers
 //   [front, back]: a time t is covered when front <= t <= back. trimBefore(t) keeps the sample
 //   that drives t and everything after it, and at least kMinimumKept samples.
 //   Memory: one StampedImuSample (56 bytes) per buffered sample.

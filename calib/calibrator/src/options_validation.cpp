@@ -21,6 +21,12 @@ void validateOptions(const CalibratorOptions& o) {
   positive(o.tolerances.time_s, "tolerances.time_s");
   positive(o.initialisation_duration_s, "initialisation_duration_s");
   positive(o.max_local_gap_s, "max_local_gap_s");
+  if (o.body_kind == BodySensorKind::kImu) {
+    positive(o.imu_noise.gyroscope_noise_density, "imu_noise.gyroscope_noise_density");
+    positive(o.imu_noise.gyroscope_random_walk, "imu_noise.gyroscope_random_walk");
+    positive(o.imu_noise.accelerometer_noise_density, "imu_noise.accelerometer_noise_density");
+    positive(o.imu_noise.accelerometer_random_walk, "imu_noise.accelerometer_random_walk");
+  }
   if (!(o.min_keyframe_spacing_s >= 0.0) || !std::isfinite(o.min_keyframe_spacing_s)) {
     throw InvalidArgument("CalibratorOptions.min_keyframe_spacing_s must be zero (automatic) or positive");
   }
