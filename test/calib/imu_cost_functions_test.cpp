@@ -9,18 +9,22 @@
 #include <string>
 #include <vector>
 
+#include <ceres/problem.h>
+#include <ceres/solver.h>
 #include <gtest/gtest.h>
 
 #include "cost_function_jacobians.h"
+#include "expect_invalid_argument.h"
 #include "imu_test_motion.h"
 #include "numerical_jacobian.h"
-#include "obscal/core/errors.h"
+#include "obscal/core/ceres_manifolds.h"
 #include "obscal/stm/imu_kinematics.h"
 #include "random_elements.h"
 
 namespace obscal {
 namespace {
 
+using test::expectInvalidArgumentNaming;
 using test::ceresTangentJacobian;
 using test::numericEuclideanJacobian;
 using test::numericPoseJacobian;
@@ -151,6 +155,40 @@ TEST(ImuCostFunctionsTest, WhitenedResidualOfNoisyDataHasUnitCovariance) {
   EXPECT_NEAR(sum / kRuns, 9.0, 3.3 * std::sqrt(2.0 * 9.0 / kRuns));
 }
 
+// The factor in a solve, as the calibrator uses it: keyframe i and gravity held, keyframe j (pose on
+// Se3Manifold, velocity, biases) started far off is recovered from exact data.
+TEST(ImuCostFunctionsTest, CeresRecoversTheNextKeyframeFromAPerturbedStart) {
+  const std::vector<StampedImuSample> samples = test::variedImuSamples(0.25, 200.0);
+  const ImuState x_i = test::variedImuInitialState();
+  const Eigen::Vector3d g_a = gravityFromTilt(kGravityReference, kTilt.data(), kGravityMagnitude);
+  const ImuState x_j = propagateImu(x_i, samples, g_a).states.back();
+  ImuState start = x_j;
+  start.X_ab = x_j.X_ab.plus((SE23::Tangent() << 0.3, -0.2, 0.25, 0.5, -0.4, 0.3, 0.4, 0.3, -0.5).finished());
+  start.b_gyro += Eigen::Vector3d(0.01, -0.01, 0.02);
+  start.b_accel += Eigen::Vector3d(-0.1, 0.2, 0.1);
+  const Blocks truth(x_i, x_j, kTilt);
+  Blocks b(x_i, start, kTilt);
+
+  ceres::Problem problem;
+  problem.AddResidualBlock(new ImuPreintegrationCost(preintegrate(samples, x_i.b_gyro, x_i.b_accel), kGravityReference),
+                           nullptr, b.T_i.data(), b.v_i.data(), b.bias_i.data(), b.T_j.data(), b.v_j.data(),
+                           b.bias_j.data(), b.tilt.data());
+  problem.SetManifold(b.T_i.data(), new Se3Manifold);
+  problem.SetManifold(b.T_j.data(), new Se3Manifold);
+  for (double* held : {b.T_i.data(), b.v_i.data(), b.bias_i.data(), b.tilt.data()}) problem.SetParameterBlockConstant(held);
+  ceres::Solver::Options options;
+  options.function_tolerance = 1e-16;
+  options.gradient_tolerance = 1e-16;
+  options.parameter_tolerance = 1e-14;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  ASSERT_TRUE(summary.IsSolutionUsable()) << summary.BriefReport();
+  const SE3 T_j = se3FromParameters(b.T_j.data());
+  EXPECT_LT(T_j.minus(se3FromParameters(truth.T_j.data())).norm(), 1e-9) << summary.BriefReport();
+  EXPECT_LT((b.v_j - truth.v_j).norm(), 1e-9);
+  EXPECT_LT((b.bias_j - truth.bias_j).norm(), 1e-9);
+}
+
 TEST(ImuCostFunctionsTest, GravityFromTiltIsTheReferenceRotatedAboutItsTiltAxes) {
   std::mt19937 rng(3);
   for (const Eigen::Vector3d& g_ref : {Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(1, 0, 0),
@@ -176,16 +214,6 @@ TEST(ImuCostFunctionsTest, GravityFromTiltIsTheReferenceRotatedAboutItsTiltAxes)
   EXPECT_LT((gravityFromTilt(g_ref, small.data(), 1.0) - (g_ref + 1e-6 * e1.cross(g_ref))).norm(), 1e-12);
 }
 
-template <typename F>
-void expectInvalidArgumentNaming(F&& f, const std::string& name) {
-  try {
-    f();
-    ADD_FAILURE() << "no InvalidArgument for " << name;
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-  }
-}
-
 TEST(ImuCostFunctionsTest, InvalidConstructionThrowsNamingTheValue) {
   const std::vector<StampedImuSample> samples = test::variedImuSamples(0.1, 200.0);
   const Eigen::Vector3d b = Eigen::Vector3d::Zero();
@@ -204,6 +232,12 @@ TEST(ImuCostFunctionsTest, InvalidConstructionThrowsNamingTheValue) {
   expectInvalidArgumentNaming(
       [&] { ImuPreintegrationCost(std::make_shared<ImuPreintegration>(b, b, someNoise()), Eigen::Vector3d(0, 0, -1)); },
       "duration_s");
+  // A diverged trial point is refused, not thrown.
+  const ImuPreintegrationCost cost(pre, Eigen::Vector3d(0, 0, -1));
+  Blocks nan_blocks(ImuState(), ImuState(), Eigen::Vector2d::Zero());
+  nan_blocks.v_j(1) = std::nan("");
+  Vector15 r;
+  EXPECT_FALSE(cost.Evaluate(nan_blocks.pointers().data(), r.data(), nullptr));
   const Eigen::Vector2d nan_tilt(std::nan(""), 0.0);
   expectInvalidArgumentNaming([&] { gravityFromTilt(Eigen::Vector3d(0, 0, -1), nan_tilt.data(), 9.8); }, "tilt");
 }

@@ -12,13 +12,14 @@
 #include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
+#include "expect_invalid_argument.h"
 #include "imu_test_motion.h"
-#include "obscal/core/errors.h"
 #include "obscal/stm/imu_kinematics.h"
 
 namespace obscal {
 namespace {
 
+using test::expectInvalidArgumentNaming;
 using Vector9 = Eigen::Matrix<double, 9, 1>;
 
 ImuNoiseDensities someNoise() {
@@ -179,16 +180,6 @@ TEST(ImuPreintegrationTest, BiasJacobianMatchesReintegrationToFirstOrder) {
   const ImuPreintegration moved = preintegrate(samples, x0.b_gyro + dbg, x0.b_accel + dba);
   EXPECT_LT(moved.delta().minus(base.correctedDelta(x0.b_gyro + dbg, x0.b_accel + dba)).norm(),
             1e-2 * moved.delta().minus(base.delta()).norm());
-}
-
-template <typename F>
-void expectInvalidArgumentNaming(F&& f, const std::string& name) {
-  try {
-    f();
-    ADD_FAILURE() << "no InvalidArgument for " << name;
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-  }
 }
 
 TEST(ImuPreintegrationTest, InvalidInputThrowsNamingTheValue) {

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -96,6 +97,11 @@ ImuPreintegrationCost::ImuPreintegrationCost(std::shared_ptr<const ImuPreintegra
 }
 
 bool ImuPreintegrationCost::Evaluate(const double* const* parameters, double* residuals, double** jacobians) const {
+  // A non-finite trial point (a diverged step) is refused, so that Ceres shortens the step instead.
+  const std::vector<int32_t>& sizes = parameter_block_sizes();
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    if (!Eigen::Map<const Eigen::VectorXd>(parameters[k], sizes[k]).allFinite()) return false;
+  }
   const ImuPreintegration& pre = *preintegration_;
   const SE3 T_i = se3FromParameters(parameters[0]);
   const Eigen::Map<const Eigen::Vector3d> v_i(parameters[1]);

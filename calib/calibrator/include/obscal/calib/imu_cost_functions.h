@@ -22,6 +22,7 @@
 //   blocks (cost_functions.h); test/calib/imu_cost_functions_test.cpp checks all seven against
 //   central differences.
 //
+// Evaluate returns false (Ceres rejects the step) when a parameter is not finite.
 // Errors (construction): InvalidArgument unless covariance() is symmetric positive definite (needs
 //   positive white-noise densities and at least two samples with rotation or a positive duration),
 //   both random walks and the duration are positive, g_ref_a_unit has unit norm (within 1e-6) and the
