@@ -44,11 +44,7 @@ ImuNoiseDensities someNoise() {
 std::shared_ptr<ImuPreintegration> preintegrate(const std::vector<StampedImuSample>& samples,
                                                 const Eigen::Vector3d& b_gyro, const Eigen::Vector3d& b_accel,
                                                 const ImuNoiseDensities& noise = someNoise()) {
-  auto pre = std::make_shared<ImuPreintegration>(b_gyro, b_accel, noise);
-  for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
-    pre->integrate(samples[k].sample, toSeconds(samples[k + 1].t_ns - samples[k].t_ns));
-  }
-  return pre;
+  return std::make_shared<ImuPreintegration>(test::preintegrateSamples(samples, b_gyro, b_accel, noise));
 }
 
 // The parameter blocks of one factor, in the cost's order.
@@ -138,17 +134,9 @@ TEST(ImuCostFunctionsTest, WhitenedResidualOfNoisyDataHasUnitCovariance) {
   const ImuNoiseDensities noise = someNoise();
   constexpr int kRuns = 400;
   std::mt19937 rng(12);
-  std::normal_distribution<double> unit(0.0, 1.0);
   double sum = 0.0;
   for (int run = 0; run < kRuns; ++run) {
-    std::vector<StampedImuSample> noisy = samples;
-    for (std::size_t k = 0; k + 1 < noisy.size(); ++k) {
-      const double dt = toSeconds(noisy[k + 1].t_ns - noisy[k].t_ns);
-      for (int a = 0; a < 3; ++a) {
-        noisy[k].sample.gyro(a) += noise.gyroscope_noise_density / std::sqrt(dt) * unit(rng);
-        noisy[k].sample.accel(a) += noise.accelerometer_noise_density / std::sqrt(dt) * unit(rng);
-      }
-    }
+    const std::vector<StampedImuSample> noisy = test::withWhiteImuNoise(samples, noise, rng);
     const ImuPreintegrationCost cost(preintegrate(noisy, x_i.b_gyro, x_i.b_accel, noise), kGravityReference);
     sum += residualOf(cost, truth).head<9>().squaredNorm();
   }

@@ -7,14 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include "expect_invalid_argument.h"
 #include "numerical_jacobian.h"
-#include "obscal/core/errors.h"
 #include "obscal/models/pinhole_camera.h"
 
 namespace obscal {
 namespace {
 
 using test::centralDifferenceJacobian;
+using test::expectInvalidArgumentNaming;
 
 // cam0 of /work/shared/data/kalibr_configs/euroc_kalibr_imucam_chain.yaml.
 const std::vector<double> kEurocIntrinsics{458.654, 457.296, 367.215, 248.375};
@@ -122,33 +123,23 @@ TEST(PinholeCameraTest, ReportsPointsThatCannotBeProjected) {
   }
 }
 
-// Expects InvalidArgument whose message names `field`.
-template <typename F>
-void expectInvalidNaming(F&& make, const std::string& field) {
-  try {
-    make();
-    ADD_FAILURE() << "expected InvalidArgument naming " << field;
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-  }
-}
 
 TEST(PinholeCameraTest, RejectsInvalidIntrinsicsNamingTheField) {
   using DM = DistortionModel;
   const std::vector<double> no_coeffs;
-  expectInvalidNaming([&] { PinholeCamera(DM::kNone, {0.0, 450, 320, 240}, no_coeffs); }, "intrinsics");
-  expectInvalidNaming([&] { PinholeCamera(DM::kNone, {450, -1.0, 320, 240}, no_coeffs); }, "intrinsics");
-  expectInvalidNaming([&] { PinholeCamera(DM::kNone, {450, 450, std::nan(""), 240}, no_coeffs); }, "intrinsics");
-  expectInvalidNaming([&] { PinholeCamera(DM::kNone, {450, INFINITY, 320, 240}, no_coeffs); }, "intrinsics");
-  expectInvalidNaming([&] { PinholeCamera(DM::kNone, {450, 450, 320}, no_coeffs); }, "intrinsics");
-  expectInvalidNaming([&] { PinholeCamera(DM::kRadTan, kEurocIntrinsics, {0.1, 0.2, 0.0}); }, "distortion_coeffs");
-  expectInvalidNaming([&] { PinholeCamera(DM::kRadTan, kEurocIntrinsics, {0, 0, 0, 0, 0, 0}); }, "distortion_coeffs");
-  expectInvalidNaming([&] { PinholeCamera(DM::kEquidistant, kFisheyeIntrinsics, {0, 0, 0, 0, 0}); },
+  expectInvalidArgumentNaming([&] { PinholeCamera(DM::kNone, {0.0, 450, 320, 240}, no_coeffs); }, "intrinsics");
+  expectInvalidArgumentNaming([&] { PinholeCamera(DM::kNone, {450, -1.0, 320, 240}, no_coeffs); }, "intrinsics");
+  expectInvalidArgumentNaming([&] { PinholeCamera(DM::kNone, {450, 450, std::nan(""), 240}, no_coeffs); }, "intrinsics");
+  expectInvalidArgumentNaming([&] { PinholeCamera(DM::kNone, {450, INFINITY, 320, 240}, no_coeffs); }, "intrinsics");
+  expectInvalidArgumentNaming([&] { PinholeCamera(DM::kNone, {450, 450, 320}, no_coeffs); }, "intrinsics");
+  expectInvalidArgumentNaming([&] { PinholeCamera(DM::kRadTan, kEurocIntrinsics, {0.1, 0.2, 0.0}); }, "distortion_coeffs");
+  expectInvalidArgumentNaming([&] { PinholeCamera(DM::kRadTan, kEurocIntrinsics, {0, 0, 0, 0, 0, 0}); }, "distortion_coeffs");
+  expectInvalidArgumentNaming([&] { PinholeCamera(DM::kEquidistant, kFisheyeIntrinsics, {0, 0, 0, 0, 0}); },
                       "distortion_coeffs");
-  expectInvalidNaming([&] { PinholeCamera(DM::kNone, kEurocIntrinsics, {0.1}); }, "distortion_coeffs");
-  expectInvalidNaming([&] { PinholeCamera(DM::kRadTan, kEurocIntrinsics, {0.1, std::nan(""), 0, 0}); },
+  expectInvalidArgumentNaming([&] { PinholeCamera(DM::kNone, kEurocIntrinsics, {0.1}); }, "distortion_coeffs");
+  expectInvalidArgumentNaming([&] { PinholeCamera(DM::kRadTan, kEurocIntrinsics, {0.1, std::nan(""), 0, 0}); },
                       "distortion_coeffs");
-  expectInvalidNaming([&] { PinholeCamera::fromKalibr("fov", kEurocIntrinsics, {0.9}); }, "distortion_model");
+  expectInvalidArgumentNaming([&] { PinholeCamera::fromKalibr("fov", kEurocIntrinsics, {0.9}); }, "distortion_model");
 }
 
 TEST(PinholeCameraTest, ReadsKalibrNames) {

@@ -33,11 +33,7 @@ ImuNoiseDensities someNoise() {
 
 ImuPreintegration preintegrate(const std::vector<StampedImuSample>& samples, const Eigen::Vector3d& b_gyro,
                                const Eigen::Vector3d& b_accel, const ImuNoiseDensities& noise = someNoise()) {
-  ImuPreintegration pre(b_gyro, b_accel, noise);
-  for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
-    pre.integrate(samples[k].sample, toSeconds(samples[k + 1].t_ns - samples[k].t_ns));
-  }
-  return pre;
+  return test::preintegrateSamples(samples, b_gyro, b_accel, noise);
 }
 
 // Random inputs at irregular stamps (1-9 ms apart), fast rotation (up to 3 rad/s per axis).
@@ -116,21 +112,11 @@ TEST(ImuPreintegrationTest, CovarianceMatchesMonteCarloOfNoisyIntegrations) {
 
   constexpr int kRuns = 2000;
   std::mt19937 rng(2024);
-  std::normal_distribution<double> unit(0.0, 1.0);
   double nees_sum = 0.0;
   double nees_sum_scaled = 0.0;  // the same errors against a covariance 10 % too large
   Matrix9d whitened_second_moment = Matrix9d::Zero();
   for (int run = 0; run < kRuns; ++run) {
-    ImuPreintegration noisy(x0.b_gyro, x0.b_accel, noise);
-    for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
-      const double dt = toSeconds(samples[k + 1].t_ns - samples[k].t_ns);
-      ImuSample u = samples[k].sample;
-      for (int a = 0; a < 3; ++a) {
-        u.gyro(a) += noise.gyroscope_noise_density / std::sqrt(dt) * unit(rng);
-        u.accel(a) += noise.accelerometer_noise_density / std::sqrt(dt) * unit(rng);
-      }
-      noisy.integrate(u, dt);
-    }
+    const ImuPreintegration noisy = preintegrate(test::withWhiteImuNoise(samples, noise, rng), x0.b_gyro, x0.b_accel, noise);
     const Vector9 e = noisy.delta().minus(truth.delta());
     const Vector9 w = L_inv * e;
     nees_sum += w.squaredNorm();

@@ -6,12 +6,17 @@
 // from a pose far from the origin (|r| ~ 4 m, |v| ~ 1 m/s) so that the r^x C and v^x C blocks of
 // the error dynamics are large, with non-zero nominal biases.
 //
+// withWhiteImuNoise adds the discretised white reading noise the simulator draws (per sample, standard
+// deviation density / sqrt(dt) per axis, held over the sample); preintegrateSamples runs an
+// ImuPreintegration over every interval of a sample list.
+//
 // trueImuKinematics integrates C_dot = C omega^x, v_dot = C a + g, r_dot = v, b_dot = w_b with
 // classic RK4 on the 3x3 matrix C (re-orthonormalised at the end of each sample interval), i.e.
 // without the Gamma closed forms of the library, so that it can check them.
 #pragma once
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <Eigen/Core>
@@ -19,6 +24,7 @@
 #include "obscal/core/so3.h"
 #include "obscal/core/skew.h"
 #include "obscal/stm/imu_kinematics.h"
+#include "obscal/stm/imu_preintegration.h"
 #include "obscal/stm/imu_state.h"
 
 namespace obscal::test {
@@ -44,6 +50,30 @@ inline ImuState variedImuInitialState() {
   x.b_gyro = Eigen::Vector3d(0.01, -0.02, 0.015);
   x.b_accel = Eigen::Vector3d(0.1, -0.05, 0.08);
   return x;
+}
+
+// The samples with white reading noise at the given densities (the last sample only marks the end).
+inline std::vector<StampedImuSample> withWhiteImuNoise(std::vector<StampedImuSample> samples,
+                                                       const ImuNoiseDensities& noise, std::mt19937& rng) {
+  std::normal_distribution<double> unit(0.0, 1.0);
+  for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
+    const double dt = toSeconds(samples[k + 1].t_ns - samples[k].t_ns);
+    for (int a = 0; a < 3; ++a) {
+      samples[k].sample.gyro(a) += noise.gyroscope_noise_density / std::sqrt(dt) * unit(rng);
+      samples[k].sample.accel(a) += noise.accelerometer_noise_density / std::sqrt(dt) * unit(rng);
+    }
+  }
+  return samples;
+}
+
+inline ImuPreintegration preintegrateSamples(const std::vector<StampedImuSample>& samples,
+                                             const Eigen::Vector3d& b_gyro, const Eigen::Vector3d& b_accel,
+                                             const ImuNoiseDensities& noise) {
+  ImuPreintegration pre(b_gyro, b_accel, noise);
+  for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
+    pre.integrate(samples[k].sample, toSeconds(samples[k + 1].t_ns - samples[k].t_ns));
+  }
+  return pre;
 }
 
 // The true IMU state derivative with noise w = (w_g, w_a, w_bg, w_ba) (docs/derivations.md (D14)).
