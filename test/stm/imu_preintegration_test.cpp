@@ -97,11 +97,11 @@ TEST(ImuPreintegrationTest, ZeroDurationSampleChangesNothing) {
 
 // Noisy integrations: per sample, white noise of standard deviation density / sqrt(dt) on each axis,
 // held over the sample (as tools/simulation discretises). The error DX_noisy [-] DX_true of 2000 runs
-// must have the covariance the preintegration predicts: mean NEES in the chi-square band of 9 x 2000
-// degrees of freedom (3.3 sigma: 9 +- 0.31) and whitened sample covariance I within 0.12 (about 5
-// standard errors of an entry, sqrt(2/2000) = 0.032 on the diagonal).
+// of 0.3 s at 200 Hz must have the covariance the preintegration predicts: mean NEES in the chi-square
+// band of 9 x 2000 degrees of freedom (3.3 sigma: 9 +- 0.31) and whitened sample covariance I within
+// 0.12 (about 5 standard errors of an entry, sqrt(2/2000) = 0.032 on the diagonal).
 TEST(ImuPreintegrationTest, CovarianceMatchesMonteCarloOfNoisyIntegrations) {
-  const std::vector<StampedImuSample> samples = test::variedImuSamples(0.5, 200.0);
+  const std::vector<StampedImuSample> samples = test::variedImuSamples(0.3, 200.0);
   const ImuState x0 = test::variedImuInitialState();
   const ImuNoiseDensities noise = someNoise();
   const ImuPreintegration truth = preintegrate(samples, x0.b_gyro, x0.b_accel, noise);

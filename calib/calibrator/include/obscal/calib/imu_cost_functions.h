@@ -15,7 +15,8 @@
 //   rows 0-8:  W e,  e = DX_m [-] DX_p (SE23::minus, split left, D82),  W^T W = covariance()^-1,
 //     DX_m = preintegration.correctedDelta(b_g_i, b_a_i)   (first-order bias correction, D81),
 //     DX_p = (C_i^T C_j, C_i^T (v_j - v_i - g T), C_i^T (r_j - r_i - v_i T - g T^2/2))   (D78);
-//     e is exactly the preintegration's own error at the true states, so it has covariance() (D80).
+//     at the true states with b_i at the linearisation biases, e is exactly the preintegration's own
+//     error, so it has covariance() (D80); otherwise up to the second-order error of the correction.
 //   rows 9-14: (b_j - b_i) / (rw sqrt(T)) per axis, rw the gyro (rows 9-11) or accelerometer (12-14)
 //     random walk and T = duration_s() (D83).
 // Jacobians: tangent Jacobians (D85) handed to Ceres as J_tangent * MinusJacobian(x) for the pose
@@ -23,10 +24,10 @@
 //   central differences.
 //
 // Evaluate returns false (Ceres rejects the step) when a parameter is not finite.
-// Errors (construction): InvalidArgument unless covariance() is symmetric positive definite (needs
-//   positive white-noise densities and at least two samples with rotation or a positive duration),
-//   both random walks and the duration are positive, g_ref_a_unit has unit norm (within 1e-6) and the
-//   magnitude is positive and finite.
+// Errors (construction): InvalidArgument for a null preintegration, unless covariance() is positive
+//   definite with reciprocal condition >= 1e-14 (needs positive white-noise densities and at least two
+//   samples: one excites 6 of the 9 directions, D80), both random walks and the duration are positive,
+//   g_ref_a_unit has unit norm (within 1e-6) and the magnitude is positive and finite.
 #pragma once
 
 #include <memory>

@@ -19,7 +19,9 @@
 //   the biases are constant between keyframes in this model, and their walk is the separate residual
 //   b_j - b_i of ImuPreintegrationCost (D83).
 //   biasJacobian() J = d(DX(b) [-] DX(bbar)) / d(b_g, b_a) at the linearisation biases (D81); the
-//   first-order correction to biases b is DX(b) ~ DXbar [+] J (b - bbar).
+//   first-order correction to biases b is DX(b) ~ DXbar [+] J (b - bbar). Its error is second order in
+//   the gyro bias (1.2 % of the correction for 0.02 rad/s over 1 s of the test motion) and zero in
+//   the accelerometer bias: a caller whose bias estimate moves far re-integrates at the new biases.
 //   Per-sample Jacobians are those of the exact step (imuIntervalTransition with zero gravity, D79).
 //
 // Identities the tests check: noise-free predict == propagateImu (1e-9); covariance against a Monte
