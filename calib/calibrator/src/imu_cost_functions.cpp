@@ -111,7 +111,8 @@ bool ImuPreintegrationCost::Evaluate(const double* const* parameters, double* re
   const Eigen::Map<const Vector6> bias_j(parameters[5]);
   const bool want_jacobians = jacobians != nullptr;
   Eigen::Matrix<double, 3, 2> J_g_delta;
-  const Eigen::Vector3d g = gravityFromTilt(g_ref_a_, parameters[6], gravity_magnitude_, want_jacobians ? &J_g_delta : nullptr);
+  const Eigen::Vector3d g =
+      gravityFromTilt(g_ref_a_, parameters[6], gravity_magnitude_, want_jacobians ? &J_g_delta : nullptr);
 
   const double T = pre.duration_s();
   const Eigen::Matrix3d& C_i = T_i.rotation().matrix();
@@ -167,8 +168,10 @@ bool ImuPreintegrationCost::Evaluate(const double* const* parameters, double* re
     const Eigen::Matrix3d Jl_xi = SO3::leftJacobian(xi.head<3>());
     Matrix9d d_e_d_xi = Matrix9d::Identity();
     d_e_d_xi.block<3, 3>(I::kPhi, I::kPhi) = SO3::leftJacobianInverse(e_phi) * Jl_xi;
-    d_e_d_xi.block<3, 3>(I::kVelocity, I::kPhi) = -SO3::hat(e.segment<3>(I::kVelocity) - xi.segment<3>(I::kVelocity)) * Jl_xi;
-    d_e_d_xi.block<3, 3>(I::kPosition, I::kPhi) = -SO3::hat(e.segment<3>(I::kPosition) - xi.segment<3>(I::kPosition)) * Jl_xi;
+    const Eigen::Vector3d v_part = e.segment<3>(I::kVelocity) - xi.segment<3>(I::kVelocity);  // e_v - xi_v
+    const Eigen::Vector3d p_part = e.segment<3>(I::kPosition) - xi.segment<3>(I::kPosition);  // e_p - xi_p
+    d_e_d_xi.block<3, 3>(I::kVelocity, I::kPhi) = -SO3::hat(v_part) * Jl_xi;
+    d_e_d_xi.block<3, 3>(I::kPosition, I::kPhi) = -SO3::hat(p_part) * Jl_xi;
     auto J = bias_rows(jacobians, 2, -1.0);
     J.topRows<9>() = sqrt_information_ * d_e_d_xi * pre.biasJacobian();
   }
