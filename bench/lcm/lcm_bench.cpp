@@ -4,9 +4,11 @@
 //     kernel or LCM's receive buffer may);
 //   - lag: how long after the last message the node had received everything (it keeps up when this
 //     stays near zero), and the largest backlog of the node's worker;
-//   - latency from publishing global message k to receiving the first status whose
-//     last_global_t_ns >= t_k, i.e. whose estimate was made after the calibrator had accepted
-//     message k (median, 99th percentile, max), overall and after the first valid estimate;
+//   - latency from publishing global message k to receiving the first status that counts it
+//     (counts.global_received > k: issue 11's target, p99 <= 5 ms at 1 kHz + 100 Hz), and to the
+//     first status whose estimate includes it (last_global_t_ns >= t_k, i.e. made after the
+//     calibrator had accepted message k), each as median, 99th percentile and max, overall and
+//     for the messages sent after the first valid estimate;
 //   - how many estimates the node made and how long they took (the Ceres solves behind the latency);
 //   - the load average, since the machine may be shared.
 // --udpm re-runs the bench inside `unshare -n` (a private network namespace with only a loopback)
@@ -42,16 +44,53 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(p * (v.size() - 1) + 0.5)))];
 }
 
+struct ReceivedStatus {
+  Clock::time_point arrival;
+  Timestamp last_global_t_ns;  // what its estimate includes
+  int64_t global_received;     // what it counts
+};
+
 struct StatusLog {
   std::mutex mutex;
-  std::vector<std::pair<Clock::time_point, Timestamp>> received;  // (arrival, last_global_t_ns)
+  std::vector<ReceivedStatus> received;
   Clock::time_point first_valid = Clock::time_point::max();
   void onStatus(const lcm::ReceiveBuffer*, const std::string&, const obscal_lcm::calibration_status_t* s) {
     std::lock_guard<std::mutex> lock(mutex);
-    received.emplace_back(Clock::now(), s->last_global_t_ns);
+    received.push_back({Clock::now(), s->last_global_t_ns, s->counts.global_received});
     if (s->valid && first_valid == Clock::time_point::max()) first_valid = Clock::now();
   }
 };
+
+// Latency of each global message k to the first status (in arrival order) for which
+// includes(status, k) holds; all messages, and those sent after the first valid estimate.
+struct Latencies {
+  std::vector<double> all_ms, steady_ms;
+};
+
+template <typename Includes>
+Latencies latencies(const StatusLog& statuses, const std::vector<Clock::time_point>& global_sent, Includes includes) {
+  Latencies out;
+  std::size_t s = 0;
+  for (std::size_t k = 0; k < global_sent.size(); ++k) {
+    while (s < statuses.received.size() &&
+           (!includes(statuses.received[s], k) || statuses.received[s].arrival < global_sent[k])) {
+      ++s;
+    }
+    if (s == statuses.received.size()) break;
+    const double ms = std::chrono::duration<double, std::milli>(statuses.received[s].arrival - global_sent[k]).count();
+    out.all_ms.push_back(ms);
+    if (global_sent[k] > statuses.first_valid) out.steady_ms.push_back(ms);
+  }
+  return out;
+}
+
+void printLatencies(const char* what, const Latencies& l) {
+  std::printf("  global -> %s: over %zu messages median %.2f ms, p95 %.2f ms, p99 %.2f ms, max %.1f ms; "
+              "after the first valid estimate (%zu): median %.2f ms, p95 %.2f ms, p99 %.2f ms\n",
+              what, l.all_ms.size(), percentile(l.all_ms, 0.5), percentile(l.all_ms, 0.95), percentile(l.all_ms, 0.99),
+              l.all_ms.empty() ? NAN : *std::max_element(l.all_ms.begin(), l.all_ms.end()), l.steady_ms.size(),
+              percentile(l.steady_ms, 0.5), percentile(l.steady_ms, 0.95), percentile(l.steady_ms, 0.99));
+}
 
 std::string loadAverage() {
   double load[3] = {NAN, NAN, NAN};
@@ -166,21 +205,15 @@ int main(int argc, char** argv) {
   const std::size_t estimates_during = node.estimatesMade(), statuses_during = node.statusesPublished();
   const double estimate_s_during = node.estimateSeconds(), longest_s_during = node.longestEstimateSeconds();
 
-  // Latency of each global message to the first status that includes it.
-  std::vector<double> latency_ms, steady_ms;  // steady: globals sent after the first valid estimate
+  Latencies counted, estimated;
   {
     std::lock_guard<std::mutex> lock(statuses.mutex);
-    std::size_t s = 0;
-    for (std::size_t k = 0; k < global_stamps.size(); ++k) {
-      while (s < statuses.received.size() &&
-             (statuses.received[s].second < global_stamps[k] || statuses.received[s].first < global_sent[k])) {
-        ++s;
-      }
-      if (s == statuses.received.size()) break;
-      const double ms = std::chrono::duration<double, std::milli>(statuses.received[s].first - global_sent[k]).count();
-      latency_ms.push_back(ms);
-      if (global_sent[k] > statuses.first_valid) steady_ms.push_back(ms);
-    }
+    counted = latencies(statuses, global_sent, [](const ReceivedStatus& s, std::size_t k) {
+      return s.global_received > static_cast<int64_t>(k);
+    });
+    estimated = latencies(statuses, global_sent, [&](const ReceivedStatus& s, std::size_t k) {
+      return s.last_global_t_ns >= global_stamps[k];
+    });
   }
   const obscal::CalibrationEstimate estimate = node.finish();
   std::printf("transport %s, %.0f Hz local + %.0f Hz global for %.0f s, status %.0f Hz, estimate %.0f Hz%s\n",
@@ -189,11 +222,8 @@ int main(int argc, char** argv) {
   std::printf("  published %zu, received %zu, dropped %zu; all processed %.1f ms after the last was sent "
               "(30000 = gave up); largest backlog %zu messages\n",
               events.size(), node.messagesReceived(), events.size() - node.messagesReceived(), lag_ms, max_backlog);
-  std::printf("  global -> status latency over %zu messages: median %.1f ms, p99 %.1f ms, max %.1f ms\n",
-              latency_ms.size(), percentile(latency_ms, 0.5), percentile(latency_ms, 0.99),
-              latency_ms.empty() ? NAN : *std::max_element(latency_ms.begin(), latency_ms.end()));
-  std::printf("  after the first valid estimate (%zu messages): median %.1f ms, p99 %.1f ms\n", steady_ms.size(),
-              percentile(steady_ms, 0.5), percentile(steady_ms, 0.99));
+  printLatencies("first status counting it", counted);
+  printLatencies("first status whose estimate includes it", estimated);
   std::printf("  %zu estimates during the run, mean %.1f ms, longest %.1f ms; %zu statuses; load average %s\n",
               estimates_during, 1e3 * estimate_s_during / std::max<std::size_t>(1, estimates_during),
               1e3 * longest_s_during, statuses_during, load_during.c_str());

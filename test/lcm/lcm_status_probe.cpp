@@ -25,6 +25,7 @@ struct Writer {
   void onStatus(const lcm::ReceiveBuffer*, const std::string&, const obscal_lcm::calibration_status_t* s) {
     nlohmann::json j;
     j["sequence"] = s->sequence;
+    j["estimate_sequence"] = s->estimate_sequence;
     j["valid"] = s->valid != 0;
     j["status"] = s->status;
     j["all_trusted"] = s->all_trusted != 0;

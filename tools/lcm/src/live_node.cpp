@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "obscal/core/errors.h"
-#include "obscal/lcm/message_conversion.h"
 #include "obscal_lcm/pose_with_covariance_t.hpp"
 #include "obscal_lcm/position_with_covariance_t.hpp"
 
@@ -31,15 +30,23 @@ void keepIssue(StreamCounts& stream, const std::string& issue) {
   if (stream.first_issues.size() < kIssuesKept) stream.first_issues.push_back(issue);
 }
 
-std::array<bool, 3> trustOf(const CalibrationEstimate& e) {
-  std::array<bool, 3> trust{};
-  if (!e.valid) return trust;
-  const CalibrationBlock order[] = {CalibrationBlock::kExtrinsicRotation, CalibrationBlock::kExtrinsicTranslation,
-                                     CalibrationBlock::kTimeOffset};
-  for (std::size_t k = 0; k < trust.size(); ++k) {
-    if (const ParameterReport* p = e.find(order[k])) trust[k] = p->trusted;
-  }
-  return trust;
+// The trusted flags a status announces: rotation, translation, time offset (false when absent or
+// when the estimate is not valid, where toStatusMessage leaves every block absent).
+std::array<bool, 3> trustOf(const obscal_lcm::calibration_status_t& s) {
+  return {s.valid && s.extrinsic_rotation.trusted, s.valid && s.extrinsic_translation.trusted,
+          s.valid && s.time_offset.trusted};
+}
+
+void setCalibratorCounts(const MeasurementCounts& c, obscal_lcm::message_counts_t& m) {
+  m.local_accepted = static_cast<int64_t>(c.local_accepted);
+  m.global_accepted = static_cast<int64_t>(c.global_accepted);
+  m.rejected_non_finite = static_cast<int64_t>(c.rejected_non_finite);
+  m.rejected_out_of_order = static_cast<int64_t>(c.rejected_out_of_order);
+  m.rejected_bad_covariance = static_cast<int64_t>(c.rejected_bad_covariance);
+  m.rejected_outside_local_span = static_cast<int64_t>(c.rejected_outside_local_span);
+  m.rejected_in_local_gap = static_cast<int64_t>(c.rejected_in_local_gap);
+  m.keyframes = static_cast<int64_t>(c.keyframes);
+  m.marginalized = static_cast<int64_t>(c.marginalized);
 }
 
 output::Document streamDocument(const std::string& channel, const StreamCounts& s) {
@@ -61,17 +68,20 @@ LiveNode::LiveNode(lcm::LCM& lcm, const LiveOptions& options, const CalibratorOp
       options_(options),
       sensor_(calibrator_options.global_kind),
       calibrator_(calibrator_options),
-      estimate_period_(periodOf(options.estimate_rate_hz, "estimate rate")),
-      status_period_(periodOf(options.status_rate_hz, "status rate")) {
+      status_period_(periodOf(options.status_rate_hz, "status rate")),
+      estimate_period_(periodOf(options.estimate_rate_hz, "estimate rate")) {
   if (!lcm_.good()) throw InvalidArgument("LCM is not initialised (bad --lcm-url?)");
   const std::string& global_channel = sensor_ == GlobalSensorKind::kPosition ? options_.global_position_channel : options_.global_channel;
   if (options_.local_channel.empty() || global_channel.empty()) throw InvalidArgument("channel names must not be empty");
   if (options_.local_channel == global_channel) throw InvalidArgument("the local and global channels must differ");
   estimate_.sensor = sensor_;
   estimate_.status = "waiting for data: no message received yet";
+  latest_ = toStatusMessage(estimate_);
+  latest_.estimate_sequence = -1;
+  latest_.last_global_t_ns = -1;
   next_status_ = Clock::now() + status_period_;
   worker_ = std::thread([this] { run(); });
-  // Raw subscriptions: decoding in the worker lets an undecodable message be counted, not vanish.
+  // Raw subscriptions: decoding here lets an undecodable message be counted, not vanish.
   subscriptions_.push_back(lcm_.subscribe(options_.local_channel, &LiveNode::onLocal, this));
   subscriptions_.push_back(lcm_.subscribe(global_channel, &LiveNode::onGlobal, this));
   for (lcm::Subscription* s : subscriptions_) {
@@ -92,7 +102,7 @@ LiveNode::~LiveNode() {
 
 void LiveNode::stopWorker(bool drain) {
   {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::lock_guard<std::mutex> lock(queue_mutex_);
     stopping_ = true;
     if (!drain) queue_.clear();
   }
@@ -100,52 +110,124 @@ void LiveNode::stopWorker(bool drain) {
   if (worker_.joinable()) worker_.join();
 }
 
-// LCM thread: copy and go; nothing here can fail except memory.
-void LiveNode::enqueue(const lcm::ReceiveBuffer* buffer, bool global) {
-  const auto* data = static_cast<const std::uint8_t*>(buffer->data);
-  Raw raw{global, std::vector<std::uint8_t>(data, data + buffer->data_size)};
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    queue_.push_back(std::move(raw));
+StreamCounts LiveNode::merged(const StreamCounts& arrival, const StreamCounts& fed) {
+  StreamCounts s = fed;
+  s.received = arrival.received;
+  s.undecodable = arrival.undecodable;
+  s.invalid_rotation = arrival.invalid_rotation;
+  return s;
+}
+
+// ---- Intake thread ----
+
+LiveNode::Queued LiveNode::decode(const lcm::ReceiveBuffer* buffer, bool global) const {
+  Queued item;
+  item.global = global;
+  const int size = static_cast<int>(buffer->data_size);
+  if (global && sensor_ == GlobalSensorKind::kPosition) {
+    obscal_lcm::position_with_covariance_t message;
+    if (!safeDecode(message, buffer->data, size)) return item;
+    item.position = toPosition(message);
+    item.kind = Queued::Kind::kGlobalPosition;
+    return item;
   }
+  obscal_lcm::pose_with_covariance_t message;
+  if (!safeDecode(message, buffer->data, size)) return item;
+  try {
+    item.pose = toPose(message);
+  } catch (const InvalidArgument& e) {
+    item.issue = e.what();
+    return item;
+  }
+  item.kind = global ? Queued::Kind::kGlobalPose : Queued::Kind::kLocalPose;
+  return item;
+}
+
+// Counts the message, publishes the status that counts it (a global one), then hands it to the
+// worker: every status's calibrator counts therefore stay within its received counts.
+void LiveNode::receive(const lcm::ReceiveBuffer* buffer, bool global) {
+  Queued item = decode(buffer, global);
   ++arrived_;
   last_arrival_ = Clock::now().time_since_epoch().count();
+  {
+    std::lock_guard<std::mutex> lock(status_mutex_);
+    StreamCounts& stream = global ? arrival_global_ : arrival_local_;
+    ++stream.received;
+    if (item.kind == Queued::Kind::kRefused) ++(item.issue.empty() ? stream.undecodable : stream.invalid_rotation);
+    if (global) publishLocked();
+  }
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    queue_.push_back(std::move(item));
+  }
   wake_.notify_one();
 }
 
-void LiveNode::onLocal(const lcm::ReceiveBuffer* buffer, const std::string& /*channel*/) { enqueue(buffer, false); }
-void LiveNode::onGlobal(const lcm::ReceiveBuffer* buffer, const std::string& /*channel*/) { enqueue(buffer, true); }
+void LiveNode::onLocal(const lcm::ReceiveBuffer* buffer, const std::string& /*channel*/) { receive(buffer, false); }
+void LiveNode::onGlobal(const lcm::ReceiveBuffer* buffer, const std::string& /*channel*/) { receive(buffer, true); }
+
+void LiveNode::publishLocked() {
+  obscal_lcm::calibration_status_t s = latest_;
+  s.wall_time_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                       std::chrono::system_clock::now().time_since_epoch()).count();
+  s.sequence = static_cast<int64_t>(published_.load());
+  const std::array<bool, 3> trust = trustOf(latest_);
+  s.trust_changed = trust != published_trust_;
+  obscal_lcm::message_counts_t& m = s.counts;
+  m.local_received = static_cast<int64_t>(arrival_local_.received);
+  m.global_received = static_cast<int64_t>(arrival_global_.received);
+  m.local_undecodable = static_cast<int64_t>(arrival_local_.undecodable);
+  m.global_undecodable = static_cast<int64_t>(arrival_global_.undecodable);
+  m.rejected_invalid_rotation = static_cast<int64_t>(arrival_local_.invalid_rotation + arrival_global_.invalid_rotation);
+  // LCM's publish is thread-safe and may be called from inside a handler.
+  if (!options_.status_channel.empty()) lcm_.publish(options_.status_channel, &s);
+  ++published_;
+  published_trust_ = trust;
+  next_status_ = Clock::now() + status_period_;
+}
+
+std::chrono::milliseconds LiveNode::tick(Clock::time_point now) {
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    if (worker_error_) std::rethrow_exception(worker_error_);
+  }
+  std::lock_guard<std::mutex> lock(status_mutex_);
+  if (now >= next_status_) publishLocked();  // liveness
+  const auto until_due = std::chrono::ceil<std::chrono::milliseconds>(next_status_ - now);
+  return std::clamp(until_due, std::chrono::milliseconds(0), kMaxWait);
+}
+
+// ---- Worker thread ----
 
 void LiveNode::run() {
   try {
-    std::deque<Raw> batch;
+    std::deque<Queued> batch;
     for (;;) {
+      bool stopping = false;
       {
-        std::unique_lock<std::mutex> lock(mutex_);
-        wake_.wait_until(lock, nextDue(), [this] { return stopping_ || !queue_.empty(); });
+        std::unique_lock<std::mutex> lock(queue_mutex_);
+        const auto ready = [this] { return stopping_ || !queue_.empty(); };
+        // A capped estimate still owed is made when the cap allows, even if nothing new arrives.
+        if (estimateDue()) {
+          wake_.wait_until(lock, next_estimate_, ready);
+        } else {
+          wake_.wait(lock, ready);
+        }
         batch.swap(queue_);
-        if (stopping_ && batch.empty()) return;
+        stopping = stopping_;
+        if (stopping && batch.empty()) return;
       }
-      for (const Raw& raw : batch) {
-        process(raw);
+      for (const Queued& item : batch) {
+        feed(item);
         ++processed_;
       }
       batch.clear();
-      schedule(Clock::now());
+      // When stopping, finish() makes the final estimate with everything: no intermediate one.
+      if (!stopping) afterBatch(Clock::now());
     }
   } catch (...) {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::lock_guard<std::mutex> lock(queue_mutex_);
     worker_error_ = std::current_exception();
-  }
-}
-
-void LiveNode::process(const Raw& raw) {
-  if (raw.global) {
-    ++global_.received;
-    processGlobal(raw);
-  } else {
-    ++local_.received;
-    processLocal(raw);
   }
 }
 
@@ -163,59 +245,45 @@ void LiveNode::record(StreamCounts& stream, const MeasurementStatus& status, con
   keepIssue(stream, status.reason);
 }
 
-void LiveNode::processLocal(const Raw& raw) {
-  obscal_lcm::pose_with_covariance_t message;
-  if (!safeDecode(message, raw.bytes.data(), static_cast<int>(raw.bytes.size()))) {
-    ++local_.undecodable;
-    return;
-  }
-  PoseInput in;
-  try {
-    in = toPose(message);
-  } catch (const InvalidArgument& e) {
-    ++local_.invalid_rotation;
-    keepIssue(local_, e.what());
-    return;
-  }
-  const MeasurementCounts before = calibrator_.counts();
-  record(local_, calibrator_.addLocalPose(in.t_ns, in.T), before);
-}
-
-void LiveNode::processGlobal(const Raw& raw) {
+void LiveNode::feed(const Queued& item) {
+  StreamCounts& stream = item.global ? fed_global_ : fed_local_;
   const MeasurementCounts before = calibrator_.counts();
   MeasurementStatus status;
   Timestamp t_ns = 0;
-  if (sensor_ == GlobalSensorKind::kPosition) {
-    obscal_lcm::position_with_covariance_t message;
-    if (!safeDecode(message, raw.bytes.data(), static_cast<int>(raw.bytes.size()))) {
-      ++global_.undecodable;
+  switch (item.kind) {
+    case Queued::Kind::kRefused:  // counted on arrival
+      if (!item.issue.empty()) keepIssue(stream, item.issue);
       return;
-    }
-    const PositionInput in = toPosition(message);
-    t_ns = in.t_ns;
-    status = calibrator_.addGlobalPosition(in.t_ns, in.r, in.covariance ? &*in.covariance : nullptr);
-  } else {
-    obscal_lcm::pose_with_covariance_t message;
-    if (!safeDecode(message, raw.bytes.data(), static_cast<int>(raw.bytes.size()))) {
-      ++global_.undecodable;
+    case Queued::Kind::kLocalPose:
+      record(stream, calibrator_.addLocalPose(item.pose.t_ns, item.pose.T), before);
       return;
-    }
-    PoseInput in;
-    try {
-      in = toPose(message);
-    } catch (const InvalidArgument& e) {
-      ++global_.invalid_rotation;
-      keepIssue(global_, e.what());
-      return;
-    }
-    t_ns = in.t_ns;
-    status = calibrator_.addGlobalPose(in.t_ns, in.T, in.covariance ? &*in.covariance : nullptr);
+    case Queued::Kind::kGlobalPose:
+      t_ns = item.pose.t_ns;
+      status = calibrator_.addGlobalPose(t_ns, item.pose.T, item.pose.covariance ? &*item.pose.covariance : nullptr);
+      break;
+    case Queued::Kind::kGlobalPosition:
+      t_ns = item.position.t_ns;
+      status = calibrator_.addGlobalPosition(t_ns, item.position.r,
+                                             item.position.covariance ? &*item.position.covariance : nullptr);
+      break;
   }
   if (status.accepted) {
     last_global_t_ns_ = t_ns;
     new_global_ = true;
   }
-  record(global_, status, before);
+  record(stream, status, before);
+}
+
+void LiveNode::afterBatch(Clock::time_point now) {
+  // kIfStale: an intermediate estimate (the split-half check is reused until the data have grown
+  // by a quarter). The cap counts from the start of an estimate, so a solve slower than the
+  // period is followed at once by the next one when new global data came meanwhile.
+  const bool estimate = estimateDue() && now >= next_estimate_;
+  if (estimate) {
+    next_estimate_ = now + estimate_period_;
+    estimateNow(ConsistencyRefresh::kIfStale);
+  }
+  updateLatest(estimate);
 }
 
 void LiveNode::estimateNow(ConsistencyRefresh refresh) {
@@ -229,76 +297,38 @@ void LiveNode::estimateNow(ConsistencyRefresh refresh) {
   ++estimates_;
 }
 
-void LiveNode::publish() {
-  obscal_lcm::calibration_status_t s = toStatusMessage(estimate_);
-  s.wall_time_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                       std::chrono::system_clock::now().time_since_epoch()).count();
-  s.sequence = static_cast<int64_t>(published_.load());
-  s.last_global_t_ns = estimate_global_t_ns_;
-  s.trust_changed = trustOf(estimate_) != published_trust_;
-  const MeasurementCounts& c = calibrator_.counts();
-  obscal_lcm::message_counts_t& m = s.counts;
-  m.local_received = static_cast<int64_t>(local_.received);
-  m.global_received = static_cast<int64_t>(global_.received);
-  m.local_undecodable = static_cast<int64_t>(local_.undecodable);
-  m.global_undecodable = static_cast<int64_t>(global_.undecodable);
-  m.rejected_invalid_rotation = static_cast<int64_t>(local_.invalid_rotation + global_.invalid_rotation);
-  m.local_accepted = static_cast<int64_t>(c.local_accepted);
-  m.global_accepted = static_cast<int64_t>(c.global_accepted);
-  m.rejected_non_finite = static_cast<int64_t>(c.rejected_non_finite);
-  m.rejected_out_of_order = static_cast<int64_t>(c.rejected_out_of_order);
-  m.rejected_bad_covariance = static_cast<int64_t>(c.rejected_bad_covariance);
-  m.rejected_outside_local_span = static_cast<int64_t>(c.rejected_outside_local_span);
-  m.rejected_in_local_gap = static_cast<int64_t>(c.rejected_in_local_gap);
-  m.keyframes = static_cast<int64_t>(c.keyframes);
-  m.marginalized = static_cast<int64_t>(c.marginalized);
-  // LCM's publish is thread-safe: the LCM thread may be inside handleTimeout meanwhile.
-  if (!options_.status_channel.empty()) lcm_.publish(options_.status_channel, &s);
-  ++published_;
-  published_trust_ = trustOf(estimate_);
-  next_status_ = Clock::now() + status_period_;
-}
-
-LiveNode::Clock::time_point LiveNode::nextDue() const {
-  Clock::time_point next = next_status_;
-  if (new_global_ && calibrator_.initialised()) next = std::min(next, next_estimate_);
-  return next;
-}
-
-void LiveNode::schedule(Clock::time_point now) {
-  // Calibrator::estimate() forces the initialisation; asked before the calibrator has gathered its
-  // initialisation_duration_s of overlapping data it would initialise from a fraction of a second
-  // and fall back to the prior. So the node waits until the calibrator has initialised itself.
-  const bool initialised = calibrator_.initialised();
-  if (!initialised && (local_.received + global_.received) > 0) {
-    estimate_.status = "waiting for data: the calibrator initialises after " +
-                       std::to_string(calibrator_.options().initialisation_duration_s) +
-                       " s of overlapping local and global data";
-    estimate_global_t_ns_ = last_global_t_ns_;
+void LiveNode::updateLatest(bool estimated) {
+  // Built before taking the lock: the intake thread never waits for a conversion.
+  obscal_lcm::calibration_status_t message;
+  std::string waiting;
+  if (estimated) {
+    message = toStatusMessage(estimate_);
+    message.estimate_sequence = static_cast<int64_t>(estimates_.load()) - 1;
+    message.last_global_t_ns = estimate_global_t_ns_;
+  } else if (!calibrator_.initialised() && processed_ > 0) {
+    // Calibrator::estimate() forces the initialisation; asked before the calibrator has gathered
+    // its initialisation_duration_s of overlapping data it would initialise from a fraction of a
+    // second and fall back to the prior. So the node waits, and says so.
+    waiting = "waiting for data: the calibrator initialises after " +
+              std::to_string(calibrator_.options().initialisation_duration_s) +
+              " s of overlapping local and global data";
   }
-  // kIfStale: an intermediate estimate (the split-half check is reused until the data have grown
-  // by a quarter). The cap counts from the start of an estimate, so a solve slower than the
-  // period is followed at once by the next one when new global data came meanwhile.
-  if (initialised && new_global_ && now >= next_estimate_) {
-    next_estimate_ = now + estimate_period_;
-    estimateNow(ConsistencyRefresh::kIfStale);
-    publish();
-  } else if (now >= next_status_) {
-    publish();
+  std::lock_guard<std::mutex> lock(status_mutex_);
+  if (estimated) {
+    latest_ = std::move(message);
+  } else if (!waiting.empty()) {
+    latest_.status = std::move(waiting);
+    latest_.last_global_t_ns = last_global_t_ns_;
   }
-}
-
-std::chrono::milliseconds LiveNode::tick(Clock::time_point /*now*/) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (worker_error_) std::rethrow_exception(worker_error_);
-  return kMaxWait;
+  setCalibratorCounts(calibrator_.counts(), latest_.counts);
+  if (estimated) publishLocked();  // every estimate at once
 }
 
 CalibrationEstimate LiveNode::finish() {
   stopWorker(true);
   if (worker_error_) std::rethrow_exception(worker_error_);
   estimateNow(ConsistencyRefresh::kFresh);  // the final verdict, as the offline tool's
-  publish();
+  updateLatest(true);
   return estimate_;
 }
 
@@ -306,8 +336,9 @@ output::Document LiveNode::inputDocument(const std::string& lcm_url) const {
   output::Document d;
   d["source"] = "lcm";
   d["lcm_url"] = lcm_url.empty() ? "(LCM default)" : lcm_url;
-  d["local"] = streamDocument(options_.local_channel, local_);
-  d["global"] = streamDocument(sensor_ == GlobalSensorKind::kPosition ? options_.global_position_channel : options_.global_channel, global_);
+  d["local"] = streamDocument(options_.local_channel, localCounts());
+  d["global"] = streamDocument(sensor_ == GlobalSensorKind::kPosition ? options_.global_position_channel : options_.global_channel,
+                               globalCounts());
   const MeasurementCounts& c = calibrator_.counts();
   d["global"]["rejected"]["outside_local_span"] = c.rejected_outside_local_span;
   d["global"]["rejected"]["in_local_gap"] = c.rejected_in_local_gap;
