@@ -23,7 +23,7 @@ void addOptions(CLI::App& app, LiveConfig& c) {
       ->check(CLI::IsMember({"pose", "position"}))->capture_default_str()->group(lcm);
   app.add_option("--status-channel", c.live.status_channel, "channel of calibration_status_t; empty: publish none")
       ->capture_default_str()->group(lcm);
-  app.add_option("--status-rate", c.live.status_rate_hz, "liveness: a status is also sent when none went out for 1/RATE seconds (every estimate publishes one)")
+  app.add_option("--status-rate", c.live.status_rate_hz, "liveness: a status is also sent when none went out for 1/RATE seconds (every global message and every estimate publishes one)")
       ->check(CLI::PositiveNumber)->capture_default_str()->group(lcm);
   app.add_option("--estimate-rate", c.live.estimate_rate_hz, "calibrator estimates per second, at most")
       ->check(CLI::PositiveNumber)->capture_default_str()->group(lcm);
