@@ -65,11 +65,13 @@ struct StatusLog {
 // includes(status, k) holds; all messages, and those sent after the first valid estimate.
 struct Latencies {
   std::vector<double> all_ms, steady_ms;
+  double max_at_s = NAN;  // when the slowest message was sent, s after the first global one
 };
 
 template <typename Includes>
 Latencies latencies(const StatusLog& statuses, const std::vector<Clock::time_point>& global_sent, Includes includes) {
   Latencies out;
+  double slowest_ms = -1.0;
   std::size_t s = 0;
   for (std::size_t k = 0; k < global_sent.size(); ++k) {
     while (s < statuses.received.size() &&
@@ -78,6 +80,10 @@ Latencies latencies(const StatusLog& statuses, const std::vector<Clock::time_poi
     }
     if (s == statuses.received.size()) break;
     const double ms = std::chrono::duration<double, std::milli>(statuses.received[s].arrival - global_sent[k]).count();
+    if (ms > slowest_ms) {
+      slowest_ms = ms;
+      out.max_at_s = std::chrono::duration<double>(global_sent[k] - global_sent.front()).count();
+    }
     out.all_ms.push_back(ms);
     if (global_sent[k] > statuses.first_valid) out.steady_ms.push_back(ms);
   }
@@ -85,10 +91,10 @@ Latencies latencies(const StatusLog& statuses, const std::vector<Clock::time_poi
 }
 
 void printLatencies(const char* what, const Latencies& l) {
-  std::printf("  global -> %s: over %zu messages median %.2f ms, p95 %.2f ms, p99 %.2f ms, max %.1f ms; "
-              "after the first valid estimate (%zu): median %.2f ms, p95 %.2f ms, p99 %.2f ms\n",
+  std::printf("  global -> %s: over %zu messages median %.2f ms, p95 %.2f ms, p99 %.2f ms, max %.1f ms (sent at "
+              "%.1f s); after the first valid estimate (%zu): median %.2f ms, p95 %.2f ms, p99 %.2f ms\n",
               what, l.all_ms.size(), percentile(l.all_ms, 0.5), percentile(l.all_ms, 0.95), percentile(l.all_ms, 0.99),
-              l.all_ms.empty() ? NAN : *std::max_element(l.all_ms.begin(), l.all_ms.end()), l.steady_ms.size(),
+              l.all_ms.empty() ? NAN : *std::max_element(l.all_ms.begin(), l.all_ms.end()), l.max_at_s, l.steady_ms.size(),
               percentile(l.steady_ms, 0.5), percentile(l.steady_ms, 0.95), percentile(l.steady_ms, 0.99));
 }
 
@@ -222,6 +228,10 @@ int main(int argc, char** argv) {
   std::printf("  published %zu, received %zu, dropped %zu; all processed %.1f ms after the last was sent "
               "(30000 = gave up); largest backlog %zu messages\n",
               events.size(), node.messagesReceived(), events.size() - node.messagesReceived(), lag_ms, max_backlog);
+  if (statuses.first_valid != Clock::time_point::max()) {
+    std::printf("  first valid estimate received %.1f s after the first global message was sent\n",
+                std::chrono::duration<double>(statuses.first_valid - global_sent.front()).count());
+  }
   printLatencies("first status counting it", counted);
   printLatencies("first status whose estimate includes it", estimated);
   std::printf("  %zu estimates during the run, mean %.1f ms, longest %.1f ms; %zu statuses; load average %s\n",
