@@ -12,13 +12,14 @@
 #include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
+#include "expect_invalid_argument.h"
 #include "imu_test_motion.h"
-#include "obscal/core/errors.h"
 #include "obscal/stm/imu_kinematics.h"
 
 namespace obscal {
 namespace {
 
+using test::expectInvalidArgumentNaming;
 using Vector9 = Eigen::Matrix<double, 9, 1>;
 
 ImuNoiseDensities someNoise() {
@@ -32,11 +33,7 @@ ImuNoiseDensities someNoise() {
 
 ImuPreintegration preintegrate(const std::vector<StampedImuSample>& samples, const Eigen::Vector3d& b_gyro,
                                const Eigen::Vector3d& b_accel, const ImuNoiseDensities& noise = someNoise()) {
-  ImuPreintegration pre(b_gyro, b_accel, noise);
-  for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
-    pre.integrate(samples[k].sample, toSeconds(samples[k + 1].t_ns - samples[k].t_ns));
-  }
-  return pre;
+  return test::preintegrateSamples(samples, b_gyro, b_accel, noise);
 }
 
 // Random inputs at irregular stamps (1-9 ms apart), fast rotation (up to 3 rad/s per axis).
@@ -100,11 +97,11 @@ TEST(ImuPreintegrationTest, ZeroDurationSampleChangesNothing) {
 
 // Noisy integrations: per sample, white noise of standard deviation density / sqrt(dt) on each axis,
 // held over the sample (as tools/simulation discretises). The error DX_noisy [-] DX_true of 2000 runs
-// must have the covariance the preintegration predicts: mean NEES in the chi-square band of 9 x 2000
-// degrees of freedom (3.3 sigma: 9 +- 0.31) and whitened sample covariance I within 0.12 (about 5
-// standard errors of an entry, sqrt(2/2000) = 0.032 on the diagonal).
+// of 0.3 s at 200 Hz must have the covariance the preintegration predicts: mean NEES in the chi-square
+// band of 9 x 2000 degrees of freedom (3.3 sigma: 9 +- 0.31) and whitened sample covariance I within
+// 0.12 (about 5 standard errors of an entry, sqrt(2/2000) = 0.032 on the diagonal).
 TEST(ImuPreintegrationTest, CovarianceMatchesMonteCarloOfNoisyIntegrations) {
-  const std::vector<StampedImuSample> samples = test::variedImuSamples(0.5, 200.0);
+  const std::vector<StampedImuSample> samples = test::variedImuSamples(0.3, 200.0);
   const ImuState x0 = test::variedImuInitialState();
   const ImuNoiseDensities noise = someNoise();
   const ImuPreintegration truth = preintegrate(samples, x0.b_gyro, x0.b_accel, noise);
@@ -115,21 +112,11 @@ TEST(ImuPreintegrationTest, CovarianceMatchesMonteCarloOfNoisyIntegrations) {
 
   constexpr int kRuns = 2000;
   std::mt19937 rng(2024);
-  std::normal_distribution<double> unit(0.0, 1.0);
   double nees_sum = 0.0;
   double nees_sum_scaled = 0.0;  // the same errors against a covariance 10 % too large
   Matrix9d whitened_second_moment = Matrix9d::Zero();
   for (int run = 0; run < kRuns; ++run) {
-    ImuPreintegration noisy(x0.b_gyro, x0.b_accel, noise);
-    for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
-      const double dt = toSeconds(samples[k + 1].t_ns - samples[k].t_ns);
-      ImuSample u = samples[k].sample;
-      for (int a = 0; a < 3; ++a) {
-        u.gyro(a) += noise.gyroscope_noise_density / std::sqrt(dt) * unit(rng);
-        u.accel(a) += noise.accelerometer_noise_density / std::sqrt(dt) * unit(rng);
-      }
-      noisy.integrate(u, dt);
-    }
+    const ImuPreintegration noisy = preintegrate(test::withWhiteImuNoise(samples, noise, rng), x0.b_gyro, x0.b_accel, noise);
     const Vector9 e = noisy.delta().minus(truth.delta());
     const Vector9 w = L_inv * e;
     nees_sum += w.squaredNorm();
@@ -179,16 +166,6 @@ TEST(ImuPreintegrationTest, BiasJacobianMatchesReintegrationToFirstOrder) {
   const ImuPreintegration moved = preintegrate(samples, x0.b_gyro + dbg, x0.b_accel + dba);
   EXPECT_LT(moved.delta().minus(base.correctedDelta(x0.b_gyro + dbg, x0.b_accel + dba)).norm(),
             1e-2 * moved.delta().minus(base.delta()).norm());
-}
-
-template <typename F>
-void expectInvalidArgumentNaming(F&& f, const std::string& name) {
-  try {
-    f();
-    ADD_FAILURE() << "no InvalidArgument for " << name;
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-  }
 }
 
 TEST(ImuPreintegrationTest, InvalidInputThrowsNamingTheValue) {

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -96,6 +97,11 @@ ImuPreintegrationCost::ImuPreintegrationCost(std::shared_ptr<const ImuPreintegra
 }
 
 bool ImuPreintegrationCost::Evaluate(const double* const* parameters, double* residuals, double** jacobians) const {
+  // A non-finite trial point (a diverged step) is refused, so that Ceres shortens the step instead.
+  const std::vector<int32_t>& sizes = parameter_block_sizes();
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    if (!Eigen::Map<const Eigen::VectorXd>(parameters[k], sizes[k]).allFinite()) return false;
+  }
   const ImuPreintegration& pre = *preintegration_;
   const SE3 T_i = se3FromParameters(parameters[0]);
   const Eigen::Map<const Eigen::Vector3d> v_i(parameters[1]);
@@ -105,7 +111,8 @@ bool ImuPreintegrationCost::Evaluate(const double* const* parameters, double* re
   const Eigen::Map<const Vector6> bias_j(parameters[5]);
   const bool want_jacobians = jacobians != nullptr;
   Eigen::Matrix<double, 3, 2> J_g_delta;
-  const Eigen::Vector3d g = gravityFromTilt(g_ref_a_, parameters[6], gravity_magnitude_, want_jacobians ? &J_g_delta : nullptr);
+  const Eigen::Vector3d g =
+      gravityFromTilt(g_ref_a_, parameters[6], gravity_magnitude_, want_jacobians ? &J_g_delta : nullptr);
 
   const double T = pre.duration_s();
   const Eigen::Matrix3d& C_i = T_i.rotation().matrix();
@@ -161,8 +168,10 @@ bool ImuPreintegrationCost::Evaluate(const double* const* parameters, double* re
     const Eigen::Matrix3d Jl_xi = SO3::leftJacobian(xi.head<3>());
     Matrix9d d_e_d_xi = Matrix9d::Identity();
     d_e_d_xi.block<3, 3>(I::kPhi, I::kPhi) = SO3::leftJacobianInverse(e_phi) * Jl_xi;
-    d_e_d_xi.block<3, 3>(I::kVelocity, I::kPhi) = -SO3::hat(e.segment<3>(I::kVelocity) - xi.segment<3>(I::kVelocity)) * Jl_xi;
-    d_e_d_xi.block<3, 3>(I::kPosition, I::kPhi) = -SO3::hat(e.segment<3>(I::kPosition) - xi.segment<3>(I::kPosition)) * Jl_xi;
+    const Eigen::Vector3d v_part = e.segment<3>(I::kVelocity) - xi.segment<3>(I::kVelocity);  // e_v - xi_v
+    const Eigen::Vector3d p_part = e.segment<3>(I::kPosition) - xi.segment<3>(I::kPosition);  // e_p - xi_p
+    d_e_d_xi.block<3, 3>(I::kVelocity, I::kPhi) = -SO3::hat(v_part) * Jl_xi;
+    d_e_d_xi.block<3, 3>(I::kPosition, I::kPhi) = -SO3::hat(p_part) * Jl_xi;
     auto J = bias_rows(jacobians, 2, -1.0);
     J.topRows<9>() = sqrt_information_ * d_e_d_xi * pre.biasJacobian();
   }
