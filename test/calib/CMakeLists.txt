@@ -22,4 +22,3 @@ target_include_directories(marginalization_test PRIVATE ${PROJECT_SOURCE_DIR}/ca
 obscal_add_test(calib_drift_test
   SOURCES drift_monte_carlo_test.cpp
   LIBS obscal_test_support)
-obscal_add_test(zz_scan SOURCES zz_scan.cpp LIBS obscal_test_support obscal::output)

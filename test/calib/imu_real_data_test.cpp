@@ -1,7 +1,6 @@
 // The calibrator with an IMU body on data recorded by others (../shared/data, SOURCES.md there):
 // EuRoC MH_01's IMU against the ground truth of the same IMU (body = IMU, same clock).
 #include <cmath>
-#include <iostream>
 
 #include <gtest/gtest.h>
 
@@ -38,9 +37,6 @@ TEST(ImuRealDataTest, EurocMh01ImuAgainstGroundTruthIsIdentity) {
   replay(log, calibrator);
   const CalibrationEstimate e = calibrator.estimate();
   ASSERT_TRUE(e.valid) << e.status;
-  std::cout << "status: " << e.status << "\nconsistency: " << e.consistency.note << "\n";
-  for (const ParameterReport& p : e.parameters) std::cout << calibrationBlockName(p.block) << " sigma " << p.stddev.transpose() << "\n";
-  std::cout << "T_bc " << e.T_bc.rotation().Log().transpose() * 180 / M_PI << " deg, " << e.T_bc.translation().transpose() << " m, tau " << e.tau_bc_s << "\n";
   const Eigen::Vector3d dphi = e.T_bc.rotation().Log();
   RecordProperty("rotation_deg", std::to_string(dphi.norm() * 180.0 / M_PI));
   RecordProperty("translation_m", std::to_string(e.T_bc.translation().norm()));
