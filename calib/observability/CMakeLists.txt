@@ -13,5 +13,7 @@ obscal_engine_library(observability
   src/null_directions.cpp
   src/vins_system.cpp
   src/vins_null_directions.cpp
+  src/imu_sensor_systems.cpp
+  src/imu_null_directions.cpp
   src/degeneracy_check.cpp
   PUBLIC obscal::core obscal::models obscal::stm Eigen3::Eigen)

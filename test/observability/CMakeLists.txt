@@ -3,6 +3,11 @@ obscal_add_test(observability_test
           odometry_noise_test.cpp
   LIBS obscal::observability obscal::stm)
 
+# The IMU configurations D, E, F on the simulator's motions (Table 2).
+obscal_add_test(imu_gate_test
+  SOURCES imu_gate_test.cpp
+  LIBS obscal::observability obscal::stm obscal::simulation)
+
 # End-to-end tests of the checker executable (needs the ROS build for the bag test).
 if(OBSCAL_WITH_ROS)
   find_package(nlohmann_json 3 REQUIRED)

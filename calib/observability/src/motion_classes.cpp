@@ -70,6 +70,7 @@ std::string motionClassName(MotionClass c) {
     case MotionClass::kConstantAngularVelocityWithoutTranslation: return "constant_angular_velocity_without_translation";
     case MotionClass::kNoMotion: return "no_motion";
     case MotionClass::kConstantBodyAcceleration: return "constant_body_acceleration";
+    case MotionClass::kConstantImuInput: return "constant_imu_input";
   }
   throw InvalidArgument("motionClassName: unknown class");
 }
@@ -86,6 +87,7 @@ std::string motionClassDescription(MotionClass c) {
     case MotionClass::kConstantAngularVelocityWithoutTranslation: return "constant angular velocity without translation";
     case MotionClass::kNoMotion: return "no motion";
     case MotionClass::kConstantBodyAcceleration: return "constant body-frame acceleration";
+    case MotionClass::kConstantImuInput: return "constant IMU input (body rate and specific force)";
   }
   throw InvalidArgument("motionClassDescription: unknown class");
 }

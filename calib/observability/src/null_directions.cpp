@@ -26,7 +26,10 @@ const std::vector<NullDirectionKind>& allNullDirectionKinds() {
       Kind::kTimeOffsetAlongVelocity,       Kind::kOrientationAboutRotationAxis, Kind::kTimeOffsetAboutRotationAxis,
       Kind::kTimeOffsetWithoutMotion,       Kind::kOrientationAboutBodyAxis,     Kind::kScenePosition,
       Kind::kSceneYaw,                      Kind::kScale,                        Kind::kSceneAttitude,
-      Kind::kImuPositionAlongBodyAxis,      Kind::kImuPositionAlongRotationAxis, Kind::kVerticalTurn};
+      Kind::kImuPositionAlongBodyAxis,      Kind::kImuPositionAlongRotationAxis, Kind::kVerticalTurn,
+      Kind::kGravityTiltAgainstAccelBias,   Kind::kAttitudeAgainstExtrinsicRotation, Kind::kTimeOffsetAtConstantInput,
+      Kind::kGravityTiltAboutRotationAxis,  Kind::kLeverArmAtConstantRate,       Kind::kTurnAboutRotationAxis,
+      Kind::kHeadingDriftAboutSpecificForce, Kind::kOdometryWorldYaw,            Kind::kOdometryWorldPosition};
   return kinds;
 }
 
@@ -98,6 +101,7 @@ std::vector<NullDirection> globalPoseNullDirections(const std::vector<MotionSamp
         break;
       case MotionClass::kGeneral:
       case MotionClass::kConstantBodyAcceleration:  // no null direction with a pose sensor
+      case MotionClass::kConstantImuInput:          // only the IMU configurations' classification has it
         break;
     }
   }

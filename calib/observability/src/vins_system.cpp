@@ -1,5 +1,6 @@
 #include "obscal/observability/vins_system.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -10,21 +11,6 @@
 #include "obscal/stm/imu_state_transition.h"
 
 namespace obscal {
-namespace {
-
-MotionSample stateAsMotion(const ImuNominalTrajectory& imu, std::size_t k) {
-  const ImuState& x = imu.states[k];
-  // The input over [t_k, t_k+1) drives state k; the last state takes the last input.
-  const ImuSample& u = imu.samples[std::min(k, imu.samples.size() - 1)];
-  MotionSample s;
-  s.t_ns = imu.t_ns[k];
-  s.T_ab = SE3(x.C_ab(), x.r_ba_a());
-  s.twist.omega_ba_b = u.gyro - x.b_gyro;
-  s.twist.v_ba_b = x.C_ab().matrix().transpose() * x.v_ba_a();
-  return s;
-}
-
-}  // namespace
 
 void VinsCamera::validate() const {
   if (!std::isfinite(focal_px) || focal_px <= 0.0 || !std::isfinite(pixel_sigma) || pixel_sigma <= 0.0) {
@@ -53,7 +39,7 @@ ObservabilitySystem buildVinsSystem(const VinsScene& scene, const SE3& T_bc, con
   std::vector<Observation> observations;
   std::vector<int> views(scene.landmarks_a.size(), 0);
   for (std::size_t f : scene.frames) {
-    const MotionSample pose = stateAsMotion(scene.imu, f);
+    const MotionSample pose = imuStateAsMotion(scene.imu, f);
     // Body pose error at frame f from the initial IMU error: the (phi, r) rows of Phi(t_f, t_0).
     Eigen::Matrix<double, 6, 15> J_T_ab_x0;
     J_T_ab_x0 << Phi[f].middleRows<3>(0), Phi[f].middleRows<3>(6);
@@ -116,7 +102,26 @@ VinsScene vinsSceneFromPoses(const std::vector<MotionSample>& window, const Vins
     throw InvalidArgument("VinsSceneOptions: landmark_count and frame_stride must be >= 1, margin_m > 0");
   }
   VinsScene scene;
-  ImuNominalTrajectory& imu = scene.imu;
+  scene.imu = imuTrajectoryFromPoses(window);
+  const ImuNominalTrajectory& imu = scene.imu;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const ImuState& x : imu.states) centre += x.r_ba_a() / static_cast<double>(imu.states.size());
+  double radius = 0.0;
+  for (const ImuState& x : imu.states) radius = std::max(radius, (x.r_ba_a() - centre).norm());
+  radius += options.margin_m;
+  const double golden = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < options.landmark_count; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / options.landmark_count;
+    const double rho = std::sqrt(1.0 - z * z);
+    scene.landmarks_a.push_back(centre + radius * Eigen::Vector3d(rho * std::cos(golden * i), rho * std::sin(golden * i), z));
+  }
+  for (std::size_t k = 0; k < window.size(); k += static_cast<std::size_t>(options.frame_stride)) scene.frames.push_back(k);
+  return scene;
+}
+
+ImuNominalTrajectory imuTrajectoryFromPoses(const std::vector<MotionSample>& window) {
+  validateWindow(window);
+  ImuNominalTrajectory imu;
   const Eigen::Vector3d r0 = window.front().T_ab.translation();
   for (const MotionSample& s : window) {
     ImuState x;
@@ -134,25 +139,24 @@ VinsScene vinsSceneFromPoses(const std::vector<MotionSample>& window, const Vins
     u.accel = (C.matrix() * h * SO3::leftJacobian(u.gyro * h)).lu().solve(dv);
     imu.samples.push_back(u);
   }
+  return imu;
+}
 
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const ImuState& x : imu.states) centre += x.r_ba_a() / static_cast<double>(imu.states.size());
-  double radius = 0.0;
-  for (const ImuState& x : imu.states) radius = std::max(radius, (x.r_ba_a() - centre).norm());
-  radius += options.margin_m;
-  const double golden = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
-  for (int i = 0; i < options.landmark_count; ++i) {
-    const double z = 1.0 - (2.0 * i + 1.0) / options.landmark_count;
-    const double rho = std::sqrt(1.0 - z * z);
-    scene.landmarks_a.push_back(centre + radius * Eigen::Vector3d(rho * std::cos(golden * i), rho * std::sin(golden * i), z));
-  }
-  for (std::size_t k = 0; k < window.size(); k += static_cast<std::size_t>(options.frame_stride)) scene.frames.push_back(k);
-  return scene;
+MotionSample imuStateAsMotion(const ImuNominalTrajectory& imu, std::size_t k) {
+  const ImuState& x = imu.states[k];
+  // The input over [t_k, t_k+1) drives state k; the last state takes the last input.
+  const ImuSample& u = imu.samples[std::min(k, imu.samples.size() - 1)];
+  MotionSample s;
+  s.t_ns = imu.t_ns[k];
+  s.T_ab = SE3(x.C_ab(), x.r_ba_a());
+  s.twist.omega_ba_b = u.gyro - x.b_gyro;
+  s.twist.v_ba_b = x.C_ab().matrix().transpose() * x.v_ba_a();
+  return s;
 }
 
 std::vector<MotionSample> framesAsMotion(const VinsScene& scene) {
   std::vector<MotionSample> out;
-  for (std::size_t f : scene.frames) out.push_back(stateAsMotion(scene.imu, f));
+  for (std::size_t f : scene.frames) out.push_back(imuStateAsMotion(scene.imu, f));
   return out;
 }
 

@@ -52,6 +52,9 @@ enum class MotionClass {
   kConstantAngularVelocityWithoutTranslation,
   kNoMotion,
   kConstantBodyAcceleration,
+  // Constant body rate and specific force of the IMU (D91): never from classifyMotion, which sees
+  // poses only; classifyImuWindow (imu_null_directions.h) adds it from the IMU input.
+  kConstantImuInput,
 };
 
 // snake_case identifier, e.g. "one_axis_rotation" (the JSON value of docs/degeneracy.md).

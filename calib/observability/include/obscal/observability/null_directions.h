@@ -59,6 +59,17 @@ enum class NullDirectionKind {
   kImuPositionAlongBodyAxis,            // D65: IMU position and lever arm along the body axis axis = e_i
   kImuPositionAlongRotationAxis,        // D66
   kVerticalTurn,                        // D67
+  // Configurations D, E, F (imu_null_directions.h; they also use kImuPositionAlongBodyAxis and
+  // kImuPositionAlongRotationAxis for the same motion of IMU and lever arm, D90, D92).
+  kGravityTiltAgainstAccelBias,         // D90: gravity tilted about the world axis `axis`, the accelerometer bias absorbs it
+  kAttitudeAgainstExtrinsicRotation,    // D91: IMU attitude against the extrinsic rotation about the body axis `axis`
+  kTimeOffsetAtConstantInput,           // D91: the time offset at a constant IMU input
+  kGravityTiltAboutRotationAxis,        // D92: gravity tilted about the horizontal rotation axis `axis` (world)
+  kLeverArmAtConstantRate,              // D93: IMU position and lever arm along the body axis `axis` at a constant rate
+  kTurnAboutRotationAxis,               // D94: IMU, extrinsic and gravity turn about the rotation axis `axis` (body)
+  kHeadingDriftAboutSpecificForce,      // D95: a gyro bias along the specific force `axis` (body), E only
+  kOdometryWorldYaw,                    // D96: yaw of the world about gravity `axis` (world), F only
+  kOdometryWorldPosition,               // D96: position of the world along `axis`, F only
 };
 
 // Every kind, in enum order.

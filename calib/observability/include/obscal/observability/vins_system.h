@@ -76,4 +76,12 @@ VinsScene vinsSceneFromPoses(const std::vector<MotionSample>& window, const Vins
 // classifyMotion.
 std::vector<MotionSample> framesAsMotion(const VinsScene& scene);
 
+// The IMU trajectory of vinsSceneFromPoses alone (states (C_k, v_k, r_k - r_0), zero biases, the
+// zero-order-hold inputs reproducing C_{k+1} and v_{k+1}); also used by the IMU configurations D-F.
+ImuNominalTrajectory imuTrajectoryFromPoses(const std::vector<MotionSample>& window);
+
+// Nominal state k as a MotionSample: its pose, body rate u_gyro,k - b_gyro (the last state takes the
+// last input) and body velocity C^T v.
+MotionSample imuStateAsMotion(const ImuNominalTrajectory& imu, std::size_t k);
+
 }  // namespace obscal
