@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include <Eigen/Core>
 #include <gtest/gtest.h>
@@ -233,6 +235,40 @@ TEST(DegeneracyCliTest, ImuCameraStatesItsAssumptions) {
   bool states_imu = false;
   for (const nlohmann::json& a : j["assumptions"]) states_imu = states_imu || a.get<std::string>().find("IMU") != std::string::npos;
   EXPECT_TRUE(states_imu);
+}
+
+// The IMU configurations D, E, F (Table 2): planar driving leaves the lever arm along the vertical
+// rotation axis unobservable with every second sensor; the odometry (F) adds only the world's yaw and
+// position, which are no calibration parameter; general motion determines every calibration block
+// (with 1 mrad / 1 mm per measurement: F's increments at 20 Hz carry little motion each, and with the
+// default 1 cm they leave every block weakly observable, which the tool says).
+TEST(DegeneracyCliTest, ImuConfigurationsNameTheVerticalLeverArmOfPlanarDriving) {
+  const std::string planar =
+      writeTum("planar_imu.tum", {oneAxisRotation(SO3::Identity(), Eigen::Vector3d::UnitZ(), 0.3, 0.4),
+                                  wavyTranslation(Eigen::Vector3d(1.0, 2.0, 0.5), Eigen::Vector3d(1.0, 1.0, 0.0))});
+  const std::string general =
+      writeTum("general_imu.tum", {generalRotation(), wavyTranslation(Eigen::Vector3d(1.0, 2.0, 0.5))});
+  for (const auto& [config, planar_nullity, general_nullity] :
+       std::vector<std::tuple<std::string, int, int>>{{"D", 1, 0}, {"E", 1, 0}, {"F", 5, 4}}) {
+    SCOPED_TRACE(config);
+    const std::string noise = " --global-rotation-noise 0.001 --global-translation-noise 0.001";
+    const nlohmann::json j = runJson("--sensors " + config + " --trajectory " + planar + noise, 3);
+    EXPECT_EQ(j["configuration"], config);
+    EXPECT_EQ(j["overall"]["nullity"], planar_nullity);
+    const nlohmann::json& t = j["overall"]["calibration"]["extrinsic_translation"];
+    EXPECT_EQ(t["verdict"], "unobservable");
+    ASSERT_EQ(t["unobservable_directions"].size(), 1u);
+    EXPECT_NEAR(std::abs(t["unobservable_directions"][0][2].get<double>()), 1.0, 1e-6);
+    EXPECT_EQ(t["causes"][0]["advice"], "rotate about a second axis");
+    EXPECT_NE(j["overall"]["calibration"]["time_offset"]["verdict"], "unobservable");
+    if (config != "E") {
+      EXPECT_EQ(j["overall"]["calibration"]["extrinsic_rotation"]["verdict"], "observable");
+    }
+    EXPECT_FALSE(j.contains("odometry_noise"));  // the IMU is the process model, not odometry
+    const nlohmann::json g = runJson("--sensors " + config + " --trajectory " + general + noise, 0);
+    EXPECT_EQ(g["overall"]["nullity"], general_nullity);
+    EXPECT_TRUE(g["all_observable"]);
+  }
 }
 
 }  // namespace

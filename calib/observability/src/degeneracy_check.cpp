@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "obscal/core/errors.h"
+#include "obscal/observability/imu_null_directions.h"
 #include "obscal/observability/vins_null_directions.h"
 
 namespace obscal {
@@ -13,8 +14,12 @@ SensorConfiguration parseSensorConfiguration(const std::string& name) {
   if (upper == "A") return SensorConfiguration::kGlobalPose;
   if (upper == "B") return SensorConfiguration::kGlobalPosition;
   if (upper == "C") return SensorConfiguration::kImuCamera;
+  if (upper == "D") return SensorConfiguration::kImuPose;
+  if (upper == "E") return SensorConfiguration::kImuPosition;
+  if (upper == "F") return SensorConfiguration::kImuOdometry;
   throw InvalidArgument("unknown sensor configuration '" + name +
-                        "': use A (odometry + global pose), B (odometry + global position) or C (IMU + camera)");
+                        "': use A (odometry + global pose), B (odometry + global position), C (IMU + camera), "
+                        "D (IMU + global pose), E (IMU + global position) or F (IMU + local odometry)");
 }
 
 std::string sensorConfigurationName(SensorConfiguration configuration) {
@@ -22,6 +27,9 @@ std::string sensorConfigurationName(SensorConfiguration configuration) {
     case SensorConfiguration::kGlobalPose: return "A";
     case SensorConfiguration::kGlobalPosition: return "B";
     case SensorConfiguration::kImuCamera: return "C";
+    case SensorConfiguration::kImuPose: return "D";
+    case SensorConfiguration::kImuPosition: return "E";
+    case SensorConfiguration::kImuOdometry: return "F";
   }
   throw InvalidArgument("sensorConfigurationName: unknown configuration");
 }
@@ -31,8 +39,15 @@ std::string sensorConfigurationDescription(SensorConfiguration configuration) {
     case SensorConfiguration::kGlobalPose: return "local odometry + global pose sensor";
     case SensorConfiguration::kGlobalPosition: return "local odometry + global position sensor (GPS)";
     case SensorConfiguration::kImuCamera: return "IMU + monocular camera with landmarks";
+    case SensorConfiguration::kImuPose: return "IMU + global pose sensor (world not gravity-aligned)";
+    case SensorConfiguration::kImuPosition: return "IMU + global position sensor (GPS, gravity-aligned world)";
+    case SensorConfiguration::kImuOdometry: return "IMU + local odometry (its own world)";
   }
   throw InvalidArgument("sensorConfigurationDescription: unknown configuration");
+}
+
+bool odometryIsProcessModel(SensorConfiguration configuration) {
+  return configuration == SensorConfiguration::kGlobalPose || configuration == SensorConfiguration::kGlobalPosition;
 }
 
 std::vector<const NullDirection*> WindowReport::causesOf(CalibrationBlock block) const {
@@ -71,6 +86,23 @@ WindowReport checkWindow(const std::vector<MotionSample>& window, const Degenera
       system = buildVinsSystem(scene, options.T_bc, options.camera, &used);
       report.motion = classifyMotion(framesAsMotion(scene), options.motion);
       report.directions = vinsNullDirections(scene, used, options.T_bc, report.motion);
+      break;
+    }
+    case SensorConfiguration::kImuPose:
+    case SensorConfiguration::kImuPosition:
+    case SensorConfiguration::kImuOdometry: {
+      const ImuSensorWindow imu = imuSensorWindowFromPoses(window);
+      report.motion = classifyImuWindow(imu, options.motion);
+      if (options.configuration == SensorConfiguration::kImuPose) {
+        system = buildImuPoseSystem(imu, options.T_bc, options.pose_noise);
+        report.directions = imuPoseNullDirections(imu, report.motion, options.motion);
+      } else if (options.configuration == SensorConfiguration::kImuPosition) {
+        system = buildImuPositionSystem(imu, options.T_bc.translation(), options.position_sigma_m);
+        report.directions = imuPositionNullDirections(imu, report.motion, options.T_bc.translation(), options.motion);
+      } else {
+        system = buildImuOdometrySystem(imu, options.T_bc, options.increment_noise);
+        report.directions = imuOdometryNullDirections(imu, report.motion, options.motion);
+      }
       break;
     }
   }

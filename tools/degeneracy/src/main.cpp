@@ -77,7 +77,9 @@ static int runTool(int argc, char** argv) {
   bool json = false;
   std::string report_path;
 
-  app.add_option("--sensors", sensors, "A: odometry + global pose, B: odometry + GPS, C: IMU + camera")
+  app.add_option("--sensors", sensors,
+                 "A: odometry + global pose, B: odometry + GPS, C: IMU + camera, D: IMU + global pose, "
+                 "E: IMU + GPS, F: IMU + local odometry")
       ->capture_default_str();
   auto* trajectory = app.add_option("--trajectory", input.trajectory_path, "TUM, EuRoC CSV or hand-eye CSV file");
   app.add_option("--format", input.format, "auto | tum | euroc | hand-eye")->capture_default_str();
@@ -142,6 +144,7 @@ static int runTool(int argc, char** argv) {
     if (!initial_extrinsic.empty()) options.T_bc = obscal::cli::extrinsicFromNumbers(initial_extrinsic);
     if (initial_time_offset_s) options.tau_bc_s = *initial_time_offset_s;
     options.position_sigma_m = options.pose_noise.position_m;
+    options.increment_noise = {options.pose_noise.rotation_rad, options.pose_noise.position_m};
     options.motion.rotation_rad = options.tolerances.rotation_rad;
     options.motion.translation_m = options.tolerances.translation_m;
 
@@ -149,7 +152,7 @@ static int runTool(int argc, char** argv) {
     obscal::degeneracy::RunDescription run{loaded.source, loaded.format, loaded.samples.size(), window_s, {}};
     run.assumptions.push_back("the global sensor measures at every pose used");
     if (exact_odometry) options.odometry_noise = {};
-    if (options.configuration != obscal::SensorConfiguration::kImuCamera) {
+    if (obscal::odometryIsProcessModel(options.configuration)) {
       run.assumptions.push_back(
           exact_odometry ? "odometry (relative motion) is exact; only the second sensor's noise is modelled"
                          : "odometry is a random walk of " +
@@ -162,6 +165,17 @@ static int runTool(int argc, char** argv) {
       run.assumptions.push_back("C: the IMU trajectory is the given poses (zero biases, inputs reproducing them)");
       run.assumptions.push_back("C: " + std::to_string(options.scene.landmark_count) +
                                 " synthetic landmarks on a sphere 5 m beyond the trajectory, camera frames at the poses");
+    }
+    if (!obscal::odometryIsProcessModel(options.configuration) &&
+        options.configuration != obscal::SensorConfiguration::kImuCamera) {
+      run.assumptions.push_back("D-F: the IMU trajectory is the given poses (zero biases, inputs reproducing them), "
+                                "taken as exact; the time offset is absorbed in the measurement times");
+      if (options.configuration == obscal::SensorConfiguration::kImuPose) {
+        run.assumptions.push_back("D: the pose sensor's world is not gravity-aligned (gravity tilt estimated)");
+      }
+      if (options.configuration == obscal::SensorConfiguration::kImuOdometry) {
+        run.assumptions.push_back("F: the odometry's increments between poses, each with the --global-*-noise levels");
+      }
     }
 
     auto check = [&options](const std::vector<obscal::MotionSample>& w) {

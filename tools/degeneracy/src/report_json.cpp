@@ -97,7 +97,7 @@ nlohmann::json runJson(const RunDescription& run, const DegeneracyOptions& optio
   out["input"] = {{"source", run.source}, {"format", run.format}, {"poses", run.poses}};
   out["window_s"] = run.window_s;
   out["assumptions"] = run.assumptions;
-  if (options.configuration != SensorConfiguration::kImuCamera) {
+  if (odometryIsProcessModel(options.configuration)) {
     // Zero: the odometry was taken as exact (--exact-odometry).
     out["odometry_noise"] = {{"rotation_rad_per_sqrt_s", options.odometry_noise.rotation_rad_per_sqrt_s},
                              {"translation_m_per_sqrt_s", options.odometry_noise.translation_m_per_sqrt_s}};

@@ -72,6 +72,31 @@ std::string nullDirectionMeaning(const NullDirection& d) {
     case NullDirectionKind::kVerticalTurn:
       return "IMU orientation about the vertical rotation axis trades against the extrinsic rotation about it; the "
              "accelerometer bias absorbs the turned specific force";
+    case NullDirectionKind::kGravityTiltAgainstAccelBias:
+      return "gravity direction tilted about world axis " + vec(d.axis) +
+             ": without rotation the accelerometer bias absorbs it";
+    case NullDirectionKind::kAttitudeAgainstExtrinsicRotation:
+      return "IMU attitude and extrinsic rotation turn opposite ways about body axis " + axisIndex(d.axis) +
+             ": at a constant IMU input the biases absorb the turned readings";
+    case NullDirectionKind::kTimeOffsetAtConstantInput:
+      return "time offset: the IMU input is constant, so a shift in time is another start state";
+    case NullDirectionKind::kGravityTiltAboutRotationAxis:
+      return "gravity direction tilted about the horizontal rotation axis " + vec(d.axis) +
+             " (world): the accelerometer bias absorbs it";
+    case NullDirectionKind::kLeverArmAtConstantRate:
+      return "IMU position and extrinsic translation shift together along body axis " + axisIndex(d.axis) +
+             ": at a constant rotation rate the accelerometer bias absorbs the changed centripetal acceleration";
+    case NullDirectionKind::kTurnAboutRotationAxis:
+      return "IMU orientation, extrinsic rotation and gravity turn together about the rotation axis " + vec(d.axis) +
+             " (body)";
+    case NullDirectionKind::kHeadingDriftAboutSpecificForce:
+      return "a gyro bias along the specific force " + vec(d.axis) +
+             " (body) turns the IMU about the antenna without changing what either sensor sees";
+    case NullDirectionKind::kOdometryWorldYaw:
+      return "yaw of the odometry's world about gravity (inherent to odometry, no calibration parameter involved)";
+    case NullDirectionKind::kOdometryWorldPosition:
+      return "position of the odometry's world along " + vec(d.axis) +
+             " (inherent to odometry, no calibration parameter involved)";
   }
   return "";
 }
@@ -110,6 +135,22 @@ std::string nullDirectionAdvice(const NullDirection& d) {
       return "rotate";
     case NullDirectionKind::kVerticalTurn:
       return "change the acceleration, or rotate about a second axis";
+    case NullDirectionKind::kGravityTiltAgainstAccelBias:
+      return "rotate (tilt the IMU)";
+    case NullDirectionKind::kAttitudeAgainstExtrinsicRotation:
+    case NullDirectionKind::kTimeOffsetAtConstantInput:
+      return "vary the rotation rate and the acceleration";
+    case NullDirectionKind::kGravityTiltAboutRotationAxis:
+      return "rotate about a second axis";
+    case NullDirectionKind::kLeverArmAtConstantRate:
+      return "vary the rotation rate";
+    case NullDirectionKind::kTurnAboutRotationAxis:
+      return "translate across the rotation axis with a varying acceleration";
+    case NullDirectionKind::kHeadingDriftAboutSpecificForce:
+      return "rotate";
+    case NullDirectionKind::kOdometryWorldYaw:
+    case NullDirectionKind::kOdometryWorldPosition:
+      return "none needed";
   }
   return "";
 }

@@ -11,6 +11,12 @@
 //     C (kImuCamera): vinsSceneFromPoses(window, options.scene) -- the IMU trajectory IS the given
 //       poses and the landmarks are synthetic (vins_system.h states the assumptions) -- then
 //       buildVinsSystem; the motion is classified on the camera frames.
+//     D (kImuPose), E (kImuPosition), F (kImuOdometry): imuSensorWindowFromPoses(window) -- the IMU
+//       trajectory IS the given poses (zero biases, inputs reproducing them) and the sensor measures
+//       at every pose -- then buildImuPoseSystem (T_bc, pose_noise), buildImuPositionSystem (lever arm
+//       T_bc.translation(), position_sigma_m), buildImuOdometrySystem (T_bc, increment_noise); the
+//       motion is classified by classifyImuWindow (imu_null_directions.h). tau_bc is absorbed in the
+//       measurement times (imu_sensor_systems.h).
 //   directions holds the analytic null directions of the classes found (null_directions.h,
 //   vins_null_directions.h), each marked in_nullspace or not; unexplained_nullity is the nullity
 //   they do not account for (0 when the motion is one the analysis knows).
@@ -30,16 +36,19 @@
 #include "obscal/observability/null_directions.h"
 #include "obscal/observability/observability_analysis.h"
 #include "obscal/observability/pose_sensor_systems.h"
+#include "obscal/observability/imu_sensor_systems.h"
 #include "obscal/observability/vins_system.h"
 
 namespace obscal {
 
-enum class SensorConfiguration { kGlobalPose, kGlobalPosition, kImuCamera };
+enum class SensorConfiguration { kGlobalPose, kGlobalPosition, kImuCamera, kImuPose, kImuPosition, kImuOdometry };
 
-// "A", "B", "C" (case-insensitive on input); InvalidArgument otherwise.
+// "A" .. "F" (case-insensitive on input); InvalidArgument otherwise.
 SensorConfiguration parseSensorConfiguration(const std::string& name);
 std::string sensorConfigurationName(SensorConfiguration configuration);
 std::string sensorConfigurationDescription(SensorConfiguration configuration);
+// True for A and B, whose body is local odometry taken as the process model (OdometryNoise applies).
+bool odometryIsProcessModel(SensorConfiguration configuration);
 
 struct DegeneracyOptions {
   SensorConfiguration configuration = SensorConfiguration::kGlobalPose;
@@ -48,6 +57,7 @@ struct DegeneracyOptions {
   GlobalPoseNoise pose_noise;
   double position_sigma_m = 0.01;
   OdometryNoise odometry_noise;  // A and B; zero: the odometry is exact
+  PoseIncrementNoise increment_noise;  // F: per odometry increment
   VinsCamera camera;
   VinsSceneOptions scene;
   ParameterTolerances tolerances;
