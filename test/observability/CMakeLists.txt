@@ -5,7 +5,7 @@ obscal_add_test(observability_test
 
 # The IMU configurations D, E, F on the simulator's motions (Table 2).
 obscal_add_test(imu_gate_test
-  SOURCES imu_gate_test.cpp
+  SOURCES imu_gate_test.cpp imu_gate_estimated_test.cpp
   LIBS obscal::observability obscal::stm obscal::simulation)
 
 # End-to-end tests of the checker executable (needs the ROS build for the bag test).
