@@ -58,5 +58,22 @@ TEST(NullDirectionTextTest, ImuCameraKindsNameTheAxisByIndex) {
             "direction");
 }
 
+TEST(NullDirectionTextTest, ImuKindsNameTheirAxes) {
+  const NullDirection lever =
+      direction(NullDirectionKind::kLeverArmAtConstantRate, Eigen::Vector3d::UnitX(), Eigen::Vector3d::Zero());
+  EXPECT_EQ(output::nullDirectionMeaning(lever),
+            "IMU position and extrinsic translation shift together along body axis 0: at a constant rotation rate the "
+            "accelerometer bias absorbs the changed centripetal acceleration");
+  EXPECT_EQ(output::nullDirectionAdvice(lever), "vary the rotation rate");
+  const NullDirection tilt = direction(NullDirectionKind::kGravityTiltAgainstAccelBias, Eigen::Vector3d(0.0, 1.0, -1e-5),
+                                       Eigen::Vector3d::Zero());
+  EXPECT_EQ(output::nullDirectionMeaning(tilt),
+            "gravity direction tilted about world axis (0.000, 1.000, 0.000): without rotation the accelerometer bias "
+            "absorbs it");
+  EXPECT_EQ(output::nullDirectionAdvice(direction(NullDirectionKind::kOdometryWorldYaw, Eigen::Vector3d::UnitZ(),
+                                                  Eigen::Vector3d::Zero())),
+            "none needed");
+}
+
 }  // namespace
 }  // namespace obscal

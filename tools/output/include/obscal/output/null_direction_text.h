@@ -6,7 +6,8 @@
 // Contract
 //   nullDirectionMeaning(d) and nullDirectionAdvice(d) are non-empty for every NullDirectionKind.
 //   Vectors print as "(x, y, z)" with 3 decimals, components that round to zero as 0.000 (never
-//   -0.000); the IMU-camera kinds that name a body or world axis print its index 0, 1 or 2.
+//   -0.000); the IMU-camera kinds that name a body or world axis, and the IMU kinds of a unit body
+//   axis (kAttitudeAgainstExtrinsicRotation, kLeverArmAtConstantRate), print its index 0, 1 or 2.
 //   Only d.kind, d.axis and d.other are read.
 #pragma once
 
