@@ -227,6 +227,20 @@ TEST(DegeneracyCliTest, BagOdometryTopicIsPlanar) {
   EXPECT_NE(bad_topic.out.find("/nope"), std::string::npos) << bad_topic.out;
 }
 
+// The same Jackal drive as IMU + wheel odometry (F, the IMU trajectory taken as the odometry's poses):
+// the vertical lever arm is held, exactly the one direction (issue 12: planar driving).
+TEST(DegeneracyCliTest, BagOdometryTopicAsImuPlusOdometryHoldsTheVerticalLeverArm) {
+  OBSCAL_REQUIRE_SHARED_FILE(kData + "/robot_localization/test2.bag");
+  const nlohmann::json j = runJson(
+      "--sensors F --bag " + kData + "/robot_localization/test2.bag --topic /jackal_velocity_controller/odom", 3);
+  const nlohmann::json& t = j["overall"]["calibration"]["extrinsic_translation"];
+  EXPECT_EQ(t["verdict"], "unobservable");
+  ASSERT_EQ(t["unobservable_directions"].size(), 1u);
+  EXPECT_NEAR(std::abs(t["unobservable_directions"][0][2].get<double>()), 1.0, 1e-6);
+  EXPECT_NE(j["overall"]["calibration"]["extrinsic_rotation"]["verdict"], "unobservable");
+  EXPECT_NE(j["overall"]["calibration"]["time_offset"]["verdict"], "unobservable");
+}
+
 TEST(DegeneracyCliTest, ImuCameraStatesItsAssumptions) {
   const std::string path = writeTum("general_c.tum", {generalRotation(), wavyTranslation(Eigen::Vector3d(1.0, 2.0, 0.5))});
   const nlohmann::json j = runJson("--sensors C --trajectory " + path, 0);

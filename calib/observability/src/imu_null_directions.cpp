@@ -127,15 +127,17 @@ double maxDeviation(const std::vector<Eigen::Vector3d>& x) {
 
 ImuInputConstancy classifyImuInput(const ImuSensorWindow& window, const MotionTolerances& tolerances) {
   tolerances.validate();
+  window.imu.validate();  // at least one input
   const ImuNominalTrajectory& imu = window.imu;
-  const std::size_t last = std::max<std::size_t>(1, window.measurements.empty() ? imu.samples.size()
-                                                                                 : window.measurements.back());
+  // The inputs that drive the window: from the first state to the last measurement (at least one).
+  const std::size_t end = window.measurements.empty() ? imu.samples.size() : window.measurements.back();
+  const std::size_t last = std::clamp<std::size_t>(end, 1, imu.samples.size());
   std::vector<Eigen::Vector3d> omega, f;
-  for (std::size_t k = 0; k < std::min(last, imu.samples.size()); ++k) {
+  for (std::size_t k = 0; k < last; ++k) {
     omega.push_back(imu.samples[k].gyro - imu.states[k].b_gyro);
     f.push_back(imu.samples[k].accel - imu.states[k].b_accel);
   }
-  const double T = toSeconds(imu.t_ns[std::min(last, imu.t_ns.size() - 1)] - imu.t_ns.front());
+  const double T = toSeconds(imu.t_ns[last] - imu.t_ns.front());
   ImuInputConstancy out;
   out.constant_rate = maxDeviation(omega) * T <= tolerances.rotation_rad;
   out.constant_specific_force = maxDeviation(f) * T * T / 2.0 <= tolerances.translation_m;

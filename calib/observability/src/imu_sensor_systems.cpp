@@ -22,7 +22,7 @@ void checkSigma(double sigma, const char* what) {
   }
 }
 
-void validateWindow(const ImuSensorWindow& window, std::size_t minimum) {
+void validateImuWindow(const ImuSensorWindow& window, std::size_t minimum) {
   window.imu.validate();
   if (window.measurements.size() < minimum) {
     throw InvalidArgument("ImuSensorWindow: needs at least " + std::to_string(minimum) + " measurements, got " +
@@ -101,7 +101,7 @@ ImuSensorWindow atWindowOrigin(const ImuSensorWindow& window) {
 }
 
 ObservabilitySystem buildImuPoseSystem(const ImuSensorWindow& input, const SE3& T_bc, const GlobalPoseNoise& noise) {
-  validateWindow(input, 1);
+  validateImuWindow(input, 1);
   checkSigma(noise.rotation_rad, "GlobalPoseNoise::rotation_rad");
   checkSigma(noise.position_m, "GlobalPoseNoise::position_m");
   const ImuSensorWindow window = atWindowOrigin(input);
@@ -144,7 +144,7 @@ ObservabilitySystem buildImuPoseSystem(const ImuSensorWindow& input, const SE3& 
 
 ObservabilitySystem buildImuPositionSystem(const ImuSensorWindow& input, const Eigen::Vector3d& r_cb_b,
                                            double position_sigma_m) {
-  validateWindow(input, 1);
+  validateImuWindow(input, 1);
   checkSigma(position_sigma_m, "global position sigma");
   if (!r_cb_b.allFinite()) throw InvalidArgument("buildImuPositionSystem: the lever arm is not finite");
   const ImuSensorWindow window = atWindowOrigin(input);
@@ -176,7 +176,7 @@ ObservabilitySystem buildImuPositionSystem(const ImuSensorWindow& input, const E
 
 ObservabilitySystem buildImuOdometrySystem(const ImuSensorWindow& input, const SE3& T_bc,
                                            const PoseIncrementNoise& noise) {
-  validateWindow(input, 2);
+  validateImuWindow(input, 2);
   checkSigma(noise.rotation_rad, "PoseIncrementNoise::rotation_rad");
   checkSigma(noise.translation_m, "PoseIncrementNoise::translation_m");
   const ImuSensorWindow window = atWindowOrigin(input);

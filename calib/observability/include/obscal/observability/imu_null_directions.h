@@ -45,6 +45,7 @@ namespace obscal {
 // Whether the IMU's input is constant over the window (first state to last measurement): body rate
 // u_gyro - b_gyro within tolerances.rotation_rad accumulated over the window (max |omega_k - omega_0| T),
 // specific force u_acc - b_accel within tolerances.translation_m (max |f_k - f_0| T^2 / 2).
+// InvalidArgument for invalid tolerances or a malformed trajectory.
 struct ImuInputConstancy {
   bool constant_rate = false;
   bool constant_specific_force = false;
