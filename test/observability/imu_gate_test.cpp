@@ -129,7 +129,7 @@ Eigen::VectorXd measure(Config config, const Simulated& s, const Eigen::VectorXd
   Eigen::Vector3d d_lever = Eigen::Vector3d::Zero();
   switch (config) {
     case Config::kPose:
-      g = SO3::Exp(gravityTiltBasis(g) * n.segment<2>(ImuSensorColumns::kPoseGravityTilt)).matrix() * g;
+      g = SO3::Exp(gravityTiltAxes(g) * n.segment<2>(ImuSensorColumns::kPoseGravityTilt)).matrix() * g;
       d_bc = n.segment<6>(ImuSensorColumns::kPoseExtrinsicRotation);
       tau = n(ImuSensorColumns::kPoseTimeOffset);
       break;
@@ -184,6 +184,21 @@ Change nonlinearChange(Config config, const Simulated& s, const Eigen::VectorXd&
   const double full = (measure(config, s, h * unit.cwiseProduct(scale)) - y0).norm();
   const double half = (measure(config, s, 0.5 * h * unit.cwiseProduct(scale)) - y0).norm();
   return {full, full / half};
+}
+
+// The tilt axes are the calibrator's (e1 = unit(n x e_k), e_k the axis least aligned with n = g/|g|,
+// e2 = n x e1): orthonormal, normal to gravity, (e1, e2, n) right-handed; for standard gravity
+// e1 = -y, e2 = -x.
+TEST(GravityTiltAxesTest, OrthonormalNormalToGravityAndRightHanded) {
+  for (const Eigen::Vector3d& g : {standardGravity(), Eigen::Vector3d(1.0, -2.0, -9.5), Eigen::Vector3d(9.8, 0.1, 0.2)}) {
+    const Eigen::Matrix<double, 3, 2> E = gravityTiltAxes(g);
+    EXPECT_LT((E.transpose() * E - Eigen::Matrix2d::Identity()).norm(), 1e-15);
+    EXPECT_LT((g.transpose() * E).norm(), 1e-14);
+    EXPECT_LT((E.col(0).cross(E.col(1)) - g.normalized()).norm(), 1e-15);
+  }
+  const Eigen::Matrix<double, 3, 2> E = gravityTiltAxes(standardGravity());
+  EXPECT_LT((E.col(0) + Eigen::Vector3d::UnitY()).norm(), 1e-15);
+  EXPECT_LT((E.col(1) + Eigen::Vector3d::UnitX()).norm(), 1e-15);
 }
 
 class ImuGateTest : public ::testing::TestWithParam<std::tuple<std::size_t, Config>> {};

@@ -157,7 +157,7 @@ std::vector<NullDirection> imuPoseNullDirections(const ImuSensorWindow& input, c
                                                  const MotionTolerances& tolerances) {
   const ImuSensorWindow window = atWindowOrigin(input);
   const WindowStart w(window);
-  const Eigen::Matrix<double, 3, 2> tilt = gravityTiltBasis(w.g);
+  const Eigen::Matrix<double, 3, 2> tilt = gravityTiltAxes(w.g);
   std::vector<NullDirection> out;
   for (const Symmetry& s : poseSymmetries(window, classification, classifyImuInput(window, tolerances), tilt)) {
     Eigen::VectorXd n = Eigen::VectorXd::Zero(ImuSensorColumns::kPoseCount);
@@ -180,7 +180,7 @@ std::vector<NullDirection> imuPositionNullDirections(const ImuSensorWindow& inpu
   std::vector<NullDirection> out;
   // docs/derivations.md (D95): gravity is known, so only the symmetries with dg = 0 remain; the lever
   // arm changes by dr_c + dphi_c x r_cb_b (D61).
-  for (const Symmetry& s : poseSymmetries(window, classification, constancy, gravityTiltBasis(w.g))) {
+  for (const Symmetry& s : poseSymmetries(window, classification, constancy, gravityTiltAxes(w.g))) {
     if (s.dg.norm() > 0.0) continue;
     Eigen::VectorXd n = Eigen::VectorXd::Zero(ImuSensorColumns::kPositionCount);
     n.head<15>() = imuPart(s, w);
@@ -222,7 +222,7 @@ std::vector<NullDirection> imuOdometryNullDirections(const ImuSensorWindow& inpu
   };
   // docs/derivations.md (D96): the gravity change of D is made by turning the world by w.
   for (const Symmetry& s : poseSymmetries(window, classification, classifyImuInput(window, tolerances),
-                                          gravityTiltBasis(w.g))) {
+                                          gravityTiltAxes(w.g))) {
     Eigen::Matrix<double, 15, 1> imu = imuPart(s, w);
     imu.segment<3>(ImuIndex::kPhi) += s.dg.cross(w.g) / w.g.squaredNorm();
     out.push_back(direction(s, columns(imu, -s.eps, -s.dp, -s.delta)));

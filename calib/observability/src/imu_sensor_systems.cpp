@@ -83,12 +83,13 @@ std::vector<ParameterBlock> imuBlocks() {
 
 }  // namespace
 
-Eigen::Matrix<double, 3, 2> gravityTiltBasis(const Eigen::Vector3d& g_a) {
-  if (!g_a.allFinite() || g_a.norm() == 0.0) throw InvalidArgument("gravityTiltBasis: gravity is zero or not finite");
+Eigen::Matrix<double, 3, 2> gravityTiltAxes(const Eigen::Vector3d& g_a) {
+  if (!g_a.allFinite() || g_a.norm() == 0.0) throw InvalidArgument("gravityTiltAxes: gravity is zero or not finite");
   const Eigen::Vector3d n = g_a.normalized();
-  const Eigen::Vector3d seed = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  Eigen::Index k = 0;
+  n.cwiseAbs().minCoeff(&k);  // the world axis least aligned with gravity
   Eigen::Matrix<double, 3, 2> E;
-  E.col(0) = (seed - n.dot(seed) * n).normalized();
+  E.col(0) = n.cross(Eigen::Vector3d::Unit(k)).normalized();
   E.col(1) = n.cross(E.col(0));
   return E;
 }
@@ -108,7 +109,7 @@ ObservabilitySystem buildImuPoseSystem(const ImuSensorWindow& input, const SE3& 
   const std::vector<ImuErrorMatrix> Phi = imuStateTransitions(window.imu);
   const Eigen::Vector3d& g = window.imu.g_a;
   // dg = (E dtheta) x g = -g^x E dtheta.
-  const Eigen::Matrix<double, 3, 2> dg_dtheta = -skew(g) * gravityTiltBasis(g);
+  const Eigen::Matrix<double, 3, 2> dg_dtheta = -skew(g) * gravityTiltAxes(g);
   using Col = ImuSensorColumns;
 
   ObservabilitySystem system;

@@ -16,7 +16,7 @@
 // calib/calibrator cost_functions.h:
 //   IMU error at the window start: (dphi, dv, dr, db_gyro, db_accel), 15, ImuIndex ordering, the
 //     left perturbation of imu_state.h;
-//   D only: gravity tilt dtheta (2): g_a = Exp(E dtheta) g_a_nominal with E = gravityTiltBasis(g),
+//   D only: gravity tilt dtheta (2): g_a = Exp(E dtheta) g_a_nominal with E = gravityTiltAxes(g),
 //     two orthonormal vectors normal to g (the world of the pose sensor is not gravity-aligned; |g|
 //     is known);
 //   D, F: extrinsic T_bc (dphi_c, dr_c), the split left perturbation of SE3::plus; E: the lever arm
@@ -83,9 +83,11 @@ struct ImuSensorColumns {
   static constexpr int kOdometryCount = 22;
 };
 
-// Two orthonormal vectors normal to g (3x2): the first is the world x (or y, if g is nearly along x)
-// made normal to g, the second g/|g| x the first. Throws InvalidArgument for a zero or non-finite g.
-Eigen::Matrix<double, 3, 2> gravityTiltBasis(const Eigen::Vector3d& g_a);
+// The tilt axes of gravity (3x2) as the calibrator's gravity tilt block defines them
+// (gravityTiltBasis of calib/calibrator's IMU costs): with n = g/|g| and e_k the world axis least
+// aligned with n, e1 = unit(n x e_k), e2 = n x e1. So the gravity-tilt columns of D are the
+// calibrator's tilt delta at delta = 0. Throws InvalidArgument for a zero or non-finite g.
+Eigen::Matrix<double, 3, 2> gravityTiltAxes(const Eigen::Vector3d& g_a);
 
 // Configuration D: IMU + global pose sensor in a world that is not gravity-aligned.
 ObservabilitySystem buildImuPoseSystem(const ImuSensorWindow& window, const SE3& T_bc, const GlobalPoseNoise& noise);
