@@ -10,6 +10,7 @@ add_executable(calib_bench
   cramer_rao.cpp
   drift_bench.cpp
   hand_eye_bench.cpp
+  imu_bench.cpp
   noise_runs.cpp
   opencv_hand_eye.cpp
   relative_motion_fit.cpp

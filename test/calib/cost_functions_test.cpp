@@ -129,6 +129,45 @@ TEST(CostFunctionsTest, GlobalPositionCostJacobiansMatchCentralDifferences) {
   }
 }
 
+// The IMU keyframe's costs with the velocity as a state (D109): every block against central
+// differences, and the prediction equal to the body-twist cost's at v_ba_b = C_ab^T v_ba_a.
+TEST(CostFunctionsTest, GlobalCostsAtVelocityJacobiansMatchCentralDifferences) {
+  for (const Poses& p : cases()) {
+    const Eigen::Vector3d v_ba_a = p.T_i.rotation().act(p.twist.v_ba_b);
+    const auto x = parametersOf(p.T_i), x_bc = parametersOf(p.T_bc);
+    const double tau = p.tau;
+    const SE3 measured = (p.T_i * p.T_bc).plus(Vector6d::Constant(-0.02));
+    const GlobalPoseAtVelocityCost pose(measured, someCovariance(), p.twist.omega_ba_b, 1'000'000'000,
+                                        1'000'000'000 + 5'000'000);
+    const std::vector<const double*> pose_blocks = {x.data(), v_ba_a.data(), x_bc.data(), &tau};
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(pose, pose_blocks, 0, true), numericPoseJacobian(pose, pose_blocks, 0),
+                         1e-6);
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(pose, pose_blocks, 1, false),
+                         numericLeverJacobian(pose, pose_blocks, 1), 1e-6);
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(pose, pose_blocks, 2, true), numericPoseJacobian(pose, pose_blocks, 2),
+                         1e-6);
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(pose, pose_blocks, 3, false),
+                         numericScalarJacobian(pose, pose_blocks, 3), 1e-6);
+    const GlobalPoseCost body_twist(measured, someCovariance(), p.twist, 1'000'000'000, 1'000'000'000 + 5'000'000);
+    const std::vector<const double*> body_blocks = {x.data(), x_bc.data(), &tau};
+    EXPECT_LT((residualWith(pose, pose_blocks, 0, x.data()) - residualWith(body_twist, body_blocks, 0, x.data())).norm(),
+              1e-12);
+
+    const Eigen::Vector3d lever = p.T_bc.translation();
+    const Eigen::Vector3d position = (p.T_i * p.T_bc).translation() + Eigen::Vector3d(0.01, -0.02, 0.03);
+    const GlobalPositionAtVelocityCost gps(position, someCovariance().bottomRightCorner<3, 3>(), p.twist.omega_ba_b,
+                                           2'000'000'000, 2'000'000'000 - 3'000'000);
+    const std::vector<const double*> gps_blocks = {x.data(), v_ba_a.data(), lever.data(), &tau};
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(gps, gps_blocks, 0, true), numericPoseJacobian(gps, gps_blocks, 0), 1e-6);
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(gps, gps_blocks, 1, false), numericLeverJacobian(gps, gps_blocks, 1),
+                         1e-6);
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(gps, gps_blocks, 2, false), numericLeverJacobian(gps, gps_blocks, 2),
+                         1e-6);
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(gps, gps_blocks, 3, false), numericScalarJacobian(gps, gps_blocks, 3),
+                         1e-6);
+  }
+}
+
 TEST(CostFunctionsTest, ResidualsAreWhitened) {
   // With covariance sigma^2 I, the residual is the error divided by sigma.
   const SE3 T(SO3::Exp(Eigen::Vector3d(0.1, 0.2, 0.3)), Eigen::Vector3d(1, 2, 3));

@@ -1,6 +1,8 @@
 // The calibrator with an IMU as the body (issue 12) on simulated data with a known truth: the
 // simulator's IMU (exact derivatives of the motion, white noise and bias random walks at Kalibr
 // densities) against a global pose sensor and a GPS-like position sensor.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "calibration_data.h"
@@ -64,6 +66,53 @@ TEST(ImuCalibratorTest, RecoversPositionSensorLeverArm) {
   c.global_position_sigma_m = 0.01;
   const CalibrationEstimate e = run(c, test::optionsFor(c));
   expectRecoveredAndTrusted(e, c, 4.0);
+}
+
+// Degenerate motions (Table 2 of docs/observability.md): what the data cannot determine is
+// reported untrusted, and what the gate holds stays at the prior.
+TEST(ImuCalibratorTest, StaticRecordingHoldsEveryBlockAtThePrior) {
+  CalibrationCase c = imuCase();
+  c.motion = simulation::MotionType::kNoMotion;
+  c.duration_s = 30.0;
+  const CalibratorOptions options = test::optionsFor(c);
+  const CalibrationEstimate e = run(c, options);
+  ASSERT_TRUE(e.valid) << e.status;
+  for (const ParameterReport& p : e.parameters) {
+    EXPECT_FALSE(p.trusted) << calibrationBlockName(p.block);
+    EXPECT_FALSE(std::isfinite(p.stddev.maxCoeff())) << calibrationBlockName(p.block) << ": not held";
+  }
+  EXPECT_LT((e.T_bc.rotation() * options.prior_T_bc.rotation().inverse()).Log().norm(), 1e-6);
+  EXPECT_LT((e.T_bc.translation() - options.prior_T_bc.translation()).norm(), 1e-6);
+  EXPECT_NEAR(e.tau_bc_s, options.prior_tau_bc_s, 1e-9);
+}
+
+TEST(ImuCalibratorTest, ConstantVelocityTrustsNeitherRotationNorTimeOffset) {
+  // Constant IMU input: every calibration block is unobservable (Table 2, D93).
+  CalibrationCase c = imuCase();
+  c.motion = simulation::MotionType::kConstantVelocityWithoutRotation;
+  c.duration_s = 30.0;
+  const CalibrationEstimate e = run(c, test::optionsFor(c));
+  ASSERT_TRUE(e.valid) << e.status;
+  for (const ParameterReport& p : e.parameters) EXPECT_FALSE(p.trusted) << calibrationBlockName(p.block);
+}
+
+TEST(ImuCalibratorTest, PlanarMotionTrustsRotationButNotTheLeverArmHeight) {
+  CalibrationCase c = imuCase();
+  c.motion = simulation::MotionType::kPlanar;
+  c.duration_s = 30.0;
+  const CalibratorOptions options = test::optionsFor(c);
+  const CalibrationEstimate e = run(c, options);
+  ASSERT_TRUE(e.valid) << e.status;
+  const ParameterReport* rotation = e.find(kRot);
+  const ParameterReport* translation = e.find(kTrans);
+  ASSERT_TRUE(rotation && translation);
+  EXPECT_TRUE(rotation->trusted) << output::parameterReason(*rotation);
+  const Eigen::VectorXd error = blockError(*rotation, e, c);
+  for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(error(a)), 4.0 * rotation->stddev(a)) << "axis " << a;
+  // The height along the rotation axis is not determined: untrusted, its standard deviation beyond
+  // the tolerance (the gate holds it when the motion's axis is classified as fixed).
+  EXPECT_FALSE(translation->trusted);
+  EXPECT_GT(translation->stddev(2), translation->tolerance) << output::parameterReason(*translation);
 }
 
 TEST(ImuCalibratorTest, RefusesTheOtherBodyStream) {

@@ -11,9 +11,6 @@
 namespace obscal {
 namespace {
 
-// Offset of the calibration columns in the observability systems of configurations A and B.
-constexpr int kSystemCalibrationOffset = 6;
-
 struct BlockLayout {
   CalibrationBlock block;
   int offset;
@@ -64,7 +61,8 @@ const ParameterReport* CalibrationEstimate::find(CalibrationBlock block) const {
 }
 
 GateResult applyObservabilityGate(const Eigen::MatrixXd& information, const std::vector<NullDirection>& analytic,
-                                  GlobalSensorKind kind, const ParameterTolerances& tolerances) {
+                                  GlobalSensorKind kind, const ParameterTolerances& tolerances,
+                                  int calibration_column) {
   const std::vector<BlockLayout> layout = layoutFor(kind, tolerances);
   const int n = layout.back().offset + layout.back().size;
   if (information.rows() != n || information.cols() != n || !information.allFinite()) {
@@ -79,8 +77,8 @@ GateResult applyObservabilityGate(const Eigen::MatrixXd& information, const std:
   std::vector<Eigen::VectorXd> candidates;
   std::vector<const NullDirection*> sources;
   for (const NullDirection& d : analytic) {
-    if (d.vector.size() < kSystemCalibrationOffset + n) continue;
-    const Eigen::VectorXd part = d.vector.segment(kSystemCalibrationOffset, n).cwiseQuotient(out.scale);
+    if (d.vector.size() < calibration_column + n) continue;
+    const Eigen::VectorXd part = d.vector.segment(calibration_column, n).cwiseQuotient(out.scale);
     if (part.norm() < 1e-9) continue;  // a direction of the nuisance states only
     candidates.push_back(part.normalized());
     sources.push_back(&d);

@@ -4,6 +4,7 @@
 
 #include "obscal/core/ceres_manifolds.h"
 #include "obscal/core/errors.h"
+#include "obscal/core/skew.h"
 #include "obscal/models/global_position.h"
 #include "obscal/models/relative_pose.h"
 #include "pose_block_jacobian.h"
@@ -112,6 +113,80 @@ bool GlobalPositionCost::Evaluate(const double* const* parameters, double* resid
       Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{jacobians[1]} = -sqrt_information_ * J.J_y_r_cb_b;
     }
     if (jacobians[2]) Eigen::Map<Eigen::Vector3d>{jacobians[2]} = -sqrt_information_ * J.J_y_dt;
+  }
+  return true;
+}
+
+GlobalPoseAtVelocityCost::GlobalPoseAtVelocityCost(const SE3& T_ac_measured, const Matrix6d& covariance,
+                                                   const Eigen::Vector3d& omega_ba_b, Timestamp t_c_ns,
+                                                   Timestamp t_k_ns)
+    : measured_(T_ac_measured),
+      sqrt_information_(sqrtInformation(covariance, "global pose")),
+      omega_(omega_ba_b),
+      stamp_gap_s_(toSeconds(t_c_ns - t_k_ns)) {}
+
+bool GlobalPoseAtVelocityCost::Evaluate(const double* const* parameters, double* residuals, double** jacobians) const {
+  const SE3 T_ab = se3FromParameters(parameters[0]);
+  const Eigen::Map<const Eigen::Vector3d> v_ba_a(parameters[1]);
+  const SE3 T_bc = se3FromParameters(parameters[2]);
+  const double dt = stamp_gap_s_ + parameters[3][0];
+  const BodyTwist twist{omega_, T_ab.rotation().inverse().act(v_ba_a)};
+  GlobalPoseJacobians J;
+  const SE3 predicted = predictGlobalPose(T_ab, twist, dt, T_bc, jacobians ? &J : nullptr);
+  Matrix6d J_e_pred;
+  const Vector6d e = globalPoseError(measured_, predicted, jacobians ? &J_e_pred : nullptr);
+  Eigen::Map<Vector6d>{residuals} = sqrt_information_ * e;
+  if (jacobians) {
+    const Matrix6d W = sqrt_information_ * J_e_pred;
+    if (jacobians[0]) {
+      Matrix6d J_y_T_ab = J.J_y_T_ab;
+      J_y_T_ab.block<3, 3>(3, 0) += skew(v_ba_a * dt);  // (D109)
+      writePoseJacobian<6>(W * J_y_T_ab, parameters[0], jacobians[0]);
+    }
+    if (jacobians[1]) {
+      Eigen::Matrix<double, 6, 3> J_y_v = Eigen::Matrix<double, 6, 3>::Zero();
+      J_y_v.bottomRows<3>() = dt * Eigen::Matrix3d::Identity();
+      Eigen::Map<Eigen::Matrix<double, 6, 3, Eigen::RowMajor>>{jacobians[1]} = W * J_y_v;
+    }
+    if (jacobians[2]) writePoseJacobian<6>(W * J.J_y_T_bc, parameters[2], jacobians[2]);
+    if (jacobians[3]) Eigen::Map<Vector6d>{jacobians[3]} = W * J.J_y_dt;
+  }
+  return true;
+}
+
+GlobalPositionAtVelocityCost::GlobalPositionAtVelocityCost(const Eigen::Vector3d& r_ca_a_measured,
+                                                           const Eigen::Matrix3d& covariance,
+                                                           const Eigen::Vector3d& omega_ba_b, Timestamp t_c_ns,
+                                                           Timestamp t_k_ns)
+    : measured_(r_ca_a_measured),
+      sqrt_information_(sqrtInformation(covariance, "global position")),
+      omega_(omega_ba_b),
+      stamp_gap_s_(toSeconds(t_c_ns - t_k_ns)) {}
+
+bool GlobalPositionAtVelocityCost::Evaluate(const double* const* parameters, double* residuals,
+                                            double** jacobians) const {
+  const SE3 T_ab = se3FromParameters(parameters[0]);
+  const Eigen::Map<const Eigen::Vector3d> v_ba_a(parameters[1]);
+  const Eigen::Map<const Eigen::Vector3d> r_cb_b(parameters[2]);
+  const double dt = stamp_gap_s_ + parameters[3][0];
+  const BodyTwist twist{omega_, T_ab.rotation().inverse().act(v_ba_a)};
+  GlobalPositionJacobians J;
+  const Eigen::Vector3d predicted = predictGlobalPosition(T_ab, twist, dt, r_cb_b, jacobians ? &J : nullptr);
+  Eigen::Map<Eigen::Vector3d>{residuals} = sqrt_information_ * (measured_ - predicted);
+  if (jacobians) {
+    // e = y_meas - y_pred: de/dx = -dy/dx.
+    if (jacobians[0]) {
+      Eigen::Matrix<double, 3, 6> J_y_T_ab = J.J_y_T_ab;
+      J_y_T_ab.leftCols<3>() += skew(v_ba_a * dt);  // (D109)
+      writePoseJacobian<3>(-sqrt_information_ * J_y_T_ab, parameters[0], jacobians[0]);
+    }
+    if (jacobians[1]) {
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{jacobians[1]} = -sqrt_information_ * dt;
+    }
+    if (jacobians[2]) {
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{jacobians[2]} = -sqrt_information_ * J.J_y_r_cb_b;
+    }
+    if (jacobians[3]) Eigen::Map<Eigen::Vector3d>{jacobians[3]} = -sqrt_information_ * J.J_y_dt;
   }
   return true;
 }

@@ -1,7 +1,9 @@
 #include "gated_solver.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "obscal/observability/imu_null_directions.h"
 #include "obscal/observability/motion_classes.h"
 
 namespace obscal::detail {
@@ -22,16 +24,46 @@ bool sameSubspace(const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen
 
 std::vector<NullDirection> GatedSolver::analyticNullDirections(const NoiseLevels& noise) {
   if (motion_is_general_) return {};
-  const std::vector<MotionSample> motion = window_.motionSamples();
+  std::vector<MotionSample> motion = window_.motionSamples();
   const double span_s = motion.empty() ? 0.0 : toSeconds(motion.back().t_ns - motion.front().t_ns);
-  const MotionClassification classes = classifyMotion(motion, model_.motionTolerances(options_.tolerances, noise, span_s));
+  const MotionTolerances tolerances = model_.motionTolerances(options_.tolerances, noise, span_s);
+  if (options_.body_kind == BodySensorKind::kImu) return imuNullDirections(std::move(motion), tolerances);
+  const MotionClassification classes = classifyMotion(motion, tolerances);
   motion_is_general_ = classes.classes.size() == 1 && classes.classes.front() == MotionClass::kGeneral;
   return model_.nullDirections(motion, classes);
 }
 
+// The IMU configurations' rules read the specific force against gravity, so the estimated
+// keyframes are first turned into a world whose gravity is the standard one, (0, 0, -|g|)
+// (imuSensorWindowFromPoses assumes it). A rotation of the world changes none of the calibration
+// columns (extrinsic and lever arm are in the body, the time offset is a scalar).
+std::vector<NullDirection> GatedSolver::imuNullDirections(std::vector<MotionSample> motion,
+                                                          const MotionTolerances& tolerances) {
+  if (motion.size() < 2) return {};
+  const SO3 C_level = SO3::fromQuaternion(
+      Eigen::Quaterniond::FromTwoVectors(window_.gravity().normalized(), -Eigen::Vector3d::UnitZ()));
+  for (MotionSample& m : motion) m.T_ab = SE3(C_level * m.T_ab.rotation(), C_level.act(m.T_ab.translation()));
+  const ImuSensorWindow imu_window = imuSensorWindowFromPoses(motion);
+  MotionClassification classes = classifyImuWindow(imu_window, tolerances);
+  // The inputs derived from estimated poses carry their noise, differentiated twice: constancy is
+  // read from the motion's constraints instead. Without rotation, a constant world velocity, no
+  // translation or a constant acceleration keep the rate (zero) and the specific force constant.
+  const MotionConstraints& c = classes.constraints;
+  if (c.constant_rotation && (c.constant_world_velocity || c.no_translation || c.constant_body_acceleration) &&
+      !classes.has(MotionClass::kConstantImuInput)) {
+    classes.classes.erase(std::remove(classes.classes.begin(), classes.classes.end(), MotionClass::kGeneral),
+                          classes.classes.end());
+    classes.classes.push_back(MotionClass::kConstantImuInput);
+  }
+  motion_is_general_ = classes.classes.size() == 1 && classes.classes.front() == MotionClass::kGeneral;
+  return model_.imuNullDirections(imu_window, classes, tolerances);
+}
+
 GateResult GatedSolver::gate(const NoiseLevels& noise) {
+  const int column = options_.body_kind == BodySensorKind::kImu ? model_.imuCalibrationColumn()
+                                                                : kOdometrySystemCalibrationColumn;
   return applyObservabilityGate(window_.calibrationInformation(), analyticNullDirections(noise), model_.kind(),
-                                options_.tolerances);
+                                options_.tolerances, column);
 }
 
 GateResult GatedSolver::solve(const NoiseLevels& noise) {

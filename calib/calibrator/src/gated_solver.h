@@ -7,7 +7,8 @@
 //   solve() may run Ceres twice and evaluates the information once or twice; it throws
 //   NumericalFailure when the information cannot be evaluated. The motion is classified on the
 //   estimated body poses (fused with the global sensor) within the sensor model's motion
-//   tolerances; once general it stays general (more data can only break a motion constraint, and
+//   tolerances, for an IMU body with the IMU configurations' classes and null directions (D, E:
+//   imu_null_directions.h); once general it stays general (more data can only break a motion constraint, and
 //   the classification is linear in the data, so it is not repeated).
 #pragma once
 
@@ -36,6 +37,7 @@ class GatedSolver {
 
  private:
   std::vector<NullDirection> analyticNullDirections(const NoiseLevels& noise);
+  std::vector<NullDirection> imuNullDirections(std::vector<MotionSample> motion, const MotionTolerances& tolerances);
   GateResult gate(const NoiseLevels& noise);
 
   const CalibratorOptions& options_;

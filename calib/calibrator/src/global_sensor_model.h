@@ -32,6 +32,7 @@
 #include "obscal/core/trajectory.h"
 #include "obscal/initialization/time_offset.h"
 #include "obscal/observability/motion_classes.h"
+#include "obscal/observability/imu_sensor_systems.h"
 #include "obscal/observability/null_directions.h"
 
 namespace obscal::detail {
@@ -74,9 +75,21 @@ class GlobalSensorModel {
   virtual std::shared_ptr<ceres::CostFunction> measurementCost(const GlobalMeasurement& m,
                                                                const Eigen::MatrixXd& covariance,
                                                                const BodyTwist& twist_k, Timestamp t_k) const = 0;
+  // The same for an IMU keyframe, whose velocity v_ba_a is a state: blocks (T_ab at t_k, v_ba_a,
+  // then calibrationBlocks()), with the keyframe's rate omega_ba_b (GlobalPoseAtVelocityCost).
+  virtual std::shared_ptr<ceres::CostFunction> imuMeasurementCost(const GlobalMeasurement& m,
+                                                                  const Eigen::MatrixXd& covariance,
+                                                                  const Eigen::Vector3d& omega_ba_b,
+                                                                  Timestamp t_k) const = 0;
   virtual Eigen::MatrixXd defaultCovariance(const NoiseLevels& noise) const = 0;
   virtual std::vector<NullDirection> nullDirections(const std::vector<MotionSample>& motion,
                                                     const MotionClassification& classes) const = 0;
+  // With an IMU body: the null directions of the IMU configuration (D for a pose sensor, E for a
+  // position sensor; imu_null_directions.h) of a window whose world is gravity-aligned, and the
+  // column where their calibration part starts.
+  virtual std::vector<NullDirection> imuNullDirections(const ImuSensorWindow& window, const MotionClassification& classes,
+                                                       const MotionTolerances& tolerances) const = 0;
+  virtual int imuCalibrationColumn() const = 0;
   // The tolerances within which the estimated body motion over `span_s` seconds is held to satisfy
   // a motion constraint: the trust tolerances, widened where this sensor leaves the estimated
   // motion as uncertain as the odometry's drift (a tilt within that drift is no evidence of

@@ -11,6 +11,7 @@
 #include "obscal/core/ceres_manifolds.h"
 #include "obscal/initialization/alignment.h"
 #include "obscal/initialization/extrinsic_rotation.h"
+#include "obscal/observability/imu_null_directions.h"
 
 namespace obscal::detail {
 namespace {
@@ -37,6 +38,11 @@ class PoseSensorModel final : public GlobalSensorModel {
                                                        const BodyTwist& twist_k, Timestamp t_k) const override {
     return std::make_shared<GlobalPoseCost>(m.T_ac, covariance, twist_k, m.t_c_ns, t_k);
   }
+  std::shared_ptr<ceres::CostFunction> imuMeasurementCost(const GlobalMeasurement& m, const Eigen::MatrixXd& covariance,
+                                                          const Eigen::Vector3d& omega_ba_b,
+                                                          Timestamp t_k) const override {
+    return std::make_shared<GlobalPoseAtVelocityCost>(m.T_ac, covariance, omega_ba_b, m.t_c_ns, t_k);
+  }
   Eigen::MatrixXd defaultCovariance(const NoiseLevels& noise) const override {
     return globalPoseCovariance(noise.global_rotation_rad, noise.global_translation_m);
   }
@@ -47,6 +53,11 @@ class PoseSensorModel final : public GlobalSensorModel {
 
   // The global sensor measures the body attitude and position at every keyframe to its white
   // noise: the estimated motion is as certain as the trust tolerances ask.
+  std::vector<NullDirection> imuNullDirections(const ImuSensorWindow& window, const MotionClassification& classes,
+                                               const MotionTolerances& tolerances) const override {
+    return imuPoseNullDirections(window, classes, tolerances);
+  }
+  int imuCalibrationColumn() const override { return ImuSensorColumns::kPoseExtrinsicRotation; }
   MotionTolerances motionTolerances(const ParameterTolerances& tolerances, const NoiseLevels&, double) const override {
     return {tolerances.rotation_rad, tolerances.translation_m};
   }

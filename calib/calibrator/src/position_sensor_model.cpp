@@ -7,6 +7,7 @@
 #include "global_sensor_model.h"
 #include "obscal/calib/cost_functions.h"
 #include "obscal/initialization/alignment.h"
+#include "obscal/observability/imu_null_directions.h"
 
 namespace obscal::detail {
 namespace {
@@ -36,6 +37,11 @@ class PositionSensorModel final : public GlobalSensorModel {
                                                        const BodyTwist& twist_k, Timestamp t_k) const override {
     return std::make_shared<GlobalPositionCost>(m.r_ca_a, covariance, twist_k, m.t_c_ns, t_k);
   }
+  std::shared_ptr<ceres::CostFunction> imuMeasurementCost(const GlobalMeasurement& m, const Eigen::MatrixXd& covariance,
+                                                          const Eigen::Vector3d& omega_ba_b,
+                                                          Timestamp t_k) const override {
+    return std::make_shared<GlobalPositionAtVelocityCost>(m.r_ca_a, covariance, omega_ba_b, m.t_c_ns, t_k);
+  }
   Eigen::MatrixXd defaultCovariance(const NoiseLevels& noise) const override {
     return Eigen::Matrix3d::Identity() * std::pow(noise.global_translation_m, 2);
   }
@@ -43,6 +49,12 @@ class PositionSensorModel final : public GlobalSensorModel {
                                             const MotionClassification& classes) const override {
     return globalPositionNullDirections(motion, classes, lever_);
   }
+
+  std::vector<NullDirection> imuNullDirections(const ImuSensorWindow& window, const MotionClassification& classes,
+                                               const MotionTolerances& tolerances) const override {
+    return imuPositionNullDirections(window, classes, lever_, tolerances);
+  }
+  int imuCalibrationColumn() const override { return ImuSensorColumns::kPositionLeverArm; }
 
   // Nothing but the odometry measures the body attitude, so the estimated attitudes wander with
   // its random walk, q sqrt(span) per axis over the span: a rotation constraint holds within

@@ -118,8 +118,8 @@ void SlidingWindow::addImuKeyframe(const GlobalMeasurement& m, Timestamp t_k, co
   kf->measurement = m;
   kf->covariance = m.covariance.size() > 0 ? m.covariance : model_.defaultCovariance(noise);
   kf->twist = imuTwist(*kf);
-  kf->global.cost = model_.measurementCost(m, kf->covariance, kf->twist, t_k);
-  kf->global.blocks = {poseBlock(kf->pose)};
+  kf->global.cost = model_.imuMeasurementCost(m, kf->covariance, kf->twist.omega_ba_b, t_k);
+  kf->global.blocks = {poseBlock(kf->pose), vectorBlock(kf->velocity.data(), 3)};
   for (const Block& b : model_.calibrationBlocks()) kf->global.blocks.push_back(b);
   kf->global.robust = true;
   keyframes_.push_back(std::move(kf));
@@ -135,7 +135,7 @@ void SlidingWindow::refreshImuTwists() {
   for (auto& kf : keyframes_) {
     if (!kf->imu) continue;
     kf->twist = imuTwist(*kf);
-    kf->global.cost = model_.measurementCost(kf->measurement, kf->covariance, kf->twist, kf->t_k_ns);
+    kf->global.cost = model_.imuMeasurementCost(kf->measurement, kf->covariance, kf->twist.omega_ba_b, kf->t_k_ns);
   }
 }
 

@@ -13,10 +13,10 @@
 //   IMU body (addImuKeyframe, docs/calibrator.md "The IMU as the body"): keyframe k also has the
 //   velocity v_ba_a (3) and the biases (b_gyro, b_accel) (6) at t_k; consecutive keyframes are tied
 //   by the preintegrated IMU increment and the bias random walk (ImuPreintegrationCost) on one
-//   window-wide gravity tilt block (2, about the reference direction of setGravityReference). The
-//   body twist of its global factor (omega = gyro - b_gyro, v_b = C_ab^T v_ba_a) comes from the
-//   current estimates and is refreshed before every solve; marginalised keyframes keep the twist of
-//   their last solve. Velocities, biases and gravity are nuisances of the calibration's marginal
+//   window-wide gravity tilt block (2, about the reference direction of setGravityReference). Its
+//   global factor is on (pose, velocity, calibration blocks) (GlobalPoseAtVelocityCost), with the
+//   rate omega = gyro - b_gyro of the current estimates, refreshed before every solve; marginalised
+//   keyframes keep the rate of their last solve. Velocities, biases and gravity are nuisances of the calibration's marginal
 //   information, as the body poses are.
 //   Memory: a few kB per keyframe. Parameter storage lives in the keyframes
 //   and the sensor model; pointers to it stay valid for the window's life.

@@ -117,6 +117,15 @@ std::vector<Symmetry> poseSymmetries(const ImuSensorWindow& window, const Motion
   return out;
 }
 
+// The window's input constancy: measured on the nominal inputs, or declared by a classification
+// that already holds kConstantImuInput (a caller that judged it on estimated, noisy motion).
+ImuInputConstancy constancyOf(const ImuSensorWindow& window, const MotionClassification& classification,
+                              const MotionTolerances& tolerances) {
+  ImuInputConstancy out = classifyImuInput(window, tolerances);
+  if (classification.has(MotionClass::kConstantImuInput)) out.constant_rate = out.constant_specific_force = true;
+  return out;
+}
+
 double maxDeviation(const std::vector<Eigen::Vector3d>& x) {
   double worst = 0.0;
   for (const Eigen::Vector3d& v : x) worst = std::max(worst, (v - x.front()).norm());
@@ -159,7 +168,7 @@ std::vector<NullDirection> imuPoseNullDirections(const ImuSensorWindow& input, c
   const WindowStart w(window);
   const Eigen::Matrix<double, 3, 2> tilt = gravityTiltAxes(w.g);
   std::vector<NullDirection> out;
-  for (const Symmetry& s : poseSymmetries(window, classification, classifyImuInput(window, tolerances), tilt)) {
+  for (const Symmetry& s : poseSymmetries(window, classification, constancyOf(window, classification, tolerances), tilt)) {
     Eigen::VectorXd n = Eigen::VectorXd::Zero(ImuSensorColumns::kPoseCount);
     n.head<15>() = imuPart(s, w);
     n.segment<2>(ImuSensorColumns::kPoseGravityTilt) = tilt.transpose() * w.g.cross(s.dg) / w.g.squaredNorm();
@@ -176,7 +185,7 @@ std::vector<NullDirection> imuPositionNullDirections(const ImuSensorWindow& inpu
                                                      const Eigen::Vector3d& r_cb_b, const MotionTolerances& tolerances) {
   const ImuSensorWindow window = atWindowOrigin(input);
   const WindowStart w(window);
-  const ImuInputConstancy constancy = classifyImuInput(window, tolerances);
+  const ImuInputConstancy constancy = constancyOf(window, classification, tolerances);
   std::vector<NullDirection> out;
   // docs/derivations.md (D95): gravity is known, so only the symmetries with dg = 0 remain; the lever
   // arm changes by dr_c + dphi_c x r_cb_b (D61).
@@ -221,7 +230,7 @@ std::vector<NullDirection> imuOdometryNullDirections(const ImuSensorWindow& inpu
     return n;
   };
   // docs/derivations.md (D96): the gravity change of D is made by turning the world by w.
-  for (const Symmetry& s : poseSymmetries(window, classification, classifyImuInput(window, tolerances),
+  for (const Symmetry& s : poseSymmetries(window, classification, constancyOf(window, classification, tolerances),
                                           gravityTiltAxes(w.g))) {
     Eigen::Matrix<double, 15, 1> imu = imuPart(s, w);
     imu.segment<3>(ImuIndex::kPhi) += s.dg.cross(w.g) / w.g.squaredNorm();

@@ -41,8 +41,12 @@ struct GateResult {
 constexpr double kNullRelativeLevel = 1e-10;
 
 // `analytic` are the null directions of the data's motion classes in the columns of the
-// observability system (calibration columns from offset 6), physical units.
+// observability system, physical units, whose calibration columns start at `calibration_column`:
+// kOdometrySystemCalibrationColumn for configurations A and B (pose_sensor_systems.h),
+// ImuSensorColumns' extrinsic / lever-arm offsets for D and E (imu_sensor_systems.h).
+constexpr int kOdometrySystemCalibrationColumn = 6;
 GateResult applyObservabilityGate(const Eigen::MatrixXd& information, const std::vector<NullDirection>& analytic,
-                                  GlobalSensorKind kind, const ParameterTolerances& tolerances);
+                                  GlobalSensorKind kind, const ParameterTolerances& tolerances,
+                                  int calibration_column = kOdometrySystemCalibrationColumn);
 
 }  // namespace obscal

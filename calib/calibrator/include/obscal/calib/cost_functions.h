@@ -84,4 +84,40 @@ class GlobalPositionCost final : public ceres::SizedCostFunction<3, 7, 3, 1> {
   double stamp_gap_s_;
 };
 
+// The IMU body's keyframes carry their velocity v_ba_a as a state: the global measurement against
+// keyframe k then shifts the body pose by r_ba_a + v_ba_a dt (world frame) and C_ab Exp(omega dt),
+// omega the keyframe's rate (gyro less bias, given). The prediction equals predictGlobalPose /
+// predictGlobalPosition with v_ba_b = C_ab^T v_ba_a, but the shift does not turn with the keyframe's
+// attitude: the body-frame twist of GlobalPoseCost, frozen at the attitude of its creation, would
+// turn it, and so read information about the attitude (and through it the extrinsic rotation) out
+// of the time shift that the data do not hold (docs/derivations.md (D109)). Jacobians: those of the
+// models with the attitude column of the position rows corrected by (v_ba_a dt)^x, and
+// d y_r / d v_ba_a = dt I.
+// Blocks: T_ab_k (7), v_ba_a_k (3), then T_bc (7) or r_cb_b (3), then tau_bc (1).
+class GlobalPoseAtVelocityCost final : public ceres::SizedCostFunction<6, 7, 3, 7, 1> {
+ public:
+  GlobalPoseAtVelocityCost(const SE3& T_ac_measured, const Matrix6d& covariance, const Eigen::Vector3d& omega_ba_b,
+                           Timestamp t_c_ns, Timestamp t_k_ns);
+  bool Evaluate(const double* const* parameters, double* residuals, double** jacobians) const override;
+
+ private:
+  SE3 measured_;
+  Matrix6d sqrt_information_;
+  Eigen::Vector3d omega_;
+  double stamp_gap_s_;
+};
+
+class GlobalPositionAtVelocityCost final : public ceres::SizedCostFunction<3, 7, 3, 3, 1> {
+ public:
+  GlobalPositionAtVelocityCost(const Eigen::Vector3d& r_ca_a_measured, const Eigen::Matrix3d& covariance,
+                               const Eigen::Vector3d& omega_ba_b, Timestamp t_c_ns, Timestamp t_k_ns);
+  bool Evaluate(const double* const* parameters, double* residuals, double** jacobians) const override;
+
+ private:
+  Eigen::Vector3d measured_;
+  Eigen::Matrix3d sqrt_information_;
+  Eigen::Vector3d omega_;
+  double stamp_gap_s_;
+};
+
 }  // namespace obscal

@@ -57,6 +57,9 @@ ImuInputConstancy classifyImuInput(const ImuSensorWindow& window, const MotionTo
 // the input is constant (what the IMU configurations' null directions are chosen by).
 MotionClassification classifyImuWindow(const ImuSensorWindow& window, const MotionTolerances& tolerances);
 
+// The null directions of D, E and F. A classification that holds kConstantImuInput counts as constant
+// input whatever classifyImuInput finds on the nominal inputs (the calibrator decides it on the
+// estimated motion, whose inputs carry the sensors' noise).
 std::vector<NullDirection> imuPoseNullDirections(const ImuSensorWindow& window, const MotionClassification& classification,
                                                  const MotionTolerances& tolerances);
 std::vector<NullDirection> imuPositionNullDirections(const ImuSensorWindow& window,
