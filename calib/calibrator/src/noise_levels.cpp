@@ -13,10 +13,31 @@ namespace {
 // a 3-vector x of independent zero-mean Gaussian axes, unaffected by a minority of outliers.
 constexpr double kChiSquare3Median = 2.365974;
 
-double robustPerAxisVariance(std::vector<double> squared_norms) {
-  const auto middle = squared_norms.begin() + static_cast<std::ptrdiff_t>(squared_norms.size() / 2);
-  std::nth_element(squared_norms.begin(), middle, squared_norms.end());
-  return *middle / kChiSquare3Median;
+double medianOf(std::vector<double> values) {
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
+// The per-axis variance s of 3-vectors x_k whose axes have variance s + extra_k, extra_k >= 0 known
+// (docs/derivations.md (D101)): the s at which median_k |x_k|^2 / (s + extra_k) is the chi-square
+// median, by bisection (the median falls as s grows). With every extra_k = 0 it is
+// median |x|^2 / 2.365974 exactly; an extra that explains the spread by itself gives s = 0.
+double robustPerAxisVariance(const std::vector<double>& squared_norms, const std::vector<double>& extra) {
+  const double unexplained = medianOf(squared_norms) / kChiSquare3Median;
+  if (std::all_of(extra.begin(), extra.end(), [](double e) { return e == 0.0; })) return unexplained;
+  auto median_ratio = [&](double s) {
+    std::vector<double> ratios(squared_norms.size());
+    for (std::size_t k = 0; k < ratios.size(); ++k) ratios[k] = squared_norms[k] / std::max(s + extra[k], 1e-300);
+    return medianOf(std::move(ratios));
+  };
+  if (median_ratio(0.0) <= kChiSquare3Median) return 0.0;
+  double lo = 0.0, hi = unexplained;  // at hi the ratios are at most those of extra = 0: median <= chi-square's
+  for (int i = 0; i < 60 && hi - lo > 1e-9 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (median_ratio(mid) > kChiSquare3Median ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 void checkSamples(const std::vector<NoiseSample>& samples) {
@@ -32,27 +53,37 @@ void checkSamples(const std::vector<NoiseSample>& samples) {
 }
 
 // The variogram of the discrepancy: for lags n = 1, 2, 4, ... samples, the mean horizon and the
-// robust per-axis variance of the increments, from increment(i, j) -> 3-vector.
+// robust per-axis variance of the increments. increment(i, j) gives the 3-vector and the per-axis
+// variance it carries besides the line a + b h (0 if none).
 struct Variogram {
   std::vector<double> horizons_s;
   std::vector<double> variances;
+  std::vector<std::size_t> counts;  // increments per lag
+};
+
+struct Increment {
+  Eigen::Vector3d value;
+  double extra_variance = 0.0;
 };
 
 Variogram variogram(const std::vector<NoiseSample>& samples, double max_horizon_s,
-                    const std::function<Eigen::Vector3d(std::size_t, std::size_t)>& increment) {
+                    const std::function<Increment(std::size_t, std::size_t)>& increment) {
   Variogram v;
   const std::size_t n_max = std::max<std::size_t>(1, samples.size() / 4);
   for (std::size_t lag = 1; lag <= n_max; lag *= 2) {
-    std::vector<double> squared;
+    std::vector<double> squared, extra;
     double horizon_sum = 0.0;
     for (std::size_t i = 0; i + lag < samples.size(); ++i) {
-      squared.push_back(increment(i, i + lag).squaredNorm());
+      const Increment d = increment(i, i + lag);
+      squared.push_back(d.value.squaredNorm());
+      extra.push_back(d.extra_variance);
       horizon_sum += toSeconds(samples[i + lag].t_ns - samples[i].t_ns);
     }
     const double horizon = horizon_sum / static_cast<double>(squared.size());
     if (horizon > max_horizon_s && !v.horizons_s.empty()) break;
     v.horizons_s.push_back(horizon);
-    v.variances.push_back(robustPerAxisVariance(std::move(squared)));
+    v.variances.push_back(robustPerAxisVariance(squared, extra));
+    v.counts.push_back(squared.size());
   }
   return v;
 }
@@ -63,6 +94,30 @@ Variogram variogram(const std::vector<NoiseSample>& samples, double max_horizon_
 constexpr double kMinWhiteShare = 0.3;
 double whiteLevel(double intercept, double walk_per_sqrt_s, double spacing_s, double floor) {
   return std::max({floor, std::sqrt(intercept / 2.0), kMinWhiteShare * walk_per_sqrt_s * std::sqrt(spacing_s)});
+}
+
+// The variogram's line, its slope kept only where it stands out of the scatter that white noise
+// alone gives (D102): under white noise the robust variances of the longest and the shortest lag
+// differ by a relative standard deviation of kWhiteContrastScatter / sqrt(increments of the longest
+// lag); a rise below kWalkSignificance of those is read as no walk, the line refitted flat. Left in,
+// such a slope would let the window's odometry wander (the walk of a 10 s buffer's scatter, 0.3
+// mrad/sqrt(s), is 2.5 mrad over a minute) and throw away the odometry's long-horizon information.
+constexpr double kWhiteContrastScatter = 1.29;
+constexpr double kWalkSignificance = 2.0;
+
+Eigen::Vector2d fitVariogram(const Variogram& v) {
+  const Eigen::Vector2d line = fitStructureLine(v.horizons_s, v.variances);
+  if (line.y() == 0.0 || v.horizons_s.size() < 2) return line;
+  const double rise = v.variances.back() - v.variances.front();
+  const double scatter = kWhiteContrastScatter * v.variances.front() / std::sqrt(static_cast<double>(v.counts.back()));
+  if (rise > kWalkSignificance * scatter) return line;
+  double inverse_sum = 0.0, inverse_square_sum = 0.0;  // the flat line in relative error, as D43 weighs
+  for (double variance : v.variances) {
+    if (variance <= 0.0) continue;
+    inverse_sum += 1.0 / variance;
+    inverse_square_sum += 1.0 / (variance * variance);
+  }
+  return {inverse_square_sum > 0.0 ? inverse_sum / inverse_square_sum : 0.0, 0.0};
 }
 
 }  // namespace
@@ -109,20 +164,27 @@ NoiseLevels estimatePoseNoiseLevels(const std::vector<NoiseSample>& samples, con
   std::vector<SE3> T_ab;
   T_ab.reserve(samples.size());
   for (const NoiseSample& s : samples) T_ab.push_back(s.T_ac * T_cb);
+  auto odometry_increment = [&](std::size_t i, std::size_t j) { return samples[i].T_ob.inverse() * samples[j].T_ob; };
   auto discrepancy = [&](std::size_t i, std::size_t j) {
-    return (samples[i].T_ob.inverse() * samples[j].T_ob).minus(T_ab[i].inverse() * T_ab[j]);
+    return odometry_increment(i, j).minus(T_ab[i].inverse() * T_ab[j]);
   };
   const Variogram rotation =
-      variogram(samples, options.max_horizon_s, [&](std::size_t i, std::size_t j) -> Eigen::Vector3d {
-        return discrepancy(i, j).head<3>();
+      variogram(samples, options.max_horizon_s, [&](std::size_t i, std::size_t j) -> Increment {
+        return {discrepancy(i, j).head<3>(), 0.0};
       });
+  const Eigen::Vector2d r = fitVariogram(rotation);
+  // The translation part r_o - Exp(phi) r_g of the split difference is turned by the white rotation
+  // error at j (both streams', per-axis variance r.x() / 2 together) about the displacement r of the
+  // increment: a per-axis variance r.x() |r|^2 / 3 beside the line (D101), which the calibrator's
+  // model puts in the global rotation noise, not in the odometry's translation walk.
   const Variogram translation =
-      variogram(samples, options.max_horizon_s, [&](std::size_t i, std::size_t j) -> Eigen::Vector3d {
-        return discrepancy(i, j).tail<3>();
+      variogram(samples, options.max_horizon_s, [&](std::size_t i, std::size_t j) -> Increment {
+        const SE3 odometry = odometry_increment(i, j);
+        return {odometry.minus(T_ab[i].inverse() * T_ab[j]).tail<3>(),
+                r.x() * odometry.translation().squaredNorm() / 3.0};
       });
   const double spacing_s = rotation.horizons_s.front();
-  const Eigen::Vector2d r = fitStructureLine(rotation.horizons_s, rotation.variances);
-  const Eigen::Vector2d t = fitStructureLine(translation.horizons_s, translation.variances);
+  const Eigen::Vector2d t = fitVariogram(translation);
   NoiseLevels levels;
   levels.local_rotation_rad_per_sqrt_s = std::max(options.min_rotation_rad, std::sqrt(r.y()));
   levels.local_translation_m_per_sqrt_s = std::max(options.min_translation_m, std::sqrt(t.y()));
@@ -140,8 +202,8 @@ NoiseLevels estimatePositionNoiseLevels(const std::vector<NoiseSample>& samples,
   d.reserve(samples.size());
   for (const NoiseSample& s : samples) d.push_back(s.r_ca_a - T_ao.act(s.T_ob.act(r_cb_b)));
   const Variogram translation = variogram(
-      samples, options.max_horizon_s, [&](std::size_t i, std::size_t j) -> Eigen::Vector3d { return d[j] - d[i]; });
-  const Eigen::Vector2d t = fitStructureLine(translation.horizons_s, translation.variances);
+      samples, options.max_horizon_s, [&](std::size_t i, std::size_t j) -> Increment { return {d[j] - d[i], 0.0}; });
+  const Eigen::Vector2d t = fitVariogram(translation);
   NoiseLevels levels = given;
   levels.local_translation_m_per_sqrt_s = std::max(options.min_translation_m, std::sqrt(t.y()));
   levels.global_translation_m = whiteLevel(t.x(), levels.local_translation_m_per_sqrt_s, translation.horizons_s.front(),
