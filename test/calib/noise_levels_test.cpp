@@ -17,6 +17,7 @@ struct TrueLevels {
 };
 
 Eigen::Vector3d gaussian(std::mt19937& rng, double sigma) {
+  if (sigma == 0.0) return Eigen::Vector3d::Zero();  // normal_distribution needs sigma > 0
   std::normal_distribution<double> n(0.0, sigma);
   return {n(rng), n(rng), n(rng)};
 }
@@ -87,6 +88,20 @@ TEST_P(NoiseLevelsRecoveryTest, RecoversTheSimulatedLevels) {
 INSTANTIATE_TEST_SUITE_P(Levels, NoiseLevelsRecoveryTest,
                          ::testing::Values(TrueLevels{0.01, 0.02, 0.002, 0.005},   // VIO-like drift
                                            TrueLevels{0.002, 0.005, 0.004, 0.01}));  // mostly white
+
+// White noise on the global poses and no walk at all (docs/derivations.md (D100)-(D102)): the global
+// rotation noise turns the longer body-frame translation increments by their displacement (up to
+// ~6 m here), which must not be read as odometry walk, and the variogram's scatter must not either.
+TEST(NoiseLevelsTest, WhiteNoiseAloneGivesNoWalk) {
+  const TrueLevels truth{0.0, 0.0, 0.002, 0.005};
+  const SE3 T_bc(SO3::Exp(Eigen::Vector3d(0.1, -0.2, 0.3)), Eigen::Vector3d(0.05, -0.02, 0.1));
+  const NoiseFitOptions options;
+  const NoiseLevels levels = estimatePoseNoiseLevels(simulate(truth, T_bc, 42), T_bc, options);
+  EXPECT_EQ(levels.local_rotation_rad_per_sqrt_s, options.min_rotation_rad);
+  EXPECT_EQ(levels.local_translation_m_per_sqrt_s, options.min_translation_m);
+  EXPECT_NEAR(levels.global_rotation_rad, truth.white_rotation, 0.1 * truth.white_rotation);
+  EXPECT_NEAR(levels.global_translation_m, truth.white_translation, 0.1 * truth.white_translation);
+}
 
 TEST(NoiseLevelsTest, OutliersDoNotInflateTheLevels) {
   const TrueLevels truth{0.01, 0.02, 0.002, 0.005};

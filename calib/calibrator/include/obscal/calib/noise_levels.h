@@ -1,10 +1,13 @@
-// Noise levels of the calibrator's model, estimated from the data (docs/derivations.md (D42)-(D43)).
+// Noise levels of the calibrator's model, estimated from the data (docs/derivations.md (D42)-(D43),
+// (D100)-(D102)).
 //
 // Model (the one the calibrator's factors assume, docs/calibrator.md "Noise model"):
 //   the odometry increment between two keyframes carries random-walk noise of variance q^2 dt per
 //   axis (rotation q_r, translation q_t), which also absorbs any slow relative drift of the two
 //   sensors' worlds; each global measurement carries white noise of variance sigma^2 per axis
-//   (sigma_r, sigma_t). Every white error of either stream lands in sigma.
+//   (sigma_r, sigma_t). Every white error of either stream lands in sigma: the odometry's white
+//   pose error is an error of each keyframe, independent between keyframes, so it belongs beside
+//   the global sensor's in the global residual, not in the increments (D100).
 // Estimator (a variogram, the structure function of the discrepancy between the streams):
 //   with the current extrinsic and time offset, each keyframe k gives a discrepancy d_k between the
 //   odometry and the global sensor; its increments over a horizon h have per-axis variance
@@ -12,13 +15,16 @@
 //   a straight line in h. S is measured at horizons of 1, 2, 4, ... keyframe spacings (up to
 //   max_horizon_s and a quarter of the data), each robustly (median of |d|^2 over the chi-square
 //   median, so that gross outliers do not inflate it), and the line fitted with non-negative
-//   intercept and slope by least squares in relative error. A drift that is bounded at long
-//   horizons (S grows less than linearly) is then over-predicted there: the model errs on the
-//   cautious side.
+//   intercept and slope by least squares in relative error. The slope is kept only where the
+//   longest lag's variance stands out of the scatter white noise alone gives (D102); otherwise the
+//   walk is the floor. A drift that is bounded at long horizons (S grows less than linearly) is
+//   then over-predicted there: the model errs on the cautious side.
 //   For a pose sensor d is the split difference of the two increments in the body frame
 //   (T_ob,i^-1 T_ob,j) [-] (T_ab,i^-1 T_ab,j), T_ab = T_ac T_bc^-1, which needs no world
-//   alignment; for a position sensor d_k = r_ca_k - T_ao (T_ob_k r_cb_b), in the world frame, and
-//   only the translation levels are estimated (rotation levels are returned as given).
+//   alignment; its translation part is turned by the white rotation noise about the increment's
+//   displacement, a known variance beside the line (D101); for a position sensor
+//   d_k = r_ca_k - T_ao (T_ob_k r_cb_b), in the world frame, and only the translation levels are
+//   estimated (rotation levels are returned as given).
 // Errors: throws InvalidArgument when fewer than kMinimumSamples samples are given or the
 //   stamps do not increase.
 #pragma once
