@@ -89,16 +89,17 @@ INSTANTIATE_TEST_SUITE_P(Levels, NoiseLevelsRecoveryTest,
                          ::testing::Values(TrueLevels{0.01, 0.02, 0.002, 0.005},   // VIO-like drift
                                            TrueLevels{0.002, 0.005, 0.004, 0.01}));  // mostly white
 
-// White noise on the global poses and no walk at all (docs/derivations.md (D100)-(D102)): the global
+// White noise on the global poses and no walk at all (docs/derivations.md (D100), (D101)): the global
 // rotation noise turns the longer body-frame translation increments by their displacement (up to
-// ~6 m here), which must not be read as odometry walk, and the variogram's scatter must not either.
+// ~6 m here), which must not be read as odometry walk (the estimator without D101 reads 2.0 mm/sqrt(s)).
+// What remains is the variogram's scatter: over seeds 1-20, at most 0.27 mrad/sqrt(s) and 0.59
+// mm/sqrt(s) (half of them at the floor).
 TEST(NoiseLevelsTest, WhiteNoiseAloneGivesNoWalk) {
   const TrueLevels truth{0.0, 0.0, 0.002, 0.005};
   const SE3 T_bc(SO3::Exp(Eigen::Vector3d(0.1, -0.2, 0.3)), Eigen::Vector3d(0.05, -0.02, 0.1));
-  const NoiseFitOptions options;
-  const NoiseLevels levels = estimatePoseNoiseLevels(simulate(truth, T_bc, 42), T_bc, options);
-  EXPECT_EQ(levels.local_rotation_rad_per_sqrt_s, options.min_rotation_rad);
-  EXPECT_EQ(levels.local_translation_m_per_sqrt_s, options.min_translation_m);
+  const NoiseLevels levels = estimatePoseNoiseLevels(simulate(truth, T_bc, 42), T_bc);
+  EXPECT_LT(levels.local_rotation_rad_per_sqrt_s, 0.5e-3);
+  EXPECT_LT(levels.local_translation_m_per_sqrt_s, 1.0e-3);
   EXPECT_NEAR(levels.global_rotation_rad, truth.white_rotation, 0.1 * truth.white_rotation);
   EXPECT_NEAR(levels.global_translation_m, truth.white_translation, 0.1 * truth.white_translation);
 }

@@ -58,7 +58,6 @@ void checkSamples(const std::vector<NoiseSample>& samples) {
 struct Variogram {
   std::vector<double> horizons_s;
   std::vector<double> variances;
-  std::vector<std::size_t> counts;  // increments per lag
 };
 
 struct Increment {
@@ -83,7 +82,6 @@ Variogram variogram(const std::vector<NoiseSample>& samples, double max_horizon_
     if (horizon > max_horizon_s && !v.horizons_s.empty()) break;
     v.horizons_s.push_back(horizon);
     v.variances.push_back(robustPerAxisVariance(squared, extra));
-    v.counts.push_back(squared.size());
   }
   return v;
 }
@@ -94,30 +92,6 @@ Variogram variogram(const std::vector<NoiseSample>& samples, double max_horizon_
 constexpr double kMinWhiteShare = 0.3;
 double whiteLevel(double intercept, double walk_per_sqrt_s, double spacing_s, double floor) {
   return std::max({floor, std::sqrt(intercept / 2.0), kMinWhiteShare * walk_per_sqrt_s * std::sqrt(spacing_s)});
-}
-
-// The variogram's line, its slope kept only where it stands out of the scatter that white noise
-// alone gives (D102): under white noise the robust variances of the longest and the shortest lag
-// differ by a relative standard deviation of kWhiteContrastScatter / sqrt(increments of the longest
-// lag); a rise below kWalkSignificance of those is read as no walk, the line refitted flat. Left in,
-// such a slope would let the window's odometry wander (the walk of a 10 s buffer's scatter, 0.3
-// mrad/sqrt(s), is 2.5 mrad over a minute) and throw away the odometry's long-horizon information.
-constexpr double kWhiteContrastScatter = 1.29;
-constexpr double kWalkSignificance = 2.0;
-
-Eigen::Vector2d fitVariogram(const Variogram& v) {
-  const Eigen::Vector2d line = fitStructureLine(v.horizons_s, v.variances);
-  if (line.y() == 0.0 || v.horizons_s.size() < 2) return line;
-  const double rise = v.variances.back() - v.variances.front();
-  const double scatter = kWhiteContrastScatter * v.variances.front() / std::sqrt(static_cast<double>(v.counts.back()));
-  if (rise > kWalkSignificance * scatter) return line;
-  double inverse_sum = 0.0, inverse_square_sum = 0.0;  // the flat line in relative error, as D43 weighs
-  for (double variance : v.variances) {
-    if (variance <= 0.0) continue;
-    inverse_sum += 1.0 / variance;
-    inverse_square_sum += 1.0 / (variance * variance);
-  }
-  return {inverse_square_sum > 0.0 ? inverse_sum / inverse_square_sum : 0.0, 0.0};
 }
 
 }  // namespace
@@ -172,7 +146,7 @@ NoiseLevels estimatePoseNoiseLevels(const std::vector<NoiseSample>& samples, con
       variogram(samples, options.max_horizon_s, [&](std::size_t i, std::size_t j) -> Increment {
         return {discrepancy(i, j).head<3>(), 0.0};
       });
-  const Eigen::Vector2d r = fitVariogram(rotation);
+  const Eigen::Vector2d r = fitStructureLine(rotation.horizons_s, rotation.variances);
   // The translation part r_o - Exp(phi) r_g of the split difference is turned by the white rotation
   // error at j (both streams', per-axis variance r.x() / 2 together) about the displacement r of the
   // increment: a per-axis variance r.x() |r|^2 / 3 beside the line (D101), which the calibrator's
@@ -184,7 +158,7 @@ NoiseLevels estimatePoseNoiseLevels(const std::vector<NoiseSample>& samples, con
                 r.x() * odometry.translation().squaredNorm() / 3.0};
       });
   const double spacing_s = rotation.horizons_s.front();
-  const Eigen::Vector2d t = fitVariogram(translation);
+  const Eigen::Vector2d t = fitStructureLine(translation.horizons_s, translation.variances);
   NoiseLevels levels;
   levels.local_rotation_rad_per_sqrt_s = std::max(options.min_rotation_rad, std::sqrt(r.y()));
   levels.local_translation_m_per_sqrt_s = std::max(options.min_translation_m, std::sqrt(t.y()));
@@ -203,7 +177,7 @@ NoiseLevels estimatePositionNoiseLevels(const std::vector<NoiseSample>& samples,
   for (const NoiseSample& s : samples) d.push_back(s.r_ca_a - T_ao.act(s.T_ob.act(r_cb_b)));
   const Variogram translation = variogram(
       samples, options.max_horizon_s, [&](std::size_t i, std::size_t j) -> Increment { return {d[j] - d[i], 0.0}; });
-  const Eigen::Vector2d t = fitVariogram(translation);
+  const Eigen::Vector2d t = fitStructureLine(translation.horizons_s, translation.variances);
   NoiseLevels levels = given;
   levels.local_translation_m_per_sqrt_s = std::max(options.min_translation_m, std::sqrt(t.y()));
   levels.global_translation_m = whiteLevel(t.x(), levels.local_translation_m_per_sqrt_s, translation.horizons_s.front(),
