@@ -91,7 +91,7 @@ void expectTheFullAim(const DriftCase& d) {
   expectHonestCovariance(d, mc);
 }
 
-// 1.84 / 1.22 / 1.28, NEES 5.14: the world's rotation drift turns the global positions, kAuto frees
+// 1.82 / 1.22 / 1.21, NEES 6.30 (inside its band since D101; 1.84 / 1.22 / 1.28, NEES 5.14 before): the world's rotation drift turns the global positions, kAuto frees
 // the odometry translation frame and the rotation rests on rotations alone (forced
 // kSameAsAttitude, 20 runs: 1.05 / 1.37 / 1.18, NEES 4.86); the drift's translation in the body
 // frame is correlated with its rotation and grows with the distance from the world origin, which
@@ -102,10 +102,11 @@ TEST(DriftMonteCarloTest, DISABLED_WorldAlignmentRandomWalkAtTheBound) { expectT
 // average and the lever arm absorbs it (|bias| 1.89 mm of the 2.15 mm RMSE, 9.7x the bound on x).
 TEST(DriftMonteCarloTest, DISABLED_OdometryScaleDriftAtTheBound) { expectTheFullAim(driftCases(kDurationS)[1]); }
 
-// 1.31 / 1.57 / 1.35, NEES 2.29: white odometry pose noise modelled as a random walk of the
-// increments; the model's odometry error grows with the horizon (the variogram fits
-// 2.6 mm/sqrt(s)), the true one stays 0.7 mm, so the odometry's long-horizon information is
-// discarded and the covariance is 1.7-2.8x too large.
+// 1.23 / 1.40 / 1.18, NEES 3.55 (1.31 / 1.57 / 1.35, NEES 2.29 before D101): no walk at all, but
+// the variogram of the 10 s initialisation buffer still fits 0.30 mrad/sqrt(s) and 1.35 mm/sqrt(s)
+// by its scatter (2.6 mm/sqrt(s) before D101), the window's odometry may wander by that over the
+// minute, and its long-horizon information is discarded: the covariance is 1.5-1.9x too large.
+// With the walk at zero the window is at the bound (20 runs: 0.71 / 1.06 / 0.97, NEES 6.43).
 TEST(DriftMonteCarloTest, DISABLED_WhitePoseNoiseOnBothStreamsAtTheBound) {
   expectTheFullAim(driftCases(kDurationS)[2]);
 }
