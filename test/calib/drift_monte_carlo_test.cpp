@@ -98,7 +98,7 @@ void expectTheFullAim(const DriftCase& d) {
 // the isotropic, independent odometry walk cannot represent.
 TEST(DriftMonteCarloTest, DISABLED_WorldAlignmentRandomWalkAtTheBound) { expectTheFullAim(driftCases(kDurationS)[0]); }
 
-// 1.38 / 3.36 / 1.67, NEES 4.29: no scale state; the odometry's increments are 0.5 % long on
+// 1.40 / 3.13 / 1.59, NEES 7.32 (1.38 / 3.36 / 1.67, NEES 4.29 before D101): no scale state; the odometry's increments are 0.5 % long on
 // average and the lever arm absorbs it (|bias| 1.89 mm of the 2.15 mm RMSE, 9.7x the bound on x).
 TEST(DriftMonteCarloTest, DISABLED_OdometryScaleDriftAtTheBound) { expectTheFullAim(driftCases(kDurationS)[1]); }
 
