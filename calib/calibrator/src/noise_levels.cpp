@@ -149,8 +149,8 @@ NoiseLevels estimatePoseNoiseLevels(const std::vector<NoiseSample>& samples, con
   const Eigen::Vector2d r = fitStructureLine(rotation.horizons_s, rotation.variances);
   // The translation part r_o - Exp(phi) r_g of the split difference is turned by the white rotation
   // error at j (both streams', per-axis variance r.x() / 2 together) about the displacement r of the
-  // increment: a per-axis variance r.x() |r|^2 / 3 beside the line (D101), which the calibrator's
-  // model puts in the global rotation noise, not in the odometry's translation walk.
+  // increment: a per-axis variance r.x() |r|^2 / 3 beside the line (D101). The calibrator's global
+  // residual has no such term (its rotation and position errors are separate): no part of either level.
   const Variogram translation =
       variogram(samples, options.max_horizon_s, [&](std::size_t i, std::size_t j) -> Increment {
         const SE3 odometry = odometry_increment(i, j);

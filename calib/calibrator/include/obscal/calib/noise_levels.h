@@ -15,8 +15,9 @@
 //   a straight line in h. S is measured at horizons of 1, 2, 4, ... keyframe spacings (up to
 //   max_horizon_s and a quarter of the data), each robustly (median of |d|^2 over the chi-square
 //   median, so that gross outliers do not inflate it), and the line fitted with non-negative
-//   intercept and slope by least squares in relative error. A drift that is bounded at long horizons (S grows less than linearly) is
-//   then over-predicted there: the model errs on the cautious side.
+//   intercept and slope by least squares in relative error. A drift that is bounded at long
+//   horizons (S grows less than linearly) is then over-predicted there: the model errs on the
+//   cautious side.
 //   For a pose sensor d is the split difference of the two increments in the body frame
 //   (T_ob,i^-1 T_ob,j) [-] (T_ab,i^-1 T_ab,j), T_ab = T_ac T_bc^-1, which needs no world
 //   alignment; its translation part is turned by the white rotation noise about the increment's
