@@ -1,5 +1,5 @@
 obscal_add_test(io_test
-  SOURCES decimal_test.cpp pose_files_test.cpp
+  SOURCES decimal_test.cpp pose_files_test.cpp kalibr_imu_config_test.cpp
   LIBS obscal::io)
 target_compile_definitions(io_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
 
