@@ -11,3 +11,10 @@ if(OBSCAL_WITH_ROS)
     ${tf2_INCLUDE_DIRS} ${tf2_msgs_INCLUDE_DIRS} ${geometry_msgs_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS})
   target_compile_definitions(io_ros_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
 endif()
+
+# The input layer (stream_input.h): the IMU loader on EuRoC's file and on a simulated bag.
+obscal_add_test(io_streams_test
+  SOURCES stream_input_test.cpp
+  LIBS obscal::io_streams obscal::simulation)
+obscal_use_ros(io_streams_test obscal::simulation_ros)
+target_compile_definitions(io_streams_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")

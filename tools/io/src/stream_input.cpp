@@ -48,6 +48,18 @@ void loadFromBag(const StreamRequest& request, LoadedStream& out) {
     }
   }
 }
+
+void loadImuFromBag(const ImuStreamRequest& request, LoadedImuStream& out) {
+  BagReadOptions options;
+  options.use_record_time = request.use_record_time;
+  options.read = request.read;
+  out.summary.source = request.bag + " [" + request.topic + "]";
+  out.readings = readBagImu(request.bag, request.topic, options, &out.summary.report);
+}
+#else
+[[noreturn]] void throwNoRos() {
+  throw InvalidArgument("--bag: this build of obscal has no ROS support (configure with -DOBSCAL_WITH_ROS=ON)");
+}
 #endif
 
 void loadFromFile(const StreamRequest& request, LoadedStream& out) {
@@ -102,7 +114,7 @@ LoadedStream loadStream(const StreamRequest& request) {
 #ifdef OBSCAL_WITH_ROS
     loadFromBag(request, out);
 #else
-    throw InvalidArgument("--bag: this build of obscal has no ROS support (configure with -DOBSCAL_WITH_ROS=ON)");
+    throwNoRos();
 #endif
   } else {
     loadFromFile(request, out);
@@ -112,6 +124,39 @@ LoadedStream loadStream(const StreamRequest& request) {
   } else {
     setSpan(out.summary, out.poses);
   }
+  return out;
+}
+
+ImuStreamRequest imuFileRequest(const std::string& path) {
+  ImuStreamRequest r;
+  r.file = path;
+  return r;
+}
+
+ImuStreamRequest imuBagTopicRequest(const std::string& bag, const std::string& topic) {
+  ImuStreamRequest r;
+  r.bag = bag;
+  r.topic = topic;
+  return r;
+}
+
+LoadedImuStream loadImuStream(const ImuStreamRequest& request) {
+  if (request.file.empty() == request.bag.empty()) {
+    throw InvalidArgument("an IMU stream is read from a file or from a bag topic, exactly one of them");
+  }
+  LoadedImuStream out;
+  out.summary.role = "imu";
+  if (!request.bag.empty()) {
+#ifdef OBSCAL_WITH_ROS
+    loadImuFromBag(request, out);
+#else
+    throwNoRos();
+#endif
+  } else {
+    out.summary.source = request.file;
+    out.readings = readImuFile(request.file, request.read, &out.summary.report);
+  }
+  setSpan(out.summary, out.readings);
   return out;
 }
 

@@ -1,5 +1,5 @@
-// Loading one pose or position stream for a tool, from a trajectory file, a position file or a
-// topic of a ROS 1 bag: the one input layer of obscal_calibrate and obscal_degeneracy.
+// Loading one pose, position or IMU stream for a tool, from a trajectory file, a position file, an
+// IMU file or a topic of a ROS 1 bag: the one input layer of obscal_calibrate and obscal_degeneracy.
 //
 // Sources: a pose file (TUM, EuRoC CSV, hand-eye CSV; pose_files.h), a position file
 // (pose_files.h), or a bag topic (bag_reader.h). A bag topic of a position type
@@ -8,6 +8,10 @@
 // Validation, messages and counts are the readers': every invalid line or message throws
 // InputError naming the file or "bag [topic]" and the line, or with ReadOptions::skip_invalid_lines
 // is skipped and counted in StreamSummary::report.
+//
+// IMU streams (loadImuStream): a EuRoC IMU CSV file (imu_files.h) or a bag topic of sensor_msgs/Imu
+// (bag_reader.h readBagImu), with the same validation, counts and errors. The messages' covariances
+// are not read: IMU noise is a property of the sensor (kalibr_imu_config.h or options).
 //
 // Errors: io::InputError from the readers; InputError "the <role> stream has no usable samples" for
 // a stream left empty; InvalidArgument when a bag is requested from a build without ROS (the
@@ -23,6 +27,7 @@
 
 #include "obscal/core/time.h"
 #include "obscal/core/trajectory.h"
+#include "obscal/io/imu_files.h"
 #include "obscal/io/pose_files.h"
 #include "obscal/models/global_pose.h"  // Matrix6d
 
@@ -73,5 +78,26 @@ struct LoadedStream {
 };
 
 LoadedStream loadStream(const StreamRequest& request);
+
+// Where an IMU stream comes from: `file` (EuRoC IMU CSV) or `bag` with `topic`, exactly one of them
+// (otherwise InvalidArgument).
+struct ImuStreamRequest {
+  std::string file;
+  std::string bag;
+  std::string topic;
+  ReadOptions read;              // skip_invalid_lines: --skip-invalid
+  bool use_record_time = false;  // bag topics: the bag's record time instead of header stamps
+};
+
+ImuStreamRequest imuFileRequest(const std::string& path);
+ImuStreamRequest imuBagTopicRequest(const std::string& bag, const std::string& topic);
+
+// A loaded IMU stream: readings sorted by stamp, never empty; summary.role is "imu".
+struct LoadedImuStream {
+  std::vector<ImuReading> readings;
+  StreamSummary summary;
+};
+
+LoadedImuStream loadImuStream(const ImuStreamRequest& request);
 
 }  // namespace obscal::io
