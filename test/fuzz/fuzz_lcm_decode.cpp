@@ -11,6 +11,7 @@
 #include "obscal/lcm/safe_decode.h"
 
 #include <obscal_lcm/calibration_status_t.hpp>
+#include <obscal_lcm/imu_with_covariance_t.hpp>
 #include <obscal_lcm/message_counts_t.hpp>
 #include <obscal_lcm/parameter_status_t.hpp>
 #include <obscal_lcm/pose_with_covariance_t.hpp>
@@ -37,12 +38,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 1) return 0;
   const std::uint8_t* body = data + 1;
   const std::size_t body_size = size - 1;
-  switch (data[0] % 5) {
+  switch (data[0] % 6) {
     case 0: roundTrip<obscal_lcm::pose_with_covariance_t>(body, body_size); break;
     case 1: roundTrip<obscal_lcm::position_with_covariance_t>(body, body_size); break;
     case 2: roundTrip<obscal_lcm::parameter_status_t>(body, body_size); break;
     case 3: roundTrip<obscal_lcm::message_counts_t>(body, body_size); break;
-    default: roundTrip<obscal_lcm::calibration_status_t>(body, body_size); break;
+    case 4: roundTrip<obscal_lcm::calibration_status_t>(body, body_size); break;
+    default: roundTrip<obscal_lcm::imu_with_covariance_t>(body, body_size); break;
   }
   return 0;
 }

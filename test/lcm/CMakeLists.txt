@@ -28,3 +28,8 @@ obscal_add_test(lcm_decode_test
   LIBS obscal::lcm_types)
 target_include_directories(lcm_decode_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/lcm/include)
 target_compile_options(lcm_decode_test PRIVATE -Wno-maybe-uninitialized)  # GCC, inside lcm-gen code
+
+obscal_add_test(lcm_conversion_test
+  SOURCES message_conversion_test.cpp
+  LIBS obscal::lcm)
+target_compile_options(lcm_conversion_test PRIVATE -Wno-maybe-uninitialized)  # GCC, inside lcm-gen code

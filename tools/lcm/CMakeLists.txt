@@ -5,7 +5,8 @@
 find_package(CLI11 CONFIG REQUIRED)
 
 set(OBSCAL_LCM_TYPES
-  pose_with_covariance_t position_with_covariance_t parameter_status_t message_counts_t calibration_status_t)
+  pose_with_covariance_t position_with_covariance_t imu_with_covariance_t parameter_status_t message_counts_t
+  calibration_status_t)
 set(OBSCAL_LCM_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(lcm_sources "")
 set(lcm_headers "")
@@ -19,6 +20,7 @@ add_custom_command(
   COMMAND ${LCM_GEN_EXECUTABLE} --cpp --cpp-std c++11 --cpp-hpath ${OBSCAL_LCM_GENERATED_DIR} ${lcm_sources}
   COMMAND ${CMAKE_COMMAND} -DHEADER=${OBSCAL_LCM_GENERATED_DIR}/obscal_lcm/pose_with_covariance_t.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/patch_generated.cmake
   COMMAND ${CMAKE_COMMAND} -DHEADER=${OBSCAL_LCM_GENERATED_DIR}/obscal_lcm/position_with_covariance_t.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/patch_generated.cmake
+  COMMAND ${CMAKE_COMMAND} -DHEADER=${OBSCAL_LCM_GENERATED_DIR}/obscal_lcm/imu_with_covariance_t.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/patch_generated.cmake
   COMMAND ${CMAKE_COMMAND} -DHEADER=${OBSCAL_LCM_GENERATED_DIR}/obscal_lcm/parameter_status_t.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/patch_generated.cmake
   COMMAND ${CMAKE_COMMAND} -DHEADER=${OBSCAL_LCM_GENERATED_DIR}/obscal_lcm/message_counts_t.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/patch_generated.cmake
   COMMAND ${CMAKE_COMMAND} -DHEADER=${OBSCAL_LCM_GENERATED_DIR}/obscal_lcm/calibration_status_t.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/patch_generated.cmake

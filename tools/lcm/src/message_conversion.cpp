@@ -64,6 +64,20 @@ PositionInput toPosition(const obscal_lcm::position_with_covariance_t& m) {
   return in;
 }
 
+ImuInput toImu(const obscal_lcm::imu_with_covariance_t& m) {
+  ImuInput in;
+  in.t_ns = m.t_ns;
+  in.gyro = Eigen::Map<const Eigen::Vector3d>(m.angular_velocity);
+  in.accel = Eigen::Map<const Eigen::Vector3d>(m.linear_acceleration);
+  if (!in.gyro.allFinite()) throw InvalidArgument("angular velocity is not finite");
+  if (!in.accel.allFinite()) throw InvalidArgument("linear acceleration is not finite");
+  if (m.has_covariance) {
+    in.gyro_covariance = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.angular_velocity_covariance);
+    in.accel_covariance = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.linear_acceleration_covariance);
+  }
+  return in;
+}
+
 obscal_lcm::pose_with_covariance_t toMessage(Timestamp t_ns, const SE3& T, const Matrix6d* covariance) {
   obscal_lcm::pose_with_covariance_t m{};
   m.t_ns = t_ns;
@@ -81,6 +95,22 @@ obscal_lcm::position_with_covariance_t toMessage(Timestamp t_ns, const Eigen::Ve
   Eigen::Map<Eigen::Vector3d>(m.position) = r;
   m.has_covariance = covariance != nullptr;
   if (covariance) Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.covariance) = *covariance;
+  return m;
+}
+
+obscal_lcm::imu_with_covariance_t toMessage(const ImuInput& reading) {
+  if (reading.gyro_covariance.has_value() != reading.accel_covariance.has_value()) {
+    throw InvalidArgument("an IMU message carries both covariances or neither");
+  }
+  obscal_lcm::imu_with_covariance_t m{};
+  m.t_ns = reading.t_ns;
+  Eigen::Map<Eigen::Vector3d>(m.angular_velocity) = reading.gyro;
+  Eigen::Map<Eigen::Vector3d>(m.linear_acceleration) = reading.accel;
+  m.has_covariance = reading.gyro_covariance.has_value();
+  if (m.has_covariance) {
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.angular_velocity_covariance) = *reading.gyro_covariance;
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.linear_acceleration_covariance) = *reading.accel_covariance;
+  }
   return m;
 }
 

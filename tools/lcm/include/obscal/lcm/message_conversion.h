@@ -7,6 +7,9 @@
 //   types: a quaternion that is not finite or not of unit norm (within 1e-3, the tolerance
 //   obscal_calibrate uses for file input; it is then normalised). Non-finite positions and bad
 //   covariances pass through: the calibrator rejects and counts them by its own rules.
+//   toImu throws InvalidArgument for a rate or acceleration that is not finite: such a reading is
+//   invalid in files and bags too (imu_files.h, bag_reader.h), so a message means the same. Its
+//   covariances pass through like the others.
 #pragma once
 
 #include <optional>
@@ -18,6 +21,7 @@
 #include "obscal/core/time.h"
 #include "obscal/models/global_pose.h"
 #include "obscal_lcm/calibration_status_t.hpp"
+#include "obscal_lcm/imu_with_covariance_t.hpp"
 #include "obscal_lcm/pose_with_covariance_t.hpp"
 #include "obscal_lcm/position_with_covariance_t.hpp"
 
@@ -35,13 +39,25 @@ struct PositionInput {
   std::optional<Eigen::Matrix3d> covariance;
 };
 
+// One IMU reading in the body frame; the covariances are both present (has_covariance) or both absent.
+struct ImuInput {
+  Timestamp t_ns = 0;
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   // rad/s
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();  // specific force, m/s^2
+  std::optional<Eigen::Matrix3d> gyro_covariance;   // rad^2/s^2
+  std::optional<Eigen::Matrix3d> accel_covariance;  // m^2/s^4
+};
+
 PoseInput toPose(const obscal_lcm::pose_with_covariance_t& message);
 PositionInput toPosition(const obscal_lcm::position_with_covariance_t& message);
+ImuInput toImu(const obscal_lcm::imu_with_covariance_t& message);
 
 // The inverse direction, for publishers (tests, benchmark, user code).
 obscal_lcm::pose_with_covariance_t toMessage(Timestamp t_ns, const SE3& T, const Matrix6d* covariance = nullptr);
 obscal_lcm::position_with_covariance_t toMessage(Timestamp t_ns, const Eigen::Vector3d& r,
                                                  const Eigen::Matrix3d* covariance = nullptr);
+// Throws InvalidArgument if exactly one of the two covariances is given.
+obscal_lcm::imu_with_covariance_t toMessage(const ImuInput& reading);
 
 // Fills everything of the status except the counts, stamps and sequence (the live node's).
 obscal_lcm::calibration_status_t toStatusMessage(const CalibrationEstimate& estimate);
