@@ -7,8 +7,10 @@ find_package(GeographicLib REQUIRED)
 obscal_add_test(simulation_test
   SOURCES motion_constraints_test.cpp motion_derivatives_test.cpp sensor_streams_test.cpp stream_drift_test.cpp
           writers_test.cpp
-          simulate_cli_test.cpp
-  LIBS obscal::simulation yaml-cpp)
+          simulate_cli_test.cpp ${PROJECT_SOURCE_DIR}/tools/simulation/app/simulate_cli.cpp
+  LIBS obscal::simulation obscal::cli yaml-cpp)
+# simulate_cli.cpp: the tool's option parsing, so a test can build the scenario the tool simulates.
+target_include_directories(simulation_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/simulation/app)
 target_compile_definitions(simulation_test PRIVATE OBSCAL_SIMULATE_EXECUTABLE="$<TARGET_FILE:obscal_simulate>")
 add_dependencies(simulation_test obscal_simulate)
 

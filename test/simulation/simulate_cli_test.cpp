@@ -1,5 +1,5 @@
-// obscal_simulate, run as a process: bad usage exits 2 naming the option, --help exits 0, and
-// the same seed gives byte-identical files.
+// obscal_simulate, run as a process: bad usage exits 2 naming the option, --help exits 0, the
+// same seed gives byte-identical files, and imu0.csv holds the IMU samples of the tool's scenario.
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "obscal/io/imu_files.h"
+#include "simulate_cli.h"
 #include "test_directory.h"
 
 namespace {
@@ -66,7 +68,7 @@ TEST(SimulateCliTest, SameSeedGivesByteIdenticalFiles) {
   ASSERT_EQ(runSimulate(" --motion planar --duration 3 --time-offset -0.02 --seed 6 -o " + directory.file("c"),
                         directory),
             0);
-  for (const char* name : {"local_poses.tum", "global_poses.tum", "truth.yaml"}) {
+  for (const char* name : {"local_poses.tum", "global_poses.tum", "imu0.csv", "truth.yaml"}) {
     const std::string a = readFile(directory.file(std::string("a/") + name));
     EXPECT_FALSE(a.empty()) << name;
     EXPECT_EQ(a, readFile(directory.file(std::string("b/") + name))) << name;
@@ -82,7 +84,34 @@ TEST(SimulateCliTest, SelectedOutputsOnly) {
   ASSERT_EQ(runSimulate("--write-truth --duration 1 -o " + directory.file("t"), directory), 0);
   EXPECT_TRUE(std::filesystem::exists(directory.file("t/truth.yaml")));
   EXPECT_FALSE(std::filesystem::exists(directory.file("t/local_poses.tum")));
+  EXPECT_FALSE(std::filesystem::exists(directory.file("t/imu0.csv")));
   EXPECT_FALSE(std::filesystem::exists(directory.file("t/simulation.bag")));
+}
+
+TEST(SimulateCliTest, ImuCsvHoldsTheSimulatedSamples) {
+  const TestDirectory directory;
+  const std::string arguments =
+      "--motion general --duration 2 --seed 9 --imu-rate 400 --imu-gyro-bias '0.01 -0.02 0.003' "
+      "--imu-accel-bias '0.1 0 -0.05' --write-tum";
+  ASSERT_EQ(runSimulate(arguments + " -o " + directory.file("out"), directory), 0);
+  // The same arguments through the tool's own option parsing, in this process: its scenario.
+  CLI::App app;
+  obscal::simulation::SimulateArguments parsed;
+  obscal::simulation::defineOptions(app, parsed);
+  app.parse(arguments);
+  const obscal::simulation::SimulatedData data =
+      obscal::simulation::simulate(obscal::simulation::toCommand(parsed, false).scenario);
+  const auto read = obscal::io::readImuFile(directory.file("out/imu0.csv"));
+  ASSERT_EQ(read.size(), data.imu.size());
+  EXPECT_EQ(read.size(), 801U);  // 2 s at 400 Hz, both ends
+  for (std::size_t k = 0; k < read.size(); ++k) {
+    EXPECT_EQ(read[k].t_ns, data.imu[k].t_ns) << k;
+    EXPECT_EQ(read[k].gyro, data.imu[k].gyro_b) << k;
+    EXPECT_EQ(read[k].accel, data.imu[k].accel_b) << k;
+  }
+  // The options reached the scenario compared against (the bias is in every sample).
+  EXPECT_EQ(data.imu.front().gyro_bias_b, Eigen::Vector3d(0.01, -0.02, 0.003));
+  EXPECT_EQ(data.imu.front().accel_bias_b, Eigen::Vector3d(0.1, 0, -0.05));
 }
 
 }  // namespace

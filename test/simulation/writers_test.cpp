@@ -1,4 +1,4 @@
-// The TUM and ground-truth YAML writers round trip, and writes are atomic.
+// The TUM, EuRoC IMU CSV and ground-truth YAML writers round trip, and writes are atomic.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,6 +9,8 @@
 
 #include "obscal/core/errors.h"
 #include "obscal/io/atomic_file.h"
+#include "obscal/io/imu_files.h"
+#include "obscal/simulation/imu_csv_writer.h"
 #include "obscal/simulation/truth_yaml_writer.h"
 #include "obscal/simulation/tum_writer.h"
 #include "test_directory.h"
@@ -91,6 +93,58 @@ TEST(TruthYamlWriterTest, RecordsExtrinsicTimeOffsetAndSetup) {
   EXPECT_EQ(truth["rates_hz"]["imu"].as<double>(), 200.0);
   EXPECT_EQ(truth["noise"]["local_pose"]["rotation_rad"][1].as<double>(), 0.002);
   EXPECT_EQ(truth["noise"]["imu"]["gyroscope_noise_density"].as<double>(), 0.0);
+}
+
+// EuRoC's ADIS16448 densities and non-zero initial biases, so that noise and bias are in the samples.
+Scenario noisyImuScenario() {
+  Scenario scenario = testScenario();
+  ImuNoise& imu = scenario.imu.noise;
+  imu.gyroscope_noise_density = 1.6968e-04;
+  imu.gyroscope_random_walk = 1.9393e-05;
+  imu.accelerometer_noise_density = 2.0e-3;
+  imu.accelerometer_random_walk = 3.0e-3;
+  imu.initial_gyro_bias_b = Eigen::Vector3d(0.002, -0.001, 0.0005);
+  imu.initial_accel_bias_b = Eigen::Vector3d(0.05, 0.02, -0.03);
+  scenario.imu.rate_hz = 250.0;
+  return scenario;
+}
+
+TEST(ImuCsvWriterTest, TheImuReaderGetsEverySampleBackExactly) {
+  const TestDirectory directory;
+  const SimulatedData data = simulate(noisyImuScenario());
+  ASSERT_GT(data.imu.size(), 400U);
+  writeEurocImu(directory.file("imu0.csv"), data.imu);
+  io::ReadReport report;
+  const std::vector<io::ImuReading> read = io::readImuFile(directory.file("imu0.csv"), {}, &report);
+  EXPECT_EQ(report.format, "euroc-imu");
+  EXPECT_EQ(report.invalid_lines, 0U);
+  ASSERT_EQ(read.size(), data.imu.size());
+  for (std::size_t k = 0; k < read.size(); ++k) {
+    EXPECT_EQ(read[k].t_ns, data.imu[k].t_ns) << k;
+    EXPECT_EQ(read[k].gyro, data.imu[k].gyro_b) << k;
+    EXPECT_EQ(read[k].accel, data.imu[k].accel_b) << k;
+  }
+  EXPECT_EQ(formatEurocImuLine(ImuSample{1700000000000000001, Eigen::Vector3d(0.5, -1e-05, 0), Eigen::Vector3d(0, 0, 9.80665),
+                                         Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}),
+            "1700000000000000001,0.5,-1e-05,0,0,0,9.80665");
+}
+
+TEST(TruthYamlWriterTest, RecordsTheImuNoiseAndRate) {
+  const TestDirectory directory;
+  const Scenario scenario = noisyImuScenario();
+  writeTruthYaml(directory.file("truth.yaml"), scenario, simulate(scenario).motion);
+  const YAML::Node truth = YAML::LoadFile(directory.file("truth.yaml"));
+  const YAML::Node imu = truth["noise"]["imu"];
+  const ImuNoise& noise = scenario.imu.noise;
+  EXPECT_EQ(truth["rates_hz"]["imu"].as<double>(), 250.0);
+  EXPECT_EQ(imu["gyroscope_noise_density"].as<double>(), noise.gyroscope_noise_density);
+  EXPECT_EQ(imu["gyroscope_random_walk"].as<double>(), noise.gyroscope_random_walk);
+  EXPECT_EQ(imu["accelerometer_noise_density"].as<double>(), noise.accelerometer_noise_density);
+  EXPECT_EQ(imu["accelerometer_random_walk"].as<double>(), noise.accelerometer_random_walk);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(imu["initial_gyro_bias"][i].as<double>(), noise.initial_gyro_bias_b(i));
+    EXPECT_EQ(imu["initial_accel_bias"][i].as<double>(), noise.initial_accel_bias_b(i));
+  }
 }
 
 TEST(AtomicFileTest, FailedWriteLeavesTheOldFileAndNoTemporary) {

@@ -1,4 +1,5 @@
-# obscal::simulation (ROS-free: analytic motions, sensor streams, TUM and ground-truth YAML writers),
+# obscal::simulation (ROS-free: analytic motions, sensor streams, TUM, EuRoC IMU CSV and ground-truth
+# YAML writers),
 # obscal::simulation_ros (the ROS 1 bag writer) and the obscal_simulate executable.
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
@@ -12,6 +13,7 @@ add_library(obscal_simulation
   src/stream_drift.cpp
   src/scenario.cpp
   src/tum_writer.cpp
+  src/imu_csv_writer.cpp
   src/truth_yaml_writer.cpp)
 add_library(obscal::simulation ALIAS obscal_simulation)
 set_target_properties(obscal_simulation PROPERTIES EXPORT_NAME simulation POSITION_INDEPENDENT_CODE ON)

@@ -155,7 +155,8 @@ void defineOptions(CLI::App& app, SimulateArguments& a) {
   app.add_option("--output,-o", a.output_directory, "output directory (created if missing)")->capture_default_str();
   // --write-*: --bag names an input bag in the other tools.
   app.add_flag("--write-tum", a.tum,
-               "write local_poses.tum (T_ab, body time) and global_poses.tum (T_ac, sensor time)");
+               "write local_poses.tum (T_ab, body time), global_poses.tum (T_ac, sensor time) and imu0.csv "
+               "(EuRoC IMU CSV: t[ns], gyro, specific force; body time)");
   app.add_flag("--write-bag", a.bag, "write simulation.bag (ROS 1: odometry, global pose, NavSatFix, IMU)");
   app.add_flag("--write-truth", a.truth, "write truth.yaml (extrinsic, time offset, motion, rates, noise, seed)");
   app.footer(

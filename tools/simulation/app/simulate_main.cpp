@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "obscal/core/errors.h"
+#include "obscal/simulation/imu_csv_writer.h"
 #include "obscal/simulation/truth_yaml_writer.h"
 #include "obscal/simulation/tum_writer.h"
 #include "simulate_cli.h"
@@ -38,6 +39,7 @@ void run(const obscal::simulation::SimulateCommand& command) {
   if (command.write_tum) {
     sim::writeTum((directory / "local_poses.tum").string(), data.local_poses);
     sim::writeTum((directory / "global_poses.tum").string(), data.global_poses);
+    sim::writeEurocImu((directory / "imu0.csv").string(), data.imu);
   }
   if (command.write_truth) sim::writeTruthYaml((directory / "truth.yaml").string(), command.scenario, data.motion);
 #ifdef OBSCAL_WITH_ROS
