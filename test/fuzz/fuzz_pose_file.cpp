@@ -1,5 +1,6 @@
-// libFuzzer target: the trajectory file readers (obscal/io/pose_files.h). Built once per format
-// (OBSCAL_FUZZ_FORMAT: TUM, EuRoC CSV, hand-eye CSV, or positions). The property: every input is
+// libFuzzer target: the trajectory and IMU file readers (obscal/io/pose_files.h, imu_files.h). Built
+// once per format (OBSCAL_FUZZ_FORMAT: TUM, EuRoC CSV, hand-eye CSV, positions, or EuRoC IMU CSV).
+// The property: every input is
 // either read or refused with obscal::InputError (an obscal::InvalidArgument); any other exception,
 // a crash, a sanitizer finding or a result that breaks the readers' contract (unsorted stamps,
 // non-finite values, implausible stamps) is a bug.
@@ -9,6 +10,7 @@
 #include <cstdlib>
 
 #include "fuzz_input_file.h"
+#include "obscal/io/imu_files.h"
 #include "obscal/io/pose_files.h"
 
 namespace {
@@ -30,7 +32,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ReadOptions options;
     options.skip_invalid_lines = skip;
     try {
-#if OBSCAL_FUZZ_FORMAT == 3
+#if OBSCAL_FUZZ_FORMAT == 4
+      const auto readings = readImuFile(path, options);
+      checkContract(readings);
+      for (const auto& r : readings) {
+        if (!r.gyro.allFinite() || !r.accel.allFinite()) std::abort();
+      }
+#elif OBSCAL_FUZZ_FORMAT == 3
       const auto positions = readPositionFile(path, PositionFileFormat::kAuto, options);
       checkContract(positions);
       for (const auto& p : positions) {
