@@ -2,6 +2,15 @@ obscal_add_test(calib_test
   SOURCES calibrator_test.cpp cost_functions_test.cpp imu_cost_functions_test.cpp noise_levels_test.cpp calibration_gate_test.cpp planar_drift_gate_test.cpp
   LIBS obscal_test_support obscal::output)
 
+# The IMU as the body sensor (issue 12).
+obscal_add_test(imu_calibrator_test
+  SOURCES imu_calibrator_test.cpp
+  LIBS obscal_test_support obscal::output)
+obscal_add_test(imu_real_data_test
+  SOURCES imu_real_data_test.cpp
+  LIBS obscal_test_support obscal::io obscal::output)
+target_compile_definitions(imu_real_data_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
+
 # Marginalisation is internal to the calibrator (its src/ detail header), tested on its own here.
 obscal_add_test(marginalization_test
   SOURCES marginalization_test.cpp
