@@ -9,6 +9,7 @@ add_library(obscal_cli
   src/shared_options.cpp
   src/calibration_settings.cpp
   src/deprecated_option.cpp
+  src/imu_noise_file.cpp
   src/yaml_config.cpp)
 add_library(obscal::cli ALIAS obscal_cli)
 target_include_directories(obscal_cli PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -20,12 +20,21 @@ void addOptions(CLI::App& app, CalibrateConfig& c) {
   app.add_option("--global-position", c.global_position_file,
                  "global positions (GPS, total station): EuRoC-style 't[ns],x,y,z' or 't x y z' (seconds)")
       ->group(inputs);
-  app.add_option("--bag", c.bag, "ROS 1 bag holding --local-topic and --global-topic")->group(inputs);
+  app.add_option("--imu", c.imu_file,
+                 "IMU readings as the body stream instead of --local: EuRoC IMU CSV 't[ns], w_xyz, a_xyz'")
+      ->group(inputs);
+  app.add_option("--imu-config", c.imu_config,
+                 "the IMU's noise densities and rate: Kalibr imu.yaml (or imu chain) or EuRoC sensor.yaml "
+                 "(default: CalibratorOptions::imu_noise)")
+      ->group(inputs);
+  app.add_option("--bag", c.bag, "ROS 1 bag holding --local-topic (or --imu-topic) and --global-topic")->group(inputs);
   app.add_option("--local-topic", c.local_topic,
                  "local pose topic (nav_msgs/Odometry, geometry_msgs/PoseStamped, PoseWithCovarianceStamped, "
                  "TransformStamped, tf2_msgs/TFMessage)")->group(inputs);
   app.add_option("--global-topic", c.global_topic,
                  "global topic: any pose type above, or sensor_msgs/NavSatFix / geometry_msgs/PointStamped")
+      ->group(inputs);
+  app.add_option("--imu-topic", c.imu_topic, "sensor_msgs/Imu topic as the body stream instead of --local-topic")
       ->group(inputs);
   app.add_option("--local-parent-frame", c.local_parent_frame, "parent frame of a TFMessage local topic")->group(inputs);
   app.add_option("--local-child-frame", c.local_child_frame, "child frame of a TFMessage local topic")->group(inputs);
@@ -68,15 +77,29 @@ bool sameFile(const std::string& a, const std::string& b) {
 }  // namespace
 
 void validate(const CalibrateConfig& c) {
-  const bool files = !c.local_file.empty() || !c.global_file.empty() || !c.global_position_file.empty();
+  const bool files =
+      !c.local_file.empty() || !c.imu_file.empty() || !c.global_file.empty() || !c.global_position_file.empty();
   const bool bag = !c.bag.empty();
-  if (files && bag) throw InvalidArgument("give either --bag with topics or --local/--global files, not both");
+  if (files && bag) throw InvalidArgument("give either --bag with topics or --local/--imu/--global files, not both");
+  if (!c.local_file.empty() && !c.imu_file.empty()) {
+    throw InvalidArgument("--local and --imu are both the body stream: give one of them");
+  }
+  if (!c.local_topic.empty() && !c.imu_topic.empty()) {
+    throw InvalidArgument("--local-topic and --imu-topic are both the body stream: give one of them");
+  }
+  if (!c.imu_topic.empty() && !bag) throw InvalidArgument("--imu-topic needs --bag");
+  if (!c.imu_config.empty() && !imuBody(c)) throw InvalidArgument("--imu-config needs an IMU body stream (--imu or --imu-topic)");
+  if (imuBody(c) && !c.report.empty()) {
+    throw InvalidArgument("--report: the HTML report does not cover an IMU body stream yet (the result file does)");
+  }
   if (bag) {
-    if (c.local_topic.empty() || c.global_topic.empty()) {
-      throw InvalidArgument("--bag needs --local-topic and --global-topic");
+    if ((c.local_topic.empty() && c.imu_topic.empty()) || c.global_topic.empty()) {
+      throw InvalidArgument("--bag needs --local-topic (or --imu-topic) and --global-topic");
     }
   } else {
-    if (c.local_file.empty()) throw InvalidArgument("missing input: give --local FILE (or --bag FILE with topics)");
+    if (c.local_file.empty() && c.imu_file.empty()) {
+      throw InvalidArgument("missing input: give --local FILE or --imu FILE (or --bag FILE with topics)");
+    }
     if (c.global_file.empty() == c.global_position_file.empty()) {
       throw InvalidArgument("give exactly one of --global FILE (poses) and --global-position FILE (positions)");
     }
@@ -87,7 +110,7 @@ void validate(const CalibrateConfig& c) {
   const std::string output = c.output.empty() ? (c.json ? "obscal_result.json" : "obscal_result.yaml") : c.output;
   for (const auto& [name, path] : {std::pair<const char*, const std::string&>{"-o/--output", output},
                                    std::pair<const char*, const std::string&>{"--launch", c.launch}}) {
-    for (const std::string* input : {&c.local_file, &c.global_file, &c.global_position_file, &c.bag}) {
+    for (const std::string* input : {&c.local_file, &c.imu_file, &c.imu_config, &c.global_file, &c.global_position_file, &c.bag}) {
       if (!path.empty() && !input->empty() && sameFile(path, *input)) {
         throw InvalidArgument(std::string(name) + " '" + path + "' is an input file; choose another output path");
       }

@@ -18,9 +18,12 @@ struct CalibrateConfig {
   std::string local_file, local_format = "auto";
   std::string global_file, global_format = "auto";
   std::string global_position_file;
+  std::string imu_file;  // an IMU as the body stream instead of --local (EuRoC IMU CSV)
   // ...or a bag.
   std::string bag;
   std::string local_topic, global_topic;
+  std::string imu_topic;  // sensor_msgs/Imu as the body stream instead of --local-topic
+  std::string imu_config;  // the IMU's noise densities: Kalibr imu.yaml or EuRoC sensor.yaml
   std::string local_parent_frame, local_child_frame, global_parent_frame, global_child_frame;
   bool use_record_time = false;
   bool skip_invalid = false;
@@ -39,6 +42,9 @@ struct CalibrateConfig {
 
 // The ROS node builds the calibrator's options from a CalibrateConfig as this tool does.
 using cli::toCalibratorOptions;
+
+// Whether the body stream is an IMU (--imu or --imu-topic) rather than odometry poses.
+inline bool imuBody(const CalibrateConfig& config) { return !config.imu_file.empty() || !config.imu_topic.empty(); }
 
 // Registers every option of obscal_calibrate on `app` (with the YAML config-file reader).
 void addOptions(CLI::App& app, CalibrateConfig& config);

@@ -25,7 +25,7 @@ output::Document streamDocument(const io::StreamSummary& s) {
 
 output::Document inputDocument(const LoadedInput& input) {
   output::Document doc;
-  doc["local"] = streamDocument(input.local.summary);
+  doc[input.imu ? "imu" : "local"] = streamDocument(input.bodySummary());
   doc["global"] = streamDocument(input.global.summary);
   if (!input.global.enu_origin.empty()) doc["global"]["enu_origin_lat_lon_alt"] = input.global.enu_origin;
   return doc;

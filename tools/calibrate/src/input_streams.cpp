@@ -5,6 +5,17 @@
 #include "obscal/io/input_error.h"
 
 namespace obscal::tools {
+namespace {
+
+io::LoadedImuStream loadImu(const CalibrateConfig& c) {
+  io::ImuStreamRequest r = c.bag.empty() ? io::imuFileRequest(c.imu_file) : io::imuBagTopicRequest(c.bag, c.imu_topic);
+  r.read.skip_invalid_lines = c.skip_invalid;
+  r.use_record_time = c.use_record_time;
+  return io::loadImuStream(r);
+}
+
+}  // namespace
+
 LoadedInput loadInput(const CalibrateConfig& c) {
   io::StreamRequest local, global;
   if (!c.bag.empty()) {
@@ -21,7 +32,12 @@ LoadedInput loadInput(const CalibrateConfig& c) {
     r->use_record_time = c.use_record_time;
   }
   LoadedInput in;
-  in.local = io::loadStream(local);
+  if (imuBody(c)) {
+    in.body = BodySensorKind::kImu;
+    in.imu = loadImu(c);
+  } else {
+    in.local = io::loadStream(local);
+  }
   in.global = io::loadStream(global);
   in.sensor = in.global.holdsPositions() ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
   return in;
@@ -30,14 +46,14 @@ LoadedInput loadInput(const CalibrateConfig& c) {
 void checkOverlap(const LoadedInput& in, double min_s, double max_s) {
   // Body time of the global stream, t_c + tau, must meet the local span for some tau in the range.
   // Saturating: stamps are plausible (readers) and offsets bounded (validate), but stay safe anyway.
-  const io::StreamSummary& local = in.local.summary;
+  const io::StreamSummary& local = in.bodySummary();
   const io::StreamSummary& global = in.global.summary;
   const Timestamp global_begin = saturatingAdd(global.first_ns, fromSeconds(min_s));
   const Timestamp global_end = saturatingAdd(global.last_ns, fromSeconds(max_s));
   if (global_end < local.first_ns || global_begin > local.last_ns) {
     std::ostringstream msg;
     msg.precision(3);
-    msg << std::fixed << "the streams do not overlap in time: local spans [" << toSeconds(local.first_ns) << ", "
+    msg << std::fixed << "the streams do not overlap in time: " << local.role << " spans [" << toSeconds(local.first_ns) << ", "
         << toSeconds(local.last_ns) << "] s, global spans [" << toSeconds(global.first_ns) << ", "
         << toSeconds(global.last_ns) << "] s, and the time-offset search covers [" << min_s << ", " << max_s
         << "] s (use --time-offset-search or --wide-time-offset-search if the clocks differ)";
@@ -48,7 +64,11 @@ void checkOverlap(const LoadedInput& in, double min_s, double max_s) {
 MeasurementLog measurementLog(const LoadedInput& in) {
   MeasurementLog log;
   log.sensor = in.sensor;
+  log.body = in.body;
   log.local = in.local.poses;
+  if (in.imu) {
+    for (const io::ImuReading& r : in.imu->readings) log.imu.push_back({r.t_ns, {r.gyro, r.accel}});
+  }
   const io::LoadedStream& g = in.global;
   for (std::size_t j = 0; j < g.positions.size(); ++j) {
     const auto& cov = g.position_covariances[j];

@@ -1,10 +1,13 @@
 // obscal_calibrate's two streams, read with the shared input layer (obscal/io/stream_input.h) from
 // files or a bag, the overlap check the time-offset search needs, and the log the engine replays.
+// The body stream is the local odometry or an IMU (--imu, --imu-topic).
 //
 // Errors: io::InputError naming the file, topic or line (from the input layer), and for streams
 // that cannot be calibrated against each other: streams whose time spans do not overlap even at the
 // ends of the time-offset search range (both spans are printed).
 #pragma once
+
+#include <optional>
 
 #include "calibrate_config.h"
 #include "obscal/calib/measurement_log.h"
@@ -13,9 +16,13 @@
 namespace obscal::tools {
 
 struct LoadedInput {
-  io::LoadedStream local;   // odometry poses T_ob
+  BodySensorKind body = BodySensorKind::kOdometry;
+  io::LoadedStream local;                // odometry poses T_ob (body kOdometry; else empty)
+  std::optional<io::LoadedImuStream> imu;  // IMU readings (body kImu)
   io::LoadedStream global;  // poses T_ac, or positions r_ca_a
   GlobalSensorKind sensor = GlobalSensorKind::kPose;  // kPosition: the global stream holds positions
+
+  const io::StreamSummary& bodySummary() const { return imu ? imu->summary : local.summary; }
 };
 
 LoadedInput loadInput(const CalibrateConfig& config);

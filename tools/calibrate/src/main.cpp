@@ -1,5 +1,5 @@
-// obscal_calibrate: offline calibration of the extrinsic and time offset between a local odometry
-// stream and a global pose or position stream, from trajectory files or a ROS 1 bag.
+// obscal_calibrate: offline calibration of the extrinsic and time offset between a body stream (local
+// odometry or an IMU) and a global pose or position stream, from files or a ROS 1 bag.
 //
 // Exit codes: 0 every parameter trusted; 3 finished, but some parameter is unobservable or
 // untrusted (or no estimate could be formed from the data); 2 bad input or usage; 1 an output could
@@ -17,6 +17,7 @@
 #include "input_document.h"
 #include "input_streams.h"
 #include "obscal/calib/calibrator.h"
+#include "obscal/cli/imu_noise_file.h"
 #include "obscal/core/errors.h"
 #include "obscal/io/atomic_file.h"
 #include "obscal/output/result_document.h"
@@ -43,6 +44,7 @@ static int runTool(int argc, char** argv) {
       "Examples:\n"
       "  obscal_calibrate --local odom.tum --global mocap.tum\n"
       "  obscal_calibrate --local odom.csv --global-position gps.txt\n"
+      "  obscal_calibrate --imu imu0.csv --imu-config imu.yaml --global mocap.tum\n"
       "  obscal_calibrate --bag run.bag --local-topic /odom --global-topic /mocap/pose"};
   CalibrateConfig config;
   addOptions(app, config);
@@ -59,12 +61,14 @@ static int runTool(int argc, char** argv) {
     const LoadedInput input = loadInput(config);
     CalibratorOptions options = cli::toCalibratorOptions(config.calibration, input.sensor);
     options.consistency_check = !config.no_consistency_check;
+    options.body_kind = input.body;
+    if (!config.imu_config.empty()) options.imu_noise = cli::readImuNoise(config.imu_config);
     checkOverlap(input, options.time_offset_search_min_s, options.time_offset_search_max_s);
 
     Calibrator calibrator(options);
     {
       const MeasurementLog log = measurementLog(input);
-      ProgressBar progress(log.local.size() + log.global.size(), !config.quiet && isatty(STDERR_FILENO));
+      ProgressBar progress(log.local.size() + log.imu.size() + log.global.size(), !config.quiet && isatty(STDERR_FILENO));
       replay(log, calibrator, [&](const ReplayProgress& p) { progress.update(p.done()); });
     }
     const CalibrationEstimate estimate = calibrator.estimate(ConsistencyRefresh::kFresh);

@@ -39,7 +39,7 @@ std::string valueWithSigma(double value, double sigma, double factor, int precis
 std::string humanSummary(const CalibrationEstimate& e, const LoadedInput& input, bool verbose) {
   std::ostringstream out;
   out << "input\n";
-  streamLine(out, input.local.summary, verbose);
+  streamLine(out, input.bodySummary(), verbose);
   streamLine(out, input.global.summary, verbose);
   if (!e.valid) {
     out << "no estimate: " << e.status << "\n";
