@@ -156,6 +156,29 @@ TEST(LcmLogReplayTest, RecoversTheTruthFromAnLcmLogFile) {
   EXPECT_EQ(result["input"]["global"]["messages"].get<std::size_t>(), countWhere(events, true));
 }
 
+// (b) with an IMU as the body: --body-kind imu, the IMU channel and the densities from a Kalibr imu.yaml.
+TEST(LcmLogReplayTest, RecoversTheTruthWithAnImuBody) {
+  TempDir dir;
+  const LcmCase truth;
+  const std::vector<ReplayEvent> events = buildImuEvents(truth);
+  writeLog(dir / "run.lcmlog", events);
+  std::ofstream(dir / "imu.yaml") << imuEventsDensities();
+  const std::string command = std::string(OBSCAL_LCM_LIVE_EXE) + " --lcm-url 'file://" + (dir / "run.lcmlog") +
+                              "?speed=0' --json -q -o '" + (dir / "result.json") + "' --body-kind imu --imu-config '" +
+                              (dir / "imu.yaml") + "' --global-rotation-noise " +
+                              std::to_string(truth.global_rotation_sigma_rad) + " --global-translation-noise " +
+                              std::to_string(truth.global_position_sigma_m) + " --idle-timeout 1";
+  EXPECT_EQ(runScript(dir / "run.sh", "timeout -k 2 60 " + command + "\n"), 0);
+  const Json result = readJson(dir / "result.json");
+  expectResultNearTruth(result, truth);
+  ASSERT_TRUE(result.contains("input"));
+  EXPECT_FALSE(result["input"].contains("local"));
+  EXPECT_EQ(result["input"]["imu"]["channel"], "OBSCAL_IMU");
+  EXPECT_EQ(result["input"]["imu"]["messages"].get<std::size_t>(), countWhere(events, false));
+  EXPECT_EQ(result["input"]["imu"]["used"].get<std::size_t>(), countWhere(events, false));
+  EXPECT_EQ(result["input"]["global"]["messages"].get<std::size_t>(), countWhere(events, true));
+}
+
 // (c) Faults in a log (deterministic: the log provider never drops) are counted by reason, exactly,
 // and the estimate stays at the truth.
 TEST(LcmFaultTest, CountsMalformedOutOfOrderAndInvalidMessagesAndSurvives) {

@@ -1,6 +1,6 @@
 // The IMU message (imu_with_covariance_t) through encode, safeDecode and toImu: every value comes
-// back exactly, row-major covariances stay row-major, and what files and bags refuse (non-finite
-// rates or accelerations) is refused here too.
+// back exactly, row-major covariances stay row-major, non-finite values reach the calibrator (which
+// counts them), and truncated or foreign datagrams do not decode.
 #include "obscal/lcm/message_conversion.h"
 
 #include <cmath>
@@ -70,15 +70,14 @@ TEST(ImuMessageTest, WithoutCovarianceNoneIsRead) {
   EXPECT_THROW(toMessage(in), InvalidArgument);  // one covariance without the other
 }
 
-TEST(ImuMessageTest, NonFiniteRateOrAccelerationIsRefused) {
-  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
-    obscal_lcm::imu_with_covariance_t m = toMessage(reading());
-    m.angular_velocity[2] = bad;
-    EXPECT_THROW(toImu(m), InvalidArgument);
-    m = toMessage(reading());
-    m.linear_acceleration[0] = bad;
-    EXPECT_THROW(toImu(m), InvalidArgument);
-  }
+TEST(ImuMessageTest, NonFiniteValuesPassThroughForTheCalibratorToCount) {
+  obscal_lcm::imu_with_covariance_t m = toMessage(reading());
+  m.angular_velocity[2] = std::numeric_limits<double>::quiet_NaN();
+  m.linear_acceleration[0] = std::numeric_limits<double>::infinity();
+  const ImuInput in = toImu(m);
+  EXPECT_TRUE(std::isnan(in.gyro.z()));
+  EXPECT_TRUE(std::isinf(in.accel.x()));
+  EXPECT_EQ(in.gyro.x(), reading().gyro.x());
 }
 
 TEST(ImuMessageTest, TruncatedOrForeignDatagramIsUndecodable) {

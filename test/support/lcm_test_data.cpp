@@ -26,9 +26,7 @@ bool faultAt(std::size_t index, std::size_t count, int n, int& done) {
   return true;
 }
 
-}  // namespace
-
-std::vector<ReplayEvent> buildEvents(const LcmCase& c, const Faults& f, const Channels& ch) {
+simulation::Scenario scenarioOf(const LcmCase& c) {
   simulation::Scenario s;
   s.motion_type = simulation::MotionType::kGeneral;
   s.motion.duration_s = c.duration_s;
@@ -41,7 +39,13 @@ std::vector<ReplayEvent> buildEvents(const LcmCase& c, const Faults& f, const Ch
   s.global_pose.noise.rotation_rad.setConstant(c.global_rotation_sigma_rad);
   s.global_pose.noise.position_m.setConstant(c.global_position_sigma_m);
   s.seed = c.seed;
-  const simulation::SimulatedData data = simulation::simulate(s);
+  return s;
+}
+
+}  // namespace
+
+std::vector<ReplayEvent> buildEvents(const LcmCase& c, const Faults& f, const Channels& ch) {
+  const simulation::SimulatedData data = simulation::simulate(scenarioOf(c));
 
   std::mt19937 rng(f.seed);
   std::uniform_int_distribution<int> byte(0, 255), length(1, 400);
@@ -85,6 +89,31 @@ std::vector<ReplayEvent> buildEvents(const LcmCase& c, const Faults& f, const Ch
     }
   }
   return events;
+}
+
+std::vector<ReplayEvent> buildImuEvents(const LcmCase& c, const Channels& ch) {
+  simulation::Scenario s = scenarioOf(c);
+  s.imu.noise = {1.6968e-04, 1.9393e-05, 2.0e-3, 3.0e-3, Eigen::Vector3d(0.003, -0.002, 0.001),
+                 Eigen::Vector3d(0.03, -0.02, 0.04)};
+  const simulation::SimulatedData data = simulation::simulate(s);
+  std::vector<ReplayEvent> events;
+  std::size_t i = 0, j = 0;
+  while (i < data.imu.size() || j < data.global_poses.size()) {
+    const Timestamp t_global = j < data.global_poses.size() ? data.global_poses[j].t_c_ns : std::numeric_limits<Timestamp>::max();
+    if (i < data.imu.size() && data.imu[i].t_ns <= t_global) {
+      const simulation::ImuSample& u = data.imu[i++];
+      events.push_back({u.t_ns, ch.imu, encode(lcm_bridge::toMessage(lcm_bridge::ImuInput{u.t_ns, u.gyro_b, u.accel_b, {}, {}})), false});
+    } else {
+      const simulation::GlobalPoseSample& g = data.global_poses[j++];
+      events.push_back({g.t_c_ns, ch.global, encode(lcm_bridge::toMessage(g.t_c_ns, g.T_ac)), true});
+    }
+  }
+  return events;
+}
+
+std::string imuEventsDensities() {
+  return "accelerometer_noise_density: 2.0e-3\naccelerometer_random_walk: 3.0e-3\n"
+         "gyroscope_noise_density: 1.6968e-04\ngyroscope_random_walk: 1.9393e-05\nupdate_rate: 200.0\n";
 }
 
 std::vector<std::string> calibrationArguments(const LcmCase& c) {

@@ -46,9 +46,16 @@ struct ReplayEvent {
 struct Channels {
   std::string local = "OBSCAL_LOCAL";
   std::string global = "OBSCAL_GLOBAL";
+  std::string imu = "OBSCAL_IMU";
 };
 
 std::vector<ReplayEvent> buildEvents(const LcmCase& c, const Faults& faults = Faults(), const Channels& channels = Channels());
+
+// The case with an IMU as the body: 200 Hz readings (EuRoC's ADIS16448 densities, small biases) on
+// channels.imu instead of the local poses, and the global poses; imuEventsDensities() is a Kalibr
+// imu.yaml of those densities.
+std::vector<ReplayEvent> buildImuEvents(const LcmCase& c, const Channels& channels = Channels());
+std::string imuEventsDensities();
 
 // obscal_lcm_live options whose noise matches the case (see calibration_data.h: white
 // pose noise sigma at both ends of an increment is a random walk of sqrt(2 rate) sigma per sqrt(s)).

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "obscal/cli/imu_noise_file.h"
 #include "obscal/cli/yaml_config.h"
 #include "obscal/core/errors.h"
 
@@ -14,6 +15,13 @@ void addOptions(CLI::App& app, LiveConfig& c) {
                  "a log file replays with file:///path/to/log?speed=0")->group(lcm);
   app.add_option("--local-channel", c.live.local_channel, "channel of the local odometry poses (pose_with_covariance_t)")
       ->capture_default_str()->group(lcm);
+  app.add_option("--imu-channel", c.live.imu_channel, "channel of the IMU readings (imu_with_covariance_t), with --body-kind imu")
+      ->capture_default_str()->group(lcm);
+  app.add_option("--body-kind", c.body_kind, "the body stream: odometry (--local-channel) or imu (--imu-channel)")
+      ->check(CLI::IsMember({"odometry", "imu"}))->capture_default_str()->group(lcm);
+  app.add_option("--imu-config", c.imu_config,
+                 "the IMU's noise densities: Kalibr imu.yaml (or imu chain) or EuRoC sensor.yaml, with --body-kind imu "
+                 "(default: CalibratorOptions::imu_noise)")->group(lcm);
   app.add_option("--global-channel", c.live.global_channel, "channel of the global sensor poses (pose_with_covariance_t)")
       ->capture_default_str()->group(lcm);
   app.add_option("--global-position-channel", c.live.global_position_channel,
@@ -48,15 +56,22 @@ void validate(const LiveConfig& c) {
   cli::validate(c.calibration);
   if (c.quiet && c.verbose) throw InvalidArgument("--quiet and --verbose exclude each other");
   const std::string& global = c.global_kind == "position" ? c.live.global_position_channel : c.live.global_channel;
-  if (c.live.local_channel.empty() || global.empty()) throw InvalidArgument("channel names must not be empty");
-  if (c.live.local_channel == global) throw InvalidArgument("--local-channel and the global channel must differ");
-  if (c.live.status_channel == c.live.local_channel || c.live.status_channel == global) {
+  const bool imu = c.body_kind == "imu";
+  const std::string& body = imu ? c.live.imu_channel : c.live.local_channel;
+  if (body.empty() || global.empty()) throw InvalidArgument("channel names must not be empty");
+  if (body == global) throw InvalidArgument(std::string(imu ? "--imu-channel" : "--local-channel") + " and the global channel must differ");
+  if (!c.imu_config.empty() && !imu) throw InvalidArgument("--imu-config needs --body-kind imu");
+  if (c.live.status_channel == body || c.live.status_channel == global) {
     throw InvalidArgument("--status-channel must differ from the input channels");
   }
 }
 
 CalibratorOptions toCalibratorOptions(const LiveConfig& c) {
-  return cli::toCalibratorOptions(c.calibration, c.global_kind == "position" ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose);
+  CalibratorOptions o =
+      cli::toCalibratorOptions(c.calibration, c.global_kind == "position" ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose);
+  if (c.body_kind == "imu") o.body_kind = BodySensorKind::kImu;
+  if (!c.imu_config.empty()) o.imu_noise = cli::readImuNoise(c.imu_config);
+  return o;
 }
 
 }  // namespace obscal::tools

@@ -18,6 +18,8 @@ struct LiveConfig {
   std::string lcm_url;  // empty: LCM's default (LCM_DEFAULT_URL or udpm://239.255.76.67:7667?ttl=0)
   lcm_bridge::LiveOptions live;
   std::string global_kind = "pose";
+  std::string body_kind = "odometry";  // odometry (--local-channel) or imu (--imu-channel)
+  std::string imu_config;              // the IMU's noise densities (Kalibr imu.yaml, EuRoC sensor.yaml)
   double idle_timeout_s = 0.0;
 
   // Calibration: obscal_calibrate's options (tools/cli).

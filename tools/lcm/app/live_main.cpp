@@ -1,5 +1,6 @@
 // obscal_lcm_live: live calibration of the extrinsic and time offset from LCM streams. Subscribes to
-// a local odometry channel and a global pose or position channel, publishes calibration_status_t,
+// a body channel (local odometry poses, or IMU readings with --body-kind imu) and a global pose or
+// position channel, publishes calibration_status_t,
 // and writes the result file (obscal_calibrate's schema), and with --report the HTML report,
 // atomically on SIGINT or SIGTERM.
 //
@@ -101,8 +102,9 @@ static int runTool(int argc, char** argv) {
       io::writeTextFileAtomically(path, config.json ? output::renderJson(document) : output::renderYaml(document));
       if (!config.report.empty()) {
         const std::string& global = node.sensor() == GlobalSensorKind::kPosition ? config.live.global_position_channel : config.live.global_channel;
+        const std::string& body = node.body() == BodySensorKind::kImu ? config.live.imu_channel : config.live.local_channel;
         report::writeHtmlReport(config.report, report::liveReport("obscal_lcm_live",
-                                                                  "obscal_lcm_live: " + config.live.local_channel + " vs " + global,
+                                                                  "obscal_lcm_live: " + body + " vs " + global,
                                                                   estimate, document["input"]));
       }
     } catch (const Error& e) {

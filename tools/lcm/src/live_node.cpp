@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "obscal/core/errors.h"
+#include "obscal_lcm/imu_with_covariance_t.hpp"
 #include "obscal_lcm/pose_with_covariance_t.hpp"
 #include "obscal_lcm/position_with_covariance_t.hpp"
 
@@ -67,13 +68,15 @@ LiveNode::LiveNode(lcm::LCM& lcm, const LiveOptions& options, const CalibratorOp
     : lcm_(lcm),
       options_(options),
       sensor_(calibrator_options.global_kind),
+      body_(calibrator_options.body_kind),
       calibrator_(calibrator_options),
       status_period_(periodOf(options.status_rate_hz, "status rate")),
       estimate_period_(periodOf(options.estimate_rate_hz, "estimate rate")) {
   if (!lcm_.good()) throw InvalidArgument("LCM is not initialised (bad --lcm-url?)");
   const std::string& global_channel = sensor_ == GlobalSensorKind::kPosition ? options_.global_position_channel : options_.global_channel;
-  if (options_.local_channel.empty() || global_channel.empty()) throw InvalidArgument("channel names must not be empty");
-  if (options_.local_channel == global_channel) throw InvalidArgument("the local and global channels must differ");
+  const std::string& body_channel = body_ == BodySensorKind::kImu ? options_.imu_channel : options_.local_channel;
+  if (body_channel.empty() || global_channel.empty()) throw InvalidArgument("channel names must not be empty");
+  if (body_channel == global_channel) throw InvalidArgument("the body and global channels must differ");
   estimate_.sensor = sensor_;
   estimate_.status = "waiting for data: no message received yet";
   latest_ = toStatusMessage(estimate_);
@@ -82,7 +85,7 @@ LiveNode::LiveNode(lcm::LCM& lcm, const LiveOptions& options, const CalibratorOp
   next_status_ = Clock::now() + status_period_;
   worker_ = std::thread([this] { run(); });
   // Raw subscriptions: decoding here lets an undecodable message be counted, not vanish.
-  subscriptions_.push_back(lcm_.subscribe(options_.local_channel, &LiveNode::onLocal, this));
+  subscriptions_.push_back(lcm_.subscribe(body_channel, &LiveNode::onLocal, this));
   subscriptions_.push_back(lcm_.subscribe(global_channel, &LiveNode::onGlobal, this));
   for (lcm::Subscription* s : subscriptions_) {
     if (s == nullptr) {
@@ -129,6 +132,14 @@ LiveNode::Queued LiveNode::decode(const lcm::ReceiveBuffer* buffer, bool global)
     if (!safeDecode(message, buffer->data, size)) return item;
     item.position = toPosition(message);
     item.kind = Queued::Kind::kGlobalPosition;
+    return item;
+  }
+  if (!global && body_ == BodySensorKind::kImu) {
+    // The reading's covariance is not used: the IMU noise is the configured densities (imu_noise).
+    obscal_lcm::imu_with_covariance_t message;
+    if (!safeDecode(message, buffer->data, size)) return item;
+    item.imu = toImu(message);
+    item.kind = Queued::Kind::kImu;
     return item;
   }
   obscal_lcm::pose_with_covariance_t message;
@@ -257,6 +268,9 @@ void LiveNode::feed(const Queued& item) {
     case Queued::Kind::kLocalPose:
       record(stream, calibrator_.addLocalPose(item.pose.t_ns, item.pose.T), before);
       return;
+    case Queued::Kind::kImu:
+      record(stream, calibrator_.addImu(item.imu.t_ns, ImuSample{item.imu.gyro, item.imu.accel}), before);
+      return;
     case Queued::Kind::kGlobalPose:
       t_ns = item.pose.t_ns;
       status = calibrator_.addGlobalPose(t_ns, item.pose.T, item.pose.covariance ? &*item.pose.covariance : nullptr);
@@ -336,7 +350,11 @@ output::Document LiveNode::inputDocument(const std::string& lcm_url) const {
   output::Document d;
   d["source"] = "lcm";
   d["lcm_url"] = lcm_url.empty() ? "(LCM default)" : lcm_url;
-  d["local"] = streamDocument(options_.local_channel, localCounts());
+  if (body_ == BodySensorKind::kImu) {
+    d["imu"] = streamDocument(options_.imu_channel, localCounts());
+  } else {
+    d["local"] = streamDocument(options_.local_channel, localCounts());
+  }
   d["global"] = streamDocument(sensor_ == GlobalSensorKind::kPosition ? options_.global_position_channel : options_.global_channel,
                                globalCounts());
   const MeasurementCounts& c = calibrator_.counts();

@@ -69,8 +69,6 @@ ImuInput toImu(const obscal_lcm::imu_with_covariance_t& m) {
   in.t_ns = m.t_ns;
   in.gyro = Eigen::Map<const Eigen::Vector3d>(m.angular_velocity);
   in.accel = Eigen::Map<const Eigen::Vector3d>(m.linear_acceleration);
-  if (!in.gyro.allFinite()) throw InvalidArgument("angular velocity is not finite");
-  if (!in.accel.allFinite()) throw InvalidArgument("linear acceleration is not finite");
   if (m.has_covariance) {
     in.gyro_covariance = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.angular_velocity_covariance);
     in.accel_covariance = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.linear_acceleration_covariance);

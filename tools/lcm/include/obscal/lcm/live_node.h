@@ -1,6 +1,7 @@
-// The live calibration node behind obscal_lcm_live: subscribes to the local and global channels,
-// counts every message as it arrives, feeds the Calibrator on a worker thread, and publishes
-// calibration_status_t.
+// The live calibration node behind obscal_lcm_live: subscribes to the body channel (local odometry
+// poses, or IMU readings when the calibrator's body_kind is kImu) and the global channel, counts
+// every message as it arrives, feeds the Calibrator on a worker thread, and publishes
+// calibration_status_t. Below, "local" is the body stream whichever it is.
 //
 // Contract
 //   Two threads, and only the worker touches the Calibrator.
@@ -76,7 +77,8 @@
 namespace obscal::lcm_bridge {
 
 struct LiveOptions {
-  std::string local_channel = "OBSCAL_LOCAL";
+  std::string local_channel = "OBSCAL_LOCAL";                      // odometry poses (BodySensorKind::kOdometry)
+  std::string imu_channel = "OBSCAL_IMU";                          // IMU readings (kImu)
   std::string global_channel = "OBSCAL_GLOBAL";                    // poses (GlobalSensorKind::kPose)
   std::string global_position_channel = "OBSCAL_GLOBAL_POSITION";  // positions (kPosition)
   std::string status_channel = "OBSCAL_STATUS";
@@ -123,6 +125,7 @@ class LiveNode {
   double estimateSeconds() const { return estimate_ns_.load() * 1e-9; }
   double longestEstimateSeconds() const { return longest_estimate_ns_.load() * 1e-9; }
   GlobalSensorKind sensor() const { return sensor_; }
+  BodySensorKind body() const { return body_; }
   // The "input" section of the result document: channels and the per-stream counts.
   output::Document inputDocument(const std::string& lcm_url) const;
 
@@ -130,10 +133,11 @@ class LiveNode {
   // A received message on its way to the worker: decoded, or refused by the adapter (then only
   // its reason travels, so that first_issues keeps the arrival order).
   struct Queued {
-    enum class Kind { kLocalPose, kGlobalPose, kGlobalPosition, kRefused };
+    enum class Kind { kLocalPose, kImu, kGlobalPose, kGlobalPosition, kRefused };
     Kind kind = Kind::kRefused;
     bool global = false;
     PoseInput pose;          // kLocalPose, kGlobalPose
+    ImuInput imu;            // kImu
     PositionInput position;  // kGlobalPosition
     std::string issue;       // kRefused: empty for an undecodable message
   };
@@ -161,6 +165,7 @@ class LiveNode {
   lcm::LCM& lcm_;
   LiveOptions options_;
   GlobalSensorKind sensor_;
+  BodySensorKind body_;
   Calibrator calibrator_;
   std::vector<lcm::Subscription*> subscriptions_;
 

@@ -7,9 +7,8 @@
 //   types: a quaternion that is not finite or not of unit norm (within 1e-3, the tolerance
 //   obscal_calibrate uses for file input; it is then normalised). Non-finite positions and bad
 //   covariances pass through: the calibrator rejects and counts them by its own rules.
-//   toImu throws InvalidArgument for a rate or acceleration that is not finite: such a reading is
-//   invalid in files and bags too (imu_files.h, bag_reader.h), so a message means the same. Its
-//   covariances pass through like the others.
+//   toImu never throws: non-finite rates or accelerations pass through like non-finite positions
+//   (the calibrator rejects and counts them, as the file and bag readers refuse them).
 #pragma once
 
 #include <optional>
