@@ -321,6 +321,39 @@ TEST_F(RosNodeTest, GeneralMotionPublishesTrustedExtrinsic) {
   EXPECT_TRUE(gps_doc["input"]["global"]["enu_origin_lat_lon_alt"].IsSequence());
 }
 
+// The IMU as the body (~imu_topic, sensor_msgs/Imu; obscal_simulate's EuRoC ADIS16448 noise, whose
+// densities ~imu_config gives as a EuRoC sensor.yaml) against the global poses of the same bag: the
+// trusted extrinsic on /tf_static and in the result file, within the trust tolerances of the truth.
+TEST_F(RosNodeTest, ImuTopicAsTheBodyRecoversTheTruth) {
+  const Truth truth = readTruth(dir_ + "/general/truth.yaml");
+  const std::string result = dir_ + "/general_imu.yaml", sensor_yaml = dir_ + "/imu0_sensor.yaml";
+  std::ofstream(sensor_yaml) << "sensor_type: imu\nrate_hz: 200\ngyroscope_noise_density: 1.6968e-04\n"
+                                "gyroscope_random_walk: 1.9393e-05\naccelerometer_noise_density: 2.0e-3\n"
+                                "accelerometer_random_walk: 3.0e-3\n";
+  auto node = startNode("obscal_imu", {"_imu_topic:=/imu", "_imu_config:=" + sensor_yaml, "_global_topic:=/global/pose",
+                                       "_body_frame:=imu", "_sensor_frame:=mocap_from_imu", "_result_path:=" + result});
+  ASSERT_TRUE(waitForNode("obscal_imu")) << node->log();
+  ASSERT_EQ(play(dir_ + "/general/simulation.bag", "3", {"/imu", "/global/pose"}), 0);
+  ASSERT_TRUE(waitUntil([&] { return recorder_->transform("mocap_from_imu").has_value(); }, 20s)) << node->log();
+  const auto published = *recorder_->transform("mocap_from_imu");
+  EXPECT_EQ(published.header.frame_id, "imu");
+  const Eigen::Quaterniond q(published.transform.rotation.w, published.transform.rotation.x,
+                             published.transform.rotation.y, published.transform.rotation.z);
+  EXPECT_LT(angleDeg(q, truth.q_bc), 0.5);
+
+  EXPECT_EQ(node->stop(60s), 0) << node->log();
+  const YAML::Node doc = YAML::LoadFile(result);
+  EXPECT_TRUE(doc["all_trusted"].as<bool>());
+  const auto t = doc["T_body_sensor_translation"].as<std::vector<double>>();
+  EXPECT_LT((Eigen::Vector3d(t[0], t[1], t[2]) - truth.r_bc).norm(), 0.02);
+  const auto qr = doc["T_body_sensor_quaternion_xyzw"].as<std::vector<double>>();
+  EXPECT_LT(angleDeg(Eigen::Quaterniond(qr[3], qr[0], qr[1], qr[2]), truth.q_bc), 0.5);
+  EXPECT_NEAR(doc["timeshift_sensor_body"].as<double>(), truth.tau_bc_s, 0.002);
+  EXPECT_EQ(doc["input"]["imu"]["type"].as<std::string>(), "sensor_msgs/Imu");
+  EXPECT_EQ(doc["input"]["imu"]["messages"].as<int>(), 6001) << "every IMU message of the bag arrived (30 s, 200 Hz)";
+  EXPECT_FALSE(doc["input"]["local"]);
+}
+
 // SIGINT the moment the test itself receives the last global message, with the bag played at 10x and
 // estimates back to back (every 0.05 s while data arrive), so that messages queue behind them; the
 // player still sends the last odometry messages after it. The node handles every message it has

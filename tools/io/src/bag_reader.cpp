@@ -238,10 +238,7 @@ std::vector<ImuReading> readBagImu(const std::string& bag_path, const std::strin
     const auto imu = m.instantiate<sensor_msgs::Imu>();
     ++index;
     ++report.data_lines;
-    ImuReading r;
-    r.t_ns = stampOf(imu->header.stamp, m, options.use_record_time);
-    r.gyro = Eigen::Vector3d(imu->angular_velocity.x, imu->angular_velocity.y, imu->angular_velocity.z);
-    r.accel = Eigen::Vector3d(imu->linear_acceleration.x, imu->linear_acceleration.y, imu->linear_acceleration.z);
+    const ImuReading r = imuReadingOf(*imu, stampOf(imu->header.stamp, m, options.use_record_time));
     if (!r.gyro.allFinite() || !r.accel.allFinite()) {
       detail::rejectLine(source, 0, "message " + std::to_string(index) + ": rate or acceleration not finite",
                          options.read, report);

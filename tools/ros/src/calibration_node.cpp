@@ -6,9 +6,11 @@
 #include <std_msgs/String.h>
 
 #include "diagnostics.h"
+#include "obscal/cli/imu_noise_file.h"
 #include "obscal/core/errors.h"
 #include "obscal/io/atomic_file.h"
 #include "obscal/io/ros_message_conversion.h"
+#include "obscal/io/ros_message_sample.h"
 #include "obscal/report/html_report.h"
 #include "obscal/report/live_report.h"
 
@@ -53,15 +55,30 @@ CalibrationNode::CalibrationNode(ros::NodeHandle& nh, ros::NodeHandle& private_n
       global_(StreamRole::kGlobal, nh.resolveName(parameters_.calibrate.global_topic),
               parameters_.calibrate.global_parent_frame, parameters_.calibrate.global_child_frame,
               parameters_.calibrate.use_record_time) {
+  if (!parameters_.calibrate.imu_config.empty()) imu_noise_ = cli::readImuNoise(parameters_.calibrate.imu_config);
   // The calibrator's options are validated now (pose-sensor variant), so a bad value fails at start
   // and not at the first global message.
-  Calibrator check(tools::toCalibratorOptions(parameters_.calibrate.calibration, GlobalSensorKind::kPose));
-  local_sub_ = nh.subscribe(local_.topic(), kQueueSize, &CalibrationNode::onLocal, this);
+  Calibrator check(calibratorOptions(GlobalSensorKind::kPose));
+  if (imuBody()) {
+    imu_topic_ = nh.resolveName(parameters_.calibrate.imu_topic);
+    imu_sub_ = nh.subscribe(imu_topic_, kQueueSize, &CalibrationNode::onImu, this);
+  } else {
+    local_sub_ = nh.subscribe(local_.topic(), kQueueSize, &CalibrationNode::onLocal, this);
+  }
   global_sub_ = nh.subscribe(global_.topic(), kQueueSize, &CalibrationNode::onGlobal, this);
   tf_static_sub_ = nh.subscribe("/tf_static", 100, &CalibrationNode::onTfStatic, this);
   result_pub_ = private_nh.advertise<std_msgs::String>("result", 1, /*latch=*/true);
   diagnostics_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
   timer_ = nh.createWallTimer(ros::WallDuration(parameters_.estimate_period_s), &CalibrationNode::onTimer, this);
+}
+
+CalibratorOptions CalibrationNode::calibratorOptions(GlobalSensorKind sensor) const {
+  CalibratorOptions o = tools::toCalibratorOptions(parameters_.calibrate.calibration, sensor);
+  if (imuBody()) {
+    o.body_kind = BodySensorKind::kImu;
+    if (!parameters_.calibrate.imu_config.empty()) o.imu_noise = imu_noise_;
+  }
+  return o;
 }
 
 void CalibrationNode::failConfiguration(const std::string& why) {
@@ -80,19 +97,31 @@ void CalibrationNode::onLocal(const topic_tools::ShapeShifter::ConstPtr& message
   }
 }
 
+void CalibrationNode::onImu(const sensor_msgs::Imu::ConstPtr& message) {
+  ++inputs_handled_;
+  ++imu_messages_;
+  if (configuration_failed_) return;
+  const ros::Time stamp = parameters_.calibrate.use_record_time ? ros::Time::now() : message->header.stamp;
+  const io::ImuReading r = io::imuReadingOf(*message, static_cast<Timestamp>(stamp.toNSec()));
+  feedImu({r.t_ns, ImuSample{r.gyro, r.accel}});
+}
+
 void CalibrationNode::onGlobal(const topic_tools::ShapeShifter::ConstPtr& message) {
   ++inputs_handled_;
   if (configuration_failed_) return;
   try {
     const std::vector<Sample> samples = global_.convert(*message, ros::Time::now());
     if (!calibrator_) {
-      calibrator_ = std::make_unique<Calibrator>(tools::toCalibratorOptions(parameters_.calibrate.calibration,
-                                                                         global_.isPositionStream() ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose));
+      calibrator_ = std::make_unique<Calibrator>(
+          calibratorOptions(global_.isPositionStream() ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose));
       ROS_INFO("obscal_ros_node: global stream %s is %s (%s); calibrating", global_.topic().c_str(),
                global_.isPositionStream() ? "positions" : "poses", global_.type().c_str());
       for (const Sample& s : held_local_) calibrator_->addLocalPose(s.t_ns, s.T);
+      for (const StampedImuSample& s : held_imu_) calibrator_->addImu(s.t_ns, s.sample);
       held_local_.clear();
       held_local_.shrink_to_fit();
+      held_imu_.clear();
+      held_imu_.shrink_to_fit();
     }
     for (const Sample& s : samples) feedGlobal(s);
   } catch (const InvalidArgument& e) {
@@ -115,6 +144,19 @@ void CalibrationNode::feedLocal(const Sample& s) {
     return;
   }
   calibrator_->addLocalPose(s.t_ns, s.T);  // rejections are counted by the calibrator (document "counts")
+  new_data_ = true;
+}
+
+void CalibrationNode::feedImu(const StampedImuSample& s) {
+  if (!calibrator_) {
+    if (held_imu_.size() == kMaxHeldLocal) {
+      held_imu_.erase(held_imu_.begin());
+      ++dropped_held_local_;
+    }
+    held_imu_.push_back(s);
+    return;
+  }
+  calibrator_->addImu(s.t_ns, s.sample);  // rejections (non-finite, out of order) are counted by the calibrator
   new_data_ = true;
 }
 
@@ -148,9 +190,14 @@ void CalibrationNode::onTimer(const ros::WallTimerEvent&) {
 output::Document CalibrationNode::document(const CalibrationEstimate& estimate) const {
   output::Document doc = output::calibrationDocument(estimate);
   output::Document input;
-  input["local"] = streamDocument(local_);
+  const char* body = imuBody() ? "imu" : "local";
+  if (imuBody()) {
+    input[body] = {{"topic", imu_topic_}, {"type", "sensor_msgs/Imu"}, {"messages", imu_messages_}};
+  } else {
+    input[body] = streamDocument(local_);
+  }
   input["global"] = streamDocument(global_);
-  if (dropped_held_local_ > 0) input["local"]["rejected"]["held_before_global_overflow"] = dropped_held_local_;
+  if (dropped_held_local_ > 0) input[body]["rejected"]["held_before_global_overflow"] = dropped_held_local_;
   if (const auto& o = global_.enuOrigin()) {
     input["global"]["enu_origin_lat_lon_alt"] = {o->latitude_deg, o->longitude_deg, o->altitude_m};
   }
@@ -199,7 +246,8 @@ std::size_t CalibrationNode::drain() {
       last_input = now;
     }
     if (!queue.isEmpty()) continue;
-    const bool senders_gone = local_sub_.getNumPublishers() == 0 && global_sub_.getNumPublishers() == 0;
+    ros::Subscriber& body = imuBody() ? imu_sub_ : local_sub_;
+    const bool senders_gone = body.getNumPublishers() == 0 && global_sub_.getNumPublishers() == 0;
     if (senders_gone || now - last_input > kDrainQuiet) break;
   }
   if (ros::WallTime::now() >= deadline) {
@@ -224,7 +272,7 @@ CalibrationEstimate CalibrationNode::finish() {
   ROS_INFO("obscal_ros_node: result written to %s", path.c_str());
   if (!parameters_.report_path.empty()) {
     report::writeHtmlReport(parameters_.report_path,
-                            report::liveReport("obscal_ros_node", "obscal_ros_node: " + local_.topic() + " vs " + global_.topic(),
+                            report::liveReport("obscal_ros_node", "obscal_ros_node: " + (imuBody() ? imu_topic_ : local_.topic()) + " vs " + global_.topic(),
                                                estimate, doc.at("input")));
     ROS_INFO("obscal_ros_node: report written to %s", parameters_.report_path.c_str());
   }

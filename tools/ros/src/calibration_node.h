@@ -3,8 +3,10 @@
 //
 // In: ~local_topic and ~global_topic, subscribed as topic_tools::ShapeShifter (the type is read
 // from each connection, see stream_converter.h), and /tf_static when either is a TFMessage topic.
+// With ~imu_topic instead of ~local_topic the body is an IMU (sensor_msgs/Imu, converted as the bag
+// reader does: io::imuReadingOf; noise from ~imu_config, else the engine's default).
 // The calibrator needs to know whether the global sensor gives poses or positions, so it is built
-// when the first global message shows its type; local poses received before that are held (up to
+// when the first global message shows its type; body samples received before that are held (up to
 // kMaxHeldLocal, oldest dropped) and fed first.
 // Out, every ~estimate_period_s of wall time while new data arrive (before the calibrator has
 // initialised itself only its waiting state, see onTimer): ~result (std_msgs/String, latched:
@@ -25,6 +27,7 @@
 #include <vector>
 
 #include <ros/ros.h>
+#include <sensor_msgs/Imu.h>
 #include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <topic_tools/shape_shifter.h>
@@ -55,10 +58,14 @@ class CalibrationNode {
 
  private:
   void onLocal(const topic_tools::ShapeShifter::ConstPtr& message);
+  void onImu(const sensor_msgs::Imu::ConstPtr& message);
   void onGlobal(const topic_tools::ShapeShifter::ConstPtr& message);
   void onTfStatic(const tf2_msgs::TFMessage::ConstPtr& message);
   void onTimer(const ros::WallTimerEvent& event);
   void feedLocal(const Sample& sample);
+  void feedImu(const StampedImuSample& sample);
+  bool imuBody() const { return !parameters_.calibrate.imu_topic.empty(); }
+  CalibratorOptions calibratorOptions(GlobalSensorKind sensor) const;
   void feedGlobal(const Sample& sample);
   void failConfiguration(const std::string& why);
   output::Document document(const CalibrationEstimate& estimate) const;
@@ -68,12 +75,16 @@ class CalibrationNode {
   StreamConverter local_, global_;
   std::unique_ptr<Calibrator> calibrator_;  // built at the first global message
   std::vector<Sample> held_local_;
+  std::vector<StampedImuSample> held_imu_;
+  ImuNoiseDensities imu_noise_;     // from ~imu_config (read once, at start)
+  std::string imu_topic_;           // resolved
+  std::size_t imu_messages_ = 0;
   std::size_t dropped_held_local_ = 0;
   bool new_data_ = false;
   std::size_t inputs_handled_ = 0;  // local and global messages, for drain()
   bool configuration_failed_ = false;
 
-  ros::Subscriber local_sub_, global_sub_, tf_static_sub_;
+  ros::Subscriber local_sub_, imu_sub_, global_sub_, tf_static_sub_;
   ros::Publisher result_pub_, diagnostics_pub_;
   tf2_ros::StaticTransformBroadcaster static_broadcaster_;
   std::optional<SE3> published_T_bc_;

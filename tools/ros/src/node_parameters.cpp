@@ -50,6 +50,8 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
   tools::CalibrateConfig& c = p.calibrate;
   std::vector<std::string> known;
   read(nh, "local_topic", c.local_topic, known);
+  read(nh, "imu_topic", c.imu_topic, known);
+  read(nh, "imu_config", c.imu_config, known);
   read(nh, "global_topic", c.global_topic, known);
   read(nh, "local_parent_frame", c.local_parent_frame, known);
   read(nh, "local_child_frame", c.local_child_frame, known);
@@ -97,9 +99,10 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
   p.estimate_period_s = 1.0 / estimate_rate_hz;
   read(nh, "publish_tf", p.publish_tf, known);
 
-  if (c.local_topic.empty() || c.global_topic.empty()) {
-    throw InvalidArgument("parameters ~local_topic and ~global_topic are required");
+  if (c.local_topic.empty() == c.imu_topic.empty() || c.global_topic.empty()) {
+    throw InvalidArgument("parameters: ~global_topic and one of ~local_topic (odometry) or ~imu_topic (IMU) are required");
   }
+  if (!c.imu_config.empty() && c.imu_topic.empty()) throw InvalidArgument("parameter ~imu_config needs ~imu_topic");
   if (c.calibration.time_offset_search.size() != 2 || !(c.calibration.time_offset_search[0] < c.calibration.time_offset_search[1])) {
     throw InvalidArgument("parameter ~time_offset_search needs [min, max] with min < max");
   }

@@ -19,8 +19,9 @@
 namespace obscal::ros_node {
 
 struct NodeParameters {
-  // The offline tool's configuration: topics, TF frame pairs, use_record_time, every calibration
-  // option, body_frame/sensor_frame (tf parent/child) and json. File inputs do not apply.
+  // The offline tool's configuration: topics (~local_topic or ~imu_topic for the body, with
+  // ~imu_config its noise densities), TF frame pairs, use_record_time, every calibration option,
+  // body_frame/sensor_frame (tf parent/child) and json. File inputs do not apply.
   tools::CalibrateConfig calibrate;
   std::string result_path;        // written atomically on shutdown; empty: obscal_result.yaml/.json
   std::string report_path;        // HTML report written atomically on shutdown (docs/report.md); empty: none

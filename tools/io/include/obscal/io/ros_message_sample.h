@@ -1,4 +1,5 @@
-// The one type dispatch from a ROS 1 message of a pose or position topic to an obscal sample, for
+// The one type dispatch from a ROS 1 message of a pose or position topic to an obscal sample (and
+// the conversion of an IMU message, imuReadingOf), for
 // the bag reader (rosbag::MessageInstance, bag_reader.cpp) and the ROS node
 // (topic_tools::ShapeShifter, tools/ros): a message means the same in a bag and on a live topic.
 // tf2_msgs/TFMessage topics carry frame pairs rather than one sample a message: TfChainSampler
@@ -25,11 +26,13 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/time.h>
+#include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>
 
 #include "obscal/core/body_twist.h"
 #include "obscal/core/errors.h"
 #include "obscal/core/se3.h"
+#include "obscal/io/imu_files.h"
 #include "obscal/io/ros_message_conversion.h"
 
 namespace obscal::io {
@@ -147,6 +150,17 @@ RosSample sampleOf(const Message& message, NavSatFixToEnu& enu) {
     return s;
   }
   throw InvalidArgument("sampleOf: " + type + " is not a pose or position message type");
+}
+
+// sensor_msgs/Imu as a reading stamped t_ns (the header stamp or the record/receipt time, the
+// caller's choice): angular_velocity and linear_acceleration as they are (the caller rejects
+// non-finite values); orientation and covariances are not read.
+inline ImuReading imuReadingOf(const sensor_msgs::Imu& m, Timestamp t_ns) {
+  ImuReading r;
+  r.t_ns = t_ns;
+  r.gyro = Eigen::Vector3d(m.angular_velocity.x, m.angular_velocity.y, m.angular_velocity.z);
+  r.accel = Eigen::Vector3d(m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z);
+  return r;
 }
 
 }  // namespace obscal::io
