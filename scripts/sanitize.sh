@@ -9,7 +9,7 @@ dir=build-sanitize
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
   -DOBSCAL_SANITIZE=address,undefined -DOBSCAL_BUILD_BENCHMARKS=OFF > /dev/null
 targets=(core_test io_test io_ros_test stm_test models_test observability_test initialization_test simulation_test
-         simulation_ros_test calib_test marginalization_test cli_test output_test calibrate_cli_test degeneracy_cli_test
+         simulation_ros_test calib_test imu_calibrator_test marginalization_test cli_test output_test calibrate_cli_test degeneracy_cli_test
          obscal_calibrate obscal_degeneracy obscal_simulate)
 start=$(date +%s)
 cmake --build "$dir" -j2 --target "${targets[@]}"

@@ -60,7 +60,9 @@ Eigen::MatrixXd cramerRaoBound(const test::CalibrationCase& noisy) {
 
 void runMonteCarlo(int runs) {
   const double duration_s = 40.0;
-  const Eigen::MatrixXd crb = cramerRaoBound(imuCase(duration_s, 1));
+  // Every run has its own motion (the seed draws it too), hence its own bound: the RMSE is compared
+  // with the root mean of the runs' bounds.
+  Eigen::VectorXd bound_sum = Eigen::VectorXd::Zero(7);
   Eigen::VectorXd squared = Eigen::VectorXd::Zero(7);
   std::vector<double> nees;
   int valid = 0;
@@ -69,13 +71,14 @@ void runMonteCarlo(int runs) {
     const CalibrationEstimate e = calibrate(c, test::simulateCase(c), false);
     if (!e.valid || !e.allTrusted()) continue;
     ++valid;
+    bound_sum += cramerRaoBound(c).diagonal();
     const Eigen::VectorXd error = errorOf(e, c);
     squared += error.cwiseAbs2();
     nees.push_back(error.dot(e.covariance.ldlt().solve(error)));
   }
   const double n = std::max(valid, 1);
   const Eigen::VectorXd rmse = (squared / n).cwiseSqrt();
-  const Eigen::VectorXd bound = crb.diagonal().cwiseSqrt();
+  const Eigen::VectorXd bound = (bound_sum / n).cwiseSqrt();
   auto ratio = [&](int offset, int size) {
     return (rmse.segment(offset, size).array() / bound.segment(offset, size).array()).mean();
   };
