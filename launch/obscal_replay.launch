@@ -1,7 +1,8 @@
 <!-- Replays a bag into obscal_ros_node.
      roslaunch obscal obscal_replay.launch bag:=/path/run.bag local_topic:=/odom global_topic:=/global/pose
      With exit_when_done:=true the launch ends when the bag has been played: the node then writes
-     its result file (result_path, relative to $ROS_HOME) and exits. docs/ros.md. -->
+     its result file (result_path, relative to $ROS_HOME) and exits. rosbag play queues up to 100000
+     messages per topic, so that a node busy with an estimate loses none. docs/ros.md. -->
 <launch>
   <arg name="bag" doc="bag to play"/>
   <arg name="local_topic" default="/odom" doc="odometry topic in the bag"/>
@@ -30,5 +31,5 @@
   </node>
 
   <node pkg="rosbag" type="play" name="player" required="$(arg exit_when_done)"
-        args="--clock -q -r $(arg rate) -d $(arg start_delay) $(arg bag)"/>
+        args="--clock -q --queue=100000 -r $(arg rate) -d $(arg start_delay) $(arg bag)"/>
 </launch>
