@@ -56,7 +56,6 @@ struct Calibrator::Impl {
     keyframe_spacing = state->keyframe_spacing;
     noise = state->noise;
     C_ao = state->C_ao;
-    b_gyro_init = state->b_gyro;
     window.setGravityReference(state->g_ref_a_unit);
     initialised = true;
     return true;
@@ -149,9 +148,8 @@ struct Calibrator::Impl {
     std::shared_ptr<ImuPreintegration> increment;
     std::optional<ImuState> previous;
     if (window.empty()) {
-      x.X_ab = SE23(C_ao * imu.attitudeTrajectory(b_gyro_init).poseAt(t_k).rotation(), Eigen::Vector3d::Zero(),
-                    Eigen::Vector3d::Zero());
-      x.b_gyro = b_gyro_init;
+      x.X_ab = SE23(C_ao * imu.attitudeTrajectory(Eigen::Vector3d::Zero()).poseAt(t_k).rotation(),
+                    Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
     } else {
       previous = window.newestImuState();
       increment = imu.preintegrate(window.newestTime(), t_k, previous->b_gyro, previous->b_accel, options.imu_noise);
@@ -291,7 +289,6 @@ struct Calibrator::Impl {
   bool initialised = false;
   SE3 T_ao;
   SO3 C_ao;  // IMU body: the dead-reckoned attitude's frame in a, at initialisation
-  Eigen::Vector3d b_gyro_init = Eigen::Vector3d::Zero();
   double tau_ref = 0.0;  // the initial offset: keyframes are placed at t_c + tau_ref
   Timestamp keyframe_spacing = 0;
   NoiseLevels noise;  // the levels in use: configured, then estimated at initialisation

@@ -33,13 +33,12 @@ struct InitialState {
 };
 
 // The IMU body's initial state: offset, spacing and noise as above; the extrinsic is set in the
-// sensor model. Keyframes start at the attitude C_ao C_ob(t) dead-reckoned from the gyro (bias
-// b_gyro removed, ImuStream::attitudeTrajectory) where the global sensor gives no attitude, and
-// gravity starts along g_ref_a_unit.
+// sensor model. The first keyframe starts at the attitude C_ao C_ob(t) dead-reckoned from the gyro
+// (ImuStream::attitudeTrajectory, biases zero: the solve estimates them) where the global sensor
+// gives no attitude, and gravity starts along g_ref_a_unit.
 struct ImuInitialState {
   double tau_bc_s = 0.0;
   SO3 C_ao;
-  Eigen::Vector3d b_gyro = Eigen::Vector3d::Zero();
   Eigen::Vector3d g_ref_a_unit = -Eigen::Vector3d::UnitZ();
   Timestamp keyframe_spacing = 0;
   NoiseLevels noise;

@@ -31,6 +31,12 @@
 //   the time offset stays inside the search range, a failed solve gives an invalid estimate and
 //   one stopped at the iteration limit trusts nothing, and the split-half consistency check runs on
 //   the calibrator's own log of the measurements (consistency_check.h).
+//
+// IMU body (options.body_kind = kImu, addImu instead of addLocalPose; docs/calibrator.md "The IMU
+// as the body"): keyframes also carry velocity and biases, consecutive ones are tied by the
+// preintegrated IMU increment (imu_cost_functions.h) on an estimated gravity tilt, the
+// initialisation correlates the gyro's rotation rates (pose sensor) and aligns its dead-reckoned
+// attitude, and the gate reads the IMU configurations' null directions (imu_null_directions.h).
 #pragma once
 
 #include <memory>
