@@ -5,7 +5,6 @@
 #include <set>
 
 #include <ceres/ceres.h>
-#include <ceres/normal_prior.h>
 #include <Eigen/SparseCore>
 
 #include "marginalization.h"
@@ -31,6 +30,26 @@ Block vectorBlock(double* data, int size) { return {data, size, size, nullptr}; 
 // after a gap) starts with it.
 constexpr double kGyroBiasPriorSigma = 0.1;    // rad/s
 constexpr double kAccelBiasPriorSigma = 1.0;   // m/s^2
+
+// r = b / sigma on the 6 biases (b_gyro, b_accel). Written here rather than ceres::NormalPrior, whose
+// Eigen members are allocated inside libceres and freed in this library: with Debian's libceres
+// the two disagree on Eigen's aligned allocation under the sanitizers (AddressSanitizer reports a
+// heap-buffer-overflow in the destructor).
+class BiasPriorCost final : public ceres::SizedCostFunction<6, 6> {
+ public:
+  bool Evaluate(const double* const* parameters, double* residuals, double** jacobians) const override {
+    for (int i = 0; i < 6; ++i) residuals[i] = parameters[0][i] / sigma(i);
+    if (jacobians && jacobians[0]) {
+      Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>> J(jacobians[0]);
+      J.setZero();
+      for (int i = 0; i < 6; ++i) J(i, i) = 1.0 / sigma(i);
+    }
+    return true;
+  }
+
+ private:
+  static double sigma(int i) { return i < 3 ? kGyroBiasPriorSigma : kAccelBiasPriorSigma; }
+};
 
 // At the iteration limit, a solve whose last step changed the cost by less than this fraction is
 // creeping along a flat valley, not still descending: its estimate is usable (EuRoC V1_02's final
@@ -103,9 +122,7 @@ void SlidingWindow::addImuKeyframe(const GlobalMeasurement& m, Timestamp t_k, co
   Eigen::Map<Eigen::Vector3d>(kf->bias.data()) = initial.b_gyro;
   Eigen::Map<Eigen::Vector3d>(kf->bias.data() + 3) = initial.b_accel;
   if (!from_previous) {
-    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
-    A.diagonal() << Eigen::Vector3d::Constant(1.0 / kGyroBiasPriorSigma), Eigen::Vector3d::Constant(1.0 / kAccelBiasPriorSigma);
-    kf->odometry.cost = std::make_shared<ceres::NormalPrior>(A, Eigen::VectorXd::Zero(6));
+    kf->odometry.cost = std::make_shared<BiasPriorCost>();
     kf->odometry.blocks = {vectorBlock(kf->bias.data(), 6)};
   } else {
     Keyframe& prev = *keyframes_.back();
