@@ -14,6 +14,7 @@
 #include "obscal/cli/shared_options.h"
 #include "obscal/cli/yaml_config.h"
 #include "obscal/core/errors.h"
+#include "unique_temp_path.h"
 
 namespace obscal::cli {
 namespace {
@@ -106,7 +107,7 @@ TEST(DeprecatedOptionTest, HiddenFromHelpAndFromConfigKeys) {
   EXPECT_EQ(app.help().find("--tol-rotation-deg"), std::string::npos);
   EXPECT_NE(app.help().find("--rotation-tolerance-deg"), std::string::npos);
 
-  const std::string path = ::testing::TempDir() + "shared_options_test.yaml";
+  const std::string path = test::uniqueTempPath("shared_options_test.yaml");
   std::ofstream(path) << "rotation-tolerance-deg: 1.5\n";
   parse(app, {"--config", path});
   EXPECT_NEAR(tolerances.rotation_rad, 1.5 * kRadiansPerDegree, 1e-15);

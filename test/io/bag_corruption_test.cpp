@@ -12,27 +12,21 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
 
 #include "obscal/io/bag_reader.h"
 #include "obscal/io/bag_validation.h"
+#include "unique_temp_path.h"
 
 namespace obscal::io {
 namespace {
 
 const std::string kTopic = "/odom";
 
-// A path of this test process's own (ctest runs the tests of this file in parallel processes).
-std::string uniquePath(const std::string& name) {
-  return ::testing::TempDir() + "obscal_" + std::to_string(::getpid()) + "_" + name;
-}
-
 std::string writeValidBag(const std::string& name, rosbag::compression::CompressionType compression) {
-  const std::string path = uniquePath(name);
+  const std::string path = test::uniqueTempPath(name);
   rosbag::Bag bag(path, rosbag::bagmode::Write);
   bag.setCompression(compression);
   bag.setChunkThreshold(4096);  // several chunks, so index and chunk-info records repeat
@@ -101,7 +95,7 @@ class BagCorruptionTest : public ::testing::Test {
   void SetUp() override {
     valid_path_ = writeValidBag("obscal_corruption_valid.bag", rosbag::compression::Uncompressed);
     bytes_ = readAll(valid_path_);
-    path_ = uniquePath("corrupted.bag");
+    path_ = test::uniqueTempPath("corrupted.bag");
     records_ = recordsOf(bytes_, 13, bytes_.size());
   }
   void TearDown() override {
@@ -206,7 +200,7 @@ TEST(BagCompressedCorruptionTest, DamagedCompressedChunksAreRefused) {
     const auto chunk = std::find_if(records.begin(), records.end(), [](const RecordPos& r) { return r.op == 0x05; });
     ASSERT_NE(chunk, records.end());
     for (std::size_t k = 0; k < 16; ++k) b[chunk->data_begin + chunk->data_length / 2 + k] ^= 0x5a;
-    const std::string damaged = uniquePath("compressed_damaged.bag");
+    const std::string damaged = test::uniqueTempPath("compressed_damaged.bag");
     writeAll(damaged, b);
     const std::string msg = readOutcome(damaged);
     // bz2 carries a CRC, so the damage is always found; lz4 may decompress to other, well-formed

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "shared_data.h"
+#include "unique_temp_path.h"
 
 namespace obscal::io {
 namespace {
@@ -83,7 +84,7 @@ TEST(BagReaderTest, RejectsUnsupportedTopicType) {
 }
 
 TEST(BagReaderTest, RejectsFilesThatAreNotBagsAndTruncatedBags) {
-  const std::string not_a_bag = ::testing::TempDir() + "obscal_not_a_bag.bag";
+  const std::string not_a_bag = test::uniqueTempPath("not_a_bag.bag");
   std::ofstream(not_a_bag) << "1 0 0 0 0 0 0 1\n";
   EXPECT_NE(messageOf([&] { listBagTopics(not_a_bag); }).find("cannot open as a ROS 1 bag"), std::string::npos);
   std::remove(not_a_bag.c_str());
@@ -92,7 +93,7 @@ TEST(BagReaderTest, RejectsFilesThatAreNotBagsAndTruncatedBags) {
   OBSCAL_REQUIRE_SHARED_FILE(kJackalBag);  // for the truncated copy below
   std::ifstream in(kJackalBag, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string truncated = ::testing::TempDir() + "obscal_truncated.bag";
+  const std::string truncated = test::uniqueTempPath("truncated.bag");
   std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   const std::string msg = messageOf([&] { readBagPoses(truncated, "/jackal_velocity_controller/odom"); });
   EXPECT_FALSE(msg.empty()) << "a truncated bag must be reported";

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "shared_data.h"
+#include "unique_temp_path.h"
 
 #include "obscal/io/imu_files.h"
 
@@ -18,7 +19,7 @@ const std::string kData = test::sharedDataDir();
 // A file in the test's temporary directory, removed at the end of the test.
 class TempFile {
  public:
-  explicit TempFile(const std::string& content) : path_(::testing::TempDir() + "obscal_io_" + std::to_string(counter_++)) {
+  explicit TempFile(const std::string& content) : path_(test::uniqueTempPath("io_" + std::to_string(counter_++))) {
     std::ofstream(path_) << content;
   }
   ~TempFile() { std::remove(path_.c_str()); }

@@ -9,6 +9,7 @@
 #include "obscal/core/errors.h"
 #include "obscal/io/input_error.h"
 #include "shared_data.h"
+#include "unique_temp_path.h"
 #ifdef OBSCAL_WITH_ROS
 #include "obscal/simulation/bag_writer.h"
 #endif
@@ -70,7 +71,7 @@ TEST(ImuStreamInputTest, SimulatedBagGivesBackTheSimulatedSamples) {
   scenario.imu.noise.accelerometer_random_walk = 3.0e-3;
   scenario.imu.noise.initial_gyro_bias_b = Eigen::Vector3d(0.01, -0.02, 0.005);
   const simulation::SimulatedData data = simulation::simulate(scenario);
-  const std::filesystem::path bag = std::filesystem::path(::testing::TempDir()) / "obscal_imu_stream_input.bag";
+  const std::filesystem::path bag = test::uniqueTempPath("imu_stream_input.bag");
   simulation::writeBag(bag.string(), scenario, data);
 
   const LoadedImuStream stream = loadImuStream(imuBagTopicRequest(bag.string(), "/imu"));

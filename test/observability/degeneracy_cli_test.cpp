@@ -14,6 +14,7 @@
 #include "analytic_motions.h"
 #include "run_command.h"
 #include "shared_data.h"
+#include "unique_temp_path.h"
 
 namespace obscal::test {
 namespace {
@@ -28,7 +29,7 @@ nlohmann::json runJson(const std::string& arguments, int expected_exit) {
 
 // A TUM file of an analytic motion over 20 s, written with full precision.
 std::string writeTum(const std::string& name, const AnalyticMotion& motion, int poses = 401) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = uniqueTempPath(name);
   std::ofstream out(path);
   for (const MotionSample& s : motion.sample(20.0, poses)) {
     const Eigen::Quaterniond q = s.T_ab.rotation().quaternion();
@@ -113,7 +114,7 @@ TEST(DegeneracyCliTest, BadInputExitsTwoWithTheReason) {
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.out.find("/nonexistent/traj.tum"), std::string::npos) << missing.out;
 
-  const std::string garbage = ::testing::TempDir() + "garbage.tum";
+  const std::string garbage = uniqueTempPath("garbage.tum");
   std::ofstream(garbage) << "0 1 2 3 0 0 0 1\n1 not a number here 0 0 1\n";
   const ToolRun bad_line = runTool("--sensors A --trajectory " + garbage);
   EXPECT_EQ(bad_line.exit_code, 2);
@@ -128,7 +129,7 @@ TEST(DegeneracyCliTest, BadInputExitsTwoWithTheReason) {
 // the same report as the new spellings (in their units: deg -> rad, ms -> s), with a note each.
 TEST(DegeneracyCliTest, DeprecatedSpellingsGiveTheSameReportWithANote) {
   const std::string path = writeTum("deprecated.tum", {generalRotation(), wavyTranslation(Eigen::Vector3d(1.0, 2.0, 0.5))});
-  const std::string config = ::testing::TempDir() + "degeneracy_options.yaml";
+  const std::string config = uniqueTempPath("degeneracy_options.yaml");
   std::ofstream(config) << "sensors: B\ntranslation-tolerance-m: 0.03\n";
   char rotation_rad[32];  // 0.6 deg, as the old option's conversion gives it
   std::snprintf(rotation_rad, sizeof(rotation_rad), "%.17g", 0.6 * (M_PI / 180.0));
