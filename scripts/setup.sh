@@ -15,6 +15,7 @@ packages=(
   python3-catkin-pkg python3-yaml iproute2 util-linux libbz2-dev
   clang libclang-rt-14-dev
   chromium
+  libapriltag-dev
 )
 
 missing=()
