@@ -7,6 +7,7 @@ obscal_engine_library(models
   src/landmark_in_camera.cpp
   src/pinhole_camera.cpp
   src/camera_projection.cpp
+  src/calibration_target.cpp
   src/relative_pose.cpp
   PUBLIC obscal::core
   PRIVATE ${OpenCV_LIBS})
