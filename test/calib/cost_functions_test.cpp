@@ -168,6 +168,49 @@ TEST(CostFunctionsTest, GlobalCostsAtVelocityJacobiansMatchCentralDifferences) {
   }
 }
 
+TEST(CostFunctionsTest, OdometryIncrementAtVelocityJacobiansMatchCentralDifferences) {
+  for (const Poses& p : cases()) {
+    const Eigen::Vector3d v_i = p.T_i.rotation().act(p.twist.v_ba_b);
+    const Eigen::Vector3d v_j = p.T_j.rotation().act(Eigen::Vector3d(-0.5, 0.3, 1.2));
+    const auto x_i = parametersOf(p.T_i), x_j = parametersOf(p.T_j), x_bc = parametersOf(p.T_bc);
+    const double tau = p.tau;
+    const SE3 measured = ((p.T_i * p.T_bc).inverse() * (p.T_j * p.T_bc)).plus(Vector6d::Constant(0.03));
+    const OdometryIncrementAtVelocityCost cost(measured, someCovariance(),
+                                               {p.twist.omega_ba_b, 1'000'000'000, 1'000'000'000 + 5'000'000},
+                                               {Eigen::Vector3d(0.2, -0.4, 0.9), 1'050'000'000, 1'050'000'000 - 2'000'000});
+    const std::vector<const double*> blocks = {x_i.data(), v_i.data(), x_j.data(), v_j.data(), x_bc.data(), &tau};
+    for (int b : {0, 2, 4}) {
+      EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, b, true), numericPoseJacobian(cost, blocks, b), 1e-6);
+    }
+    for (int b : {1, 3}) {
+      EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, b, false), numericLeverJacobian(cost, blocks, b), 1e-6);
+    }
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 5, false), numericScalarJacobian(cost, blocks, 5), 1e-6);
+  }
+}
+
+// The increment sees neither world: moving both keyframes (and velocities) by one rigid motion of
+// the world leaves the residual unchanged.
+TEST(CostFunctionsTest, OdometryIncrementIgnoresTheWorld) {
+  const Poses p = cases()[2];
+  const SE3 world(SO3::Exp(Eigen::Vector3d(0.3, -0.7, 1.9)), Eigen::Vector3d(4.0, -1.0, 2.5));
+  const Eigen::Vector3d v_i(0.4, 1.0, -0.3), v_j(-0.2, 0.8, 0.1);
+  const double tau = p.tau;
+  const SE3 measured = (p.T_i * p.T_bc).inverse() * (p.T_j * p.T_bc);
+  const OdometryIncrementAtVelocityCost cost(measured, someCovariance(), {p.twist.omega_ba_b, 0, 3'000'000},
+                                             {Eigen::Vector3d(0.1, 0.2, 0.3), 100'000'000, 98'000'000});
+  auto residual = [&](const SE3& W) {
+    const auto x_i = parametersOf(W * p.T_i), x_j = parametersOf(W * p.T_j), x_bc = parametersOf(p.T_bc);
+    const Eigen::Vector3d wv_i = W.rotation().act(v_i), wv_j = W.rotation().act(v_j);
+    const std::vector<const double*> blocks = {x_i.data(), wv_i.data(), x_j.data(), wv_j.data(), x_bc.data(), &tau};
+    Vector6d r;
+    cost.Evaluate(blocks.data(), r.data(), nullptr);
+    return r;
+  };
+  EXPECT_LT((residual(world) - residual(SE3())).norm(), 1e-9);
+  EXPECT_GT(residual(SE3()).norm(), 0.0) << "the time shifts make the increment differ from the measured one";
+}
+
 TEST(CostFunctionsTest, ResidualsAreWhitened) {
   // With covariance sigma^2 I, the residual is the error divided by sigma.
   const SE3 T(SO3::Exp(Eigen::Vector3d(0.1, 0.2, 0.3)), Eigen::Vector3d(1, 2, 3));

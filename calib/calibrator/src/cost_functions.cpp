@@ -125,32 +125,94 @@ GlobalPoseAtVelocityCost::GlobalPoseAtVelocityCost(const SE3& T_ac_measured, con
       omega_(omega_ba_b),
       stamp_gap_s_(toSeconds(t_c_ns - t_k_ns)) {}
 
+namespace {
+
+struct PoseAtVelocityJacobians {
+  Matrix6d J_y_T_ab;
+  Eigen::Matrix<double, 6, 3> J_y_v;
+  Matrix6d J_y_T_bc;
+  Vector6d J_y_dt;
+};
+
+// T_ac at body time t_k + dt of the keyframe (T_ab, v_ba_a) with rate omega: predictGlobalPose with
+// the body-frame velocity C_ab^T v_ba_a, its Jacobians corrected for the velocity being a world-frame
+// state (D109). Output perturbation: rotation left, position additive (globalPoseError's).
+SE3 predictPoseAtVelocity(const SE3& T_ab, const Eigen::Vector3d& v_ba_a, const Eigen::Vector3d& omega, double dt,
+                          const SE3& T_bc, PoseAtVelocityJacobians* J) {
+  const BodyTwist twist{omega, T_ab.rotation().inverse().act(v_ba_a)};
+  GlobalPoseJacobians G;
+  const SE3 predicted = predictGlobalPose(T_ab, twist, dt, T_bc, J ? &G : nullptr);
+  if (J) {
+    J->J_y_T_ab = G.J_y_T_ab;
+    J->J_y_T_ab.block<3, 3>(3, 0) += skew(v_ba_a * dt);  // (D109)
+    J->J_y_v.setZero();
+    J->J_y_v.bottomRows<3>() = dt * Eigen::Matrix3d::Identity();
+    J->J_y_T_bc = G.J_y_T_bc;
+    J->J_y_dt = G.J_y_dt;
+  }
+  return predicted;
+}
+
+}  // namespace
+
 bool GlobalPoseAtVelocityCost::Evaluate(const double* const* parameters, double* residuals, double** jacobians) const {
-  const SE3 T_ab = se3FromParameters(parameters[0]);
   const Eigen::Map<const Eigen::Vector3d> v_ba_a(parameters[1]);
-  const SE3 T_bc = se3FromParameters(parameters[2]);
-  const double dt = stamp_gap_s_ + parameters[3][0];
-  const BodyTwist twist{omega_, T_ab.rotation().inverse().act(v_ba_a)};
-  GlobalPoseJacobians J;
-  const SE3 predicted = predictGlobalPose(T_ab, twist, dt, T_bc, jacobians ? &J : nullptr);
+  PoseAtVelocityJacobians J;
+  const SE3 predicted = predictPoseAtVelocity(se3FromParameters(parameters[0]), v_ba_a, omega_,
+                                              stamp_gap_s_ + parameters[3][0], se3FromParameters(parameters[2]),
+                                              jacobians ? &J : nullptr);
   Matrix6d J_e_pred;
   const Vector6d e = globalPoseError(measured_, predicted, jacobians ? &J_e_pred : nullptr);
   Eigen::Map<Vector6d>{residuals} = sqrt_information_ * e;
   if (jacobians) {
     const Matrix6d W = sqrt_information_ * J_e_pred;
-    if (jacobians[0]) {
-      Matrix6d J_y_T_ab = J.J_y_T_ab;
-      J_y_T_ab.block<3, 3>(3, 0) += skew(v_ba_a * dt);  // (D109)
-      writePoseJacobian<6>(W * J_y_T_ab, parameters[0], jacobians[0]);
-    }
-    if (jacobians[1]) {
-      Eigen::Matrix<double, 6, 3> J_y_v = Eigen::Matrix<double, 6, 3>::Zero();
-      J_y_v.bottomRows<3>() = dt * Eigen::Matrix3d::Identity();
-      Eigen::Map<Eigen::Matrix<double, 6, 3, Eigen::RowMajor>>{jacobians[1]} = W * J_y_v;
-    }
+    if (jacobians[0]) writePoseJacobian<6>(W * J.J_y_T_ab, parameters[0], jacobians[0]);
+    if (jacobians[1]) Eigen::Map<Eigen::Matrix<double, 6, 3, Eigen::RowMajor>>{jacobians[1]} = W * J.J_y_v;
     if (jacobians[2]) writePoseJacobian<6>(W * J.J_y_T_bc, parameters[2], jacobians[2]);
     if (jacobians[3]) Eigen::Map<Vector6d>{jacobians[3]} = W * J.J_y_dt;
   }
+  return true;
+}
+
+OdometryIncrementAtVelocityCost::OdometryIncrementAtVelocityCost(const SE3& T_ci_cj_measured,
+                                                                 const Matrix6d& covariance, const End& i,
+                                                                 const End& j)
+    : measured_(T_ci_cj_measured),
+      sqrt_information_(sqrtInformation(covariance, "odometry increment")),
+      omega_i_(i.omega_ba_b),
+      omega_j_(j.omega_ba_b),
+      stamp_gap_i_s_(toSeconds(i.t_c_ns - i.t_k_ns)),
+      stamp_gap_j_s_(toSeconds(j.t_c_ns - j.t_k_ns)) {}
+
+bool OdometryIncrementAtVelocityCost::Evaluate(const double* const* parameters, double* residuals,
+                                               double** jacobians) const {
+  const SE3 T_bc = se3FromParameters(parameters[4]);
+  const double tau = parameters[5][0];
+  PoseAtVelocityJacobians Ji, Jj;
+  const SE3 T_ac_i = predictPoseAtVelocity(se3FromParameters(parameters[0]), Eigen::Map<const Eigen::Vector3d>(parameters[1]),
+                                           omega_i_, stamp_gap_i_s_ + tau, T_bc, jacobians ? &Ji : nullptr);
+  const SE3 T_ac_j = predictPoseAtVelocity(se3FromParameters(parameters[2]), Eigen::Map<const Eigen::Vector3d>(parameters[3]),
+                                           omega_j_, stamp_gap_j_s_ + tau, T_bc, jacobians ? &Jj : nullptr);
+  RelativePoseJacobians R;
+  const SE3 predicted = predictRelativePose(T_ac_i, T_ac_j, jacobians ? &R : nullptr);
+  Matrix6d J_e_pred;
+  Eigen::Map<Vector6d>{residuals} = sqrt_information_ * relativePoseError(measured_, predicted, jacobians ? &J_e_pred : nullptr);
+  if (!jacobians) return true;
+  // From the additive-position perturbation of T_ac_n to the split left one: dr_split = dr + r_n^x dphi.
+  auto toSplit = [](const SE3& T) {
+    Matrix6d M = Matrix6d::Identity();
+    M.block<3, 3>(3, 0) = skew(T.translation());
+    return M;
+  };
+  const Matrix6d W = sqrt_information_ * J_e_pred;
+  const Matrix6d Wi = W * R.J_y_T_i * toSplit(T_ac_i);
+  const Matrix6d Wj = W * R.J_y_T_j * toSplit(T_ac_j);
+  if (jacobians[0]) writePoseJacobian<6>(Wi * Ji.J_y_T_ab, parameters[0], jacobians[0]);
+  if (jacobians[1]) Eigen::Map<Eigen::Matrix<double, 6, 3, Eigen::RowMajor>>{jacobians[1]} = Wi * Ji.J_y_v;
+  if (jacobians[2]) writePoseJacobian<6>(Wj * Jj.J_y_T_ab, parameters[2], jacobians[2]);
+  if (jacobians[3]) Eigen::Map<Eigen::Matrix<double, 6, 3, Eigen::RowMajor>>{jacobians[3]} = Wj * Jj.J_y_v;
+  if (jacobians[4]) writePoseJacobian<6>(Wi * Ji.J_y_T_bc + Wj * Jj.J_y_T_bc, parameters[4], jacobians[4]);
+  if (jacobians[5]) Eigen::Map<Vector6d>{jacobians[5]} = Wi * Ji.J_y_dt + Wj * Jj.J_y_dt;
   return true;
 }
 

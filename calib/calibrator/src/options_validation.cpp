@@ -27,6 +27,12 @@ void validateOptions(const CalibratorOptions& o) {
     positive(o.imu_noise.accelerometer_noise_density, "imu_noise.accelerometer_noise_density");
     positive(o.imu_noise.accelerometer_random_walk, "imu_noise.accelerometer_random_walk");
   }
+  if (o.pose_residuals == PoseResiduals::kIncrements &&
+      (o.body_kind != BodySensorKind::kImu || o.global_kind != GlobalSensorKind::kPose)) {
+    throw InvalidArgument(
+        "CalibratorOptions.pose_residuals = kIncrements needs body_kind kImu and global_kind kPose (an IMU against an "
+        "odometry)");
+  }
   if (!(o.min_keyframe_spacing_s >= 0.0) || !std::isfinite(o.min_keyframe_spacing_s)) {
     throw InvalidArgument("CalibratorOptions.min_keyframe_spacing_s must be zero (automatic) or positive");
   }

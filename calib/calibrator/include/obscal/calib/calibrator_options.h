@@ -12,10 +12,19 @@ namespace obscal {
 enum class GlobalSensorKind { kPose, kPosition };
 // The body sensor b: a local odometry (addLocalPose) or an IMU (addImu).
 enum class BodySensorKind { kOdometry, kImu };
+// How a pose sensor's poses enter the estimate. kAbsolute: each pose against the world it shares
+// with the body's (motion capture, a SLAM map, camera-from-target poses). kIncrements: only the
+// increments between consecutive poses (a wheel or visual odometry, whose world drifts against the
+// body's and need not be gravity-aligned: the IMU configuration F of docs/observability.md). The
+// increments' noise is the random walk of local_*_noise below.
+enum class PoseResiduals { kAbsolute, kIncrements };
 
 struct CalibratorOptions {
   GlobalSensorKind global_kind = GlobalSensorKind::kPose;
   BodySensorKind body_kind = BodySensorKind::kOdometry;
+  // kIncrements needs an IMU body and a pose sensor (an odometry body against an odometry sensor is
+  // hand-eye calibration, not built here).
+  PoseResiduals pose_residuals = PoseResiduals::kAbsolute;
   // The IMU's noise (Kalibr imu.yaml), used when body_kind is kImu. The defaults are those of a
   // MEMS IMU of the ADIS16448 class (EuRoC's), inflated twofold as Kalibr's users do.
   ImuNoiseDensities imu_noise{2 * 1.7e-4, 2 * 1.9e-5, 2 * 2.0e-3, 2 * 3.0e-3};
@@ -32,7 +41,8 @@ struct CalibratorOptions {
   double initialisation_duration_s = 10.0;
 
   // Local odometry noise as a random walk: sigma of the increment grows with sqrt(dt). It also
-  // stands for any slow drift of the two sensors' worlds against each other.
+  // stands for any slow drift of the two sensors' worlds against each other. With an IMU body and
+  // pose_residuals kIncrements, the noise of the sensor's odometry.
   double local_rotation_noise_rad_per_sqrt_s = 1e-3;
   double local_translation_noise_m_per_sqrt_s = 2e-3;
   // Default global noise, used when a measurement comes without a covariance.

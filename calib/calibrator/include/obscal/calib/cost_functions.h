@@ -120,4 +120,31 @@ class GlobalPositionAtVelocityCost final : public ceres::SizedCostFunction<3, 7,
   double stamp_gap_s_;
 };
 
+// An odometry sensor's increment against an IMU body (CalibratorOptions::PoseResiduals::kIncrements,
+// IMU configuration F): the measured T_ci_cj = T_oc_i^-1 T_oc_j between the sensor's poses stamped
+// t_c_i and t_c_j, against the prediction T_ac_i^-1 T_ac_j, where T_ac_n is the pose of
+// GlobalPoseAtVelocityCost for keyframe n (time-shifted by its velocity and rate to t_c_n + tau).
+// The sensor's world o never enters: only its increments do (docs/derivations.md (D110)).
+// Error: relativePoseError (models/relative_pose.h), whitened by the increment's covariance.
+// Jacobians: the chain J_e_pred J_y_T_n M_n J_Tac_n, with J_Tac_n those of the pose at velocity and
+// M_n = [[I, 0], [r_n^x, I]] turning its perturbation (rotation left, position additive) into the
+// split left one of the increment (r_n the predicted position of c at t_c_n).
+// Blocks: T_ab_i (7), v_ba_a_i (3), T_ab_j (7), v_ba_a_j (3), T_bc (7), tau_bc (1).
+class OdometryIncrementAtVelocityCost final : public ceres::SizedCostFunction<6, 7, 3, 7, 3, 7, 1> {
+ public:
+  struct End {
+    Eigen::Vector3d omega_ba_b;  // the keyframe's rate (gyro less bias)
+    Timestamp t_c_ns = 0;        // the sensor pose's stamp
+    Timestamp t_k_ns = 0;        // the keyframe's body time
+  };
+  OdometryIncrementAtVelocityCost(const SE3& T_ci_cj_measured, const Matrix6d& covariance, const End& i, const End& j);
+  bool Evaluate(const double* const* parameters, double* residuals, double** jacobians) const override;
+
+ private:
+  SE3 measured_;
+  Matrix6d sqrt_information_;
+  Eigen::Vector3d omega_i_, omega_j_;
+  double stamp_gap_i_s_, stamp_gap_j_s_;  // t_c - t_k at each end
+};
+
 }  // namespace obscal
