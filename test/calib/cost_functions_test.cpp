@@ -189,6 +189,15 @@ TEST(CostFunctionsTest, OdometryIncrementAtVelocityJacobiansMatchCentralDifferen
   }
 }
 
+TEST(CostFunctionsTest, PoseAnchorJacobianMatchesCentralDifferences) {
+  for (const Poses& p : cases()) {
+    const PoseAnchorCost cost(p.T_j, 0.01, 0.02);
+    const auto x = parametersOf(p.T_i);
+    const std::vector<const double*> blocks = {x.data()};
+    EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 0, true), numericPoseJacobian(cost, blocks, 0), 1e-6);
+  }
+}
+
 // The increment sees neither world: moving both keyframes (and velocities) by one rigid motion of
 // the world leaves the residual unchanged.
 TEST(CostFunctionsTest, OdometryIncrementIgnoresTheWorld) {

@@ -115,6 +115,57 @@ TEST(ImuCalibratorTest, PlanarMotionTrustsRotationButNotTheLeverArmHeight) {
   EXPECT_GT(translation->stddev(2), translation->tolerance) << output::parameterReason(*translation);
 }
 
+// IMU configuration F: the sensor is an odometry (20 Hz, drifting as a random walk) in a world of
+// its own that is not gravity-aligned; only its increments enter.
+CalibrationCase imuOdometryCase() {
+  CalibrationCase c = imuCase();
+  c.sensor_odometry = true;
+  c.odometry_drifts = true;
+  c.local_rate_hz = 20.0;
+  c.T_oa = SE3(SO3::Exp(Eigen::Vector3d(0.06, -0.04, 1.1)), Eigen::Vector3d(3.0, -2.0, 0.5));
+  return c;
+}
+
+TEST(ImuCalibratorTest, RecoversOdometrySensorExtrinsicAndTimeOffsetFromIncrements) {
+  const CalibrationCase c = imuOdometryCase();
+  const CalibrationEstimate e = run(c, test::optionsFor(c));
+  ASSERT_TRUE(e.valid) << e.status;
+  ASSERT_EQ(e.parameters.size(), 3u);
+  for (const ParameterReport& p : e.parameters) {
+    const Eigen::VectorXd error = blockError(p, e, c);
+    for (int a = 0; a < error.size(); ++a) {
+      EXPECT_LT(std::abs(error(a)), 4.0 * p.stddev(a)) << calibrationBlockName(p.block) << " axis " << a;
+      EXPECT_LT(p.stddev(a), p.tolerance) << calibrationBlockName(p.block) << " axis " << a;
+    }
+  }
+  // The time offset's halves disagree by about 4 sigma here (issue 12's closing note): only the
+  // extrinsic is asserted trusted.
+  EXPECT_TRUE(e.find(kRot)->trusted) << output::parameterReason(*e.find(kRot));
+  EXPECT_TRUE(e.find(kTrans)->trusted) << output::parameterReason(*e.find(kTrans));
+  EXPECT_GT(e.counts.marginalized, 0u) << "the window must have slid";
+}
+
+TEST(ImuCalibratorTest, PlanarOdometryHoldsTheLeverArmAlongTheRotationAxis) {
+  // A ground robot: rotation about one axis (Table 2, F: dp = k_b, D92) leaves the lever arm's
+  // component along it undetermined; the rotation is determined.
+  CalibrationCase c = imuOdometryCase();
+  c.motion = simulation::MotionType::kPlanar;
+  c.duration_s = 30.0;
+  const CalibratorOptions options = test::optionsFor(c);
+  const CalibrationEstimate e = run(c, options);
+  ASSERT_TRUE(e.valid) << e.status;
+  const ParameterReport* rotation = e.find(kRot);
+  const ParameterReport* translation = e.find(kTrans);
+  ASSERT_TRUE(rotation && translation);
+  EXPECT_TRUE(rotation->trusted) << output::parameterReason(*rotation);
+  const Eigen::VectorXd error = blockError(*rotation, e, c);
+  for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(error(a)), 4.0 * rotation->stddev(a)) << "axis " << a;
+  EXPECT_FALSE(translation->trusted);
+  EXPECT_FALSE(std::isfinite(translation->stddev(2))) << "not held: " << output::parameterReason(*translation);
+  // Held at the prior to the pin's stiffness (calibration_pin.h) along the estimated axis.
+  EXPECT_NEAR(e.T_bc.translation().z(), options.prior_T_bc.translation().z(), 0.05 * translation->tolerance);
+}
+
 TEST(ImuCalibratorTest, RefusesTheOtherBodyStream) {
   const CalibrationCase c = imuCase();
   Calibrator calibrator(test::optionsFor(c));

@@ -42,6 +42,7 @@ CalibratorOptions optionsFor(const CalibrationCase& c) {
   o.estimate_noise_from_data = false;  // the true levels, as a user who knows them would fix them
   if (c.imu_body) {
     o.body_kind = BodySensorKind::kImu;
+    if (c.sensor_odometry) o.pose_residuals = PoseResiduals::kIncrements;
     o.imu_noise = {c.imu_noise.gyroscope_noise_density, c.imu_noise.gyroscope_random_walk,
                    c.imu_noise.accelerometer_noise_density, c.imu_noise.accelerometer_random_walk};
   }
@@ -59,7 +60,10 @@ MeasurementLog measurementLog(const CalibrationCase& c, const simulation::Simula
     log.local.reserve(data.local_poses.size());
     for (const StampedPose& p : data.local_poses) log.local.push_back({p.t_ns, c.T_oa * p.T_ab});
   }
-  if (c.position_sensor) {
+  if (c.sensor_odometry) {
+    const Timestamp tau = fromSeconds(c.tau_bc_s);
+    for (const StampedPose& p : data.local_poses) log.global.push_back({p.t_ns - tau, c.T_oa * p.T_ab * c.T_bc, {}, {}});
+  } else if (c.position_sensor) {
     for (const simulation::GlobalPositionSample& g : data.global_positions) log.global.push_back({g.t_c_ns, SE3(), g.r_ca_a, {}});
   } else {
     for (const simulation::GlobalPoseSample& g : data.global_poses) {

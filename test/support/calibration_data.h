@@ -34,6 +34,10 @@ struct CalibrationCase {
   // The body is an IMU (the simulator's, at imu_rate_hz with these Kalibr densities and initial
   // biases) instead of the odometry.
   bool imu_body = false;
+  // With imu_body: the sensor is an odometry (IMU configuration F) instead of a global pose sensor.
+  // Its poses are the drifting odometry of the case (odometry_drifts, at local_rate_hz) carried to
+  // the sensor, T_oa T_ab T_bc, stamped in the sensor's clock; T_oa need not be gravity-aligned.
+  bool sensor_odometry = false;
   double imu_rate_hz = 200.0;
   simulation::ImuNoise imu_noise{1.7e-4, 1.9e-5, 2.0e-3, 3.0e-3, Eigen::Vector3d(0.003, -0.002, 0.001),
                                  Eigen::Vector3d(0.05, -0.03, 0.08)};

@@ -137,8 +137,8 @@ struct Calibrator::Impl {
   // The IMU keyframe's state starts where the global measurement puts it (its pose, or its
   // position at the propagated attitude), with the velocity of the path between the keyframes
   // corrected by half the propagated velocity change (exact for constant acceleration), and the
-  // previous biases. After a gap in the IMU data the keyframe starts a new segment: no increment
-  // ties it to the previous one.
+  // previous biases; against an odometry sensor (increments only) at the IMU's prediction. After a
+  // gap in the IMU data the keyframe starts a new segment: no increment ties it to the previous one.
   bool addImuKeyframe(const GlobalMeasurement& m, Timestamp t_k) {
     if (imu.gapBetween(t_k, t_k)) {
       ++counts.rejected_in_local_gap;
@@ -156,11 +156,28 @@ struct Calibrator::Impl {
       x = increment->predict(*previous, window.gravity());
       if (imu.gapBetween(window.newestTime(), t_k)) increment.reset();
     }
+    const bool increments = options.pose_residuals == PoseResiduals::kIncrements;
+    if (increments && previous && increment && window.solved()) {
+      // An odometry sensor gives no pose in the window's world: once the window has been solved
+      // (biases and velocities estimated) the keyframe starts where the IMU carries the previous one.
+      window.addImuKeyframe(m, t_k, imu.at(t_k).gyro, x, increment, noise);
+      return true;
+    }
     const SE3 T_bc = model->extrinsic();
     SO3 C_ab = x.C_ab();
-    if (model->kind() == GlobalSensorKind::kPose) C_ab = m.T_ac.rotation() * T_bc.rotation().inverse();
-    const Eigen::Vector3d r_ca_a = model->kind() == GlobalSensorKind::kPose ? m.T_ac.translation() : m.r_ca_a;
-    const Eigen::Vector3d r_ba_a = r_ca_a - C_ab.act(T_bc.translation());
+    Eigen::Vector3d r_ba_a;
+    if (increments && previous) {
+      // Before the first solve, or across a gap of the IMU data: the previous keyframe's state
+      // moved by the sensor's increment.
+      const SE3 T_ab = SE3(previous->C_ab(), previous->r_ba_a()) * T_bc *
+                       (window.newestMeasurement().T_ac.inverse() * m.T_ac) * T_bc.inverse();
+      C_ab = T_ab.rotation();
+      r_ba_a = T_ab.translation();
+    } else {
+      if (model->kind() == GlobalSensorKind::kPose) C_ab = m.T_ac.rotation() * T_bc.rotation().inverse();
+      const Eigen::Vector3d r_ca_a = model->kind() == GlobalSensorKind::kPose ? m.T_ac.translation() : m.r_ca_a;
+      r_ba_a = r_ca_a - C_ab.act(T_bc.translation());
+    }
     Eigen::Vector3d v_ba_a = x.v_ba_a();
     if (previous && increment) {
       const double dt = toSeconds(t_k - window.newestTime());

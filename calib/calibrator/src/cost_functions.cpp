@@ -174,6 +174,22 @@ bool GlobalPoseAtVelocityCost::Evaluate(const double* const* parameters, double*
   return true;
 }
 
+PoseAnchorCost::PoseAnchorCost(const SE3& anchor, double sigma_rotation_rad, double sigma_position_m) : anchor_(anchor) {
+  inverse_sigma_ << Eigen::Vector3d::Constant(1.0 / sigma_rotation_rad), Eigen::Vector3d::Constant(1.0 / sigma_position_m);
+}
+
+bool PoseAnchorCost::Evaluate(const double* const* parameters, double* residuals, double** jacobians) const {
+  const SE3 T = se3FromParameters(parameters[0]);
+  Matrix6d J_e_pred;
+  Eigen::Map<Vector6d>{residuals} = inverse_sigma_.asDiagonal() * globalPoseError(anchor_, T, jacobians ? &J_e_pred : nullptr);
+  if (jacobians && jacobians[0]) {
+    Matrix6d additive_from_split = Matrix6d::Identity();
+    additive_from_split.block<3, 3>(3, 0) = -skew(T.translation());
+    writePoseJacobian<6>(inverse_sigma_.asDiagonal() * J_e_pred * additive_from_split, parameters[0], jacobians[0]);
+  }
+  return true;
+}
+
 OdometryIncrementAtVelocityCost::OdometryIncrementAtVelocityCost(const SE3& T_ci_cj_measured,
                                                                  const Matrix6d& covariance, const End& i,
                                                                  const End& j)

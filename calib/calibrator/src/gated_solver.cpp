@@ -22,6 +22,13 @@ bool sameSubspace(const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen
 
 }  // namespace
 
+// Only a converged solve's motion is evidence that a constraint is broken: a window still on its
+// way from the initial values has rotation axes and velocities that the data do not show.
+bool GatedSolver::latchGeneral(const MotionClassification& classes) const {
+  return last_solve_.converged && !last_solve_.failed && classes.classes.size() == 1 &&
+         classes.classes.front() == MotionClass::kGeneral;
+}
+
 std::vector<NullDirection> GatedSolver::analyticNullDirections(const NoiseLevels& noise) {
   if (motion_is_general_) return {};
   std::vector<MotionSample> motion = window_.motionSamples();
@@ -29,7 +36,7 @@ std::vector<NullDirection> GatedSolver::analyticNullDirections(const NoiseLevels
   const MotionTolerances tolerances = model_.motionTolerances(options_.tolerances, noise, span_s);
   if (options_.body_kind == BodySensorKind::kImu) return imuNullDirections(std::move(motion), tolerances);
   const MotionClassification classes = classifyMotion(motion, tolerances);
-  motion_is_general_ = classes.classes.size() == 1 && classes.classes.front() == MotionClass::kGeneral;
+  motion_is_general_ = latchGeneral(classes);
   return model_.nullDirections(motion, classes);
 }
 
@@ -55,7 +62,7 @@ std::vector<NullDirection> GatedSolver::imuNullDirections(std::vector<MotionSamp
                           classes.classes.end());
     classes.classes.push_back(MotionClass::kConstantImuInput);
   }
-  motion_is_general_ = classes.classes.size() == 1 && classes.classes.front() == MotionClass::kGeneral;
+  motion_is_general_ = latchGeneral(classes);
   return model_.imuNullDirections(imu_window, classes, tolerances);
 }
 
@@ -67,14 +74,28 @@ GateResult GatedSolver::gate(const NoiseLevels& noise) {
 }
 
 GateResult GatedSolver::solve(const NoiseLevels& noise) {
-  last_solve_ = window_.solve(options_.max_iterations, pin_.get());
+  // The first solve starts from the initialisation's values (a lever arm at its prior is off by
+  // its full length): a least-squares solve without the robust loss brings it near the optimum
+  // first. Later ones start from the last estimate with only the new keyframes to place.
+  const bool first = !solved_once_;
+  solved_once_ = true;
+  const std::vector<double> start = window_.values();
+  auto solveWindow = [&] {
+    if (first) window_.solve(kFirstSolveIterationFactor * options_.max_iterations, pin_.get(), false);
+    return window_.solve(first ? kFirstSolveIterationFactor * options_.max_iterations : options_.max_iterations, pin_.get());
+  };
+  last_solve_ = solveWindow();
   GateResult result = gate(noise);
   if (!sameSubspace(result.held_directions, held_)) {
-    held_ = result.held_directions;
+      held_ = result.held_directions;
     pin_ = held_.empty() ? nullptr
                          : std::make_shared<CalibrationPinCost>(model_.calibrationBlocks(), model_.priorValues(), held_,
                                                                 result.scale);
-    last_solve_ = window_.solve(options_.max_iterations, pin_.get());
+    // From where the unpinned solve started: a direction it could not determine has carried the
+    // window's states with it (the lever arm along a fixed rotation axis moves every position),
+    // and pulling it back through the pin alone would take the solver many iterations.
+    window_.restore(start);
+    last_solve_ = solveWindow();
     result = gate(noise);
   }
   return result;

@@ -8,8 +8,9 @@
 //   NumericalFailure when the information cannot be evaluated. The motion is classified on the
 //   estimated body poses (fused with the global sensor) within the sensor model's motion
 //   tolerances, for an IMU body with the IMU configurations' classes and null directions (D, E:
-//   imu_null_directions.h); once general it stays general (more data can only break a motion constraint, and
-//   the classification is linear in the data, so it is not repeated).
+//   imu_null_directions.h); once general on a converged solve it stays general (more data can only
+//   break a motion constraint, and the classification is linear in the data, so it is not
+//   repeated). The first solve may take kFirstSolveIterationFactor times options.max_iterations.
 #pragma once
 
 #include <memory>
@@ -39,11 +40,15 @@ class GatedSolver {
   std::vector<NullDirection> analyticNullDirections(const NoiseLevels& noise);
   std::vector<NullDirection> imuNullDirections(std::vector<MotionSample> motion, const MotionTolerances& tolerances);
   GateResult gate(const NoiseLevels& noise);
+  bool latchGeneral(const MotionClassification& classes) const;
+
+  static constexpr int kFirstSolveIterationFactor = 5;
 
   const CalibratorOptions& options_;
   GlobalSensorModel& model_;
   SlidingWindow& window_;
   bool motion_is_general_ = false;
+  bool solved_once_ = false;
   std::vector<Eigen::VectorXd> held_;  // the directions the pin holds at the prior
   std::shared_ptr<CalibrationPinCost> pin_;
   SolveOutcome last_solve_;

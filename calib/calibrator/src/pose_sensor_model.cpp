@@ -52,12 +52,16 @@ class PoseSensorModel final : public GlobalSensorModel {
   }
 
   // The global sensor measures the body attitude and position at every keyframe to its white
-  // noise: the estimated motion is as certain as the trust tolerances ask.
+  // noise: the estimated motion is as certain as the trust tolerances ask. An odometry sensor
+  // (increments only) is configuration F.
   std::vector<NullDirection> imuNullDirections(const ImuSensorWindow& window, const MotionClassification& classes,
                                                const MotionTolerances& tolerances) const override {
+    if (increments()) return imuOdometryNullDirections(window, classes, tolerances);
     return imuPoseNullDirections(window, classes, tolerances);
   }
-  int imuCalibrationColumn() const override { return ImuSensorColumns::kPoseExtrinsicRotation; }
+  int imuCalibrationColumn() const override {
+    return increments() ? ImuSensorColumns::kOdometryExtrinsicRotation : ImuSensorColumns::kPoseExtrinsicRotation;
+  }
   MotionTolerances motionTolerances(const ParameterTolerances& tolerances, const NoiseLevels&, double) const override {
     return {tolerances.rotation_rad, tolerances.translation_m};
   }
@@ -160,6 +164,8 @@ class PoseSensorModel final : public GlobalSensorModel {
     }
     return translationFrameAngle(increments);
   }
+
+  bool increments() const { return options_.pose_residuals == PoseResiduals::kIncrements; }
 
   std::array<double, 7> T_bc_{};
   std::array<double, 7> prior_T_bc_{};

@@ -31,6 +31,10 @@ Block vectorBlock(double* data, int size) { return {data, size, size, nullptr}; 
 constexpr double kGyroBiasPriorSigma = 0.1;    // rad/s
 constexpr double kAccelBiasPriorSigma = 1.0;   // m/s^2
 
+// The gauge anchor of a window of increments (rad and m): any value fixes the gauge alike; one of
+// the order of the states' scales keeps the normal equations well conditioned.
+constexpr double kGaugeSigma = 1e-5;
+
 // r = b / sigma on the 6 biases (b_gyro, b_accel). Written here rather than ceres::NormalPrior, whose
 // Eigen members are allocated inside libceres and freed in this library: with Debian's libceres
 // the two disagree on Eigen's aligned allocation under the sanitizers (AddressSanitizer reports a
@@ -135,11 +139,44 @@ void SlidingWindow::addImuKeyframe(const GlobalMeasurement& m, Timestamp t_k, co
   kf->measurement = m;
   kf->covariance = m.covariance.size() > 0 ? m.covariance : model_.defaultCovariance(noise);
   kf->twist = imuTwist(*kf);
-  kf->global.cost = model_.imuMeasurementCost(m, kf->covariance, kf->twist.omega_ba_b, t_k);
-  kf->global.blocks = {poseBlock(kf->pose), vectorBlock(kf->velocity.data(), 3)};
-  for (const Block& b : model_.calibrationBlocks()) kf->global.blocks.push_back(b);
-  kf->global.robust = true;
+  Keyframe* previous = keyframes_.empty() ? nullptr : keyframes_.back().get();
+  if (!increments()) {
+    kf->global = imuGlobalFactor(*kf);
+  } else if (previous) {
+    kf->global = incrementFactor(*previous, *kf);
+  } else {
+    // The first keyframe of a window of increments anchors its gauge (PoseAnchorCost).
+    kf->global.cost = std::make_shared<PoseAnchorCost>(se3FromParameters(kf->pose.data()), kGaugeSigma, kGaugeSigma);
+    kf->global.blocks = {poseBlock(kf->pose)};
+  }
   keyframes_.push_back(std::move(kf));
+}
+
+Factor SlidingWindow::imuGlobalFactor(Keyframe& kf) const {
+  Factor f;
+  f.cost = model_.imuMeasurementCost(kf.measurement, kf.covariance, kf.twist.omega_ba_b, kf.t_k_ns);
+  f.blocks = {poseBlock(kf.pose), vectorBlock(kf.velocity.data(), 3)};
+  for (const Block& b : model_.calibrationBlocks()) f.blocks.push_back(b);
+  f.robust = true;
+  return f;
+}
+
+// The increment's covariance is the odometry's random walk over the stamps' interval (D110).
+Factor SlidingWindow::incrementFactor(Keyframe& from, Keyframe& to) const {
+  const double dt = toSeconds(to.measurement.t_c_ns - from.measurement.t_c_ns);
+  Vector6d variances;
+  variances << Eigen::Vector3d::Constant(std::pow(options_.local_rotation_noise_rad_per_sqrt_s, 2) * dt + 1e-12),
+      Eigen::Vector3d::Constant(std::pow(options_.local_translation_noise_m_per_sqrt_s, 2) * dt + 1e-12);
+  Factor f;
+  f.cost = std::make_shared<OdometryIncrementAtVelocityCost>(
+      from.measurement.T_ac.inverse() * to.measurement.T_ac, variances.asDiagonal().toDenseMatrix(),
+      OdometryIncrementAtVelocityCost::End{from.twist.omega_ba_b, from.measurement.t_c_ns, from.t_k_ns},
+      OdometryIncrementAtVelocityCost::End{to.twist.omega_ba_b, to.measurement.t_c_ns, to.t_k_ns});
+  f.blocks = {poseBlock(from.pose), vectorBlock(from.velocity.data(), 3), poseBlock(to.pose),
+              vectorBlock(to.velocity.data(), 3)};
+  for (const Block& b : model_.calibrationBlocks()) f.blocks.push_back(b);
+  f.robust = true;
+  return f;
 }
 
 BodyTwist SlidingWindow::imuTwist(const Keyframe& kf) const {
@@ -150,9 +187,16 @@ BodyTwist SlidingWindow::imuTwist(const Keyframe& kf) const {
 
 void SlidingWindow::refreshImuTwists() {
   for (auto& kf : keyframes_) {
-    if (!kf->imu) continue;
-    kf->twist = imuTwist(*kf);
-    kf->global.cost = model_.imuMeasurementCost(kf->measurement, kf->covariance, kf->twist.omega_ba_b, kf->t_k_ns);
+    if (kf->imu) kf->twist = imuTwist(*kf);
+  }
+  for (std::size_t k = 0; k < keyframes_.size(); ++k) {
+    Keyframe& kf = *keyframes_[k];
+    if (!kf.imu) continue;
+    if (!increments()) {
+      kf.global = imuGlobalFactor(kf);
+    } else if (k > 0 && kf.global.cost) {  // the anchor and increments marginalised away stay as they are
+      kf.global = incrementFactor(*keyframes_[k - 1], kf);
+    }
   }
 }
 
@@ -180,12 +224,16 @@ void SlidingWindow::marginalizeOldest() {
   for (std::size_t k = 0; k < count; ++k) {
     Keyframe& kf = *keyframes_[k];
     for (double* block : stateBlocks(kf)) removed.insert(block);
-    to_eliminate.push_back(kf.global);
+    if (kf.global.cost) to_eliminate.push_back(kf.global);
     if (kf.odometry.cost) to_eliminate.push_back(kf.odometry);
     marginalized_motion_.push_back({kf.t_k_ns, se3FromParameters(kf.pose.data()), kf.twist});
   }
   Keyframe& first_kept = *keyframes_[count];
   if (first_kept.odometry.cost) to_eliminate.push_back(first_kept.odometry);
+  if (increments() && first_kept.global.cost) {  // its increment reaches into the eliminated keyframes
+    to_eliminate.push_back(first_kept.global);
+    first_kept.global = {};
+  }
   if (prior_) to_eliminate.push_back(*prior_);
   prior_ = marginalize(to_eliminate, removed, options_.robust_loss_scale);
   first_kept.odometry = {};
@@ -196,7 +244,7 @@ void SlidingWindow::marginalizeOldest() {
 std::vector<Factor> SlidingWindow::factors() const {
   std::vector<Factor> out;
   for (const auto& kf : keyframes_) {
-    out.push_back(kf->global);
+    if (kf->global.cost) out.push_back(kf->global);
     if (kf->odometry.cost) out.push_back(kf->odometry);
   }
   if (prior_) out.push_back(*prior_);
@@ -205,12 +253,13 @@ std::vector<Factor> SlidingWindow::factors() const {
 
 // Adds the factors (and the pin, if any) to a fresh problem; returns the residual blocks without
 // the pin, for evaluating the information.
-std::vector<ceres::ResidualBlockId> SlidingWindow::buildProblem(ceres::Problem& problem, ceres::CostFunction* pin) {
+std::vector<ceres::ResidualBlockId> SlidingWindow::buildProblem(ceres::Problem& problem, ceres::CostFunction* pin,
+                                                                bool robust) {
   std::vector<ceres::ResidualBlockId> ids;
   for (const Factor& f : factors()) {
     std::vector<double*> blocks;
     for (const Block& b : f.blocks) blocks.push_back(b.data);
-    ceres::LossFunction* loss = f.robust ? new ceres::HuberLoss(options_.robust_loss_scale) : nullptr;
+    ceres::LossFunction* loss = f.robust && robust ? new ceres::HuberLoss(options_.robust_loss_scale) : nullptr;
     ids.push_back(problem.AddResidualBlock(f.cost.get(), loss, blocks));
   }
   for (const auto& kf : keyframes_) problem.SetManifold(kf->pose.data(), const_cast<Se3Manifold*>(&kSe3Manifold));
@@ -226,10 +275,38 @@ std::vector<ceres::ResidualBlockId> SlidingWindow::buildProblem(ceres::Problem& 
   return ids;
 }
 
-SolveOutcome SlidingWindow::solve(int iterations, ceres::CostFunction* pin) {
+std::vector<std::pair<double*, int>> SlidingWindow::valueBlocks() const {
+  std::vector<std::pair<double*, int>> blocks;
+  for (const auto& kf : keyframes_) {
+    blocks.emplace_back(kf->pose.data(), 7);
+    blocks.emplace_back(kf->velocity.data(), 3);
+    blocks.emplace_back(kf->bias.data(), 6);
+  }
+  blocks.emplace_back(const_cast<double*>(gravity_tilt_), 2);
+  blocks.emplace_back(const_cast<double*>(translation_frame_), 3);
+  for (const Block& b : model_.calibrationBlocks()) blocks.emplace_back(b.data, b.ambient_size);
+  return blocks;
+}
+
+std::vector<double> SlidingWindow::values() const {
+  std::vector<double> out;
+  for (const auto& [data, size] : valueBlocks()) out.insert(out.end(), data, data + size);
+  return out;
+}
+
+void SlidingWindow::restore(const std::vector<double>& values) {
+  std::size_t at = 0;
+  for (const auto& [data, size] : valueBlocks()) {
+    std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(at), size, data);
+    at += static_cast<std::size_t>(size);
+  }
+}
+
+SolveOutcome SlidingWindow::solve(int iterations, ceres::CostFunction* pin, bool robust) {
+  solved_ = true;
   refreshImuTwists();
   ceres::Problem problem(unownedProblem());
-  buildProblem(problem, pin);
+  buildProblem(problem, pin, robust);
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   solver_options.max_num_iterations = iterations;

@@ -16,7 +16,10 @@
 //   window-wide gravity tilt block (2, about the reference direction of setGravityReference). Its
 //   global factor is on (pose, velocity, calibration blocks) (GlobalPoseAtVelocityCost), with the
 //   rate omega = gyro - b_gyro of the current estimates, refreshed before every solve; marginalised
-//   keyframes keep the rate of their last solve. Velocities, biases and gravity are nuisances of the calibration's marginal
+//   keyframes keep the rate of their last solve. With pose_residuals kIncrements (an odometry as the
+//   sensor, IMU configuration F) keyframe k's global factor is instead the sensor's increment from
+//   keyframe k-1 (OdometryIncrementAtVelocityCost), and the first keyframe's an anchor of the gauge
+//   (PoseAnchorCost): the window's world is then the sensor's odometry frame at the start. Velocities, biases and gravity are nuisances of the calibration's marginal
 //   information, as the body poses are.
 //   Memory: a few kB per keyframe. Parameter storage lives in the keyframes
 //   and the sensor model; pointers to it stay valid for the window's life.
@@ -71,9 +74,13 @@ class SlidingWindow {
                       std::shared_ptr<const ImuPreintegration> from_previous, const NoiseLevels& noise);
   // The current estimate of the newest keyframe's IMU state (IMU body only).
   ImuState newestImuState() const;
+  // The global measurement of the newest keyframe (IMU body only).
+  const GlobalMeasurement& newestMeasurement() const { return keyframes_.back()->measurement; }
   // The current gravity estimate in a (IMU body only).
   Eigen::Vector3d gravity() const;
   bool empty() const { return keyframes_.empty(); }
+  // True once solve() has run.
+  bool solved() const { return solved_; }
   std::size_t size() const { return keyframes_.size(); }
   Timestamp newestTime() const { return keyframes_.back()->t_k_ns; }
   // True when the oldest batch should be solved and marginalised.
@@ -81,8 +88,14 @@ class SlidingWindow {
   void marginalizeOldest();
   std::size_t marginalized() const { return marginalized_; }
 
-  // Solves the window (and prior) with the optional `pin` on the calibration blocks.
-  SolveOutcome solve(int iterations, ceres::CostFunction* pin);
+  // Every value the solve changes (keyframe states, nuisances, the calibration), to return to.
+  std::vector<double> values() const;
+  void restore(const std::vector<double>& values);
+
+  // Solves the window (and prior) with the optional `pin` on the calibration blocks; with
+  // `robust` false the global factors go without their Huber loss (a start far from the optimum,
+  // where the loss would down-weight nearly every residual and the solver crawl).
+  SolveOutcome solve(int iterations, ceres::CostFunction* pin, bool robust = true);
   // Marginal information of the calibration (docs/derivations.md (D39): the Schur complement of
   // the body poses and the translation frame), in the tangent order of the sensor model's blocks,
   // without pins.
@@ -107,13 +120,20 @@ class SlidingWindow {
     GlobalMeasurement measurement;
     Eigen::MatrixXd covariance;
   };
+  bool increments() const { return options_.pose_residuals == PoseResiduals::kIncrements; }
   BodyTwist imuTwist(const Keyframe& kf) const;
+  // The IMU keyframe's factor of its own global measurement, and (pose_residuals kIncrements) the
+  // factor of the sensor's increment from keyframe `from` to `to`, both at the keyframes' twists.
+  Factor imuGlobalFactor(Keyframe& kf) const;
+  Factor incrementFactor(Keyframe& from, Keyframe& to) const;
   void refreshImuTwists();
   // The blocks of keyframe k that are not the calibration's: pose, and for the IMU velocity and biases.
   std::vector<double*> stateBlocks(Keyframe& kf) const;
   std::size_t batch() const { return std::max<std::size_t>(1, options_.window_keyframes / 2); }
   std::vector<Factor> factors() const;
-  std::vector<ceres::ResidualBlockId> buildProblem(ceres::Problem& problem, ceres::CostFunction* pin);
+  // The blocks values() and restore() cover, with their sizes.
+  std::vector<std::pair<double*, int>> valueBlocks() const;
+  std::vector<ceres::ResidualBlockId> buildProblem(ceres::Problem& problem, ceres::CostFunction* pin, bool robust = true);
 
   const CalibratorOptions& options_;
   GlobalSensorModel& model_;
@@ -121,6 +141,7 @@ class SlidingWindow {
   std::vector<MotionSample> marginalized_motion_;
   std::optional<Factor> prior_;
   std::size_t marginalized_ = 0;
+  bool solved_ = false;
   bool translation_frame_free_ = false;
   double translation_frame_[3] = {0.0, 0.0, 0.0};
   bool imu_ = false;

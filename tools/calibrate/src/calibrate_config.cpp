@@ -10,7 +10,10 @@ namespace obscal::tools {
 
 void addOptions(CLI::App& app, CalibrateConfig& c) {
   auto* inputs = "Inputs";
-  app.add_option("--local", c.local_file, "local odometry poses: TUM, EuRoC CSV or hand-eye CSV")->group(inputs);
+  app.add_option("--local", c.local_file,
+                 "local odometry poses: TUM, EuRoC CSV or hand-eye CSV (with --imu: the odometry calibrated against "
+                 "the IMU, T_imu_odometry, from its increments)")
+      ->group(inputs);
   app.add_option("--local-format", c.local_format, "format of --local: auto, tum, euroc, hand-eye")
       ->check(CLI::IsMember({"auto", "tum", "euroc", "hand-eye"}))->group(inputs);
   app.add_option("--global", c.global_file, "global sensor poses (T_world_sensor): TUM, EuRoC CSV or hand-eye CSV")
@@ -21,7 +24,8 @@ void addOptions(CLI::App& app, CalibrateConfig& c) {
                  "global positions (GPS, total station): EuRoC-style 't[ns],x,y,z' or 't x y z' (seconds)")
       ->group(inputs);
   app.add_option("--imu", c.imu_file,
-                 "IMU readings as the body stream instead of --local: EuRoC IMU CSV 't[ns], w_xyz, a_xyz'")
+                 "IMU readings as the body stream: EuRoC IMU CSV 't[ns], w_xyz, a_xyz' (with --local: calibrated "
+                 "against that odometry)")
       ->group(inputs);
   app.add_option("--imu-config", c.imu_config,
                  "the IMU's noise densities and rate: Kalibr imu.yaml (or imu chain) or EuRoC sensor.yaml "
@@ -34,7 +38,8 @@ void addOptions(CLI::App& app, CalibrateConfig& c) {
   app.add_option("--global-topic", c.global_topic,
                  "global topic: any pose type above, or sensor_msgs/NavSatFix / geometry_msgs/PointStamped")
       ->group(inputs);
-  app.add_option("--imu-topic", c.imu_topic, "sensor_msgs/Imu topic as the body stream instead of --local-topic")
+  app.add_option("--imu-topic", c.imu_topic,
+                 "sensor_msgs/Imu topic as the body stream (with --local-topic: calibrated against that odometry)")
       ->group(inputs);
   app.add_option("--local-parent-frame", c.local_parent_frame, "parent frame of a TFMessage local topic")->group(inputs);
   app.add_option("--local-child-frame", c.local_child_frame, "child frame of a TFMessage local topic")->group(inputs);
@@ -81,11 +86,12 @@ void validate(const CalibrateConfig& c) {
       !c.local_file.empty() || !c.imu_file.empty() || !c.global_file.empty() || !c.global_position_file.empty();
   const bool bag = !c.bag.empty();
   if (files && bag) throw InvalidArgument("give either --bag with topics or --local/--imu/--global files, not both");
-  if (!c.local_file.empty() && !c.imu_file.empty()) {
-    throw InvalidArgument("--local and --imu are both the body stream: give one of them");
+  // With an IMU body, a local odometry is the sensor (IMU configuration F): then no global stream.
+  if (!c.local_file.empty() && !c.imu_file.empty() && !(c.global_file.empty() && c.global_position_file.empty())) {
+    throw InvalidArgument("--imu with --local calibrates the IMU against the odometry: give no --global or --global-position");
   }
-  if (!c.local_topic.empty() && !c.imu_topic.empty()) {
-    throw InvalidArgument("--local-topic and --imu-topic are both the body stream: give one of them");
+  if (!c.local_topic.empty() && !c.imu_topic.empty() && !c.global_topic.empty()) {
+    throw InvalidArgument("--imu-topic with --local-topic calibrates the IMU against the odometry: give no --global-topic");
   }
   if (!c.imu_topic.empty() && !bag) throw InvalidArgument("--imu-topic needs --bag");
   if (!c.imu_config.empty() && !imuBody(c)) throw InvalidArgument("--imu-config needs an IMU body stream (--imu or --imu-topic)");
@@ -93,14 +99,14 @@ void validate(const CalibrateConfig& c) {
     throw InvalidArgument("--report: the HTML report does not cover an IMU body stream yet (the result file does)");
   }
   if (bag) {
-    if ((c.local_topic.empty() && c.imu_topic.empty()) || c.global_topic.empty()) {
-      throw InvalidArgument("--bag needs --local-topic (or --imu-topic) and --global-topic");
+    if ((c.local_topic.empty() && c.imu_topic.empty()) || (c.global_topic.empty() && !sensorIsOdometry(c))) {
+      throw InvalidArgument("--bag needs --local-topic (or --imu-topic) and --global-topic, or --imu-topic and --local-topic");
     }
   } else {
     if (c.local_file.empty() && c.imu_file.empty()) {
       throw InvalidArgument("missing input: give --local FILE or --imu FILE (or --bag FILE with topics)");
     }
-    if (c.global_file.empty() == c.global_position_file.empty()) {
+    if (!sensorIsOdometry(c) && c.global_file.empty() == c.global_position_file.empty()) {
       throw InvalidArgument("give exactly one of --global FILE (poses) and --global-position FILE (positions)");
     }
   }

@@ -45,6 +45,11 @@ using cli::toCalibratorOptions;
 
 // Whether the body stream is an IMU (--imu or --imu-topic) rather than odometry poses.
 inline bool imuBody(const CalibrateConfig& config) { return !config.imu_file.empty() || !config.imu_topic.empty(); }
+// An IMU body with a local odometry (--local or --local-topic): the odometry is the sensor, and only
+// its increments enter (CalibratorOptions::PoseResiduals::kIncrements, IMU configuration F).
+inline bool sensorIsOdometry(const CalibrateConfig& config) {
+  return imuBody(config) && (!config.local_file.empty() || !config.local_topic.empty());
+}
 
 // Registers every option of obscal_calibrate on `app` (with the YAML config-file reader).
 void addOptions(CLI::App& app, CalibrateConfig& config);

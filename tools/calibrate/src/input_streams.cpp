@@ -38,7 +38,8 @@ LoadedInput loadInput(const CalibrateConfig& c) {
   } else {
     in.local = io::loadStream(local);
   }
-  in.global = io::loadStream(global);
+  in.sensor_is_odometry = sensorIsOdometry(c);
+  in.global = io::loadStream(in.sensor_is_odometry ? local : global);
   in.sensor = in.global.holdsPositions() ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
   return in;
 }

@@ -21,6 +21,8 @@ struct LoadedInput {
   std::optional<io::LoadedImuStream> imu;  // IMU readings (body kImu)
   io::LoadedStream global;  // poses T_ac, or positions r_ca_a
   GlobalSensorKind sensor = GlobalSensorKind::kPose;  // kPosition: the global stream holds positions
+  // The sensor stream `global` is a local odometry against the IMU body (its increments only).
+  bool sensor_is_odometry = false;
 
   const io::StreamSummary& bodySummary() const { return imu ? imu->summary : local.summary; }
 };

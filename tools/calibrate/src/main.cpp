@@ -39,12 +39,14 @@ static int runTool(int argc, char** argv) {
   using namespace obscal;
   using namespace obscal::tools;
   CLI::App app{
-      "obscal_calibrate: estimate the extrinsic T_body_sensor and the time offset between a local odometry\n"
-      "stream and a global pose or position stream, and say which parameters the motion determines.\n"
+      "obscal_calibrate: estimate the extrinsic T_body_sensor and the time offset between a body stream (a\n"
+      "local odometry or an IMU) and a sensor stream (global poses or positions, or with an IMU a local\n"
+      "odometry), and say which parameters the motion determines.\n"
       "Examples:\n"
       "  obscal_calibrate --local odom.tum --global mocap.tum\n"
       "  obscal_calibrate --local odom.csv --global-position gps.txt\n"
       "  obscal_calibrate --imu imu0.csv --imu-config imu.yaml --global mocap.tum\n"
+      "  obscal_calibrate --bag run.bag --imu-topic /imu/data --local-topic /odom   (IMU against wheel odometry)\n"
       "  obscal_calibrate --bag run.bag --local-topic /odom --global-topic /mocap/pose"};
   CalibrateConfig config;
   addOptions(app, config);
@@ -62,6 +64,7 @@ static int runTool(int argc, char** argv) {
     CalibratorOptions options = cli::toCalibratorOptions(config.calibration, input.sensor);
     options.consistency_check = !config.no_consistency_check;
     options.body_kind = input.body;
+    if (input.sensor_is_odometry) options.pose_residuals = PoseResiduals::kIncrements;
     if (!config.imu_config.empty()) options.imu_noise = cli::readImuNoise(config.imu_config);
     checkOverlap(input, options.time_offset_search_min_s, options.time_offset_search_max_s);
 

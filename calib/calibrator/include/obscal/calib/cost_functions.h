@@ -120,6 +120,22 @@ class GlobalPositionAtVelocityCost final : public ceres::SizedCostFunction<3, 7,
   double stamp_gap_s_;
 };
 
+// A prior that anchors one pose: e = globalPoseError(anchor, T_ab), whitened by sigma_rotation_rad and
+// sigma_position_m. It fixes the gauge of a window whose factors see only increments (the world of
+// an odometry sensor's increments against an IMU is free in yaw and position, and in tilt with the
+// gravity estimate), so it adds no information on anything the data determine.
+// Block: T_ab (7). Jacobian: J_e_pred [[I, 0], [-r^x, I]] (the split left perturbation of the block
+// as the additive-position perturbation of the error's prediction).
+class PoseAnchorCost final : public ceres::SizedCostFunction<6, 7> {
+ public:
+  PoseAnchorCost(const SE3& anchor, double sigma_rotation_rad, double sigma_position_m);
+  bool Evaluate(const double* const* parameters, double* residuals, double** jacobians) const override;
+
+ private:
+  SE3 anchor_;
+  Vector6d inverse_sigma_;
+};
+
 // An odometry sensor's increment against an IMU body (CalibratorOptions::PoseResiduals::kIncrements,
 // IMU configuration F): the measured T_ci_cj = T_oc_i^-1 T_oc_j between the sensor's poses stamped
 // t_c_i and t_c_j, against the prediction T_ac_i^-1 T_ac_j, where T_ac_n is the pose of
