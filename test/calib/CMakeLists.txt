@@ -8,7 +8,7 @@ obscal_add_test(imu_calibrator_test
   LIBS obscal_test_support obscal::output)
 obscal_add_test(imu_real_data_test
   SOURCES imu_real_data_test.cpp
-  LIBS obscal_test_support obscal::io obscal::output)
+  LIBS obscal_test_support obscal::io obscal::io_streams obscal::output)
 target_compile_definitions(imu_real_data_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
 
 # Marginalisation is internal to the calibrator (its src/ detail header), tested on its own here.

@@ -112,10 +112,11 @@ TEST(ImuBodyCliTest, BadUsageExitsTwoNamingTheOptions) {
   const std::string bad_yaml = processDirectory() + "bad_imu.yaml";
   io::writeTextFileAtomically(bad_yaml, "gyroscope_noise_density: -1\n");
   for (const Case& c : {
-           Case{"--imu " + d.imu_csv + " --local " + d.global_tum + " --global " + d.global_tum, "--local and --imu"},
+           Case{"--imu " + d.imu_csv + " --local " + d.global_tum + " --global " + d.global_tum,
+                "--imu with --local calibrates the IMU against the odometry"},
            Case{"--imu-topic /imu --global " + d.global_tum + " --imu " + d.imu_csv, "--imu-topic needs --bag"},
            Case{"--bag " + d.bag + " --local-topic /odom --imu-topic /imu --global-topic /global/pose",
-                "--local-topic and --imu-topic"},
+                "--imu-topic with --local-topic calibrates the IMU against the odometry"},
            Case{"--local " + d.global_tum + " --global " + d.global_tum + " --imu-config " + d.imu_yaml,
                 "--imu-config needs an IMU body stream"},
            Case{"--imu " + d.imu_csv + " --global " + d.global_tum + " --report r.html", "--report"},

@@ -161,7 +161,7 @@ Factor SlidingWindow::imuGlobalFactor(Keyframe& kf) const {
   return f;
 }
 
-// The increment's covariance is the odometry's random walk over the stamps' interval (D110).
+// The increment's covariance is the odometry's random walk over the stamps' interval (D113).
 Factor SlidingWindow::incrementFactor(Keyframe& from, Keyframe& to) const {
   const double dt = toSeconds(to.measurement.t_c_ns - from.measurement.t_c_ns);
   Vector6d variances;

@@ -140,7 +140,7 @@ class PoseAnchorCost final : public ceres::SizedCostFunction<6, 7> {
 // IMU configuration F): the measured T_ci_cj = T_oc_i^-1 T_oc_j between the sensor's poses stamped
 // t_c_i and t_c_j, against the prediction T_ac_i^-1 T_ac_j, where T_ac_n is the pose of
 // GlobalPoseAtVelocityCost for keyframe n (time-shifted by its velocity and rate to t_c_n + tau).
-// The sensor's world o never enters: only its increments do (docs/derivations.md (D110)).
+// The sensor's world o never enters: only its increments do (docs/derivations.md (D113)).
 // Error: relativePoseError (models/relative_pose.h), whitened by the increment's covariance.
 // Jacobians: the chain J_e_pred J_y_T_n M_n J_Tac_n, with J_Tac_n those of the pose at velocity and
 // M_n = [[I, 0], [r_n^x, I]] turning its perturbation (rotation left, position additive) into the
