@@ -1,6 +1,13 @@
 #include "obscal/io/decimal.h"
 
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+
 #include <gtest/gtest.h>
+
+#include "obscal/core/errors.h"
 
 namespace obscal::io {
 namespace {
@@ -34,6 +41,40 @@ TEST(DecimalTest, RejectsWhatIsNotAFiniteDecimal) {
   EXPECT_FALSE(parseFiniteDouble("nan").has_value());
   EXPECT_FALSE(parseFiniteDouble("1.5x").has_value());
   EXPECT_EQ(parseFiniteDouble("+2.5e-3"), 2.5e-3);
+}
+
+TEST(DecimalTest, ParsesPlainIntegersOnly) {
+  EXPECT_EQ(parseInteger("6"), 6);
+  EXPECT_EQ(parseInteger(" +6 "), 6);
+  EXPECT_EQ(parseInteger("-3"), -3);
+  for (const char* text : {"6.0", "6e0", "0x6", "6 tags", "", "+", "+-3", "99999999999"}) {
+    EXPECT_FALSE(parseInteger(text).has_value()) << text;
+  }
+}
+
+TEST(DecimalTest, FormatsDoublesThatReadBackExactlyAsFloats) {
+  EXPECT_EQ(formatRoundTripDouble(1.0), "1.0");
+  EXPECT_EQ(formatRoundTripDouble(0.0), "0.0");
+  EXPECT_EQ(formatRoundTripDouble(-0.0016), "-0.0016");
+  EXPECT_EQ(formatRoundTripDouble(1.5e-5), "1.5e-05");
+  EXPECT_EQ(formatRoundTripDouble(1e-5), "1.0e-05");  // PyYAML reads "1e-05" as a string
+  EXPECT_EQ(formatRoundTripDouble(1e22), "1.0e+22");
+  EXPECT_EQ(formatRoundTripDouble(0.0002), "0.0002");
+  EXPECT_EQ(formatRoundTripDouble(1234567.0), "1234567.0");
+  EXPECT_EQ(formatRoundTripDouble(1e16), "1.0e+16");
+  EXPECT_EQ(formatRoundTripDouble(0.1 + 0.2), "0.30000000000000004");
+  std::mt19937_64 rng(14);
+  std::uniform_int_distribution<std::uint64_t> bits;
+  for (int k = 0; k < 2000; ++k) {
+    const std::uint64_t b = bits(rng);
+    double value = 0.0;
+    std::memcpy(&value, &b, sizeof(value));
+    if (!std::isfinite(value)) continue;
+    const std::string text = formatRoundTripDouble(value);
+    EXPECT_EQ(parseFiniteDouble(text), value) << text;
+    EXPECT_NE(text.substr(0, text.find('e')).find('.'), std::string::npos) << text;
+  }
+  EXPECT_THROW(formatRoundTripDouble(std::nan("")), InvalidArgument);
 }
 
 }  // namespace

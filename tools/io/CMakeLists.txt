@@ -1,4 +1,5 @@
-# obscal::io -- trajectory, position and IMU file readers and the IMU noise file reader (ROS-free),
+# obscal::io -- trajectory, position and IMU file readers, the Kalibr file readers and writers (IMU
+# noise, target, camchain) and the image folder source (ROS-free),
 # and obscal::io_ros, the rosbag reader and the TF frame-pair sampler it shares with the ROS node
 # (ROS adapter).
 find_package(yaml-cpp REQUIRED)
@@ -9,11 +10,14 @@ add_library(obscal_io
   src/text_table.cpp
   src/pose_files.cpp
   src/imu_files.cpp
-  src/kalibr_imu_config.cpp)
+  src/yaml_input.cpp
+  src/kalibr_imu_config.cpp
+  src/kalibr_target_config.cpp
+  src/kalibr_camchain.cpp)
 add_library(obscal::io ALIAS obscal_io)
 set_target_properties(obscal_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
 target_include_directories(obscal_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(obscal_io PUBLIC obscal::core PRIVATE yaml-cpp)
+target_link_libraries(obscal_io PUBLIC obscal::core obscal::models PRIVATE yaml-cpp)
 obscal_set_warnings(obscal_io)
 
 if(OBSCAL_WITH_ROS)

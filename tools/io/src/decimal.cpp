@@ -6,6 +6,8 @@
 #include <limits>
 #include <string>
 
+#include "obscal/core/errors.h"
+
 namespace obscal::io {
 
 std::optional<std::int64_t> parseScaledDecimal(std::string_view text, int scale_exponent) {
@@ -74,6 +76,33 @@ std::optional<double> parseFiniteDouble(std::string_view text) {
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
   return value;
+}
+
+std::optional<int> parseInteger(std::string_view text) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
+  if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
+  int value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty()) return std::nullopt;
+  return value;
+}
+
+std::string formatRoundTripDouble(double value) {
+  if (!std::isfinite(value)) throw InvalidArgument("formatRoundTripDouble: value is not finite");
+  // Python's repr (and so PyYAML, which writes Kalibr's files): the shortest digits, in fixed
+  // notation for decimal exponents in [-4, 16), in scientific otherwise.
+  char buffer[400];
+  std::to_chars_result result = std::to_chars(buffer, buffer + sizeof(buffer), value, std::chars_format::scientific);
+  const std::string scientific(buffer, result.ptr);
+  const int exponent = std::stoi(scientific.substr(scientific.find('e') + 1));
+  if (exponent < -4 || exponent >= 16) {
+    const std::size_t e = scientific.find('e');
+    return scientific.find('.') < e ? scientific : scientific.substr(0, e) + ".0" + scientific.substr(e);
+  }
+  result = std::to_chars(buffer, buffer + sizeof(buffer), value, std::chars_format::fixed);
+  const std::string fixed(buffer, result.ptr);
+  return fixed.find('.') == std::string::npos ? fixed + ".0" : fixed;
 }
 
 }  // namespace obscal::io

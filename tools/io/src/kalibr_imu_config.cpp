@@ -1,8 +1,5 @@
 #include "obscal/io/kalibr_imu_config.h"
 
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -10,6 +7,7 @@
 #include "obscal/io/decimal.h"
 #include "obscal/io/input_error.h"
 #include "obscal/io/printable_text.h"
+#include "yaml_input.h"
 
 namespace obscal::io {
 namespace {
@@ -17,10 +15,7 @@ namespace {
 constexpr const char* kDensityKeys[] = {"gyroscope_noise_density", "gyroscope_random_walk",
                                         "accelerometer_noise_density", "accelerometer_random_walk"};
 
-std::size_t lineOf(const YAML::Node& node) {
-  const int line = node.Mark().line;
-  return line >= 0 ? static_cast<std::size_t>(line) + 1 : 0;
-}
+using detail::lineOf;
 
 // The map node holding the noise keys, and the source name for errors.
 struct NoiseMap {
@@ -129,13 +124,7 @@ KalibrImuConfig configOf(const NoiseMap& map) {
 
 KalibrImuConfig parseKalibrImuConfig(const std::string& text, const std::string& source,
                                      const std::string& chain_entry) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
-                     "not valid YAML: " + printableText(e.msg));
-  }
+  const YAML::Node root = detail::parseYamlText(text, source);
   if (!root.IsMap()) throw InputError(source, 0, "expected a YAML map of IMU parameters");
   // Every node is tested (defined, scalar, map) before it is read; the catch is a safety net that
   // keeps the contract (InputError only) should yaml-cpp throw where that is not expected.
@@ -147,13 +136,7 @@ KalibrImuConfig parseKalibrImuConfig(const std::string& text, const std::string&
 }
 
 KalibrImuConfig readKalibrImuConfig(const std::string& path, const std::string& chain_entry) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw InputError(path, 0, "is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open file (missing or unreadable)");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path, 0, "read error");
-  return parseKalibrImuConfig(text, path, chain_entry);
+  return parseKalibrImuConfig(detail::readWholeFile(path), path, chain_entry);
 }
 
 }  // namespace obscal::io

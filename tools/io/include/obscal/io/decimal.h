@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace obscal::io {
@@ -21,5 +22,16 @@ inline std::optional<std::int64_t> parseNanoseconds(std::string_view text) { ret
 
 // A finite double, or nullopt (also for "nan", "inf" and trailing garbage).
 std::optional<double> parseFiniteDouble(std::string_view text);
+
+// A plain decimal integer ("6", "+6", "-3"; surrounding blanks allowed), or nullopt for anything
+// else: "6.0", "6e0", "0x6", trailing garbage, or a value outside the int range.
+std::optional<int> parseInteger(std::string_view text);
+
+// The shortest decimal text that parses back to exactly `value` (std::to_chars), as Python's repr
+// writes it (fixed notation for decimal exponents in [-4, 16), else scientific) and always with a
+// '.' in the mantissa ("1.0", "0.0002", "1.0e-05"), as PyYAML (which writes and reads Kalibr's
+// files) does: a YAML 1.1 reader takes it for a float, not an integer or a string. Throws
+// InvalidArgument for a non-finite value.
+std::string formatRoundTripDouble(double value);
 
 }  // namespace obscal::io
