@@ -1,8 +1,9 @@
 find_package(yaml-cpp REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core)
 obscal_add_test(io_test
   SOURCES decimal_test.cpp pose_files_test.cpp kalibr_imu_config_test.cpp kalibr_target_config_test.cpp
           kalibr_camchain_test.cpp
-  LIBS obscal::io yaml-cpp)
+  LIBS obscal::io yaml-cpp opencv_core)
 target_compile_definitions(io_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
 
 if(OBSCAL_WITH_ROS)

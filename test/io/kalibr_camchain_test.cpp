@@ -4,9 +4,11 @@
 #include "obscal/io/kalibr_camchain.h"
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "reader_test_helpers.h"
@@ -192,12 +194,14 @@ TEST(KalibrCamchainTest, WriterKeepsKalibrsKeysAndLayout) {
   const std::string text = kalibrCamchainImucamText(chain);
   // Kalibr's layout: the keys in its (sorted) order, T_cam_imu as 4 rows of 4, floats with a '.'.
   const std::string expected =
+      "%YAML 1.1\n"
+      "---\n"
       "cam0:\n"
       "  T_cam_imu:\n"
-      "  - [0.0, -1.0, 0.0, 0.1]\n"
-      "  - [1.0, 0.0, 0.0, -0.2]\n"
-      "  - [0.0, 0.0, 1.0, 0.3]\n"
-      "  - [0.0, 0.0, 0.0, 1.0]\n"
+      "    - [0.0, -1.0, 0.0, 0.1]\n"
+      "    - [1.0, 0.0, 0.0, -0.2]\n"
+      "    - [0.0, 0.0, 1.0, 0.3]\n"
+      "    - [0.0, 0.0, 0.0, 1.0]\n"
       "  cam_overlaps: []\n"
       "  camera_model: pinhole\n"
       "  distortion_coeffs: [-0.28, 0.07, 0.0002, 1.8e-05]\n"
@@ -211,6 +215,37 @@ TEST(KalibrCamchainTest, WriterKeepsKalibrsKeysAndLayout) {
   std::vector<KalibrCamera> misnamed = chain;
   misnamed[0].name = "left";
   EXPECT_THROW(kalibrCamchainImucamText(misnamed), InvalidArgument);
+}
+
+// OpenVINS and VINS-Fusion read their YAML with OpenCV's FileStorage, which is stricter than
+// yaml-cpp: the written file must open there and give the same numbers.
+TEST(KalibrCamchainTest, OpenCvFileStorageReadsTheWrittenFile) {
+  std::vector<KalibrCamera> chain = parseKalibrCamchain(kChain, "camchain.yaml");
+  chain.push_back(chain.front());
+  chain[1].name = "cam1";
+  chain[1].T_cam_imu = SE3(SO3::Exp(Eigen::Vector3d(0.1, -0.2, 0.3)), Eigen::Vector3d(0.11, 0.0, 0.0)) * *chain[0].T_cam_imu;
+  const std::string path = obscal::test::uniqueTempPath("camchain-opencv.yaml");
+  writeKalibrCamchainImucam(path, chain);
+  cv::FileStorage fs(path, cv::FileStorage::READ);
+  ASSERT_TRUE(fs.isOpened());
+  for (int k = 0; k < 2; ++k) {
+    const cv::FileNode cam = fs["cam" + std::to_string(k)];
+    EXPECT_EQ(static_cast<std::string>(cam["camera_model"]), "pinhole");
+    EXPECT_EQ(static_cast<std::string>(cam["distortion_model"]), "radtan");
+    EXPECT_EQ(static_cast<std::string>(cam["rostopic"]), "/cam0/image_raw");
+    EXPECT_EQ(static_cast<double>(cam["timeshift_cam_imu"]), -0.0016);
+    EXPECT_EQ(static_cast<int>(cam["resolution"][0]), 752);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(static_cast<double>(cam["intrinsics"][i]), chain[0].camera.intrinsics()(i));
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_EQ(static_cast<double>(cam["distortion_coeffs"][i]), chain[0].camera.distortionCoeffs()(i));
+    }
+    const Eigen::Matrix4d T = chain[static_cast<std::size_t>(k)].T_cam_imu->matrix();
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) EXPECT_EQ(static_cast<double>(cam["T_cam_imu"][r][c]), T(r, c));
+    }
+  }
+  fs.release();
+  std::filesystem::remove(path);
 }
 
 TEST(KalibrCamchainTest, AcceptsOpenVinsHeaderAndTheirInverseTransform) {

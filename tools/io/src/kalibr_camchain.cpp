@@ -18,6 +18,10 @@ namespace {
 using detail::lineOf;
 using detail::YamlMap;
 
+// A standard YAML directive: OpenCV's FileStorage (which OpenVINS and VINS-Fusion read with) needs
+// a "%YAML" first line, PyYAML (Kalibr) and yaml-cpp need a standard one.
+constexpr const char* kCamchainHeader = "%YAML 1.1\n---\n";
+
 std::string cameraKey(std::size_t index) { return "cam" + std::to_string(index); }
 
 // Kalibr names the cameras of a chain cam0, cam1, ...
@@ -190,7 +194,7 @@ void writeMatrix(std::ostream& out, const char* key, const SE3& T) {
   out << "  " << key << ":\n";
   const Eigen::Matrix4d M = T.matrix();
   for (int r = 0; r < 4; ++r) {
-    out << "  - ";
+    out << "    - ";
     writeList(out, M.row(r).transpose());
     out << "\n";
   }
@@ -220,6 +224,7 @@ std::vector<KalibrCamera> readKalibrCamchain(const std::string& path) {
 std::string kalibrCamchainImucamText(const std::vector<KalibrCamera>& cameras) {
   if (cameras.empty()) throw InvalidArgument("camchain writer: no camera to write");
   std::ostringstream out;
+  out << kCamchainHeader;
   for (std::size_t k = 0; k < cameras.size(); ++k) {
     const KalibrCamera& c = cameras[k];
     if (c.name != cameraKey(k)) {

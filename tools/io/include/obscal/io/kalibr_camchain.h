@@ -24,7 +24,10 @@
 // and the key ("cam1.intrinsics"). Never any other exception.
 //
 // writeKalibrCamchainImucam writes Kalibr's camchain-imucam layout with Kalibr's key names and
-// order: per camera T_cam_imu (4 rows of 4, when known), T_cn_cnm1 (cam1 and later, from the two
+// order, in the YAML subset that PyYAML (Kalibr), yaml-cpp and OpenCV's FileStorage (OpenVINS,
+// VINS-Fusion) all read: a "%YAML 1.1" directive first (FileStorage refuses a file without one)
+// and matrix rows indented below their key (FileStorage refuses them at the key's indentation, as
+// PyYAML writes them). Per camera: T_cam_imu (4 rows of 4, when known), T_cn_cnm1 (cam1 and later, from the two
 // T_cam_imu, or as given), cam_overlaps, camera_model, distortion_coeffs, distortion_model,
 // intrinsics, resolution, rostopic (when known), timeshift_cam_imu (when known). Every number is
 // the shortest decimal that reads back to the same double, atomically (atomic_file.h). The reader
