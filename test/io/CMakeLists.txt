@@ -1,9 +1,9 @@
 find_package(yaml-cpp REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs imgproc)
 obscal_add_test(io_test
   SOURCES decimal_test.cpp pose_files_test.cpp kalibr_imu_config_test.cpp kalibr_target_config_test.cpp
-          kalibr_camchain_test.cpp
-  LIBS obscal::io yaml-cpp opencv_core)
+          kalibr_camchain_test.cpp image_decoding_test.cpp
+  LIBS obscal::io yaml-cpp opencv_core opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(io_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
 
 if(OBSCAL_WITH_ROS)
@@ -15,9 +15,10 @@ if(OBSCAL_WITH_ROS)
   target_compile_definitions(io_ros_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
 endif()
 
-# The input layer (stream_input.h): the IMU loader on EuRoC's file and on a simulated bag.
+# The input layer (stream_input.h, image_input.h): the IMU loader on EuRoC's file and on a simulated
+# bag; the image folder source, opened directly and from one path.
 obscal_add_test(io_streams_test
-  SOURCES stream_input_test.cpp
-  LIBS obscal::io_streams obscal::simulation)
+  SOURCES stream_input_test.cpp image_folder_source_test.cpp
+  LIBS obscal::io_streams obscal::simulation opencv_imgcodecs)
 obscal_use_ros(io_streams_test obscal::simulation_ros)
 target_compile_definitions(io_streams_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
