@@ -9,7 +9,8 @@ target_compile_definitions(io_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHAR
 if(OBSCAL_WITH_ROS)
   obscal_add_test(io_ros_test
     SOURCES bag_reader_test.cpp bag_corruption_test.cpp tf_chain_sampler_test.cpp ros_message_sample_test.cpp
-    LIBS obscal::io_ros ${rosbag_LIBRARIES} ${nav_msgs_LIBRARIES} ${tf2_LIBRARIES} ${GeographicLib_LIBRARIES})
+            bag_image_source_test.cpp
+    LIBS obscal::io_ros obscal::io_streams opencv_imgcodecs opencv_imgproc ${rosbag_LIBRARIES} ${nav_msgs_LIBRARIES} ${tf2_LIBRARIES} ${GeographicLib_LIBRARIES})
   target_include_directories(io_ros_test SYSTEM PRIVATE ${rosbag_INCLUDE_DIRS} ${nav_msgs_INCLUDE_DIRS}
     ${tf2_INCLUDE_DIRS} ${tf2_msgs_INCLUDE_DIRS} ${geometry_msgs_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS})
   target_compile_definitions(io_ros_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
