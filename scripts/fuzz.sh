@@ -16,8 +16,8 @@ while [ $# -gt 0 ]; do
     *) targets+=("$1"); shift ;;
   esac
 done
-all=(fuzz_tum fuzz_euroc fuzz_hand_eye fuzz_positions fuzz_imu fuzz_kalibr_imu_config fuzz_yaml_config fuzz_bag
-     fuzz_lcm_decode)
+all=(fuzz_tum fuzz_euroc fuzz_hand_eye fuzz_positions fuzz_imu fuzz_kalibr_imu_config fuzz_kalibr_target_config
+     fuzz_kalibr_camchain fuzz_yaml_config fuzz_bag fuzz_lcm_decode)
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 dir=build-fuzz
 CC=clang CXX=clang++ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \

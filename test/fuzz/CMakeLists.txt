@@ -21,6 +21,8 @@ obscal_add_fuzzer(fuzz_hand_eye SOURCES fuzz_pose_file.cpp LIBS obscal::io DEFIN
 obscal_add_fuzzer(fuzz_positions SOURCES fuzz_pose_file.cpp LIBS obscal::io DEFINITIONS OBSCAL_FUZZ_FORMAT=3)
 obscal_add_fuzzer(fuzz_imu SOURCES fuzz_pose_file.cpp LIBS obscal::io DEFINITIONS OBSCAL_FUZZ_FORMAT=4)
 obscal_add_fuzzer(fuzz_kalibr_imu_config SOURCES fuzz_kalibr_imu_config.cpp LIBS obscal::io)
+obscal_add_fuzzer(fuzz_kalibr_target_config SOURCES fuzz_kalibr_target_config.cpp LIBS obscal::io)
+obscal_add_fuzzer(fuzz_kalibr_camchain SOURCES fuzz_kalibr_camchain.cpp LIBS obscal::io)
 # The config reader alone (not the calibrator the rest of obscal::cli needs).
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

@@ -313,6 +313,26 @@ TEST(KalibrCamchainTest, ErrorsNameTheFileTheLineAndTheKey) {
   }
 }
 
+// Every prefix of a valid two-camera file (a file cut short by a full disk or a copy) is read or
+// refused with InputError, never another exception.
+TEST(KalibrCamchainTest, EveryTruncationIsReadOrRefused) {
+  std::vector<KalibrCamera> chain = parseKalibrCamchain(kChain, "camchain.yaml");
+  chain.push_back(chain.front());
+  chain[1].name = "cam1";
+  chain[1].cam_overlaps = {0};
+  const std::string text = kalibrCamchainImucamText(chain);
+  std::size_t read = 0;
+  for (std::size_t n = 0; n <= text.size(); ++n) {
+    try {
+      parseKalibrCamchain(text.substr(0, n), "cut.yaml");
+      ++read;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("cut.yaml", 0), 0u) << e.what();
+    }
+  }
+  EXPECT_GE(read, 1u);  // the whole file, at least
+}
+
 TEST(KalibrCamchainTest, MissingFileAndDirectoryAreNamed) {
   EXPECT_NE(inputErrorOf([] { readKalibrCamchain("/nonexistent/camchain.yaml"); }).find("/nonexistent/camchain.yaml: cannot open"),
             std::string::npos);

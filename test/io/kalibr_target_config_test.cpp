@@ -136,6 +136,19 @@ TEST(KalibrTargetConfigTest, ErrorsNameTheFileTheLineAndTheKey) {
   }
 }
 
+// Every prefix of a valid file is read or refused with InputError, never another exception.
+TEST(KalibrTargetConfigTest, EveryTruncationIsReadOrRefused) {
+  for (const std::string text : {kAprilGrid, kCheckerboard}) {
+    for (std::size_t n = 0; n <= text.size(); ++n) {
+      try {
+        parseKalibrTargetConfig(text.substr(0, n), "cut.yaml");
+      } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("cut.yaml", 0), 0u) << e.what();
+      }
+    }
+  }
+}
+
 TEST(KalibrTargetConfigTest, MissingFileAndDirectoryAreNamed) {
   EXPECT_NE(inputErrorOf([] { readKalibrTargetConfig("/nonexistent/target.yaml"); }).find("/nonexistent/target.yaml: cannot open"),
             std::string::npos);
