@@ -7,6 +7,10 @@ find_package(Ceres 2.1 REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 
+# libapriltag (AprilGrid rendering and detection). Found once, here: its export file refuses a second
+# find_package in another directory once one of its targets is visible.
+find_package(apriltag REQUIRED)
+
 if(OBSCAL_WITH_ROS)
   # ROS 1's CMake configs run catkin's Python helpers; they need the system interpreter, which has
   # catkin_pkg (a pyenv python3 on PATH does not).

@@ -31,7 +31,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/obscalConfig.cmake ${CMAKE_CURRENT_BIN
 # The tools and the libraries they load, which are not part of the exported engine package.
 file(RELATIVE_PATH OBSCAL_BIN_TO_LIB /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
 foreach(library obscal_io obscal_io_ros obscal_io_streams obscal_output obscal_cli obscal_calibrate_config obscal_lcm obscal_report
-                obscal_report_estimate obscal_report_live obscal_simulation
+                obscal_report_estimate obscal_report_live obscal_simulation obscal_vision
                 obscal_simulation_ros)
   if(TARGET ${library})
     install(TARGETS ${library} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,4 +1,5 @@
 add_subdirectory(io)          # obscal::io (file readers) and obscal::io_ros (bag reader)
+add_subdirectory(vision)      # obscal::vision (calibration target detection)
 add_subdirectory(cli)         # obscal::cli (the shared command-line options, docs/naming.md)
 add_subdirectory(simulation)  # obscal::simulation and obscal_simulate
 add_subdirectory(degeneracy)  # obscal_degeneracy

@@ -1,8 +1,9 @@
 # obscal::simulation (ROS-free: analytic motions, sensor streams, TUM, EuRoC IMU CSV and ground-truth
-# YAML writers),
+# YAML writers, images of calibration targets),
 # obscal::simulation_ros (the ROS 1 bag writer) and the obscal_simulate executable.
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
 # GeographicLib is found by cmake/ObscalDependencies.cmake.
 
 add_library(obscal_simulation
@@ -14,13 +15,16 @@ add_library(obscal_simulation
   src/scenario.cpp
   src/tum_writer.cpp
   src/imu_csv_writer.cpp
-  src/truth_yaml_writer.cpp)
+  src/truth_yaml_writer.cpp
+  src/target_texture.cpp
+  src/target_renderer.cpp)
 add_library(obscal::simulation ALIAS obscal_simulation)
 set_target_properties(obscal_simulation PROPERTIES EXPORT_NAME simulation POSITION_INDEPENDENT_CODE ON)
 target_include_directories(obscal_simulation PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(obscal_simulation PUBLIC obscal::core obscal::io PRIVATE yaml-cpp)
+target_link_libraries(obscal_simulation PUBLIC obscal::core obscal::io obscal::models ${OpenCV_LIBS}
+  PRIVATE yaml-cpp apriltag::apriltag)
 obscal_set_warnings(obscal_simulation)
 
 if(OBSCAL_WITH_ROS)
