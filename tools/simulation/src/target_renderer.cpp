@@ -23,18 +23,9 @@ void requireGrey(double value, const char* field) {
   }
 }
 
-// The normalised rays (x/z, y/z) of the sample points of one image row, undistorted by OpenCV
-// iterated until the reprojection error is below 1e-10 px.
-std::vector<cv::Point2d> undistortRow(const PinholeCamera& camera, int v, int width, int n) {
-  const int samples = n * n;
-  std::vector<cv::Point2d> pixels;
-  pixels.reserve(static_cast<std::size_t>(width * n * n));
-  for (int u = 0; u < width; ++u) {
-    for (int k = 0; k < samples; ++k) {
-      const int k_v = (k * (n + 1)) % samples;
-      pixels.emplace_back(u - 0.5 + (k + 0.5) / samples, v - 0.5 + (k_v + 0.5) / samples);
-    }
-  }
+// The normalised rays (x/z, y/z) of `pixels`, undistorted by OpenCV iterated until the reprojection
+// error is below 1e-10 px.
+std::vector<cv::Point2d> undistort(const PinholeCamera& camera, std::vector<cv::Point2d> pixels) {
   const Eigen::Vector4d& k = camera.intrinsics();
   if (camera.model() == DistortionModel::kNone) {
     for (cv::Point2d& p : pixels) p = cv::Point2d((p.x - k(2)) / k(0), (p.y - k(3)) / k(1));
@@ -55,6 +46,19 @@ std::vector<cv::Point2d> undistortRow(const PinholeCamera& camera, int v, int wi
 
 }  // namespace
 
+SE3 cameraLookingAt(const Eigen::Vector3d& r_ct_t, const Eigen::Vector3d& p_t) {
+  const Eigen::Vector3d z = p_t - r_ct_t;
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(z.normalized()) * z.normalized();
+  if (!(z.norm() > 0.0) || !(x.norm() > 1e-9)) {
+    throw InvalidArgument("cameraLookingAt: the camera sits at the point it looks at, or looks along target x");
+  }
+  Eigen::Matrix3d C_tc;
+  C_tc.col(0) = x.normalized();
+  C_tc.col(2) = z.normalized();
+  C_tc.col(1) = C_tc.col(2).cross(C_tc.col(0));
+  return SE3(SO3::fromMatrix(C_tc), r_ct_t).inverse();
+}
+
 TargetRenderer::TargetRenderer(const CalibrationTarget& target, const PinholeCamera& camera, int width, int height,
                                const TargetRenderOptions& options)
     : target_(target),
@@ -74,12 +78,30 @@ TargetRenderer::TargetRenderer(const CalibrationTarget& target, const PinholeCam
   requireGrey(options.black_grey, "black_grey");
   requireGrey(options.white_grey, "white_grey");
   requireGrey(options.background_grey, "background_grey");
+  // Exact rays at the pixel corners (u +- 1/2, v +- 1/2), bilinear within each pixel: the distortion
+  // is smooth over a pixel, and this undistorts 1/n^2 as many points.
+  std::vector<cv::Point2d> pixel_corners;
+  pixel_corners.reserve(static_cast<std::size_t>(width + 1) * (height + 1));
+  for (int v = 0; v <= height; ++v) {
+    for (int u = 0; u <= width; ++u) pixel_corners.emplace_back(u - 0.5, v - 0.5);
+  }
+  const std::vector<cv::Point2d> corner_rays = undistort(camera, std::move(pixel_corners));
   const int n = options.supersampling;
-  rays_.reserve(static_cast<std::size_t>(width) * height * n * n * 2);
+  const int samples = n * n;
+  rays_.reserve(static_cast<std::size_t>(width) * height * samples * 2);
   for (int v = 0; v < height; ++v) {
-    for (const cv::Point2d& ray : undistortRow(camera, v, width, n)) {
-      rays_.push_back(static_cast<float>(ray.x));
-      rays_.push_back(static_cast<float>(ray.y));
+    for (int u = 0; u < width; ++u) {
+      const cv::Point2d& r00 = corner_rays[static_cast<std::size_t>(v * (width + 1) + u)];
+      const cv::Point2d& r01 = corner_rays[static_cast<std::size_t>(v * (width + 1) + u + 1)];
+      const cv::Point2d& r10 = corner_rays[static_cast<std::size_t>((v + 1) * (width + 1) + u)];
+      const cv::Point2d& r11 = corner_rays[static_cast<std::size_t>((v + 1) * (width + 1) + u + 1)];
+      for (int k = 0; k < samples; ++k) {
+        const double a = (k + 0.5) / samples;                          // along u
+        const double b = ((k * (n + 1)) % samples + 0.5) / samples;    // along v
+        const cv::Point2d ray = (1 - b) * ((1 - a) * r00 + a * r01) + b * ((1 - a) * r10 + a * r11);
+        rays_.push_back(static_cast<float>(ray.x));
+        rays_.push_back(static_cast<float>(ray.y));
+      }
     }
   }
 }

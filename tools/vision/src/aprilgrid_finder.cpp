@@ -9,6 +9,8 @@
 #include <apriltag/tag36h11.h>
 #include <opencv2/imgproc.hpp>
 
+#include "corner_refinement.h"
+
 namespace obscal {
 namespace vision {
 namespace detail {
@@ -21,8 +23,13 @@ constexpr int kExtraBorderBits = 1;
 // libapriltag's pixel coordinates put the centre of the first pixel at (0.5, 0.5); OpenCV's at (0, 0).
 constexpr float kLibraryPixelOffset = 0.5f;
 
-// Standard deviation (px) of the Gaussian smoothing before sub-pixel refinement.
-constexpr double kRefinementSmoothingPx = 1.5;
+// How far towards the grown-white image the image for libapriltag is brightened (about the pixels by
+// which each black edge moves in).
+constexpr double kSeparationStrengths[] = {0.5, 0.25};
+
+// The refinement window's half size as a fraction of the junction's clear radius: the window is
+// square in the image, so for a tag turned by 45 degrees its corner reaches sqrt(2) times further.
+constexpr double kWindowFraction = 0.8;
 
 // Beyond this fraction of the tag's side from a corner, the tag's data bits begin (2 of 10 bits).
 constexpr double kBorderFraction = 0.2;
@@ -32,17 +39,17 @@ struct Tag {
   std::array<cv::Point2f, 4> corners;  // libapriltag's order: bl, br, tr, tl of the upright tag
 };
 
-// The tag's corners as they are in `image`: libapriltag found them on the image with black shrunk by
-// one pixel, so each of the tag's edges lies one pixel further out (for a near-right angle at the
+// The tag's corners as they are in `image`: libapriltag found them on an image with black shrunk by
+// shrink_px, so each of the tag's edges lies that much further out (for a near-right angle at the
 // corner, the corner moves by the sum of the unit vectors along its two edges, outwards).
-std::array<cv::Point2f, 4> undoShrink(const std::array<cv::Point2f, 4>& shrunk) {
+std::array<cv::Point2f, 4> undoShrink(const std::array<cv::Point2f, 4>& shrunk, float shrink_px) {
   std::array<cv::Point2f, 4> corners;
   for (int j = 0; j < 4; ++j) {
     const cv::Point2f p = shrunk[j];
     const cv::Point2f from_previous = p - shrunk[(j + 3) % 4];
     const cv::Point2f from_next = p - shrunk[(j + 1) % 4];
-    corners[j] = p + from_previous / static_cast<float>(cv::norm(from_previous)) +
-                 from_next / static_cast<float>(cv::norm(from_next));
+    corners[j] = p + shrink_px * (from_previous / static_cast<float>(cv::norm(from_previous)) +
+                                  from_next / static_cast<float>(cv::norm(from_next)));
   }
   return corners;
 }
@@ -80,29 +87,39 @@ AprilGridFinder::~AprilGridFinder() {
 }
 
 TargetDetection AprilGridFinder::find(const cv::Mat& image) {
-  // Kalibr's corner squares touch the tags at their corners; libapriltag's segmentation would merge
-  // them with the tag into one black region and find no tag outline. Growing the white by one pixel
-  // (a 3 x 3 maximum filter) separates them; the corners are refined on the original image.
-  cv::Mat separated;
-  cv::dilate(image, separated, cv::Mat());
-  image_u8_t wrapped{separated.cols, separated.rows, static_cast<int32_t>(separated.step[0]), separated.data};
-  const std::unique_ptr<zarray_t, void (*)(zarray_t*)> found(apriltag_detector_detect(detector_, &wrapped),
-                                                             apriltag_detections_destroy);
+  // Kalibr's corner squares touch the tags at their corners: libapriltag's segmentation merges them
+  // with the tag into one black region wherever a pixel at the junction falls on the black side, and
+  // then finds no tag outline. Brightening towards the 3 x 3 maximum (which grows white by one pixel)
+  // separates them; too much of it erases the bits of small tags. Two strengths, merged by id, find
+  // the tags either finds; the corners are refined on the original image.
+  cv::Mat grown;
+  cv::dilate(image, grown, cv::Mat());
   TargetDetection detection;
   std::map<int, std::vector<Tag>> by_id;
-  for (int i = 0; i < zarray_size(found.get()); ++i) {
-    apriltag_detection_t* d = nullptr;
-    zarray_get(found.get(), i, &d);
-    if (d->id < 0 || d->id >= target_.tagCount()) {
-      ++detection.tags_outside_grid;
-      continue;
+  for (const double strength : kSeparationStrengths) {
+    cv::Mat separated;
+    cv::addWeighted(image, 1.0 - strength, grown, strength, 0.0, separated);
+    image_u8_t wrapped{separated.cols, separated.rows, static_cast<int32_t>(separated.step[0]), separated.data};
+    const std::unique_ptr<zarray_t, void (*)(zarray_t*)> found(apriltag_detector_detect(detector_, &wrapped),
+                                                               apriltag_detections_destroy);
+    std::map<int, std::vector<Tag>> pass;
+    int outside = 0;
+    for (int i = 0; i < zarray_size(found.get()); ++i) {
+      apriltag_detection_t* d = nullptr;
+      zarray_get(found.get(), i, &d);
+      if (d->id < 0 || d->id >= target_.tagCount()) {
+        ++outside;
+        continue;
+      }
+      std::array<cv::Point2f, 4> shrunk;
+      for (int j = 0; j < 4; ++j) {
+        shrunk[j] = cv::Point2f(static_cast<float>(d->p[j][0]) - kLibraryPixelOffset,
+                                static_cast<float>(d->p[j][1]) - kLibraryPixelOffset);
+      }
+      pass[d->id].push_back(Tag{d->id, undoShrink(shrunk, static_cast<float>(strength))});
     }
-    std::array<cv::Point2f, 4> shrunk;
-    for (int j = 0; j < 4; ++j) {
-      shrunk[j] = cv::Point2f(static_cast<float>(d->p[j][0]) - kLibraryPixelOffset,
-                              static_cast<float>(d->p[j][1]) - kLibraryPixelOffset);
-    }
-    by_id[d->id].push_back(Tag{d->id, undoShrink(shrunk)});
+    detection.tags_outside_grid = std::max(detection.tags_outside_grid, outside);
+    for (auto& [id, tags] : pass) by_id.emplace(id, std::move(tags));  // a tag found before stays
   }
   if (by_id.empty()) {
     detection.rejection = detection.tags_outside_grid > 0 ? RejectionReason::kForeignTagsOnly : RejectionReason::kNoTarget;
@@ -112,11 +129,6 @@ TargetDetection AprilGridFinder::find(const cv::Mat& image) {
   const double spacing = target_.aprilGridParameters().tag_spacing;
   const double junction_fraction = std::min(kBorderFraction, spacing > 0.0 ? spacing : kBorderFraction);
   const cv::TermCriteria criteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 40, 1e-3);
-  // cornerSubPix places an edge at the gradient-weighted mean of the pixels across it; on a sharp
-  // edge (one or two pixels wide) that mean is pulled towards pixel centres by up to 0.1 px. A
-  // symmetric smoothing spreads the edge without moving the junction.
-  cv::Mat smoothed;
-  cv::GaussianBlur(image, smoothed, cv::Size(0, 0), kRefinementSmoothingPx);
   std::vector<std::pair<int, Eigen::Vector2d>> corners;
   for (auto& [id, tags] : by_id) {
     if (tags.size() != 1) {  // one grid tag seen twice: neither can be trusted
@@ -124,18 +136,15 @@ TargetDetection AprilGridFinder::find(const cv::Mat& image) {
       continue;
     }
     const std::array<cv::Point2f, 4>& estimate = tags.front().corners;
-    const int half = std::clamp(static_cast<int>(std::floor(0.8 * junction_fraction * shortestSide(estimate))), 1,
+    const int half = std::clamp(static_cast<int>(std::floor(kWindowFraction * junction_fraction * shortestSide(estimate))), 1,
                                 options_.max_subpixel_half_window_px);
+    std::vector<cv::Point2f> refined(estimate.begin(), estimate.end());
     bool inside = true;
-    for (const cv::Point2f& p : estimate) {
-      inside = inside && p.x >= half + 1 && p.y >= half + 1 && p.x <= image.cols - half - 2 && p.y <= image.rows - half - 2;
-    }
+    for (cv::Point2f& p : refined) inside = inside && refineJunction(image, half, &p);
     if (!inside) {
       ++detection.tags_dropped;
       continue;
     }
-    std::vector<cv::Point2f> refined(estimate.begin(), estimate.end());
-    cv::cornerSubPix(smoothed, refined, cv::Size(half, half), cv::Size(-1, -1), criteria);
     bool stayed = true;
     for (int j = 0; j < 4; ++j) stayed = stayed && cv::norm(refined[j] - estimate[j]) <= options_.max_subpixel_displacement_px;
     if (!stayed) {

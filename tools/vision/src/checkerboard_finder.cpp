@@ -1,18 +1,23 @@
 #include "checkerboard_finder.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "corner_refinement.h"
 #include "obscal/core/errors.h"
 
 namespace obscal {
 namespace vision {
 namespace detail {
 namespace {
+
+constexpr int kMaxHalfWindowPx = 8;
 
 // OpenCV's corner array, read in the target's (row, column) order after a mirror or turn of it.
 class Grid {
@@ -100,10 +105,21 @@ TargetDetection findCheckerboard(const CalibrationTarget& target, const cv::Mat&
     return detection;
   }
   if (contrast < 0.0) grid.turnHalf();  // the odd sum makes a half turn invert every square
+  // findChessboardCornersSB's corners are good to a few tenths of a pixel; refined as X junctions
+  // within 0.4 of the shortest square side in the image (the next corner is a side away).
+  double shortest = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c + 1 < cols; ++c) shortest = std::min(shortest, static_cast<double>(cv::norm(grid.at(r, c + 1) - grid.at(r, c))));
+  }
+  for (int r = 0; r + 1 < rows; ++r) {
+    for (int c = 0; c < cols; ++c) shortest = std::min(shortest, static_cast<double>(cv::norm(grid.at(r + 1, c) - grid.at(r, c))));
+  }
+  const int half = std::clamp(static_cast<int>(0.4 * shortest), 1, kMaxHalfWindowPx);
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
+      cv::Point2f p = grid.at(r, c);
+      refineJunction(image, half, &p);  // a corner too near the border keeps OpenCV's position
       detection.corner_ids.push_back(r * cols + c);
-      const cv::Point2f p = grid.at(r, c);
       detection.corner_pixels.emplace_back(p.x, p.y);
     }
   }

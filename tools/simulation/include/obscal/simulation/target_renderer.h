@@ -74,6 +74,13 @@ struct RenderedTarget {
   std::vector<Eigen::Vector2d> corner_pixels;
 };
 
+// The pose T_ct of the target in the frame of a camera at r_ct_t (target frame) looking at the
+// target point p_t: camera z along p_t - r_ct_t, camera x as close to target x as that allows (so an
+// upright view of the printed face: image right = target x, image down = target -y, when the camera
+// faces the target head-on from z > 0). Throws InvalidArgument when the camera looks along target x
+// or sits at p_t.
+SE3 cameraLookingAt(const Eigen::Vector3d& r_ct_t, const Eigen::Vector3d& p_t);
+
 class TargetRenderer {
  public:
   TargetRenderer(const CalibrationTarget& target, const PinholeCamera& camera, int width, int height,
