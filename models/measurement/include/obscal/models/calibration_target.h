@@ -7,7 +7,9 @@
 //   targetRows, rowSpacingMeters, colSpacingMeters) otherwise.
 //
 // Target frame t (Kalibr's): origin at the grid's first corner, x along the columns, y along the
-// rows, z = x cross y out of the printed face's back (points lie in z = 0). Corner ids are Kalibr's
+// rows, z = x cross y out of the printed face (points lie in z = 0): seen from the front, x runs to
+// the right and y up, as on Kalibr's PDF page, and the tags read upright (a mirrored tag decodes to
+// nothing), so a camera that sees the print sits at z > 0 in t. Corner ids are Kalibr's
 // point indices, so a detection list and a Kalibr report name the same corners.
 //   AprilGrid (tag36h11), tagCols x tagRows tags of side tagSize (m), gaps tagSpacing * tagSize:
 //     a grid of 2 tagRows x 2 tagCols corners; corner (r, c) has id r * 2 tagCols + c and sits at
