@@ -1,7 +1,7 @@
 // Target detection and rendering times for 752 x 480 images (EuRoC's cam0 with its radtan
 // distortion): Kalibr's 6 x 6 AprilGrid and a 7 x 6 checkerboard, median ms per image over views
-// from several poses. Baselines in the same process: libapriltag-free OpenCV work is not separable,
-// so the ratio printed is detection time over render time of the same image.
+// from several poses; the ratio printed is detection time over the render time of the same image
+// (a baseline in the same process), and libapriltag's quad_decimate 2 is timed beside the default 1.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -35,13 +35,14 @@ SE3 view(const CalibrationTarget& target, double distance, double tilt_deg, doub
          simulation::cameraLookingAt(centre + distance * Eigen::Vector3d(std::sin(tilt), 0.0, std::cos(tilt)), centre);
 }
 
-void bench(const char* name, const CalibrationTarget& target, double distance) {
+void bench(const char* name, const CalibrationTarget& target, double distance,
+           const vision::TargetDetectorOptions& options = {}) {
   const PinholeCamera camera(DistortionModel::kRadTan, {458.654, 457.296, 367.215, 248.375},
                              {-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05});
   double construct_ms = 0.0;
   std::unique_ptr<simulation::TargetRenderer> renderer;
   construct_ms = milliseconds([&] { renderer = std::make_unique<simulation::TargetRenderer>(target, camera, 752, 480); });
-  vision::TargetDetector detector(target);
+  vision::TargetDetector detector(target, options);
   std::vector<double> render_ms, detect_ms;
   int accepted = 0, corners = 0;
   simulation::ImageDegradation noise;
@@ -67,6 +68,9 @@ void bench(const char* name, const CalibrationTarget& target, double distance) {
 int main() {
   std::printf("vision_bench: 752 x 480, radtan, median over 12 poses, grey noise sigma 2\n");
   bench("aprilgrid 6x6 (88 mm)", CalibrationTarget::aprilGrid({6, 6, 0.088, 0.3}), 1.2);
+  vision::TargetDetectorOptions decimated;
+  decimated.quad_decimate = 2.0;
+  bench("aprilgrid, quad_decimate 2", CalibrationTarget::aprilGrid({6, 6, 0.088, 0.3}), 1.2, decimated);
   bench("checkerboard 7x6 (60 mm)", CalibrationTarget::checkerboard({7, 6, 0.06, 0.06}), 1.0);
   return 0;
 }

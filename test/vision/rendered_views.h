@@ -18,9 +18,12 @@ namespace obscal::test {
 constexpr int kWidth = 376;
 constexpr int kHeight = 240;
 
-inline PinholeCamera pinholeCamera() { return PinholeCamera(DistortionModel::kNone, {229.3, 228.6, 183.6, 124.2}, {}); }
-inline PinholeCamera radtanCamera() {
-  return PinholeCamera(DistortionModel::kRadTan, {229.3, 228.6, 183.6, 124.2},
+// scale 2: EuRoC's full 752 x 480 camera.
+inline PinholeCamera pinholeCamera(double scale = 1.0) {
+  return PinholeCamera(DistortionModel::kNone, {229.3 * scale, 228.6 * scale, 183.6 * scale, 124.2 * scale}, {});
+}
+inline PinholeCamera radtanCamera(double scale = 1.0) {
+  return PinholeCamera(DistortionModel::kRadTan, {229.3 * scale, 228.6 * scale, 183.6 * scale, 124.2 * scale},
                        {-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05});
 }
 

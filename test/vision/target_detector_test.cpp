@@ -43,17 +43,20 @@ struct View {
   double tilt_deg;
   double roll_deg;
   double min_found = 1.0;  // fraction of the corners in view that must be found
-  // Tolerance factor on the RMS and maximum error: the AprilGrid seen 45 degrees oblique has a few
-  // tag corners refined 0.5 - 0.9 px off (libapriltag's estimate on the far, foreshortened side).
-  double tolerance_factor = 1.0;
+  // Tolerance factor on the maximum error: far away, tags of 15 px leave the refinement a window of
+  // 5 x 5 px.
+  double max_tolerance_factor = 1.0;
+  // Image scale: 2 renders EuRoC's full 752 x 480. A 6 x 6 grid seen 45 degrees oblique in 376 x 240
+  // has tags of 10 px on its far side, too small for a tenth of a pixel (there: 0.35 px RMS).
+  double scale = 1.0;
 };
 
 // Renders the view, detects, and checks every corner in view is found, with its id, well within a pixel.
 void expectAccurateDetection(const View& view, const ImageDegradation& degradation, double max_rms_px,
                              double max_error_px) {
   const CalibrationTarget& target = *view.target;
-  const TargetRenderer renderer(target, view.radtan ? test::radtanCamera() : test::pinholeCamera(), test::kWidth,
-                                test::kHeight);
+  const TargetRenderer renderer(target, view.radtan ? test::radtanCamera(view.scale) : test::pinholeCamera(view.scale),
+                                static_cast<int>(view.scale * test::kWidth), static_cast<int>(view.scale * test::kHeight));
   const RenderedTarget rendered =
       renderer.render(viewOf(test::cornerCentre(target), view.distance_m, view.tilt_deg, view.roll_deg), degradation);
   ASSERT_EQ(static_cast<int>(rendered.corner_ids.size()), target.cornerCount()) << view.name << ": not all in view";
@@ -67,8 +70,8 @@ void expectAccurateDetection(const View& view, const ImageDegradation& degradati
   const test::CornerErrors errors = cornerErrors(detection, rendered);
   test::report(view.name, errors);
   EXPECT_EQ(errors.not_in_view, 0) << view.name;
-  EXPECT_LT(errors.rms_px, view.tolerance_factor * max_rms_px) << view.name;
-  EXPECT_LT(errors.max_px, view.tolerance_factor * max_error_px) << view.name;
+  EXPECT_LT(errors.rms_px, max_rms_px) << view.name;
+  EXPECT_LT(errors.max_px, view.max_tolerance_factor * max_error_px) << view.name;
 }
 
 class DetectionAccuracyTest : public ::testing::TestWithParam<View> {};
@@ -94,7 +97,7 @@ INSTANTIATE_TEST_SUITE_P(
     AprilGrid, DetectionAccuracyTest,
     ::testing::Values(View{"Frontal", &aprilGrid(), false, 0.75, 0.0, 0.0},
                       View{"FrontalRadTan", &aprilGrid(), true, 0.75, 0.0, 0.0},
-                      View{"Oblique45RadTan", &aprilGrid(), true, 0.9, 45.0, 10.0, 0.9, 3.5},
+                      View{"Oblique45RadTan", &aprilGrid(), true, 0.9, 45.0, 10.0, 0.9, 1.0, 2.0},
                       View{"CloseRadTan", &smallAprilGrid(), true, 0.4, 15.0, 0.0},
                       View{"FarRadTan", &aprilGrid(), true, 1.3, 20.0, -30.0, 0.9, 1.2}),
     viewName);

@@ -87,7 +87,7 @@ TargetDetection findCheckerboard(const CalibrationTarget& target, const cv::Mat&
   const int rows = target.checkerboardParameters().corner_rows;
   TargetDetection detection;
   std::vector<cv::Point2f> found;
-  const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY;
+  const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE;
   if (!cv::findChessboardCornersSB(image, cv::Size(cols, rows), found, flags) ||
       found.size() != static_cast<std::size_t>(rows * cols)) {
     detection.rejection = RejectionReason::kNoTarget;
@@ -105,7 +105,8 @@ TargetDetection findCheckerboard(const CalibrationTarget& target, const cv::Mat&
     return detection;
   }
   if (contrast < 0.0) grid.turnHalf();  // the odd sum makes a half turn invert every square
-  // findChessboardCornersSB's corners are good to a few tenths of a pixel; refined as X junctions
+  // findChessboardCornersSB's corners (without its slower CALIB_CB_ACCURACY, which this refinement
+  // makes unnecessary) are good to a few tenths of a pixel; refined as X junctions
   // within 0.4 of the shortest square side in the image (the next corner is a side away).
   double shortest = std::numeric_limits<double>::infinity();
   for (int r = 0; r < rows; ++r) {

@@ -13,9 +13,11 @@
 // Image formation, per pixel (u, v) (OpenCV's convention: integer coordinates at pixel centres):
 //   N = n^2 sample points (n = supersampling) on a rotated grid, a rank-1 lattice:
 //   (u - 1/2 + (k + 1/2) / N, v - 1/2 + ((k (n + 1)) mod N + 1/2) / N), k = 0 .. N - 1, so that an edge
-//   along the pixel grid is resolved to 1/N px (a square n x n grid would resolve it to 1/n), each undistorted
-//   to a ray of the camera (cv::undistortPoints / cv::fisheye::undistortPoints, iterated to 1e-10 px,
-//   computed once in the constructor), intersected with the target plane z_t = 0, and given the
+//   along the pixel grid is resolved to 1/N px (a square n x n grid would resolve it to 1/n). A
+//   sample's ray is bilinear between the exact rays of its pixel's four corners (cv::undistortPoints /
+//   cv::fisheye::undistortPoints iterated to 1e-10 px, computed once in the constructor; the bilinear
+//   error is below 2e-3 px for EuRoC's radtan lens at 376 x 240, 8e-4 px at 752 x 480). The ray is
+//   intersected with the target plane z_t = 0, and the sample given the
 //   texture's grey (black_grey, white_grey, background_grey off the paper or when the ray misses the
 //   plane); the pixel is the mean of its samples (a box filter: anti-aliasing).
 //   Motion blur (exposure_s > 0): the camera moves relative to the target with a constant body twist
@@ -31,7 +33,7 @@
 //   corner: a distortion polynomial that folds back outside the field of view cannot place a corner
 //   from behind the lens into the image). Ascending id order, pixel beside id.
 //
-// Memory layout: the texture, the camera, and the ray map: 2 floats per sample
+// Memory layout: the texture, the camera, and the ray map: 2 floats per sample, pixel-major
 // (width x height x n^2 x 8 bytes: 46 MB for 752 x 480 at n = 4).
 #pragma once
 
