@@ -3,6 +3,7 @@
 #include "obscal/vision/target_detector.h"
 
 #include <set>
+#include <tuple>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -194,6 +195,27 @@ TEST(TargetDetectorTest, TooFewCornersIsRejectedWithItsReason) {
   options.min_corners = smallAprilGrid().cornerCount();
   TargetDetector content(smallAprilGrid(), options);
   EXPECT_TRUE(content.detect(rendered.image).accepted());
+}
+
+TEST(TargetDetectorTest, EquidistantLensGivesAccurateCorners) {
+  // Image scale 2 for the AprilGrid (752 x 480): its tags stay above 30 px.
+  for (const auto& [target, distance, scale] :
+       {std::tuple{&aprilGrid(), 1.0, 2.0}, std::tuple{&checkerboard(), 0.45, 1.0}}) {
+    const PinholeCamera fisheye(DistortionModel::kEquidistant, {190.0 * scale, 190.0 * scale, 188.0 * scale, 120.0 * scale},
+                                {-0.01, 0.005, -0.002, 0.0003});
+    const TargetRenderer renderer(*target, fisheye, static_cast<int>(scale * test::kWidth),
+                                  static_cast<int>(scale * test::kHeight));
+    const RenderedTarget rendered = renderer.render(viewOf(test::cornerCentre(*target), distance, 25.0, 20.0));
+    ASSERT_EQ(static_cast<int>(rendered.corner_ids.size()), target->cornerCount());
+    TargetDetector detector(*target);
+    const TargetDetection detection = detector.detect(rendered.image);
+    ASSERT_TRUE(detection.accepted()) << vision::rejectionText(detection.rejection);
+    EXPECT_EQ(detection.corner_ids, rendered.corner_ids);
+    const test::CornerErrors errors = cornerErrors(detection, rendered);
+    test::report(std::string(kalibrName(target->kind())) + " equidistant", errors);
+    EXPECT_LT(errors.rms_px, 0.1);
+    EXPECT_LT(errors.max_px, 0.3);
+  }
 }
 
 TEST(TargetDetectorTest, RefusesCheckerboardsThatLookTheSameTurned) {
