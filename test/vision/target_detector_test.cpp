@@ -2,6 +2,7 @@
 // corners well within a pixel, and each rejection with its reason.
 #include "obscal/vision/target_detector.h"
 
+#include <ostream>
 #include <set>
 #include <tuple>
 #include <string>
@@ -51,6 +52,9 @@ struct View {
   // has tags of 10 px on its far side, too small for a tenth of a pixel (there: 0.35 px RMS).
   double scale = 1.0;
 };
+
+// Test names and failure messages show the view's name (not its bytes).
+void PrintTo(const View& view, std::ostream* out) { *out << view.name; }
 
 // Renders the view, detects, and checks every corner in view is found, with its id, well within a pixel.
 void expectAccurateDetection(const View& view, const ImageDegradation& degradation, double max_rms_px,
