@@ -4,7 +4,9 @@
 // (a baseline in the same process), and libapriltag's quad_decimate 2 is timed beside the default 1.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "obscal/simulation/target_renderer.h"
@@ -39,9 +41,9 @@ void bench(const char* name, const CalibrationTarget& target, double distance,
            const vision::TargetDetectorOptions& options = {}) {
   const PinholeCamera camera(DistortionModel::kRadTan, {458.654, 457.296, 367.215, 248.375},
                              {-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05});
-  double construct_ms = 0.0;
   std::unique_ptr<simulation::TargetRenderer> renderer;
-  construct_ms = milliseconds([&] { renderer = std::make_unique<simulation::TargetRenderer>(target, camera, 752, 480); });
+  const double construct_ms =
+      milliseconds([&] { renderer = std::make_unique<simulation::TargetRenderer>(target, camera, 752, 480); });
   vision::TargetDetector detector(target, options);
   std::vector<double> render_ms, detect_ms;
   int accepted = 0, corners = 0;

@@ -23,7 +23,9 @@ using vision::TargetDetection;
 std::vector<cv::Mat> renderedImages(const CalibrationTarget& target) {
   const simulation::TargetRenderer renderer(target, test::pinholeCamera(), test::kWidth, test::kHeight);
   std::vector<cv::Mat> images;
-  for (double tilt : {0.0, 20.0}) images.push_back(renderer.render(test::viewOf(test::cornerCentre(target), 0.6, tilt)).image);
+  for (double tilt : {0.0, 20.0}) {
+    images.push_back(renderer.render(test::viewOf(test::cornerCentre(target), 0.6, tilt)).image);
+  }
   images.push_back(renderer.render(test::viewOf(Eigen::Vector3d(5.0, 0.0, 0.0), 1.0)).image);  // no target
   return images;
 }
@@ -59,7 +61,9 @@ TEST(DetectionCacheTest, SecondRunReadsIdenticalDetectionsWithoutDetecting) {
     EXPECT_EQ(again.rejection, first[i].rejection);
     EXPECT_EQ(again.corner_ids, first[i].corner_ids);
     ASSERT_EQ(again.corner_pixels.size(), first[i].corner_pixels.size());
-    for (std::size_t k = 0; k < again.corner_pixels.size(); ++k) EXPECT_EQ(again.corner_pixels[k], first[i].corner_pixels[k]);
+    for (std::size_t k = 0; k < again.corner_pixels.size(); ++k) {
+      EXPECT_EQ(again.corner_pixels[k], first[i].corner_pixels[k]);  // bit for bit
+    }
   }
   EXPECT_EQ(cache.hits(), static_cast<int>(images.size()));
   EXPECT_TRUE(first[0].accepted());

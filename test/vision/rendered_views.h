@@ -70,7 +70,8 @@ inline CornerErrors cornerErrors(const vision::TargetDetection& detection, const
 
 // Prints the measured errors, so that the test log holds the numbers.
 inline void report(const std::string& view, const CornerErrors& e) {
-  std::printf("[ measured ] %-40s corners %4d  rms %.4f px  max %.4f px\n", view.c_str(), e.matched, e.rms_px, e.max_px);
+  std::printf("[ measured ] %-40s corners %4d  rms %.4f px  max %.4f px\n", view.c_str(), e.matched, e.rms_px,
+              e.max_px);
 }
 
 }  // namespace obscal::test

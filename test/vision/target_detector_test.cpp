@@ -60,8 +60,9 @@ void PrintTo(const View& view, std::ostream* out) { *out << view.name; }
 void expectAccurateDetection(const View& view, const ImageDegradation& degradation, double max_rms_px,
                              double max_error_px) {
   const CalibrationTarget& target = *view.target;
-  const TargetRenderer renderer(target, view.radtan ? test::radtanCamera(view.scale) : test::pinholeCamera(view.scale),
-                                static_cast<int>(view.scale * test::kWidth), static_cast<int>(view.scale * test::kHeight));
+  const PinholeCamera camera = view.radtan ? test::radtanCamera(view.scale) : test::pinholeCamera(view.scale);
+  const TargetRenderer renderer(target, camera, static_cast<int>(view.scale * test::kWidth),
+                                static_cast<int>(view.scale * test::kHeight));
   const RenderedTarget rendered =
       renderer.render(viewOf(test::cornerCentre(target), view.distance_m, view.tilt_deg, view.roll_deg), degradation);
   ASSERT_EQ(static_cast<int>(rendered.corner_ids.size()), target.cornerCount()) << view.name << ": not all in view";
@@ -205,7 +206,8 @@ TEST(TargetDetectorTest, EquidistantLensGivesAccurateCorners) {
   // Image scale 2 for the AprilGrid (752 x 480): its tags stay above 30 px.
   for (const auto& [target, distance, scale] :
        {std::tuple{&aprilGrid(), 1.0, 2.0}, std::tuple{&checkerboard(), 0.45, 1.0}}) {
-    const PinholeCamera fisheye(DistortionModel::kEquidistant, {190.0 * scale, 190.0 * scale, 188.0 * scale, 120.0 * scale},
+    const PinholeCamera fisheye(DistortionModel::kEquidistant,
+                                {190.0 * scale, 190.0 * scale, 188.0 * scale, 120.0 * scale},
                                 {-0.01, 0.005, -0.002, 0.0003});
     const TargetRenderer renderer(*target, fisheye, static_cast<int>(scale * test::kWidth),
                                   static_cast<int>(scale * test::kHeight));
@@ -231,6 +233,26 @@ TEST(TargetDetectorTest, RefusesCheckerboardsThatLookTheSameTurned) {
       EXPECT_NE(std::string(e.what()).find("targetCols"), std::string::npos) << e.what();
     }
   }
+}
+
+TEST(TargetDetectorTest, RefusesOptionsOutOfRangeNamingThem) {
+  auto messageOf = [](vision::TargetDetectorOptions options) {
+    try {
+      TargetDetector detector(aprilGrid(), options);
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  vision::TargetDetectorOptions options;
+  options.min_corners = 0;
+  EXPECT_NE(messageOf(options).find("min_corners"), std::string::npos);
+  options = {};
+  options.quad_decimate = 0.5;
+  EXPECT_NE(messageOf(options).find("quad_decimate"), std::string::npos);
+  options = {};
+  options.max_subpixel_displacement_px = 0.0;
+  EXPECT_NE(messageOf(options).find("max_subpixel_displacement_px"), std::string::npos);
 }
 
 TEST(TargetDetectorTest, RefusesImagesThatAreNotEightBitGrey) {

@@ -178,9 +178,9 @@ void TargetRenderer::cornersInView(const SE3& T_ct, std::vector<int>* ids, std::
   for (int id = 0; id < target_.cornerCount(); ++id) {
     const Eigen::Vector3d p_c = T_ct.act(target_.corner(id));
     const std::optional<Eigen::Vector2d> pixel = camera_.project(p_c);
-    if (!pixel || !(pixel->x() >= -0.5 && pixel->x() < width_ - 0.5 && pixel->y() >= -0.5 && pixel->y() < height_ - 0.5)) {
-      continue;
-    }
+    const bool in_image = pixel && pixel->x() >= -0.5 && pixel->x() < width_ - 0.5 && pixel->y() >= -0.5 &&
+                          pixel->y() < height_ - 0.5;
+    if (!in_image) continue;
     // A sample of the corner's pixel (all lie within 1/2 px of its centre).
     const long u = std::lround(pixel->x()), v = std::lround(pixel->y());
     const std::size_t sample = (static_cast<std::size_t>(v) * width_ + static_cast<std::size_t>(u)) * n * n * 2;

@@ -122,7 +122,8 @@ TargetDetection AprilGridFinder::find(const cv::Mat& image) {
     for (auto& [id, tags] : pass) by_id.emplace(id, std::move(tags));  // a tag found before stays
   }
   if (by_id.empty()) {
-    detection.rejection = detection.tags_outside_grid > 0 ? RejectionReason::kForeignTagsOnly : RejectionReason::kNoTarget;
+    detection.rejection =
+        detection.tags_outside_grid > 0 ? RejectionReason::kForeignTagsOnly : RejectionReason::kNoTarget;
     return detection;
   }
 
@@ -136,7 +137,8 @@ TargetDetection AprilGridFinder::find(const cv::Mat& image) {
       continue;
     }
     const std::array<cv::Point2f, 4>& estimate = tags.front().corners;
-    const int half = std::clamp(static_cast<int>(std::floor(kWindowFraction * junction_fraction * shortestSide(estimate))), 1,
+    const double clear_radius_px = junction_fraction * shortestSide(estimate);
+    const int half = std::clamp(static_cast<int>(std::floor(kWindowFraction * clear_radius_px)), 1,
                                 options_.max_subpixel_half_window_px);
     std::vector<cv::Point2f> refined(estimate.begin(), estimate.end());
     bool inside = true;
@@ -146,7 +148,9 @@ TargetDetection AprilGridFinder::find(const cv::Mat& image) {
       continue;
     }
     bool stayed = true;
-    for (int j = 0; j < 4; ++j) stayed = stayed && cv::norm(refined[j] - estimate[j]) <= options_.max_subpixel_displacement_px;
+    for (int j = 0; j < 4; ++j) {
+      stayed = stayed && cv::norm(refined[j] - estimate[j]) <= options_.max_subpixel_displacement_px;
+    }
     if (!stayed) {
       ++detection.tags_dropped;
       continue;

@@ -55,7 +55,8 @@ double squareContrast(const cv::Mat& image, const Grid& grid, int rows, int cols
   int whites = 0, blacks = 0;
   for (int r = 0; r + 1 < rows; ++r) {
     for (int c = 0; c + 1 < cols; ++c) {
-      const cv::Point2f centre = 0.25f * (grid.at(r, c) + grid.at(r, c + 1) + grid.at(r + 1, c) + grid.at(r + 1, c + 1));
+      const cv::Point2f centre =
+          0.25f * (grid.at(r, c) + grid.at(r, c + 1) + grid.at(r + 1, c) + grid.at(r + 1, c + 1));
       const double grey = greyAt(image, centre);
       if ((r + c) % 2 == 0) {
         black += grey;
@@ -109,11 +110,14 @@ TargetDetection findCheckerboard(const CalibrationTarget& target, const cv::Mat&
   // makes unnecessary) are good to a few tenths of a pixel; refined as X junctions
   // within 0.4 of the shortest square side in the image (the next corner is a side away).
   double shortest = std::numeric_limits<double>::infinity();
+  auto side = [&](int r0, int c0, int r1, int c1) {
+    return static_cast<double>(cv::norm(grid.at(r1, c1) - grid.at(r0, c0)));
+  };
   for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c + 1 < cols; ++c) shortest = std::min(shortest, static_cast<double>(cv::norm(grid.at(r, c + 1) - grid.at(r, c))));
-  }
-  for (int r = 0; r + 1 < rows; ++r) {
-    for (int c = 0; c < cols; ++c) shortest = std::min(shortest, static_cast<double>(cv::norm(grid.at(r + 1, c) - grid.at(r, c))));
+    for (int c = 0; c < cols; ++c) {
+      if (c + 1 < cols) shortest = std::min(shortest, side(r, c, r, c + 1));
+      if (r + 1 < rows) shortest = std::min(shortest, side(r, c, r + 1, c));
+    }
   }
   const int half = std::clamp(static_cast<int>(0.4 * shortest), 1, kMaxHalfWindowPx);
   for (int r = 0; r < rows; ++r) {

@@ -97,7 +97,8 @@ void DetectionCache::load() {
     Words end(text.substr(end_line + 1, text.size() - end_line - 2));
     std::string keyword, checksum;
     std::uint64_t stored = 0;
-    if (!end.read(&keyword) || !end.read(&count) || !end.read(&checksum) || !end.done() || !parseHex(checksum, &stored)) {
+    if (!end.read(&keyword) || !end.read(&count) || !end.read(&checksum) || !end.done() ||
+        !parseHex(checksum, &stored)) {
       return ignore("malformed end line");
     }
     if (stored != fnv1a(before_end)) return ignore("checksum mismatch: corrupt or edited");

@@ -13,29 +13,33 @@
 // AprilGrid (Kalibr's, tag36h11 with a black border two bits wide, target_texture.h): libapriltag 3
 //   with tag36h11's codes laid out in that border (the library's own family has a one-bit border and
 //   cannot decode Kalibr's print), run on the image brightened towards its 3 x 3 maximum at two
-//   strengths (0.5 and 0.25; merged by id), because Kalibr's corner squares touch the tags and
-//   libapriltag's segmentation would otherwise merge them into one black region. A decoded tag whose id is not in the grid is ignored and counted
-//   (tags_outside_grid: another target in view, or a target file for another grid); the four corners
-//   of tag k are corners aprilTagCorners(k), in libapriltag's corner order (bottom-left,
-//   bottom-right, top-right, top-left of the upright tag). Each corner is then refined by
-//   cv::cornerSubPix on the X junction that Kalibr's black corner squares make (on the image smoothed
-//   locally, src/corner_refinement.h), with a window of half size 0.8 min(0.2, tagSpacing) x (the
-//   tag's shortest side in pixels), clamped to [1, max_subpixel_half_window_px]. A tag is dropped (tags_dropped) when its id is decoded twice, when a
-//   refinement window would leave the image, or when refinement moves a corner more than
+//   strengths (0.5 and 0.25, merged by id): Kalibr's corner squares touch the tags, and libapriltag's
+//   segmentation would otherwise merge them with the tags into one black region. A decoded tag whose
+//   id is not in the grid is ignored and counted (tags_outside_grid: another target in view, or a
+//   target file for another grid). The four corners of tag k are corners aprilTagCorners(k), in
+//   libapriltag's corner order (bottom-left, bottom-right, top-right, top-left of the upright tag).
+//   Each corner is refined by cv::cornerSubPix on the X junction that Kalibr's corner squares make,
+//   on the image smoothed locally (src/corner_refinement.h), with a window of half size
+//   0.8 min(0.2, tagSpacing) x (the tag's shortest side in pixels), clamped to
+//   [1, max_subpixel_half_window_px]. A tag is dropped (tags_dropped) when its id is decoded twice,
+//   when a refinement window would leave the image, or when refinement moves a corner more than
 //   max_subpixel_displacement_px (the junction was not where the tag said: blur, occlusion).
-//   Partly visible grids give the corners of the tags that are fully in view.
+//   Partly visible grids give the corners of the tags that are fully in view. Below about 12 px per
+//   tag side the window shrinks to 3 x 3 px and corners are good to a few tenths of a pixel only
+//   (docs/target_detection.md).
 // Checkerboard: cv::findChessboardCornersSB on the whole board, each corner then refined as an X
-//   junction like the AprilGrid's (window 0.4 x the shortest square side in the image); a board that is
-//   only partly in view is not found (kNoTarget), because its corners could not be named. OpenCV
-//   orders the corners up to a mirror and a 180-degree turn; both are resolved here: the mirror by the
-//   handedness of the grid in the image (the printed face is seen from its front, target x to the
-//   right and y up, so u_x v_y - v_x u_y < 0 for the image directions of target x and y), the turn by the colour of the squares: with Kalibr's print the
-//   square between corners (r, c) and (r + 1, c + 1) is black iff r + c is even, and a 180-degree
-//   turn inverts every square's colour only if targetCols + targetRows is odd. A board with
-//   targetCols + targetRows even (a 7 x 5 board, any square board) looks the same turned by 180
-//   degrees; its corners cannot be named from one image, and the constructor refuses it.
-//   When the squares do not tell black from white by kMinOrientationContrastGrey, the image is
-//   rejected (kAmbiguousOrientation).
+//   junction like the AprilGrid's (window 0.4 x the shortest square side in the image; a corner too
+//   near the image border for the window keeps OpenCV's position). A board only partly in view is
+//   not found (kNoTarget): its corners could not be named. OpenCV orders the corners up to a mirror
+//   and a 180-degree turn; both are resolved here. The mirror by the handedness of the grid in the
+//   image: the printed face is seen from its front, target x to the right and y up, so
+//   u_x v_y - v_x u_y < 0 for the image directions of target x and y. The turn by the colour of the
+//   squares: with Kalibr's print the square between corners (r, c) and (r + 1, c + 1) is black iff
+//   r + c is even, and a 180-degree turn inverts every square's colour only if targetCols +
+//   targetRows is odd. A board with targetCols + targetRows even (a 7 x 5 board, any square board)
+//   looks the same turned by 180 degrees; its corners cannot be named from one image, and the
+//   constructor refuses it. When the squares do not tell white from black by
+//   kMinOrientationContrastGrey, the image is rejected (kAmbiguousOrientation).
 //
 // Memory layout: the target, the options and, for an AprilGrid, the libapriltag detector and family.
 #pragma once
