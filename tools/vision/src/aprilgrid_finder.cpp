@@ -129,7 +129,6 @@ TargetDetection AprilGridFinder::find(const cv::Mat& image) {
 
   const double spacing = target_.aprilGridParameters().tag_spacing;
   const double junction_fraction = std::min(kBorderFraction, spacing > 0.0 ? spacing : kBorderFraction);
-  const cv::TermCriteria criteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 40, 1e-3);
   std::vector<std::pair<int, Eigen::Vector2d>> corners;
   for (auto& [id, tags] : by_id) {
     if (tags.size() != 1) {  // one grid tag seen twice: neither can be trusted
