@@ -15,6 +15,7 @@ obscal_engine_library(calib
   src/calibration_pin.cpp
   src/cost_functions.cpp
   src/imu_cost_functions.cpp
+  src/target_corners_cost.cpp
   src/factor.cpp
   src/consistency_check.cpp
   src/marginalization.cpp

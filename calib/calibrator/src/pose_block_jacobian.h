@@ -16,11 +16,18 @@ inline const Se3Manifold& se3Manifold() {
   return manifold;
 }
 
+using PoseMinusJacobian = Eigen::Matrix<double, 6, 7, Eigen::RowMajor>;
+
+// MinusJacobian(x) of the pose block x: for costs that write many rows against one block.
+inline PoseMinusJacobian poseMinusJacobian(const double* x) {
+  PoseMinusJacobian minus_jacobian;
+  se3Manifold().MinusJacobian(x, minus_jacobian.data());
+  return minus_jacobian;
+}
+
 template <int Rows>
 void writePoseJacobian(const Eigen::Matrix<double, Rows, 6>& J_tangent, const double* x, double* out) {
-  Eigen::Matrix<double, 6, 7, Eigen::RowMajor> minus_jacobian;
-  se3Manifold().MinusJacobian(x, minus_jacobian.data());
-  Eigen::Map<Eigen::Matrix<double, Rows, 7, Eigen::RowMajor>>{out} = J_tangent * minus_jacobian;
+  Eigen::Map<Eigen::Matrix<double, Rows, 7, Eigen::RowMajor>>{out} = J_tangent * poseMinusJacobian(x);
 }
 
 }  // namespace obscal::detail
