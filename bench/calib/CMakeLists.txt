@@ -22,3 +22,10 @@ target_link_libraries(calib_bench PRIVATE obscal_test_support obscal::io ${OpenC
 get_filename_component(OBSCAL_BENCH_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
 target_compile_definitions(calib_bench PRIVATE OBSCAL_BENCH_SHARED_DATA_DIR="${OBSCAL_BENCH_SHARED_DATA_DIR}")
 obscal_set_warnings(calib_bench)
+
+# camera_cost_bench: ns per corner of the target reprojection factor and us per image of the target
+# pose (issue 14), on test/support's synthetic target views.
+add_executable(camera_cost_bench camera_cost_bench.cpp)
+target_include_directories(camera_cost_bench PRIVATE ${PROJECT_SOURCE_DIR}/test/support)
+target_link_libraries(camera_cost_bench PRIVATE obscal::calib obscal::initialization)
+obscal_set_warnings(camera_cost_bench)

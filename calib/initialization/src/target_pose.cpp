@@ -156,19 +156,20 @@ Fit refine(SE3 T_tc, const std::vector<Eigen::Vector3d>& points_t, const std::ve
     damped.diagonal() *= 1.0 + lambda;
     const Vector6d d = damped.ldlt().solve(current->Jte);
     if (!d.allFinite()) break;
+    // Converged when the linear model promises no decrease above a relative 1e-12 (or 1e-18 px^2 on
+    // exact pixels): Gauss-Newton converges quadratically from IPPE's start, in a few iterations, and
+    // a step rejected there is round-off, not a reason to damp further.
+    const double promised = d.dot(2.0 * current->Jte - current->JtJ * d);
+    if (promised <= 1e-12 * current->sum_squared_px + 1e-18) break;
     const SE3 candidate = perturbed(T_tc, d);
     const std::optional<Linearisation> next = linearise(candidate, points_t, corners, camera);
     if (!next || next->sum_squared_px > current->sum_squared_px) {
       lambda *= 10.0;
       continue;
     }
-    const double decrease = current->sum_squared_px - next->sum_squared_px;
     T_tc = candidate;
     current = next;
     lambda = std::max(1e-9, lambda / 10.0);
-    // Converged: the step no longer lowers the cost by a relative 1e-12 (Gauss-Newton converges
-    // quadratically from IPPE's start, so this takes a few iterations).
-    if (decrease <= 1e-12 * current->sum_squared_px || d.norm() < 1e-14) break;
   }
   return {T_tc, current->sum_squared_px, current->JtJ};
 }
