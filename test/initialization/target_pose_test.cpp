@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -82,20 +83,20 @@ TEST(TargetPoseTest, ErrorWithNoiseIsWithinItsCovariance) {
 }
 
 // Over 300 noisy draws the mean NEES lies in the 95 % band of a consistent 6-dof estimate,
-// 6 +- 1.96 sqrt(12 / 300) = [5.61, 6.39], in an oblique and a far view with radtan distortion, on a
-// 4 x 4 grid (64 corners) to keep the test fast.
+// 6 +- 1.96 sqrt(12 / 300) = [5.61, 6.39]: a 45 deg oblique view with radtan distortion and a far
+// view with the undistorted camera, on a 4 x 4 grid (64 corners) to keep the test fast.
 TEST(TargetPoseTest, CovarianceIsHonestOverMonteCarloDraws) {
   const CalibrationTarget target = test::testAprilGrid(4, 4);
-  const PinholeCamera camera = test::targetTestCameras()[1];
+  const std::vector<PinholeCamera> cameras = test::targetTestCameras();
   const double sigma = 0.5;
   constexpr int kDraws = 300;
   TargetPoseOptions options;
   options.pixel_sigma_px = sigma;
-  for (const View& v : {views()[1], views()[4]}) {
+  for (const auto& [v, camera] : {std::pair{views()[1], cameras[1]}, std::pair{views()[4], cameras[0]}}) {
     SCOPED_TRACE(v.name);
-    double sum = 0.0;
     const SE3 truth = test::cameraLookingAtTarget(target, v.distance_m, v.tilt);
     std::mt19937 rng(1413);
+    double sum = 0.0;
     for (int k = 0; k < kDraws; ++k) {
       const auto corners = test::observeTarget(camera, target, truth, sigma * sigma * Eigen::Matrix2d::Identity(), rng);
       const TargetPose pose = estimateTargetPose(corners, target, camera, options);
@@ -176,6 +177,26 @@ TEST(TargetPoseTest, RefusesAnAmbiguousPlanarPose) {
   }
   EXPECT_GE(ambiguous_far, 18);
   EXPECT_EQ(ok_near, 20);
+}
+
+// A 3 x 3 AprilGrid (0.32 m) seen frontally from 2 m: the tilt sits at the fold of the cost.
+TEST(TargetPoseTest, RefusesAPoseAtTheWeakPerspectiveFold) {
+  const CalibrationTarget target = test::testAprilGrid(3, 3);
+  const PinholeCamera camera = test::targetTestCameras()[1];
+  const double sigma = 0.5;
+  TargetPoseOptions options;
+  options.pixel_sigma_px = sigma;
+  std::mt19937 rng(1416);
+  int fold = 0;
+  const SE3 truth = test::cameraLookingAtTarget(target, 2.0, Eigen::Vector3d::Zero());
+  for (int k = 0; k < 20; ++k) {
+    const auto corners = test::observeTarget(camera, target, truth, sigma * sigma * Eigen::Matrix2d::Identity(), rng);
+    const TargetPose pose = estimateTargetPose(corners, target, camera, options);
+    if (pose.refusal != TargetPoseRefusal::kNonlinear) continue;
+    ++fold;
+    EXPECT_NE(pose.reason.find("not determined to first order"), std::string::npos) << pose.reason;
+  }
+  EXPECT_GE(fold, 16);
 }
 
 TEST(TargetPoseTest, RejectsBadInput) {

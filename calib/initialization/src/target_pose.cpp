@@ -31,11 +31,16 @@ constexpr double kMinReciprocalCondition = 1e-12;
 // the same minimum reached twice.
 constexpr double kDistinctMahalanobis2 = 1.0;
 constexpr int kMaxIterations = 50;
+// The fold check (D111): how far toward the mirrored pose, in sigmas of the covariance, and the
+// smallest accepted ratio of the chi-square rise there to the rise the covariance predicts.
+constexpr double kFoldSigmas = 5.0;
+constexpr double kMinFoldRatio = 0.6;
 
 struct Fit {
   SE3 T_tc;
   double sum_squared_px = std::numeric_limits<double>::infinity();  // sum_i |e_i|^2
   Matrix6d information = Matrix6d::Zero();                          // J^T J, px^-2 not applied
+  SE3 start;                                                        // the IPPE pose it started from
 };
 
 void validate(const std::vector<CornerObservation>& corners, const TargetPoseOptions& options) {
@@ -171,7 +176,7 @@ Fit refine(SE3 T_tc, const std::vector<Eigen::Vector3d>& points_t, const std::ve
     current = next;
     lambda = std::max(1e-9, lambda / 10.0);
   }
-  return {T_tc, current->sum_squared_px, current->JtJ};
+  return {T_tc, current->sum_squared_px, current->JtJ, SE3()};
 }
 
 TargetPose refuse(TargetPose pose, TargetPoseRefusal refusal, std::string reason) {
@@ -201,6 +206,7 @@ TargetPose estimateTargetPose(const std::vector<CornerObservation>& corners, con
   std::vector<Fit> fits;
   for (const SE3& start : ippePoses(points_t, normalisedPoints(corners, camera))) {
     fits.push_back(refine(start, points_t, corners, camera));
+    fits.back().start = start;
   }
   std::sort(fits.begin(), fits.end(), [](const Fit& a, const Fit& b) { return a.sum_squared_px < b.sum_squared_px; });
   if (fits.empty() || !std::isfinite(fits.front().sum_squared_px)) {
@@ -227,6 +233,30 @@ TargetPose estimateTargetPose(const std::vector<CornerObservation>& corners, con
       msg << "ambiguous: the other planar pose fits within chi-square " << chi2_gap << " of the best, "
           << std::sqrt(mahalanobis2) << " sigma away";
       return refuse(pose, TargetPoseRefusal::kAmbiguous, msg.str());
+    }
+  }
+  if (fits.size() > 1) {
+    // Toward the other side of the planar ambiguity the cost of a weak-perspective view flattens (a
+    // fold): the covariance then understates the error. The direction is that of the mirrored IPPE
+    // start (of the two starts, the one farther from the best); the rise is taken kFoldSigmas out,
+    // or at the mirror if it is closer (D111).
+    const auto mahalanobis2Of = [&](const SE3& T) {
+      const Vector6d d = globalPoseError(T, best.T_tc);
+      return d.dot(best.information * d) / variance;
+    };
+    const SE3& mirror = mahalanobis2Of(fits[0].start) > mahalanobis2Of(fits[1].start) ? fits[0].start : fits[1].start;
+    const double distance2 = mahalanobis2Of(mirror);
+    const double s = distance2 > kFoldSigmas * kFoldSigmas ? kFoldSigmas / std::sqrt(distance2) : 1.0;
+    const Vector6d step = s * globalPoseError(mirror, best.T_tc);
+    const std::optional<Linearisation> there = linearise(perturbed(best.T_tc, step), points_t, corners, camera);
+    const double rise = there ? (there->sum_squared_px - best.sum_squared_px) / variance
+                              : std::numeric_limits<double>::infinity();
+    const double expected = s * s * distance2;
+    if (rise < kMinFoldRatio * expected) {
+      std::ostringstream msg;
+      msg << "not determined to first order: toward the mirrored pose the reprojection chi-square rises by "
+          << rise << " where the covariance predicts " << expected;
+      return refuse(pose, TargetPoseRefusal::kNonlinear, msg.str());
     }
   }
   if (pose.rms_px > options.max_rms_px) {

@@ -30,14 +30,19 @@
 //                    most Phi(-sqrt(t)) over all D: 0.13 % for the default t = 9. Between the two
 //                    minima the cost is no quadratic bowl, and the covariance would not describe the
 //                    error;
+//   kNonlinear       the cost is no quadratic bowl toward the other side of the planar ambiguity:
+//                    5 sigma (of the covariance) from the best toward the mirrored IPPE pose, or at
+//                    that pose if it is closer, the chi-square rises by less than 0.6 of what the
+//                    covariance predicts. This is the weak-perspective fold of a small or distant
+//                    target seen nearly frontally, where the covariance understates the tilt error;
 //   kReprojection    rms_px above options.max_rms_px (wrong corner ids, wrong intrinsics, a
 //                    corner on the wrong tag).
 //
 // Limits of the covariance (first order): it is honest (mean NEES 5.7-6.1 over 300-3000 draws) when
-// the target spans a good part of the image, or is seen obliquely. A small target seen nearly
-// frontally (weak perspective: a 3 x 3 AprilGrid of 0.32 m at 2 m, a 6 x 6 one at 8 m) leaves its tilt
-// at a fold of the cost, and the covariance then understates the tilt error (a quarter of such
-// poses have NEES above the 99.9 % point); those views are also weak for the calibration.
+// the target spans a good part of the image or is seen obliquely. In weak views the checks above
+// refuse most poses whose error lies outside their covariance, not all: of 100 noisy images
+// (0.5 px) of a 3 x 3 AprilGrid (0.32 m) at 4 m turned 0.3 rad, 49 are accepted and 11 of those
+// have NEES above the 99.9 % point (22.5); a 6 x 6 grid within 2 m accepts every pose, none above it.
 //
 // Errors: InvalidArgument for a corner id listed twice, a non-finite pixel or invalid options;
 // OutOfRange for a corner id the target does not have.
@@ -60,7 +65,7 @@ struct TargetPoseOptions {
   double ambiguity_chi2 = 9.0;  // see kAmbiguous
 };
 
-enum class TargetPoseRefusal { kNone, kTooFewCorners, kDegenerate, kAmbiguous, kReprojection };
+enum class TargetPoseRefusal { kNone, kTooFewCorners, kDegenerate, kAmbiguous, kNonlinear, kReprojection };
 
 struct TargetPose {
   static constexpr int kMinCorners = 4;
