@@ -8,6 +8,7 @@ obscal_engine_library(models
   src/pinhole_camera.cpp
   src/camera_projection.cpp
   src/calibration_target.cpp
+  src/corner_observation.cpp
   src/relative_pose.cpp
   PUBLIC obscal::core
   PRIVATE ${OpenCV_LIBS})

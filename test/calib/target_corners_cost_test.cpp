@@ -96,6 +96,11 @@ TargetCornersAtVelocityCost costOf(const PinholeCamera& camera, const Calibratio
   return TargetCornersAtVelocityCost(camera, target, corners, R, s.omega_ba_b, kImageStampNs, s.t_k_ns);
 }
 
+// The cost of the exact pixels of a scene, with a 1 px sigma (whitening the identity).
+TargetCornersAtVelocityCost exactCost(const PinholeCamera& camera, const CalibrationTarget& target, const Scene& s) {
+  return costOf(camera, target, s, test::observeTarget(camera, target, s.T_tc), imageNoiseCovariance(1.0));
+}
+
 // At the state that produced the pixels, every residual vanishes: the prediction is the corner seen
 // from the independently composed camera pose T_tc (the shifted keyframe pose times T_bc).
 TEST(TargetCornersCostTest, PredictsThePixelsOfTheComposedCameraPose) {
@@ -121,8 +126,7 @@ TEST(TargetCornersCostTest, ShiftsByTheOffsetInTheConventionsSense) {
   const CalibrationTarget target = test::testAprilGrid(3, 2);
   const PinholeCamera camera = test::targetTestCameras()[1];
   const Scene s = scenes(target)[1];
-  const auto exact = test::observeTarget(camera, target, s.T_tc);
-  const TargetCornersAtVelocityCost cost = costOf(camera, target, s, exact, imageNoiseCovariance(1.0));
+  const TargetCornersAtVelocityCost cost = exactCost(camera, target, s);
   Blocks x(s);
   x.tau_bc = -s.tau_bc;
   // 24 ms of motion at ~1 m/s and ~1.5 rad/s is many pixels.

@@ -34,6 +34,16 @@ std::vector<View> views() {
           {"far", 3.0, Eigen::Vector3d(0.3, 0.3, 0.0)}};
 }
 
+// The pose from one image of the camera at `truth` with pixel noise sigma per axis, estimated with
+// that sigma.
+TargetPose noisyPose(const CalibrationTarget& target, const PinholeCamera& camera, const SE3& truth, double sigma,
+                     std::mt19937& rng) {
+  TargetPoseOptions options;
+  options.pixel_sigma_px = sigma;
+  const Eigen::Matrix2d R = sigma * sigma * Eigen::Matrix2d::Identity();
+  return estimateTargetPose(test::observeTarget(camera, target, truth, R, rng), target, camera, options);
+}
+
 double nees(const TargetPose& estimate, const SE3& truth) {
   const Vector6d e = globalPoseError(estimate.T_tc, truth);
   return e.dot(estimate.covariance.ldlt().solve(e));
@@ -88,18 +98,14 @@ TEST(TargetPoseTest, ErrorWithNoiseIsWithinItsCovariance) {
 TEST(TargetPoseTest, CovarianceIsHonestOverMonteCarloDraws) {
   const CalibrationTarget target = test::testAprilGrid(4, 4);
   const std::vector<PinholeCamera> cameras = test::targetTestCameras();
-  const double sigma = 0.5;
   constexpr int kDraws = 300;
-  TargetPoseOptions options;
-  options.pixel_sigma_px = sigma;
   for (const auto& [v, camera] : {std::pair{views()[1], cameras[1]}, std::pair{views()[4], cameras[0]}}) {
     SCOPED_TRACE(v.name);
     const SE3 truth = test::cameraLookingAtTarget(target, v.distance_m, v.tilt);
     std::mt19937 rng(1413);
     double sum = 0.0;
     for (int k = 0; k < kDraws; ++k) {
-      const auto corners = test::observeTarget(camera, target, truth, sigma * sigma * Eigen::Matrix2d::Identity(), rng);
-      const TargetPose pose = estimateTargetPose(corners, target, camera, options);
+      const TargetPose pose = noisyPose(target, camera, truth, 0.5, rng);
       ASSERT_TRUE(pose.ok) << pose.reason;
       sum += nees(pose, truth);
     }
@@ -158,16 +164,12 @@ TEST(TargetPoseTest, RefusesAReprojectionErrorAboveTheLimit) {
 TEST(TargetPoseTest, RefusesAnAmbiguousPlanarPose) {
   const CalibrationTarget target = test::testAprilGrid(2, 2);
   const PinholeCamera camera = test::targetTestCameras()[1];
-  const double sigma = 0.5;
-  TargetPoseOptions options;
-  options.pixel_sigma_px = sigma;
   std::mt19937 rng(1414);
   int ambiguous_far = 0, ok_near = 0;
   for (int k = 0; k < 20; ++k) {
     for (const double distance : {4.0, 1.0}) {
       const SE3 truth = test::cameraLookingAtTarget(target, distance, Eigen::Vector3d(0.3, 0.0, 0.0));
-      const auto corners = test::observeTarget(camera, target, truth, sigma * sigma * Eigen::Matrix2d::Identity(), rng);
-      const TargetPose pose = estimateTargetPose(corners, target, camera, options);
+      const TargetPose pose = noisyPose(target, camera, truth, 0.5, rng);
       if (distance > 2.0 && pose.refusal == TargetPoseRefusal::kAmbiguous) {
         ++ambiguous_far;
         EXPECT_NE(pose.reason.find("ambiguous"), std::string::npos) << pose.reason;
@@ -183,15 +185,11 @@ TEST(TargetPoseTest, RefusesAnAmbiguousPlanarPose) {
 TEST(TargetPoseTest, RefusesAPoseAtTheWeakPerspectiveFold) {
   const CalibrationTarget target = test::testAprilGrid(3, 3);
   const PinholeCamera camera = test::targetTestCameras()[1];
-  const double sigma = 0.5;
-  TargetPoseOptions options;
-  options.pixel_sigma_px = sigma;
   std::mt19937 rng(1416);
   int fold = 0;
   const SE3 truth = test::cameraLookingAtTarget(target, 2.0, Eigen::Vector3d::Zero());
   for (int k = 0; k < 20; ++k) {
-    const auto corners = test::observeTarget(camera, target, truth, sigma * sigma * Eigen::Matrix2d::Identity(), rng);
-    const TargetPose pose = estimateTargetPose(corners, target, camera, options);
+    const TargetPose pose = noisyPose(target, camera, truth, 0.5, rng);
     if (pose.refusal != TargetPoseRefusal::kNonlinear) continue;
     ++fold;
     EXPECT_NE(pose.reason.find("not determined to first order"), std::string::npos) << pose.reason;

@@ -1,8 +1,6 @@
 #include "obscal/calib/target_corners_cost.h"
 
 #include <cmath>
-#include <set>
-#include <sstream>
 
 #include "obscal/calib/cost_functions.h"
 #include "obscal/core/body_twist.h"
@@ -51,14 +49,8 @@ TargetCornersAtVelocityCost::TargetCornersAtVelocityCost(const PinholeCamera& ca
       omega_(omega_ba_b),
       stamp_gap_s_(toSeconds(t_c_ns - t_k_ns)) {
   if (corners.empty()) throw InvalidArgument("TargetCornersAtVelocityCost: the image has no corners");
-  std::set<int> seen;
+  validateCornerObservations(corners, "TargetCornersAtVelocityCost");
   for (const CornerObservation& c : corners) {
-    if (!seen.insert(c.id).second || !c.pixel.allFinite()) {
-      std::ostringstream msg;
-      msg << "TargetCornersAtVelocityCost: corner " << c.id
-          << (c.pixel.allFinite() ? " is listed twice" : " has a non-finite pixel");
-      throw InvalidArgument(msg.str());
-    }
     landmarks_a_.push_back(target.corner(c.id));  // OutOfRange for an id the target does not have
     measured_.push_back(c.pixel);
   }

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -51,15 +50,7 @@ void validate(const std::vector<CornerObservation>& corners, const TargetPoseOpt
         << options.pixel_sigma_px << ", " << options.max_rms_px << ", " << options.ambiguity_chi2 << ")";
     throw InvalidArgument(msg.str());
   }
-  std::set<int> seen;
-  for (const CornerObservation& c : corners) {
-    if (!seen.insert(c.id).second || !c.pixel.allFinite()) {
-      std::ostringstream msg;
-      msg << "estimateTargetPose: corner " << c.id
-          << (c.pixel.allFinite() ? " is listed twice" : " has a non-finite pixel");
-      throw InvalidArgument(msg.str());
-    }
-  }
+  validateCornerObservations(corners, "estimateTargetPose");
 }
 
 // Ratio of the smallest to the largest standard deviation of the corners' in-plane positions.

@@ -2,8 +2,10 @@
 // (CalibrationTarget's ids, Kalibr's point indices) and the pixel where it was seen.
 //
 // Contract: a plain value; whoever consumes a list of them (the reprojection cost, the target pose)
-// checks the ids against its target and the pixels for finiteness.
+// checks it with validateCornerObservations and the ids against its target.
 #pragma once
+
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -13,5 +15,8 @@ struct CornerObservation {
   int id = 0;                                        // CalibrationTarget::corner(id)
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // (u, v), pixels, OpenCV's image convention
 };
+
+// Throws InvalidArgument, naming `who` and the corner, for an id listed twice or a non-finite pixel.
+void validateCornerObservations(const std::vector<CornerObservation>& corners, const char* who);
 
 }  // namespace obscal
