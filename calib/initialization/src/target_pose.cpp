@@ -215,6 +215,12 @@ TargetPose estimateTargetPose(const std::vector<CornerObservation>& corners, con
   // sigma^2 (J^T J)^-1 from the eigen-decomposition, symmetric by construction (D111).
   pose.covariance = variance * eigen.eigenvectors() * lambdas.cwiseInverse().asDiagonal() *
                     eigen.eigenvectors().transpose();
+  // Pixels the pose cannot explain (wrong ids or intrinsics) first: the checks below assume the model.
+  if (pose.rms_px > options.max_rms_px) {
+    std::ostringstream msg;
+    msg << "reprojection RMS " << pose.rms_px << " px above the limit " << options.max_rms_px << " px";
+    return refuse(pose, TargetPoseRefusal::kReprojection, msg.str());
+  }
   if (fits.size() > 1 && std::isfinite(fits[1].sum_squared_px)) {
     const double chi2_gap = (fits[1].sum_squared_px - best.sum_squared_px) / variance;
     const Vector6d d = globalPoseError(fits[1].T_tc, best.T_tc);
@@ -249,11 +255,6 @@ TargetPose estimateTargetPose(const std::vector<CornerObservation>& corners, con
           << rise << " where the covariance predicts " << expected;
       return refuse(pose, TargetPoseRefusal::kNonlinear, msg.str());
     }
-  }
-  if (pose.rms_px > options.max_rms_px) {
-    std::ostringstream msg;
-    msg << "reprojection RMS " << pose.rms_px << " px above the limit " << options.max_rms_px << " px";
-    return refuse(pose, TargetPoseRefusal::kReprojection, msg.str());
   }
   pose.ok = true;
   return pose;

@@ -15,13 +15,15 @@
 //        covariance = sigma^2 (J^T J)^-1,   J = d y / d (dphi, dr) stacked over the corners
 //      (6x6, rows and columns (e_phi, e_r) as globalPoseError orders them: it can be handed to
 //      GlobalPoseCost as the covariance of T_ac), and
-//        rms_px = sqrt(mean_i |e_i|^2)   (the RMS distance; per axis it is rms_px / sqrt(2)).
+//        rms_px = sqrt(mean_i |e_i|^2)   (the RMS distance; with isotropic noise rms_px / sqrt(2) per axis).
 //
-// Refusals (ok = false, `refusal` and `reason` say which; the pose fields hold what was found, if
-// anything):
+// Refusals (ok = false, `refusal` and `reason` say which, the first that applies in this order;
+// the pose fields hold what was found, if anything):
 //   kTooFewCorners   fewer than kMinCorners corners;
 //   kDegenerate      the corners' target positions (nearly) on a line, no pose from IPPE, or the
 //                    information J^T J singular (reciprocal condition below 1e-12);
+//   kReprojection    rms_px above options.max_rms_px (wrong corner ids, wrong intrinsics, a
+//                    corner on the wrong tag);
 //   kAmbiguous       the other IPPE pose, refined to a distinct minimum (more than 1 sigma from the
 //                    best under its covariance), explains the pixels almost as well: its chi-square
 //                    exceeds the best's by less than options.ambiguity_chi2. The two sides of the
@@ -34,9 +36,7 @@
 //                    5 sigma (of the covariance) from the best toward the mirrored IPPE pose, or at
 //                    that pose if it is closer, the chi-square rises by less than 0.6 of what the
 //                    covariance predicts. This is the weak-perspective fold of a small or distant
-//                    target seen nearly frontally, where the covariance understates the tilt error;
-//   kReprojection    rms_px above options.max_rms_px (wrong corner ids, wrong intrinsics, a
-//                    corner on the wrong tag).
+//                    target seen nearly frontally, where the covariance understates the tilt error.
 //
 // Limits of the covariance (first order): it is honest (mean NEES 5.7-6.1 over 300-3000 draws) when
 // the target spans a good part of the image or is seen obliquely. In weak views the checks above
