@@ -109,10 +109,10 @@ TEST(ImuCalibratorTest, PlanarMotionTrustsRotationButNotTheLeverArmHeight) {
   EXPECT_TRUE(rotation->trusted) << output::parameterReason(*rotation);
   const Eigen::VectorXd error = blockError(*rotation, e, c);
   for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(error(a)), 4.0 * rotation->stddev(a)) << "axis " << a;
-  // The height along the rotation axis is not determined: untrusted, its standard deviation beyond
-  // the tolerance (the gate holds it when the motion's axis is classified as fixed).
+  // The height along the rotation axis is not determined: untrusted and held at the prior.
   EXPECT_FALSE(translation->trusted);
-  EXPECT_GT(translation->stddev(2), translation->tolerance) << output::parameterReason(*translation);
+  EXPECT_FALSE(std::isfinite(translation->stddev(2))) << "not held: " << output::parameterReason(*translation);
+  EXPECT_NEAR(e.T_bc.translation().z(), options.prior_T_bc.translation().z(), 0.05 * translation->tolerance);
 }
 
 // IMU configuration F: the sensor is an odometry (20 Hz, drifting as a random walk) in a world of
