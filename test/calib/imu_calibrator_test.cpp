@@ -96,8 +96,10 @@ TEST(ImuCalibratorTest, ConstantVelocityTrustsNeitherRotationNorTimeOffset) {
   for (const ParameterReport& p : e.parameters) EXPECT_FALSE(p.trusted) << calibrationBlockName(p.block);
 }
 
-TEST(ImuCalibratorTest, PlanarMotionTrustsRotationButNotTheLeverArmHeight) {
-  CalibrationCase c = imuCase();
+// Planar driving (Table 2, D92: rotation about one axis leaves the lever arm's component along it
+// undetermined): the rotation trusted within 4 sigma, the height untrusted and held at the prior
+// (to the pin's stiffness, calibration_pin.h, along the estimated axis).
+void expectPlanarVerdict(CalibrationCase c) {
   c.motion = simulation::MotionType::kPlanar;
   c.duration_s = 30.0;
   const CalibratorOptions options = test::optionsFor(c);
@@ -109,11 +111,12 @@ TEST(ImuCalibratorTest, PlanarMotionTrustsRotationButNotTheLeverArmHeight) {
   EXPECT_TRUE(rotation->trusted) << output::parameterReason(*rotation);
   const Eigen::VectorXd error = blockError(*rotation, e, c);
   for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(error(a)), 4.0 * rotation->stddev(a)) << "axis " << a;
-  // The height along the rotation axis is not determined: untrusted and held at the prior.
   EXPECT_FALSE(translation->trusted);
   EXPECT_FALSE(std::isfinite(translation->stddev(2))) << "not held: " << output::parameterReason(*translation);
   EXPECT_NEAR(e.T_bc.translation().z(), options.prior_T_bc.translation().z(), 0.05 * translation->tolerance);
 }
+
+TEST(ImuCalibratorTest, PlanarMotionTrustsRotationButNotTheLeverArmHeight) { expectPlanarVerdict(imuCase()); }
 
 // IMU configuration F: the sensor is an odometry (20 Hz, drifting as a random walk) in a world of
 // its own that is not gravity-aligned; only its increments enter.
@@ -145,26 +148,7 @@ TEST(ImuCalibratorTest, RecoversOdometrySensorExtrinsicAndTimeOffsetFromIncremen
   EXPECT_GT(e.counts.marginalized, 0u) << "the window must have slid";
 }
 
-TEST(ImuCalibratorTest, PlanarOdometryHoldsTheLeverArmAlongTheRotationAxis) {
-  // A ground robot: rotation about one axis (Table 2, F: dp = k_b, D92) leaves the lever arm's
-  // component along it undetermined; the rotation is determined.
-  CalibrationCase c = imuOdometryCase();
-  c.motion = simulation::MotionType::kPlanar;
-  c.duration_s = 30.0;
-  const CalibratorOptions options = test::optionsFor(c);
-  const CalibrationEstimate e = run(c, options);
-  ASSERT_TRUE(e.valid) << e.status;
-  const ParameterReport* rotation = e.find(kRot);
-  const ParameterReport* translation = e.find(kTrans);
-  ASSERT_TRUE(rotation && translation);
-  EXPECT_TRUE(rotation->trusted) << output::parameterReason(*rotation);
-  const Eigen::VectorXd error = blockError(*rotation, e, c);
-  for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(error(a)), 4.0 * rotation->stddev(a)) << "axis " << a;
-  EXPECT_FALSE(translation->trusted);
-  EXPECT_FALSE(std::isfinite(translation->stddev(2))) << "not held: " << output::parameterReason(*translation);
-  // Held at the prior to the pin's stiffness (calibration_pin.h) along the estimated axis.
-  EXPECT_NEAR(e.T_bc.translation().z(), options.prior_T_bc.translation().z(), 0.05 * translation->tolerance);
-}
+TEST(ImuCalibratorTest, PlanarOdometryHoldsTheLeverArmAlongTheRotationAxis) { expectPlanarVerdict(imuOdometryCase()); }
 
 TEST(ImuCalibratorTest, RefusesTheOtherBodyStream) {
   const CalibrationCase c = imuCase();
