@@ -74,9 +74,9 @@ GateResult GatedSolver::gate(const NoiseLevels& noise) {
 }
 
 GateResult GatedSolver::solve(const NoiseLevels& noise) {
-  // The first solve starts from the initialisation's values (a lever arm at its prior is off by
-  // its full length): a least-squares solve without the robust loss brings it near the optimum
-  // first. Later ones start from the last estimate with only the new keyframes to place.
+  // The first solve starts from the initialisation's values (an IMU's lever arm at its prior is
+  // off by its full length): a least-squares solve without the robust loss brings it near the
+  // optimum first. Later ones start from the last estimate with only the new keyframes to place.
   const bool first = !solved_once_;
   solved_once_ = true;
   const std::vector<double> start = window_.values();
@@ -87,7 +87,7 @@ GateResult GatedSolver::solve(const NoiseLevels& noise) {
   last_solve_ = solveWindow();
   GateResult result = gate(noise);
   if (!sameSubspace(result.held_directions, held_)) {
-      held_ = result.held_directions;
+    held_ = result.held_directions;
     pin_ = held_.empty() ? nullptr
                          : std::make_shared<CalibrationPinCost>(model_.calibrationBlocks(), model_.priorValues(), held_,
                                                                 result.scale);
