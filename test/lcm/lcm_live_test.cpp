@@ -179,6 +179,32 @@ TEST(LcmLogReplayTest, RecoversTheTruthWithAnImuBody) {
   EXPECT_EQ(result["input"]["global"]["messages"].get<std::size_t>(), countWhere(events, true));
 }
 
+// (b) with an IMU against a local odometry (--global-kind odometry, configuration F): only the
+// odometry's increments enter, in a world tilted against gravity. Trust is not asserted: on this
+// 30 s recording the split-half check finds the configuration's sigmas optimistic (the halves
+// disagree by 8 sigma in rotation; docs/calibrator.md, known gap).
+TEST(LcmLogReplayTest, RecoversTheExtrinsicOfAnImuAgainstAnOdometry) {
+  TempDir dir;
+  const LcmCase truth;
+  const OdometryDrift drift;
+  const std::vector<ReplayEvent> events = buildImuOdometryEvents(truth, drift);
+  writeLog(dir / "run.lcmlog", events);
+  std::ofstream(dir / "imu.yaml") << imuEventsDensities();
+  const std::string command = std::string(OBSCAL_LCM_LIVE_EXE) + " --lcm-url 'file://" + (dir / "run.lcmlog") +
+                              "?speed=0' --json -q -o '" + (dir / "result.json") +
+                              "' --body-kind imu --global-kind odometry --imu-config '" + (dir / "imu.yaml") +
+                              "' --local-rotation-noise " + std::to_string(drift.rotation_rad_per_sqrt_s) +
+                              " --local-translation-noise " + std::to_string(drift.position_m_per_sqrt_s) +
+                              " --idle-timeout 1";
+  runScript(dir / "run.sh", "timeout -k 2 60 " + command + "\n");  // exit 3 when a block is untrusted
+  const Json result = readJson(dir / "result.json");
+  ASSERT_TRUE(result.is_object()) << "no result file";
+  ASSERT_TRUE(result["valid"].get<bool>()) << result["status"];
+  expectNearTruth(poseOf(result["T_body_sensor_translation"], result["T_body_sensor_quaternion_xyzw"]),
+                  result["timeshift_sensor_body"].get<double>(), truth);
+  EXPECT_EQ(result["input"]["global"]["messages"].get<std::size_t>(), countWhere(events, true));
+}
+
 // (c) Faults in a log (deterministic: the log provider never drops) are counted by reason, exactly,
 // and the estimate stays at the truth.
 TEST(LcmFaultTest, CountsMalformedOutOfOrderAndInvalidMessagesAndSurvives) {
@@ -334,6 +360,10 @@ TEST(LcmLiveCliTest, ExitCodesForHelpBadUsageAndBadUrl) {
             2);
   EXPECT_EQ(WEXITSTATUS(std::system(
                 (std::string(OBSCAL_LCM_LIVE_EXE) + " --local-channel A --global-channel A -q 2>/dev/null").c_str())),
+            2);
+  // An odometry against an odometry (the increments mode needs an IMU body).
+  EXPECT_EQ(WEXITSTATUS(std::system(
+                (std::string(OBSCAL_LCM_LIVE_EXE) + " --global-kind odometry --lcm-url memq:// -q 2>/dev/null").c_str())),
             2);
 }
 

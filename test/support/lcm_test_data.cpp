@@ -91,24 +91,52 @@ std::vector<ReplayEvent> buildEvents(const LcmCase& c, const Faults& f, const Ch
   return events;
 }
 
-std::vector<ReplayEvent> buildImuEvents(const LcmCase& c, const Channels& ch) {
-  simulation::Scenario s = scenarioOf(c);
+namespace {
+
+void setImuNoise(simulation::Scenario& s) {
   s.imu.noise = {1.6968e-04, 1.9393e-05, 2.0e-3, 3.0e-3, Eigen::Vector3d(0.003, -0.002, 0.001),
                  Eigen::Vector3d(0.03, -0.02, 0.04)};
-  const simulation::SimulatedData data = simulation::simulate(s);
+}
+
+// The IMU readings and the given sensor poses (T, stamp in the sensor's clock), merged in time order.
+std::vector<ReplayEvent> imuAndSensorEvents(const std::vector<simulation::ImuSample>& imu,
+                                            const std::vector<simulation::GlobalPoseSample>& sensor, const Channels& ch) {
   std::vector<ReplayEvent> events;
   std::size_t i = 0, j = 0;
-  while (i < data.imu.size() || j < data.global_poses.size()) {
-    const Timestamp t_global = j < data.global_poses.size() ? data.global_poses[j].t_c_ns : std::numeric_limits<Timestamp>::max();
-    if (i < data.imu.size() && data.imu[i].t_ns <= t_global) {
-      const simulation::ImuSample& u = data.imu[i++];
+  while (i < imu.size() || j < sensor.size()) {
+    const Timestamp t_sensor = j < sensor.size() ? sensor[j].t_c_ns : std::numeric_limits<Timestamp>::max();
+    if (i < imu.size() && imu[i].t_ns <= t_sensor) {
+      const simulation::ImuSample& u = imu[i++];
       events.push_back({u.t_ns, ch.imu, encode(lcm_bridge::toMessage(lcm_bridge::ImuInput{u.t_ns, u.gyro_b, u.accel_b, {}, {}})), false});
     } else {
-      const simulation::GlobalPoseSample& g = data.global_poses[j++];
+      const simulation::GlobalPoseSample& g = sensor[j++];
       events.push_back({g.t_c_ns, ch.global, encode(lcm_bridge::toMessage(g.t_c_ns, g.T_ac)), true});
     }
   }
   return events;
+}
+
+}  // namespace
+
+std::vector<ReplayEvent> buildImuEvents(const LcmCase& c, const Channels& ch) {
+  simulation::Scenario s = scenarioOf(c);
+  setImuNoise(s);
+  const simulation::SimulatedData data = simulation::simulate(s);
+  return imuAndSensorEvents(data.imu, data.global_poses, ch);
+}
+
+std::vector<ReplayEvent> buildImuOdometryEvents(const LcmCase& c, const OdometryDrift& drift, const Channels& ch) {
+  simulation::Scenario s = scenarioOf(c);
+  setImuNoise(s);
+  s.local_pose.rate_hz = c.global_rate_hz;
+  s.local_pose.noise = {};
+  s.local_pose.drift.rotation_rad.setConstant(drift.rotation_rad_per_sqrt_s);
+  s.local_pose.drift.position_m.setConstant(drift.position_m_per_sqrt_s);
+  const simulation::SimulatedData data = simulation::simulate(s);
+  std::vector<simulation::GlobalPoseSample> odometry;
+  const Timestamp tau = fromSeconds(c.tau_bc_s);
+  for (const StampedPose& p : data.local_poses) odometry.push_back({p.t_ns - tau, drift.T_oa * p.T_ab * c.T_bc});
+  return imuAndSensorEvents(data.imu, odometry, ch);
 }
 
 std::string imuEventsDensities() {

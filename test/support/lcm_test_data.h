@@ -55,6 +55,16 @@ std::vector<ReplayEvent> buildEvents(const LcmCase& c, const Faults& faults = Fa
 // channels.imu instead of the local poses, and the global poses; imuEventsDensities() is a Kalibr
 // imu.yaml of those densities.
 std::vector<ReplayEvent> buildImuEvents(const LcmCase& c, const Channels& channels = Channels());
+// The IMU case against the sensor's odometry instead of global poses (IMU configuration F): the
+// body's odometry at global_rate_hz, drifting as a random walk, carried to the sensor (T_oa T_ab
+// T_bc), stamped in the sensor's clock, in a world T_oa that is not gravity-aligned.
+struct OdometryDrift {
+  double rotation_rad_per_sqrt_s = 1e-3;
+  double position_m_per_sqrt_s = 3e-3;
+  SE3 T_oa = SE3(SO3::Exp(Eigen::Vector3d(0.06, -0.04, 1.1)), Eigen::Vector3d(3.0, -2.0, 0.5));
+};
+std::vector<ReplayEvent> buildImuOdometryEvents(const LcmCase& c, const OdometryDrift& drift = OdometryDrift(),
+                                                const Channels& channels = Channels());
 std::string imuEventsDensities();
 
 // obscal_lcm_live options whose noise matches the case (see calibration_data.h: white

@@ -27,8 +27,10 @@ void addOptions(CLI::App& app, LiveConfig& c) {
   app.add_option("--global-position-channel", c.live.global_position_channel,
                  "channel of the global positions (position_with_covariance_t), with --global-kind position")
       ->capture_default_str()->group(lcm);
-  app.add_option("--global-kind", c.global_kind, "what the global sensor measures: pose or position")
-      ->check(CLI::IsMember({"pose", "position"}))->capture_default_str()->group(lcm);
+  app.add_option("--global-kind", c.global_kind,
+                 "what the global channel carries: pose, position, or odometry (with --body-kind imu: a local "
+                 "odometry's poses, of which only the increments are used)")
+      ->check(CLI::IsMember({"pose", "position", "odometry"}))->capture_default_str()->group(lcm);
   app.add_option("--status-channel", c.live.status_channel, "channel of calibration_status_t; empty: publish none")
       ->capture_default_str()->group(lcm);
   app.add_option("--status-rate", c.live.status_rate_hz, "liveness: a status is also sent when none went out for 1/RATE seconds (every global message and every estimate publishes one)")
@@ -61,6 +63,9 @@ void validate(const LiveConfig& c) {
   if (body.empty() || global.empty()) throw InvalidArgument("channel names must not be empty");
   if (body == global) throw InvalidArgument(std::string(imu ? "--imu-channel" : "--local-channel") + " and the global channel must differ");
   if (!c.imu_config.empty() && !imu) throw InvalidArgument("--imu-config needs --body-kind imu");
+  if (c.global_kind == "odometry" && !imu) {
+    throw InvalidArgument("--global-kind odometry needs --body-kind imu (an odometry against an odometry is not supported)");
+  }
   if (c.live.status_channel == body || c.live.status_channel == global) {
     throw InvalidArgument("--status-channel must differ from the input channels");
   }
@@ -70,6 +75,7 @@ CalibratorOptions toCalibratorOptions(const LiveConfig& c) {
   CalibratorOptions o =
       cli::toCalibratorOptions(c.calibration, c.global_kind == "position" ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose);
   if (c.body_kind == "imu") o.body_kind = BodySensorKind::kImu;
+  if (c.global_kind == "odometry") o.pose_residuals = PoseResiduals::kIncrements;
   if (!c.imu_config.empty()) o.imu_noise = cli::readImuNoise(c.imu_config);
   return o;
 }
