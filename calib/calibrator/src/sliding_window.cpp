@@ -55,6 +55,15 @@ class BiasPriorCost final : public ceres::SizedCostFunction<6, 6> {
   static double sigma(int i) { return i < 3 ? kGyroBiasPriorSigma : kAccelBiasPriorSigma; }
 };
 
+// The covariance of an odometry increment over dt seconds, a random walk of q per sqrt(s) per axis
+// (D32), with a floor that keeps it positive definite for coincident stamps.
+Matrix6d randomWalkCovariance(double q_rotation, double q_translation, double dt) {
+  Vector6d variances;
+  variances << Eigen::Vector3d::Constant(q_rotation * q_rotation * dt + 1e-12),
+      Eigen::Vector3d::Constant(q_translation * q_translation * dt + 1e-12);
+  return variances.asDiagonal();
+}
+
 // At the iteration limit, a solve whose last step changed the cost by less than this fraction is
 // creeping along a flat valley, not still descending: its estimate is usable (EuRoC V1_02's final
 // solve changes its rotation by 0.001 deg over 80 more iterations).
@@ -88,15 +97,14 @@ void SlidingWindow::add(const GlobalMeasurement& m, Timestamp t_k, const SE3& T_
     const SE3 increment = prev.T_ob.inverse() * kf->T_ob;
     toParameters(se3FromParameters(prev.pose.data()) * increment, kf->pose.data());
     const double dt = toSeconds(t_k - prev.t_k_ns);
-    Vector6d variances;
-    variances << Eigen::Vector3d::Constant(std::pow(noise.local_rotation_rad_per_sqrt_s, 2) * dt + 1e-12),
-        Eigen::Vector3d::Constant(std::pow(noise.local_translation_m_per_sqrt_s, 2) * dt + 1e-12);
+    const Matrix6d covariance =
+        randomWalkCovariance(noise.local_rotation_rad_per_sqrt_s, noise.local_translation_m_per_sqrt_s, dt);
     kf->odometry.blocks = {poseBlock(prev.pose), poseBlock(kf->pose)};
     if (translation_frame_free_) {
-      kf->odometry.cost = std::make_shared<RelativePoseInFrameCost>(increment, variances.asDiagonal().toDenseMatrix());
+      kf->odometry.cost = std::make_shared<RelativePoseInFrameCost>(increment, covariance);
       kf->odometry.blocks.push_back({translation_frame_, 3, 3, nullptr});
     } else {
-      kf->odometry.cost = std::make_shared<RelativePoseCost>(increment, variances.asDiagonal().toDenseMatrix());
+      kf->odometry.cost = std::make_shared<RelativePoseCost>(increment, covariance);
     }
   }
   const Eigen::MatrixXd covariance = m.covariance.size() > 0 ? m.covariance : model_.defaultCovariance(noise);
@@ -164,12 +172,11 @@ Factor SlidingWindow::imuGlobalFactor(Keyframe& kf) const {
 // The increment's covariance is the odometry's random walk over the stamps' interval (D113).
 Factor SlidingWindow::incrementFactor(Keyframe& from, Keyframe& to) const {
   const double dt = toSeconds(to.measurement.t_c_ns - from.measurement.t_c_ns);
-  Vector6d variances;
-  variances << Eigen::Vector3d::Constant(std::pow(options_.local_rotation_noise_rad_per_sqrt_s, 2) * dt + 1e-12),
-      Eigen::Vector3d::Constant(std::pow(options_.local_translation_noise_m_per_sqrt_s, 2) * dt + 1e-12);
+  const Matrix6d covariance = randomWalkCovariance(options_.local_rotation_noise_rad_per_sqrt_s,
+                                                     options_.local_translation_noise_m_per_sqrt_s, dt);
   Factor f;
   f.cost = std::make_shared<OdometryIncrementAtVelocityCost>(
-      from.measurement.T_ac.inverse() * to.measurement.T_ac, variances.asDiagonal().toDenseMatrix(),
+      from.measurement.T_ac.inverse() * to.measurement.T_ac, covariance,
       OdometryIncrementAtVelocityCost::End{from.twist.omega_ba_b, from.measurement.t_c_ns, from.t_k_ns},
       OdometryIncrementAtVelocityCost::End{to.twist.omega_ba_b, to.measurement.t_c_ns, to.t_k_ns});
   f.blocks = {poseBlock(from.pose), vectorBlock(from.velocity.data(), 3), poseBlock(to.pose),
