@@ -186,9 +186,12 @@ void runDriftBench(int runs, double duration_s, int pairs, const std::string& on
   }
 }
 
-void runV102Comparison(const std::string& data_dir) {
-  const std::string local_file = data_dir + "/evo/V102.txt", global_file = data_dir + "/evo/V102_groundtruth.csv";
-  std::printf("\n=== EuRoC V1_02: VIO (local) against the Vicon ground truth (global), identity rotation expected\n");
+namespace {
+
+// obscal with its defaults and the relative-motion fit on one real recording whose extrinsic
+// rotation is the identity.
+void compareOnRecording(const char* title, const std::string& local_file, const std::string& global_file) {
+  std::printf("\n=== %s, identity rotation expected\n", title);
   if (!std::filesystem::exists(local_file) || !std::filesystem::exists(global_file)) {
     std::printf("  skipped: %s or %s missing (--data-dir)\n", local_file.c_str(), global_file.c_str());
     return;
@@ -229,6 +232,15 @@ void runV102Comparison(const std::string& data_dir) {
   }
   std::printf("  aim obscal rotation error <= the best relative-motion fit's: %s\n",
               verdict(e.valid && obscal_deg <= best_baseline));
+}
+
+}  // namespace
+
+void runV102Comparison(const std::string& data_dir) {
+  compareOnRecording("EuRoC V1_02: VIO (local) against the Vicon ground truth (global)", data_dir + "/evo/V102.txt",
+                     data_dir + "/evo/V102_groundtruth.csv");
+  compareOnRecording("TUM fr1/xyz: RGB-D SLAM (local) against the motion-capture ground truth (global)",
+                     data_dir + "/evo/freiburg1_xyz-rgbdslam.txt", data_dir + "/evo/freiburg1_xyz-groundtruth.txt");
 }
 
 }  // namespace obscal::bench

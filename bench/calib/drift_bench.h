@@ -13,7 +13,8 @@ namespace obscal::bench {
 // `only`: "all", or the case whose name starts with it ("world", "scale", "white").
 void runDriftBench(int runs, double duration_s, int pairs, const std::string& only = "all");
 
-// V1_02 from `data_dir` (the shared data directory); says so and returns if the files are missing.
+// EuRoC V1_02 and TUM fr1/xyz from `data_dir` (the shared data directory), obscal against the
+// relative-motion fit; says so and goes on when a recording is missing.
 void runV102Comparison(const std::string& data_dir);
 
 }  // namespace obscal::bench
