@@ -1,5 +1,4 @@
 # obscal::models -- measurement models with analytic Jacobians and noise covariances.
-find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
 obscal_engine_library(models
   SOURCES
   src/global_pose.cpp
@@ -10,5 +9,4 @@ obscal_engine_library(models
   src/calibration_target.cpp
   src/corner_observation.cpp
   src/relative_pose.cpp
-  PUBLIC obscal::core
-  PRIVATE ${OpenCV_LIBS})
+  PUBLIC obscal::core)

@@ -1,11 +1,13 @@
-// Pinhole camera intrinsics and distortion: projections against independent closed forms of the
-// models OpenCV documents, d(pixel)/d(point) against central differences, the behind-camera
-// contract and the validation of Kalibr-style intrinsics.
+// Pinhole camera intrinsics and distortion: projections against the closed forms of the models
+// OpenCV documents and against OpenCV's own projectPoints (pixel and Jacobian), d(pixel)/d(point)
+// against central differences, the behind-camera contract and the validation of Kalibr-style
+// intrinsics.
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/calib3d.hpp>
 
 #include "expect_invalid_argument.h"
 #include "numerical_jacobian.h"
@@ -78,6 +80,45 @@ TEST(PinholeCameraTest, DistortedProjectionMatchesIndependentFormulas) {
     for (const Eigen::Vector3d& p : points()) {
       EXPECT_LT((camera.project(p).value() - referenceProjection(camera, p)).norm(), 1e-9)
           << kalibrName(camera.model()) << " at " << p.transpose();
+    }
+  }
+}
+
+// OpenCV's projection of p_c with rvec = tvec = 0, and d(pixel)/d(tvec) = d(pixel)/d(p_c) from its
+// Jacobian (columns: projectPoints (rvec, tvec, f, c, dist); fisheye (f, c, k, rvec, tvec, alpha)).
+Eigen::Vector2d openCvProjection(const PinholeCamera& camera, const Eigen::Vector3d& p,
+                                 Eigen::Matrix<double, 2, 3>* J_pixel_p) {
+  const Eigen::Vector4d& f = camera.intrinsics();
+  const cv::Matx33d K(f(0), 0.0, f(2), 0.0, f(1), f(3), 0.0, 0.0, 1.0);
+  std::vector<double> coeffs(camera.distortionCoeffs().data(),
+                             camera.distortionCoeffs().data() + camera.distortionCoeffs().size());
+  const std::vector<cv::Point3d> object{{p.x(), p.y(), p.z()}};
+  const cv::Vec3d zero(0.0, 0.0, 0.0);
+  std::vector<cv::Point2d> image;
+  cv::Mat jacobian;
+  int tvec_column = 3;
+  if (camera.model() == DistortionModel::kEquidistant) {
+    cv::fisheye::projectPoints(object, image, zero, zero, K, coeffs, 0.0, jacobian);
+    tvec_column = 11;
+  } else {
+    cv::projectPoints(object, zero, zero, K, coeffs, image, jacobian);
+  }
+  for (int row = 0; row < 2; ++row) {
+    for (int col = 0; col < 3; ++col) (*J_pixel_p)(row, col) = jacobian.at<double>(row, tvec_column + col);
+  }
+  return Eigen::Vector2d(image[0].x, image[0].y);
+}
+
+TEST(PinholeCameraTest, DistortedProjectionAndJacobianMatchOpenCv) {
+  for (const PinholeCamera& camera : cameras()) {
+    if (camera.model() == DistortionModel::kNone) continue;
+    for (const Eigen::Vector3d& p : points()) {
+      SCOPED_TRACE(std::string(kalibrName(camera.model())) + " at " + std::to_string(p.x()) + " " +
+                   std::to_string(p.y()) + " " + std::to_string(p.z()));
+      Eigen::Matrix<double, 2, 3> J, J_opencv;
+      const Eigen::Vector2d pixel = camera.project(p, &J).value();
+      EXPECT_LT((pixel - openCvProjection(camera, p, &J_opencv)).norm(), 1e-9);
+      EXPECT_JACOBIAN_NEAR(J, J_opencv, 1e-9);
     }
   }
 }

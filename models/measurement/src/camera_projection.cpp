@@ -4,7 +4,6 @@
 #include <sstream>
 
 #include "obscal/core/errors.h"
-#include "obscal/models/landmark_in_camera.h"
 
 namespace obscal {
 namespace {
@@ -30,15 +29,20 @@ std::optional<Eigen::Vector2d> predictNormalizedProjection(const SE3& T_ab, cons
   return y;
 }
 
-std::optional<Eigen::Vector2d> predictPixel(const PinholeCamera& camera, const SE3& T_ab, const BodyTwist& twist,
-                                            double dt_s, const SE3& T_bc, const Eigen::Vector3d& l_a,
-                                            CameraJacobians* J) {
+std::optional<Eigen::Vector2d> predictPixel(const PinholeCamera& camera, const CameraAtShiftedPose& pose,
+                                            const Eigen::Vector3d& l_a, CameraJacobians* J) {
   LandmarkInCameraJacobians J_p;
-  const Eigen::Vector3d p_c = landmarkInCamera(T_ab, twist, dt_s, T_bc, l_a, J ? &J_p : nullptr);
+  const Eigen::Vector3d p_c = pose.landmarkInCamera(l_a, J ? &J_p : nullptr);
   Eigen::Matrix<double, 2, 3> J_y_p;
   const std::optional<Eigen::Vector2d> y = camera.project(p_c, J ? &J_y_p : nullptr);
   if (y && J) chain(J_y_p, J_p, J);
   return y;
+}
+
+std::optional<Eigen::Vector2d> predictPixel(const PinholeCamera& camera, const SE3& T_ab, const BodyTwist& twist,
+                                            double dt_s, const SE3& T_bc, const Eigen::Vector3d& l_a,
+                                            CameraJacobians* J) {
+  return predictPixel(camera, CameraAtShiftedPose(T_ab, twist, dt_s, T_bc), l_a, J);
 }
 
 Eigen::Matrix2d imageNoiseCovariance(double sigma) {

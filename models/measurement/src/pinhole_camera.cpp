@@ -3,20 +3,10 @@
 #include <cmath>
 #include <sstream>
 
-#include <opencv2/calib3d.hpp>
-#include <opencv2/core.hpp>
-
 #include "obscal/core/errors.h"
 
 namespace obscal {
 namespace {
-
-// OpenCV's jacobian columns of d(pixel)/d(tvec): projectPoints orders (rvec, tvec, f, c, dist),
-// fisheye::projectPoints orders (f, c, k, rvec, tvec, alpha).
-constexpr int kRadTanTvecColumn = 3;
-constexpr int kFisheyeTvecColumn = 11;
-constexpr int kFisheyeJacobianColumns = 15;
-constexpr int kMaxRadTanCoeffs = 5;
 
 std::string listed(const std::vector<double>& values) {
   std::ostringstream s;
@@ -118,43 +108,46 @@ std::optional<Eigen::Vector2d> PinholeCamera::project(const Eigen::Vector3d& p_c
     return Eigen::Vector2d(fu * s.x() + pu, fv * s.y() + pv);
   }
 
-  // Wrap stack buffers so that OpenCV writes in place and allocates no outputs. Results are read
-  // back through the Mat headers, so they stay right even if OpenCV chose to reallocate.
-  const cv::Matx33d K(fu, 0.0, pu, 0.0, fv, pv, 0.0, 0.0, 1.0);
-  const cv::Vec3d zero(0.0, 0.0, 0.0);
-  double point[3] = {p_c.x(), p_c.y(), p_c.z()};
-  double coeffs[kMaxRadTanCoeffs];
-  for (Eigen::Index i = 0; i < distortion_coeffs_.size(); ++i) coeffs[i] = distortion_coeffs_(i);
-  const cv::Mat object(1, 1, CV_64FC3, point);
-  const cv::Mat D(1, static_cast<int>(distortion_coeffs_.size()), CV_64F, coeffs);
-  double pixel[2];
-  cv::Mat image(1, 1, CV_64FC2, pixel);
-  double jacobian_data[2 * kFisheyeJacobianColumns];
-
+  // The distortion of the normalised point s and its Jacobian J_d_s, in closed form: OpenCV's
+  // cv::projectPoints and cv::fisheye::projectPoints evaluate the same polynomials (the tests
+  // compare against both), about 20x slower per point through their Mat interface.
+  Eigen::Matrix<double, 2, 3> J_s_p;
+  const Eigen::Vector2d s = *projectNormalized(p_c, J_pixel_p_c ? &J_s_p : nullptr);
+  const Eigen::VectorXd& k = distortion_coeffs_;
+  const double x = s.x(), y = s.y();
+  Eigen::Vector2d d;
+  Eigen::Matrix2d J_d_s;
   if (model_ == DistortionModel::kRadTan) {
-    const int columns = 10 + D.cols;
-    cv::Mat jacobian(2, columns, CV_64F, jacobian_data);
-    if (J_pixel_p_c) {
-      cv::projectPoints(object, zero, zero, K, D, image, jacobian);
-      for (int row = 0; row < 2; ++row) {
-        for (int col = 0; col < 3; ++col) (*J_pixel_p_c)(row, col) = jacobian.at<double>(row, kRadTanTvecColumn + col);
-      }
-    } else {
-      cv::projectPoints(object, zero, zero, K, D, image);
-    }
+    // r2 = x^2 + y^2, radial = 1 + k1 r2 + k2 r2^2 + k3 r2^3,
+    // d = s radial + (2 p1 x y + p2 (r2 + 2 x^2), p1 (r2 + 2 y^2) + 2 p2 x y).
+    const double k1 = k(0), k2 = k(1), p1 = k(2), p2 = k(3), k3 = k.size() == 5 ? k(4) : 0.0;
+    const double r2 = x * x + y * y;
+    const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+    const double d_radial_d_r2 = k1 + r2 * (2.0 * k2 + 3.0 * r2 * k3);
+    d << x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x),  //
+        y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y;
+    const double cross = 2.0 * x * y * d_radial_d_r2 + 2.0 * p1 * x + 2.0 * p2 * y;
+    J_d_s << radial + 2.0 * x * x * d_radial_d_r2 + 2.0 * p1 * y + 6.0 * p2 * x, cross,  //
+        cross, radial + 2.0 * y * y * d_radial_d_r2 + 6.0 * p1 * y + 2.0 * p2 * x;
   } else {
-    cv::Mat jacobian(2, kFisheyeJacobianColumns, CV_64F, jacobian_data);
-    if (J_pixel_p_c) {
-      cv::fisheye::projectPoints(object, image, zero, zero, K, D, 0.0, jacobian);
-      for (int row = 0; row < 2; ++row) {
-        for (int col = 0; col < 3; ++col) (*J_pixel_p_c)(row, col) = jacobian.at<double>(row, kFisheyeTvecColumn + col);
-      }
-    } else {
-      cv::fisheye::projectPoints(object, image, zero, zero, K, D, 0.0);
+    // r = |s|, theta = atan(r), theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8),
+    // d = s theta_d / r (d = s at r = 0, where the scale's derivative vanishes).
+    const double r = std::sqrt(x * x + y * y);
+    const double theta = std::atan(r);
+    const double t2 = theta * theta;
+    const double theta_d = theta * (1.0 + t2 * (k(0) + t2 * (k(1) + t2 * (k(2) + t2 * k(3)))));
+    constexpr double kOnAxis = 1e-12;
+    const double scale = r > kOnAxis ? theta_d / r : 1.0;
+    d = scale * s;
+    J_d_s = scale * Eigen::Matrix2d::Identity();
+    if (r > kOnAxis) {
+      const double d_theta_d_d_theta = 1.0 + t2 * (3.0 * k(0) + t2 * (5.0 * k(1) + t2 * (7.0 * k(2) + t2 * 9.0 * k(3))));
+      const double d_scale_d_r = (d_theta_d_d_theta / (1.0 + r * r) * r - theta_d) / (r * r);
+      J_d_s += (d_scale_d_r / r) * s * s.transpose();
     }
   }
-  const cv::Vec2d& uv = image.at<cv::Vec2d>(0);
-  return Eigen::Vector2d(uv[0], uv[1]);
+  if (J_pixel_p_c) *J_pixel_p_c = Eigen::Vector2d(fu, fv).asDiagonal() * J_d_s * J_s_p;
+  return Eigen::Vector2d(fu * d.x() + pu, fv * d.y() + pv);
 }
 
 }  // namespace obscal

@@ -26,6 +26,7 @@
 
 #include "obscal/core/se3.h"
 #include "obscal/core/body_twist.h"
+#include "obscal/models/landmark_in_camera.h"
 #include "obscal/models/pinhole_camera.h"
 
 namespace obscal {
@@ -41,6 +42,11 @@ struct CameraJacobians {
 std::optional<Eigen::Vector2d> predictNormalizedProjection(const SE3& T_ab, const BodyTwist& twist, double dt_s,
                                                            const SE3& T_bc, const Eigen::Vector3d& l_a,
                                                            CameraJacobians* J = nullptr);
+
+// Pixel coordinates y = camera.project(p_c) of many landmarks seen in one image (the pose part
+// computed once, landmark_in_camera.h); the same as predictPixel below, landmark by landmark.
+std::optional<Eigen::Vector2d> predictPixel(const PinholeCamera& camera, const CameraAtShiftedPose& pose,
+                                            const Eigen::Vector3d& l_a, CameraJacobians* J = nullptr);
 
 // Pixel coordinates y = camera.project(p_c).
 std::optional<Eigen::Vector2d> predictPixel(const PinholeCamera& camera, const SE3& T_ab, const BodyTwist& twist,

@@ -40,6 +40,25 @@ struct LandmarkInCameraJacobians {
   Eigen::Vector3d J_p_dt;
 };
 
+// The landmark-independent part of the model for one image (one T_ab, twist, dt and T_bc): the
+// shifted pose and the rotations are computed once, each landmark then costs two rotations and,
+// with Jacobians, three skew products. landmarkInCamera below is this for a single landmark.
+class CameraAtShiftedPose {
+ public:
+  CameraAtShiftedPose(const SE3& T_ab, const BodyTwist& twist, double dt_s, const SE3& T_bc);
+  // p_c of l_a as above; `J`, when given, receives the Jacobians above.
+  Eigen::Vector3d landmarkInCamera(const Eigen::Vector3d& l_a, LandmarkInCameraJacobians* J = nullptr) const;
+
+ private:
+  Eigen::Matrix3d C_s_T_;   // C_s^T
+  Eigen::Vector3d r_s_;     // r_s
+  Eigen::Matrix3d C_bc_T_;  // C_bc^T
+  Eigen::Matrix3d C_cs_T_;  // C_bc^T C_s^T
+  Eigen::Vector3d r_cb_b_;
+  Eigen::Vector3d omega_;
+  Eigen::Vector3d C_s_T_v_a_;  // Exp(omega dt)^T v, the velocity part of dq/d dt
+};
+
 // p_c as above. `J`, when given, receives the Jacobians above.
 Eigen::Vector3d landmarkInCamera(const SE3& T_ab, const BodyTwist& twist, double dt_s, const SE3& T_bc,
                                  const Eigen::Vector3d& l_a, LandmarkInCameraJacobians* J = nullptr);

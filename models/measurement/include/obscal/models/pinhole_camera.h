@@ -15,8 +15,9 @@
 //   none        pixel = (fu s1 + pu, fv s2 + pv)
 //   radtan      pixel = cv::projectPoints(p_c, rvec = 0, tvec = 0, K, D)
 //   equidistant pixel = cv::fisheye::projectPoints(p_c, rvec = 0, tvec = 0, K, D, alpha = 0)
-//   The distorted models are evaluated by OpenCV, and so is their Jacobian: with rvec = tvec = 0
-//   the point OpenCV projects is tvec + p_c, so d(pixel)/d(tvec) is d(pixel)/d(p_c).
+//   Both are evaluated in closed form (OpenCV's polynomials, written out in pinhole_camera.cpp),
+//   with the analytic Jacobian; the tests compare them with OpenCV's own functions and with
+//   central differences.
 //
 // Points that cannot be projected: project() and projectNormalized() return std::nullopt, and leave
 // their Jacobian output untouched, exactly when !(z > kMinDepth) -- a point behind the camera, in
@@ -24,8 +25,7 @@
 // (Validity of a distortion polynomial far outside the calibrated field of view is the caller's
 // concern: a radtan polynomial can fold back at large radii; it is still evaluated as OpenCV does.)
 //
-// Memory layout: model enum, Eigen::Vector4d intrinsics, Eigen::VectorXd coefficients. OpenCV stays
-// out of this header.
+// Memory layout: model enum, Eigen::Vector4d intrinsics, Eigen::VectorXd coefficients.
 #pragma once
 
 #include <optional>
