@@ -6,6 +6,10 @@ obscal_add_test(calib_test
 obscal_add_test(imu_calibrator_test
   SOURCES imu_calibrator_test.cpp
   LIBS obscal_test_support obscal::output)
+# A camera against a calibration target (issue 14).
+obscal_add_test(camera_imu_calibrator_test
+  SOURCES camera_imu_calibrator_test.cpp
+  LIBS obscal_test_support obscal::output)
 obscal_add_test(imu_real_data_test
   SOURCES imu_real_data_test.cpp
   LIBS obscal_test_support obscal::io obscal::io_streams obscal::output)

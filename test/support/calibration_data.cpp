@@ -62,12 +62,12 @@ MeasurementLog measurementLog(const CalibrationCase& c, const simulation::Simula
   }
   if (c.sensor_odometry) {
     const Timestamp tau = fromSeconds(c.tau_bc_s);
-    for (const StampedPose& p : data.local_poses) log.global.push_back({p.t_ns - tau, c.T_oa * p.T_ab * c.T_bc, {}, {}});
+    for (const StampedPose& p : data.local_poses) log.global.push_back({p.t_ns - tau, c.T_oa * p.T_ab * c.T_bc, {}, {}, {}});
   } else if (c.position_sensor) {
-    for (const simulation::GlobalPositionSample& g : data.global_positions) log.global.push_back({g.t_c_ns, SE3(), g.r_ca_a, {}});
+    for (const simulation::GlobalPositionSample& g : data.global_positions) log.global.push_back({g.t_c_ns, SE3(), g.r_ca_a, {}, {}});
   } else {
     for (const simulation::GlobalPoseSample& g : data.global_poses) {
-      log.global.push_back({g.t_c_ns, g.T_ac, Eigen::Vector3d::Zero(), {}});
+      log.global.push_back({g.t_c_ns, g.T_ac, Eigen::Vector3d::Zero(), {}, {}});
     }
   }
   return log;

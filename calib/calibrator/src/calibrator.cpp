@@ -21,6 +21,7 @@
 #include "obscal/calib/measurement_log.h"
 #include "obscal/calib/cost_functions.h"
 #include "obscal/core/errors.h"
+#include "obscal/initialization/target_pose.h"
 
 namespace obscal {
 
@@ -365,11 +366,14 @@ MeasurementStatus Calibrator::addGlobalPose(Timestamp t_c_ns, const SE3& T_ac, c
   if (s.model->kind() != GlobalSensorKind::kPose) {
     throw InvalidArgument("Calibrator: configured for a global position sensor, got a pose");
   }
+  if (s.options.pose_residuals == PoseResiduals::kTargetCorners) {
+    throw InvalidArgument("Calibrator: configured for a camera against a target, got a pose (use addTargetCorners)");
+  }
   if (!T_ac.translation().allFinite() || !T_ac.rotation().matrix().allFinite()) {
     ++s.counts.rejected_non_finite;
     return {false, "global pose is not finite"};
   }
-  return s.addGlobal({t_c_ns, T_ac, Eigen::Vector3d::Zero(), covariance ? Eigen::MatrixXd(*covariance) : Eigen::MatrixXd()});
+  return s.addGlobal({t_c_ns, T_ac, Eigen::Vector3d::Zero(), covariance ? Eigen::MatrixXd(*covariance) : Eigen::MatrixXd(), {}});
 }
 
 MeasurementStatus Calibrator::addGlobalPosition(Timestamp t_c_ns, const Eigen::Vector3d& r_ca_a,
@@ -382,7 +386,31 @@ MeasurementStatus Calibrator::addGlobalPosition(Timestamp t_c_ns, const Eigen::V
     ++s.counts.rejected_non_finite;
     return {false, "global position is not finite"};
   }
-  return s.addGlobal({t_c_ns, SE3(), r_ca_a, covariance ? Eigen::MatrixXd(*covariance) : Eigen::MatrixXd()});
+  return s.addGlobal({t_c_ns, SE3(), r_ca_a, covariance ? Eigen::MatrixXd(*covariance) : Eigen::MatrixXd(), {}});
+}
+
+MeasurementStatus Calibrator::addTargetCorners(Timestamp t_c_ns, const std::vector<CornerObservation>& corners) {
+  Impl& s = *impl_;
+  if (s.options.pose_residuals != PoseResiduals::kTargetCorners) {
+    throw InvalidArgument("Calibrator: not configured for a camera against a target (pose_residuals kTargetCorners)");
+  }
+  const TargetCamera& setup = *s.options.target_camera;
+  TargetPoseOptions pose_options;
+  pose_options.pixel_sigma_px = setup.pixel_sigma_px;
+  TargetPose pose;
+  try {
+    pose = estimateTargetPose(corners, setup.target, setup.camera, pose_options);
+  } catch (const Error& e) {  // an unknown or repeated corner id, a non-finite pixel
+    ++s.counts.rejected_bad_target_view;
+    return {false, std::string("target image: ") + e.what()};
+  }
+  if (!pose.ok) {
+    ++s.counts.rejected_bad_target_view;
+    return {false, "target image: no camera pose from its " + std::to_string(corners.size()) + " corners (" +
+                       pose.reason + ")"};
+  }
+  GlobalMeasurement m{t_c_ns, pose.T_tc, Eigen::Vector3d::Zero(), Eigen::MatrixXd(), corners};
+  return s.addGlobal(std::move(m));
 }
 
 CalibrationEstimate Calibrator::estimate(ConsistencyRefresh refresh) { return impl_->estimate(refresh); }

@@ -1,5 +1,6 @@
 #include "factor.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "obscal/core/errors.h"
@@ -33,13 +34,18 @@ Linearization linearize(const Factor& factor, double huber_scale) {
   }
   if (factor.robust) {
     const double s = out.residual.squaredNorm();
-    if (s > huber_scale * huber_scale) {
-      const double weight = std::sqrt(huber_scale / std::sqrt(s));  // sqrt(rho'(s)) of Huber
+    const double a = huberThreshold(factor, huber_scale);
+    if (s > a * a) {
+      const double weight = std::sqrt(a / std::sqrt(s));  // sqrt(rho'(s)) of Huber
       out.residual *= weight;
       for (auto& J : out.jacobians) J *= weight;
     }
   }
   return out;
+}
+
+double huberThreshold(const Factor& factor, double huber_scale) {
+  return huber_scale * std::max(1.0, std::sqrt(factor.cost->num_residuals() / 6.0));
 }
 
 Eigen::VectorXd blockDelta(const Block& block, const double* x, const double* x0) {

@@ -26,7 +26,9 @@ void replay(const MeasurementLog& log, Calibrator& calibrator,
       ++i;
     } else {
       const GlobalMeasurement& g = log.global[j];
-      if (log.sensor == GlobalSensorKind::kPosition) {
+      if (!g.corners.empty()) {
+        calibrator.addTargetCorners(g.t_c_ns, g.corners);
+      } else if (log.sensor == GlobalSensorKind::kPosition) {
         const Eigen::Matrix3d covariance = g.covariance.size() == 9 ? Eigen::Matrix3d(g.covariance) : Eigen::Matrix3d();
         calibrator.addGlobalPosition(g.t_c_ns, g.r_ca_a, g.covariance.size() == 9 ? &covariance : nullptr);
       } else {

@@ -33,6 +33,17 @@ void validateOptions(const CalibratorOptions& o) {
         "CalibratorOptions.pose_residuals = kIncrements needs body_kind kImu and global_kind kPose (an IMU against an "
         "odometry)");
   }
+  if (o.pose_residuals == PoseResiduals::kTargetCorners) {
+    if (o.body_kind != BodySensorKind::kImu || o.global_kind != GlobalSensorKind::kPose) {
+      throw InvalidArgument(
+          "CalibratorOptions.pose_residuals = kTargetCorners needs body_kind kImu and global_kind kPose (an IMU against "
+          "a camera seeing a target)");
+    }
+    if (!o.target_camera) throw InvalidArgument("CalibratorOptions.target_camera must be set for kTargetCorners");
+    positive(o.target_camera->pixel_sigma_px, "target_camera.pixel_sigma_px");
+  } else if (o.target_camera) {
+    throw InvalidArgument("CalibratorOptions.target_camera is set but pose_residuals is not kTargetCorners");
+  }
   if (!(o.min_keyframe_spacing_s >= 0.0) || !std::isfinite(o.min_keyframe_spacing_s)) {
     throw InvalidArgument("CalibratorOptions.min_keyframe_spacing_s must be zero (automatic) or positive");
   }

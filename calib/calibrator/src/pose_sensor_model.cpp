@@ -1,6 +1,8 @@
-// The global pose sensor (motion capture, VIO/SLAM, camera-from-target poses): extrinsic T_bc on
+// The global pose sensor (motion capture, VIO/SLAM, a camera seeing a target): extrinsic T_bc on
 // SE(3) and the time offset; initialised by rotation-rate correlation, hand-eye (or the aligned
-// paths when hand-eye lacks rotation) and a linear fit of the translations.
+// paths when hand-eye lacks rotation) and a linear fit of the translations. A camera against a
+// target (pose_residuals kTargetCorners) is this sensor in the target's frame, its images' poses
+// only initialising: its factor reprojects the corners, with the pixel noise as its covariance.
 #include <sstream>
 
 #include <Eigen/SVD>
@@ -8,6 +10,8 @@
 #include "global_sensor_model.h"
 #include "translation_frame.h"
 #include "obscal/calib/cost_functions.h"
+#include "obscal/calib/target_corners_cost.h"
+#include "obscal/models/camera_projection.h"
 #include "obscal/core/ceres_manifolds.h"
 #include "obscal/initialization/alignment.h"
 #include "obscal/initialization/extrinsic_rotation.h"
@@ -41,9 +45,16 @@ class PoseSensorModel final : public GlobalSensorModel {
   std::shared_ptr<ceres::CostFunction> imuMeasurementCost(const GlobalMeasurement& m, const Eigen::MatrixXd& covariance,
                                                           const Eigen::Vector3d& omega_ba_b,
                                                           Timestamp t_k) const override {
+    if (targetCorners()) {
+      const TargetCamera& setup = *options_.target_camera;
+      return std::make_shared<TargetCornersAtVelocityCost>(setup.camera, setup.target, m.corners,
+                                                           Eigen::Matrix2d(covariance), omega_ba_b, m.t_c_ns, t_k);
+    }
     return std::make_shared<GlobalPoseAtVelocityCost>(m.T_ac, covariance, omega_ba_b, m.t_c_ns, t_k);
   }
+  // A target image: the pixel covariance of each corner (isotropic).
   Eigen::MatrixXd defaultCovariance(const NoiseLevels& noise) const override {
+    if (targetCorners()) return imageNoiseCovariance(options_.target_camera->pixel_sigma_px);
     return globalPoseCovariance(noise.global_rotation_rad, noise.global_translation_m);
   }
   std::vector<NullDirection> nullDirections(const std::vector<MotionSample>& motion,
@@ -166,6 +177,7 @@ class PoseSensorModel final : public GlobalSensorModel {
   }
 
   bool increments() const { return options_.pose_residuals == PoseResiduals::kIncrements; }
+  bool targetCorners() const { return options_.pose_residuals == PoseResiduals::kTargetCorners; }
 
   std::array<double, 7> T_bc_{};
   std::array<double, 7> prior_T_bc_{};

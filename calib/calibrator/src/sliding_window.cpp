@@ -266,7 +266,7 @@ std::vector<ceres::ResidualBlockId> SlidingWindow::buildProblem(ceres::Problem& 
   for (const Factor& f : factors()) {
     std::vector<double*> blocks;
     for (const Block& b : f.blocks) blocks.push_back(b.data);
-    ceres::LossFunction* loss = f.robust && robust ? new ceres::HuberLoss(options_.robust_loss_scale) : nullptr;
+    ceres::LossFunction* loss = f.robust && robust ? new ceres::HuberLoss(huberThreshold(f, options_.robust_loss_scale)) : nullptr;
     ids.push_back(problem.AddResidualBlock(f.cost.get(), loss, blocks));
   }
   for (const auto& kf : keyframes_) problem.SetManifold(kf->pose.data(), const_cast<Se3Manifold*>(&kSe3Manifold));

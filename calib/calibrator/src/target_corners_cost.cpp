@@ -72,11 +72,12 @@ bool TargetCornersAtVelocityCost::Evaluate(const double* const* parameters, doub
   if (want_jacobians && jacobians[2]) minus_T_bc = detail::poseMinusJacobian(parameters[2]);
   // (D110) the shift r_ba_a + v_ba_a dt does not turn with the attitude perturbation.
   const Eigen::Matrix3d shift_x = skew(s.v_ba_a * s.dt_s);
+  const CameraAtShiftedPose pose(s.T_ab, s.twist, s.dt_s, s.T_bc);
+  const Eigen::Matrix2d minus_W = -sqrt_information_;
 
   for (int i = 0; i < cornerCount(); ++i) {
     CameraJacobians J;
-    const std::optional<Eigen::Vector2d> y =
-        predictPixel(camera_, s.T_ab, s.twist, s.dt_s, s.T_bc, landmarks_a_[i], want_jacobians ? &J : nullptr);
+    const std::optional<Eigen::Vector2d> y = predictPixel(camera_, pose, landmarks_a_[i], want_jacobians ? &J : nullptr);
     Eigen::Map<Eigen::Vector2d> r(residuals + 2 * i);
     if (!y) {
       // Not projected at this state: no residual, no information (header).
@@ -91,7 +92,6 @@ bool TargetCornersAtVelocityCost::Evaluate(const double* const* parameters, doub
     r = sqrt_information_ * (measured_[i] - *y);
     if (!want_jacobians) continue;
     // e = y_meas - y_pred: de/dx = -W dy/dx.
-    const Eigen::Matrix2d minus_W = -sqrt_information_;
     const Eigen::Matrix<double, 2, 3> J_y_r_ab = J.J_y_T_ab.rightCols<3>();
     if (jacobians[0]) {
       Eigen::Matrix<double, 2, 6> J_y_T_ab = J.J_y_T_ab;
@@ -108,10 +108,11 @@ bool TargetCornersAtVelocityCost::Evaluate(const double* const* parameters, doub
 std::vector<std::optional<Eigen::Vector2d>> TargetCornersAtVelocityCost::pixelErrors(
     const double* const* parameters) const {
   const ImageState s = imageState(parameters, omega_, stamp_gap_s_);
+  const CameraAtShiftedPose pose(s.T_ab, s.twist, s.dt_s, s.T_bc);
   std::vector<std::optional<Eigen::Vector2d>> errors;
   errors.reserve(landmarks_a_.size());
   for (int i = 0; i < cornerCount(); ++i) {
-    const std::optional<Eigen::Vector2d> y = predictPixel(camera_, s.T_ab, s.twist, s.dt_s, s.T_bc, landmarks_a_[i]);
+    const std::optional<Eigen::Vector2d> y = predictPixel(camera_, pose, landmarks_a_[i]);
     errors.push_back(y ? std::optional<Eigen::Vector2d>(measured_[i] - *y) : std::nullopt);
   }
   return errors;

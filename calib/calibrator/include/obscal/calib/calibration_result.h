@@ -65,6 +65,7 @@ struct MeasurementCounts {
   std::size_t rejected_non_finite = 0;
   std::size_t rejected_out_of_order = 0;
   std::size_t rejected_bad_covariance = 0;
+  std::size_t rejected_bad_target_view = 0;     // target images whose camera pose was not found
   std::size_t rejected_outside_local_span = 0;  // global samples with no local data at their body time
   std::size_t rejected_in_local_gap = 0;        // global samples in a gap of the local stream
   std::size_t skipped_between_keyframes = 0;  // closer to the previous keyframe than the spacing

@@ -37,10 +37,14 @@
 // preintegrated IMU increment (imu_cost_functions.h) on an estimated gravity tilt, the
 // initialisation correlates the gyro's rotation rates (pose sensor) and aligns its dead-reckoned
 // attitude, and the gate reads the IMU configurations' null directions (imu_null_directions.h).
+// A camera against a calibration target (pose_residuals kTargetCorners, addTargetCorners) is a
+// pose sensor in the target's frame to all of this but its factor: each image's corners are
+// reprojected (TargetCornersAtVelocityCost), their camera pose only initialises.
 #pragma once
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -48,6 +52,7 @@
 #include "obscal/calib/calibrator_options.h"
 #include "obscal/core/se3.h"
 #include "obscal/core/time.h"
+#include "obscal/models/corner_observation.h"
 #include "obscal/models/global_pose.h"
 #include "obscal/stm/imu_state.h"
 
@@ -79,6 +84,12 @@ class Calibrator {
   MeasurementStatus addGlobalPose(Timestamp t_c_ns, const SE3& T_ac, const Matrix6d* covariance = nullptr);
   MeasurementStatus addGlobalPosition(Timestamp t_c_ns, const Eigen::Vector3d& r_ca_a,
                                       const Eigen::Matrix3d* covariance = nullptr);
+  // One image of the target (options.pose_residuals kTargetCorners), stamped in the camera's clock:
+  // its detected corners. An image whose camera pose cannot be found from its corners
+  // (estimateTargetPose: too few, degenerate, ambiguous, too large a reprojection error) is
+  // refused with that reason, counted as rejected_bad_target_view; so are corner ids the target
+  // lacks, listed twice, or non-finite pixels.
+  MeasurementStatus addTargetCorners(Timestamp t_c_ns, const std::vector<CornerObservation>& corners);
 
   // With options.consistency_check, the estimate also passes the split-half check
   // (consistency_check.h): blocks whose halves disagree are untrusted, in every front end alike.

@@ -2,8 +2,11 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 
 #include "obscal/core/se3.h"
+#include "obscal/models/calibration_target.h"
+#include "obscal/models/pinhole_camera.h"
 #include "obscal/observability/parameters.h"  // ParameterTolerances: 0.5 deg, 2 cm, 2 ms
 #include "obscal/stm/imu_preintegration.h"     // ImuNoiseDensities
 
@@ -16,15 +19,29 @@ enum class BodySensorKind { kOdometry, kImu };
 // with the body's (motion capture, a SLAM map, camera-from-target poses). kIncrements: only the
 // increments between consecutive poses (a wheel or visual odometry, whose world drifts against the
 // body's and need not be gravity-aligned: the IMU configuration F of docs/observability.md). The
-// increments' noise is the random walk of local_*_noise below.
-enum class PoseResiduals { kAbsolute, kIncrements };
+// increments' noise is the random walk of local_*_noise below. kTargetCorners: the sensor is a
+// camera seeing a calibration target, the world a is the target frame, and each image enters by
+// the reprojection of its corners (TargetCornersAtVelocityCost), not by a pose; its target pose
+// (estimateTargetPose) only initialises (docs/calibrator.md "A camera against a target").
+enum class PoseResiduals { kAbsolute, kIncrements, kTargetCorners };
+
+// The camera and target of pose_residuals kTargetCorners: the intrinsics are known (a camchain),
+// the target's geometry too; pixel_sigma_px is the corner noise per image axis (Kalibr's default
+// corner uncertainty is 1 px; a detector refined to subpixel is nearer 0.1-0.5 px).
+struct TargetCamera {
+  PinholeCamera camera;
+  CalibrationTarget target;
+  double pixel_sigma_px = 0.5;
+};
 
 struct CalibratorOptions {
   GlobalSensorKind global_kind = GlobalSensorKind::kPose;
   BodySensorKind body_kind = BodySensorKind::kOdometry;
-  // kIncrements needs an IMU body and a pose sensor (an odometry body against an odometry sensor is
+  // kIncrements and kTargetCorners need an IMU body and a pose sensor (an odometry body against an odometry sensor is
   // hand-eye calibration, not built here).
   PoseResiduals pose_residuals = PoseResiduals::kAbsolute;
+  // Needed for kTargetCorners (and only then).
+  std::shared_ptr<const TargetCamera> target_camera;
   // The IMU's noise (Kalibr imu.yaml), used when body_kind is kImu. The defaults are those of a
   // MEMS IMU of the ADIS16448 class (EuRoC's), inflated twofold as Kalibr's users do.
   ImuNoiseDensities imu_noise{2 * 1.7e-4, 2 * 1.9e-5, 2 * 2.0e-3, 2 * 3.0e-3};

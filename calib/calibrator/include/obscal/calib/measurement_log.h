@@ -3,7 +3,7 @@
 // The engine keeps this log so that it can check the data against themselves (the split-half
 // consistency check, consistency_check.h) whichever front end fed it: the offline tool, the LCM
 // tool and the ROS node then reach one verdict on the same data. Memory: about 120 bytes per local
-// pose and 150 per global sample (1 h of 200 Hz odometry and 100 Hz global poses: ~140 MB).
+// pose and 150 per global sample (plus 24 per corner of a target image) (1 h of 200 Hz odometry and 100 Hz global poses: ~140 MB).
 #pragma once
 
 #include <cstddef>
@@ -16,6 +16,7 @@
 #include "obscal/core/se3.h"
 #include "obscal/core/time.h"
 #include "obscal/core/trajectory.h"
+#include "obscal/models/corner_observation.h"
 #include "obscal/stm/imu_state.h"
 
 namespace obscal {
@@ -28,6 +29,9 @@ struct GlobalMeasurement {
   SE3 T_ac;                                          // pose sensor
   Eigen::Vector3d r_ca_a = Eigen::Vector3d::Zero();  // position sensor
   Eigen::MatrixXd covariance;                        // empty: none was given
+  // A camera against a target (PoseResiduals::kTargetCorners): the image's corners; T_ac then holds
+  // the camera's pose from them (estimateTargetPose), which only initialises.
+  std::vector<CornerObservation> corners;
 };
 
 struct MeasurementLog {
