@@ -41,6 +41,7 @@ struct Calibrator::Impl {
       noise.local_rotation_rad_per_sqrt_s = o.imu_noise.gyroscope_noise_density;
       noise.local_translation_m_per_sqrt_s = o.imu_noise.accelerometer_noise_density;
     }
+    if (o.target_camera) noise.pixel_sigma_px = o.target_camera->pixel_sigma_px;
     log.sensor = model->kind();
     log.body = o.body_kind;
   }
@@ -56,6 +57,15 @@ struct Calibrator::Impl {
     tau_ref = state->tau_bc_s;
     keyframe_spacing = state->keyframe_spacing;
     noise = state->noise;
+    if (options.estimate_noise_from_data) {
+      std::string note;
+      const NoiseLevels own = model->estimateOwnNoise(pending, noise, &note);
+      if (!note.empty()) {
+        noise = own;
+        noise_estimated = true;
+        own_noise_note = note;
+      }
+    }
     C_ao = state->C_ao;
     window.setGravityReference(state->g_ref_a_unit);
     initialised = true;
@@ -258,10 +268,12 @@ struct Calibrator::Impl {
     }
     out.valid = true;
     out.status = initialiser.status();
+    if (!own_noise_note.empty()) out.status += "; " + own_noise_note;
     out.T_bc = model->extrinsic();
     out.tau_bc_s = model->timeOffsetValue();
     out.covariance = result.covariance;
     out.parameters = result.parameters;
+    out.reprojection = window.reprojection();
     if (!gated.lastSolve().converged) {
       for (ParameterReport& p : out.parameters) {
         p.trusted = false;
@@ -311,6 +323,7 @@ struct Calibrator::Impl {
   Timestamp keyframe_spacing = 0;
   NoiseLevels noise;  // the levels in use: configured, then estimated at initialisation
   bool noise_estimated = false;
+  std::string own_noise_note;  // what estimateOwnNoise found, for the status
   bool translation_frame_free = false;
   Timestamp last_global_ns = std::numeric_limits<Timestamp>::min();
   MeasurementLog log;  // every accepted measurement, for the consistency check

@@ -51,6 +51,11 @@ void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOption
   half_options.local_translation_noise_m_per_sqrt_s = estimate.noise.local_translation_m_per_sqrt_s;
   half_options.global_rotation_noise_rad = estimate.noise.global_rotation_rad;
   half_options.global_translation_noise_m = estimate.noise.global_translation_m;
+  if (options.target_camera) {
+    auto camera = std::make_shared<TargetCamera>(*options.target_camera);
+    camera->pixel_sigma_px = estimate.noise.pixel_sigma_px;
+    half_options.target_camera = camera;
+  }
 
   const Timestamp begin = log.global.front().t_c_ns;
   const Timestamp end = log.global.back().t_c_ns + 1;

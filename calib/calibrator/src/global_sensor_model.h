@@ -106,6 +106,15 @@ class GlobalSensorModel {
                                     std::ostream& notes) = 0;
   virtual NoiseLevels estimateNoise(const std::vector<NoiseSample>& samples, const SE3& T_ao,
                                     const NoiseLevels& given) const = 0;
+  // With an IMU body: the levels of this sensor's own noise that its measurements show by
+  // themselves (a camera's pixel noise from its images' target poses), the others as given; a
+  // sensor that shows none returns `given`. `note` says what was estimated.
+  virtual NoiseLevels estimateOwnNoise(const GlobalMeasurements& globals, const NoiseLevels& given,
+                                       std::string* note) const {
+    (void)globals;
+    (void)note;
+    return given;
+  }
 
  protected:
   explicit GlobalSensorModel(const CalibratorOptions& options) : options_(options) { tau_[0] = options.prior_tau_bc_s; }

@@ -3,6 +3,8 @@
 // paths when hand-eye lacks rotation) and a linear fit of the translations. A camera against a
 // target (pose_residuals kTargetCorners) is this sensor in the target's frame, its images' poses
 // only initialising: its factor reprojects the corners, with the pixel noise as its covariance.
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include <Eigen/SVD>
@@ -54,7 +56,7 @@ class PoseSensorModel final : public GlobalSensorModel {
   }
   // A target image: the pixel covariance of each corner (isotropic).
   Eigen::MatrixXd defaultCovariance(const NoiseLevels& noise) const override {
-    if (targetCorners()) return imageNoiseCovariance(options_.target_camera->pixel_sigma_px);
+    if (targetCorners()) return imageNoiseCovariance(noise.pixel_sigma_px);
     return globalPoseCovariance(noise.global_rotation_rad, noise.global_translation_m);
   }
   std::vector<NullDirection> nullDirections(const std::vector<MotionSample>& motion,
@@ -128,6 +130,30 @@ class PoseSensorModel final : public GlobalSensorModel {
     return estimatePoseNoiseLevels(samples, extrinsic());
   }
 
+  // The pixel noise of target images from their own camera poses (the least-squares fit of 6
+  // parameters to 2 N pixels, estimateTargetPose): sigma^2 = sum |e|^2 / sum (2 N - 6), unbiased
+  // to first order for Gaussian corner noise of sigma per axis.
+  NoiseLevels estimateOwnNoise(const GlobalMeasurements& globals, const NoiseLevels& given,
+                               std::string* note) const override {
+    if (!targetCorners()) return given;
+    const TargetCamera& setup = *options_.target_camera;
+    double squares = 0.0, dof = 0.0;
+    for (const GlobalMeasurement& m : globals) {
+      const SE3 T_ca = m.T_ac.inverse();
+      for (const CornerObservation& c : m.corners) {
+        if (const auto y = setup.camera.project(T_ca.act(setup.target.corner(c.id)))) squares += (c.pixel - *y).squaredNorm();
+      }
+      dof += 2.0 * m.corners.size() - 6.0;
+    }
+    if (!(dof > 0.0)) return given;
+    NoiseLevels out = given;
+    out.pixel_sigma_px = std::max(kMinPixelSigma_px, std::sqrt(squares / dof));
+    std::ostringstream text;
+    text << "pixel noise " << out.pixel_sigma_px << " px from " << globals.size() << " target images";
+    *note = text.str();
+    return out;
+  }
+
  private:
   // When hand-eye fails (too little rotation), the odometry frame is aligned to the world by the
   // sensors' paths (positions, as for a GPS; the lever arm barely matters at that stage), and then
@@ -178,6 +204,8 @@ class PoseSensorModel final : public GlobalSensorModel {
 
   bool increments() const { return options_.pose_residuals == PoseResiduals::kIncrements; }
   bool targetCorners() const { return options_.pose_residuals == PoseResiduals::kTargetCorners; }
+  // A floor for noise-free (simulated) corners: the factors need a positive variance.
+  static constexpr double kMinPixelSigma_px = 1e-3;
 
   std::array<double, 7> T_bc_{};
   std::array<double, 7> prior_T_bc_{};

@@ -11,38 +11,47 @@
 
 namespace obscal {
 
-ReprojectionStatistics reprojectionStatistics(const std::vector<ImageReprojection>& images) {
-  ReprojectionStatistics s;
-  s.images = static_cast<int>(images.size());
-  double sum_uu = 0.0, sum_vv = 0.0, sum_whitened = 0.0;
-  int above = 0;
-  for (const ImageReprojection& image : images) {
-    validateCovariance(image.pixel_covariance, "reprojection statistics: pixel covariance");
-    const Eigen::LLT<Eigen::Matrix2d> llt(image.pixel_covariance);
-    for (const std::optional<Eigen::Vector2d>& e : image.errors_px) {
-      if (!e) {
-        ++s.unprojected;
-        continue;
-      }
-      if (!e->allFinite()) throw InvalidArgument("reprojection statistics: a pixel error is not finite");
-      ++s.corners;
-      sum_uu += e->x() * e->x();
-      sum_vv += e->y() * e->y();
-      s.max_px = std::max(s.max_px, e->norm());
-      // e^T R^-1 e = |L^-1 e|^2 with R = L L^T.
-      const double mahalanobis2 = llt.matrixL().solve(*e).squaredNorm();
-      sum_whitened += mahalanobis2;
-      if (mahalanobis2 > 9.0) ++above;
+void ReprojectionAccumulator::add(const ImageReprojection& image) {
+  validateCovariance(image.pixel_covariance, "reprojection statistics: pixel covariance");
+  const Eigen::LLT<Eigen::Matrix2d> llt(image.pixel_covariance);
+  ++images_;
+  for (const std::optional<Eigen::Vector2d>& e : image.errors_px) {
+    if (!e) {
+      ++unprojected_;
+      continue;
     }
+    if (!e->allFinite()) throw InvalidArgument("reprojection statistics: a pixel error is not finite");
+    ++corners_;
+    sum_uu_ += e->x() * e->x();
+    sum_vv_ += e->y() * e->y();
+    max_px_ = std::max(max_px_, e->norm());
+    // e^T R^-1 e = |L^-1 e|^2 with R = L L^T.
+    const double mahalanobis2 = llt.matrixL().solve(*e).squaredNorm();
+    sum_whitened_ += mahalanobis2;
+    if (mahalanobis2 > 9.0) ++above_;
   }
-  if (s.corners == 0) return s;
-  const double n = s.corners;
-  s.rms_u_px = std::sqrt(sum_uu / n);
-  s.rms_v_px = std::sqrt(sum_vv / n);
-  s.rms_px = std::sqrt((sum_uu + sum_vv) / n);
-  s.whitened_rms = std::sqrt(sum_whitened / (2.0 * n));
-  s.fraction_above_3_sigma = above / n;
+}
+
+ReprojectionStatistics ReprojectionAccumulator::statistics() const {
+  ReprojectionStatistics s;
+  s.images = images_;
+  s.corners = corners_;
+  s.unprojected = unprojected_;
+  if (corners_ == 0) return s;
+  const double n = corners_;
+  s.max_px = max_px_;
+  s.rms_u_px = std::sqrt(sum_uu_ / n);
+  s.rms_v_px = std::sqrt(sum_vv_ / n);
+  s.rms_px = std::sqrt((sum_uu_ + sum_vv_) / n);
+  s.whitened_rms = std::sqrt(sum_whitened_ / (2.0 * n));
+  s.fraction_above_3_sigma = above_ / n;
   return s;
+}
+
+ReprojectionStatistics reprojectionStatistics(const std::vector<ImageReprojection>& images) {
+  ReprojectionAccumulator accumulator;
+  for (const ImageReprojection& image : images) accumulator.add(image);
+  return accumulator.statistics();
 }
 
 std::string describe(const ReprojectionStatistics& s) {

@@ -9,6 +9,7 @@
 
 #include "marginalization.h"
 #include "obscal/calib/cost_functions.h"
+#include "obscal/calib/target_corners_cost.h"
 #include "obscal/calib/imu_cost_functions.h"
 #include "obscal/core/ceres_manifolds.h"
 #include "obscal/core/errors.h"
@@ -234,6 +235,7 @@ void SlidingWindow::marginalizeOldest() {
     if (kf.global.cost) to_eliminate.push_back(kf.global);
     if (kf.odometry.cost) to_eliminate.push_back(kf.odometry);
     marginalized_motion_.push_back({kf.t_k_ns, se3FromParameters(kf.pose.data()), kf.twist});
+    addReprojection(kf.global, &marginalized_reprojection_);
   }
   Keyframe& first_kept = *keyframes_[count];
   if (first_kept.odometry.cost) to_eliminate.push_back(first_kept.odometry);
@@ -246,6 +248,21 @@ void SlidingWindow::marginalizeOldest() {
   first_kept.odometry = {};
   keyframes_.erase(keyframes_.begin(), keyframes_.begin() + static_cast<std::ptrdiff_t>(count));
   marginalized_ += count;
+}
+
+void SlidingWindow::addReprojection(const Factor& global, ReprojectionAccumulator* accumulator) {
+  const auto* image = dynamic_cast<const TargetCornersAtVelocityCost*>(global.cost.get());
+  if (!image) return;
+  std::vector<const double*> parameters;
+  for (const Block& b : global.blocks) parameters.push_back(b.data);
+  accumulator->add({image->pixelErrors(parameters.data()), image->pixelCovariance()});
+}
+
+std::optional<ReprojectionStatistics> SlidingWindow::reprojection() const {
+  if (options_.pose_residuals != PoseResiduals::kTargetCorners) return std::nullopt;
+  ReprojectionAccumulator all = marginalized_reprojection_;
+  for (const auto& kf : keyframes_) addReprojection(kf->global, &all);
+  return all.statistics();
 }
 
 std::vector<Factor> SlidingWindow::factors() const {

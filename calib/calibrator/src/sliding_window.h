@@ -42,6 +42,7 @@
 #include "global_sensor_model.h"
 #include "obscal/calib/calibrator_options.h"
 #include "obscal/calib/noise_levels.h"
+#include "obscal/calib/reprojection_statistics.h"
 #include "obscal/observability/motion_sample.h"
 
 namespace obscal::detail {
@@ -102,6 +103,9 @@ class SlidingWindow {
   Eigen::MatrixXd calibrationInformation();
   // The estimated pose and twist of every keyframe so far, marginalised ones included.
   std::vector<MotionSample> motionSamples() const;
+  // A camera against a target: the pixel errors of every image so far at its current estimate
+  // (a marginalised one at its estimate when it left the window); std::nullopt for other sensors.
+  std::optional<ReprojectionStatistics> reprojection() const;
 
  private:
   struct Keyframe {
@@ -138,7 +142,10 @@ class SlidingWindow {
   const CalibratorOptions& options_;
   GlobalSensorModel& model_;
   std::deque<std::unique_ptr<Keyframe>> keyframes_;
+  static void addReprojection(const Factor& global, ReprojectionAccumulator* accumulator);
+
   std::vector<MotionSample> marginalized_motion_;
+  ReprojectionAccumulator marginalized_reprojection_;
   std::optional<Factor> prior_;
   std::size_t marginalized_ = 0;
   bool solved_ = false;

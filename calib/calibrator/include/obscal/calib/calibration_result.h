@@ -25,6 +25,7 @@
 
 #include "obscal/calib/calibrator_options.h"  // GlobalSensorKind
 #include "obscal/calib/noise_levels.h"
+#include "obscal/calib/reprojection_statistics.h"
 #include "obscal/core/se3.h"
 #include "obscal/core/time.h"
 #include "obscal/initialization/time_offset.h"
@@ -104,6 +105,8 @@ struct CalibrationEstimate {
   ConsistencyResult consistency;
   // The initialisation's time-offset search (correlation curve, peak, runner-up), when it ran.
   std::optional<TimeOffsetEstimate> time_offset_search;
+  // A camera against a target: the corners' reprojection errors at the estimate, over every image.
+  std::optional<ReprojectionStatistics> reprojection;
   bool allTrusted() const;
   // The block's report, or nullptr when the estimate has none (a position sensor's rotation).
   const ParameterReport* find(CalibrationBlock block) const;

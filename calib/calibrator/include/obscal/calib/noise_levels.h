@@ -42,6 +42,8 @@ struct NoiseLevels {
   double local_translation_m_per_sqrt_s = 0.0;
   double global_rotation_rad = 0.0;
   double global_translation_m = 0.0;
+  // A camera against a target (PoseResiduals::kTargetCorners): the corner noise per image axis, px.
+  double pixel_sigma_px = 0.0;
 };
 
 // One keyframe: the odometry pose at the body time of a global sample, and that sample.

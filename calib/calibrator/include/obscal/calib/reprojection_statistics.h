@@ -40,6 +40,19 @@ struct ReprojectionStatistics {
   double fraction_above_3_sigma = 0.0;
 };
 
+// The statistics of images added one at a time (the calibrator adds those it marginalises as it
+// goes, at their last estimate, and those still in its window at the end); reprojectionStatistics
+// below is this over a list.
+class ReprojectionAccumulator {
+ public:
+  void add(const ImageReprojection& image);
+  ReprojectionStatistics statistics() const;
+
+ private:
+  int images_ = 0, corners_ = 0, unprojected_ = 0, above_ = 0;
+  double sum_uu_ = 0.0, sum_vv_ = 0.0, sum_whitened_ = 0.0, max_px_ = 0.0;
+};
+
 ReprojectionStatistics reprojectionStatistics(const std::vector<ImageReprojection>& images);
 
 // One line for a report: "1234 corners in 56 images (3 not projected): RMS 0.52 px (u 0.37, v 0.36),
