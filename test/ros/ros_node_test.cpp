@@ -37,6 +37,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "child_process.h"
+#include "imu_odometry_bag.h"
 
 namespace {
 
@@ -352,6 +353,99 @@ TEST_F(RosNodeTest, ImuTopicAsTheBodyRecoversTheTruth) {
   EXPECT_EQ(doc["input"]["imu"]["type"].as<std::string>(), "sensor_msgs/Imu");
   EXPECT_EQ(doc["input"]["imu"]["messages"].as<int>(), 6001) << "every IMU message of the bag arrived (30 s, 200 Hz)";
   EXPECT_FALSE(doc["input"]["local"]);
+}
+
+// IMU configuration F (~imu_topic with ~local_topic, no ~global_topic): the IMU against a wheel
+// odometry whose world is tilted 4 deg against gravity and drifts (1 mrad, 3 mm per sqrt(s)), 40 s of
+// general motion (imu_odometry_bag.h). The node recovers T_imu_odometry and the time offset within the
+// trust tolerances of the truth, its result file says that only the odometry's increments were used,
+// and its verdict (exit code, every block's trust and verdict) is obscal_calibrate's on the same bag.
+// A node given all three topics refuses the contradiction, naming ~global_topic.
+TEST_F(RosNodeTest, ImuAgainstWheelOdometryRecoversTheTruthWithTheOfflineVerdict) {
+  const obscal::test::ImuOdometryBag bag = obscal::test::imuOdometryBagCase();
+  const obscal::test::CalibrationCase& truth = bag.truth;
+  const std::string bag_path = dir_ + "/imu_odometry.bag", imu_yaml = dir_ + "/imu_odometry_imu.yaml";
+  obscal::test::writeImuOdometryBag(bag_path, bag);
+  std::ofstream(imu_yaml) << obscal::test::kalibrImuYaml(truth);
+  const std::string rotation_noise = std::to_string(truth.local_rotation_drift_rad_per_sqrt_s);
+  const std::string translation_noise = std::to_string(truth.local_position_drift_m_per_sqrt_s);
+
+  auto contradiction = startNode("obscal_three_topics", {"_imu_topic:=" + bag.imu_topic, "_local_topic:=" + bag.odometry_topic,
+                                                         "_global_topic:=/global/pose"});
+  const std::string result = dir_ + "/imu_odometry_node.yaml";
+  auto node = startNode("obscal_imu_odom", {"_imu_topic:=" + bag.imu_topic, "_local_topic:=" + bag.odometry_topic,
+                                            "_imu_config:=" + imu_yaml, "_local_rotation_noise:=" + rotation_noise,
+                                            "_local_translation_noise:=" + translation_noise, "_body_frame:=imu_f",
+                                            "_sensor_frame:=wheels", "_result_path:=" + result});
+  const auto contradiction_code = contradiction->waitFor(20s);
+  ASSERT_TRUE(contradiction_code.has_value()) << contradiction->log();
+  EXPECT_EQ(*contradiction_code, 2);
+  EXPECT_NE(contradiction->log().find("give no ~global_topic"), std::string::npos) << contradiction->log();
+
+  ASSERT_TRUE(waitForNode("obscal_imu_odom")) << node->log();
+  ASSERT_EQ(play(bag_path), 0);
+  const int node_code = node->stop(60s);
+  ASSERT_TRUE(fs::exists(result)) << node->log();
+  const YAML::Node doc = YAML::LoadFile(result);
+  ASSERT_TRUE(doc["valid"].as<bool>()) << doc["status"].as<std::string>();
+  const auto q = doc["T_body_sensor_quaternion_xyzw"].as<std::vector<double>>();
+  const auto t = doc["T_body_sensor_translation"].as<std::vector<double>>();
+  const Eigen::Quaterniond q_true = truth.T_bc.rotation().quaternion();
+  const double rotation_error_deg = angleDeg(Eigen::Quaterniond(q[3], q[0], q[1], q[2]), q_true);
+  const double translation_error_m = (Eigen::Vector3d(t[0], t[1], t[2]) - truth.T_bc.translation()).norm();
+  const double time_error_s = doc["timeshift_sensor_body"].as<double>() - truth.tau_bc_s;
+  std::printf("node: rotation error %.4f deg, translation error %.2f mm, time offset error %.3f ms, exit %d\n",
+              rotation_error_deg, 1e3 * translation_error_m, 1e3 * time_error_s, node_code);
+  EXPECT_LT(rotation_error_deg, 0.5);
+  EXPECT_LT(translation_error_m, 0.02);
+  EXPECT_LT(std::abs(time_error_s), 0.002);
+  EXPECT_EQ(doc["sensor"].as<std::string>(), "local_odometry");
+  EXPECT_EQ(doc["sensor_poses"].as<std::string>().rfind("increments:", 0), 0u);
+  EXPECT_TRUE(doc["world"].IsScalar());
+  EXPECT_EQ(doc["input"]["imu"]["messages"].as<std::size_t>(), 8001u) << "40 s at 200 Hz";
+  EXPECT_EQ(doc["input"]["global"]["topic"].as<std::string>(), bag.odometry_topic);
+  EXPECT_EQ(doc["input"]["global"]["type"].as<std::string>(), "nav_msgs/Odometry");
+  EXPECT_EQ(doc["input"]["global"]["messages"].as<std::size_t>(), 801u) << "40 s at 20 Hz";
+  EXPECT_EQ(doc["calibrator_counts"]["global_accepted"].as<std::size_t>(), 801u);
+  const bool extrinsic_trusted = doc["parameters"]["extrinsic_rotation"]["trusted"].as<bool>() &&
+                                 doc["parameters"]["extrinsic_translation"]["trusted"].as<bool>();
+  EXPECT_TRUE(extrinsic_trusted) << node->log();
+  if (extrinsic_trusted) {
+    const auto published = recorder_->transform("wheels");
+    ASSERT_TRUE(published.has_value()) << "a trusted extrinsic must be on /tf_static";
+    EXPECT_EQ(published->header.frame_id, "imu_f");
+    const auto& r = published->transform.rotation;
+    EXPECT_LT(angleDeg(Eigen::Quaterniond(r.w, r.x, r.y, r.z), q_true), 0.5);
+  }
+
+  // The offline tool on the same bag with the same options: one verdict.
+  const std::string offline = dir_ + "/imu_odometry_offline.yaml";
+  ChildProcess calibrate({OBSCAL_CALIBRATE_EXE, "--bag", bag_path, "--imu-topic", bag.imu_topic, "--local-topic",
+                          bag.odometry_topic, "--imu-config", imu_yaml, "--local-rotation-noise", rotation_noise,
+                          "--local-translation-noise", translation_noise, "-q", "-o", offline},
+                         dir_ + "/calibrate_imu_odometry.log");
+  const auto offline_code = calibrate.waitFor(120s);
+  ASSERT_TRUE(offline_code.has_value()) << calibrate.log();
+  EXPECT_EQ(node_code, *offline_code) << calibrate.log();
+  const YAML::Node off = YAML::LoadFile(offline);
+  EXPECT_EQ(doc["all_trusted"].as<bool>(), off["all_trusted"].as<bool>());
+  EXPECT_EQ(off["sensor"].as<std::string>(), "local_odometry");
+  for (const char* block : {"extrinsic_rotation", "extrinsic_translation", "time_offset"}) {
+    const YAML::Node n = doc["parameters"][block], o = off["parameters"][block];
+    EXPECT_EQ(n["trusted"].as<bool>(), o["trusted"].as<bool>()) << block << ": node " << n["reason"].as<std::string>()
+                                                                << "; offline " << o["reason"].as<std::string>();
+    EXPECT_EQ(n["verdict"].as<std::string>(), o["verdict"].as<std::string>()) << block;
+    const auto ns = n["stddev"].as<std::vector<double>>(), os = o["stddev"].as<std::vector<double>>();
+    std::printf("%s: node trusted %d (%s), offline trusted %d (%s); stddev node %g offline %g\n", block,
+                n["trusted"].as<bool>(), n["verdict"].as<std::string>().c_str(), o["trusted"].as<bool>(),
+                o["verdict"].as<std::string>().c_str(), ns[0], os[0]);
+  }
+  const auto oq = off["T_body_sensor_quaternion_xyzw"].as<std::vector<double>>();
+  const auto ot = off["T_body_sensor_translation"].as<std::vector<double>>();
+  std::printf("node - offline: rotation %.4f deg, translation %.3f mm, time offset %.4f ms\n",
+              angleDeg(Eigen::Quaterniond(q[3], q[0], q[1], q[2]), Eigen::Quaterniond(oq[3], oq[0], oq[1], oq[2])),
+              1e3 * (Eigen::Vector3d(t[0], t[1], t[2]) - Eigen::Vector3d(ot[0], ot[1], ot[2])).norm(),
+              1e3 * (doc["timeshift_sensor_body"].as<double>() - off["timeshift_sensor_body"].as<double>()));
 }
 
 // SIGINT the moment the test itself receives the last global message, with the bag played at 10x and

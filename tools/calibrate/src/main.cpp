@@ -84,7 +84,7 @@ static int runTool(int argc, char** argv) {
                                       consistency);
     }
 
-    output::Document document = output::calibrationDocument(estimate);
+    output::Document document = output::calibrationDocument(estimate, options);
     document["consistency_check"] = consistency;
     document["input"] = inputDocument(input);
     const std::string output_path = config.output.empty() ? (config.json ? "obscal_result.json" : "obscal_result.yaml")

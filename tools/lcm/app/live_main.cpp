@@ -94,7 +94,7 @@ static int runTool(int argc, char** argv) {
     }
 
     const CalibrationEstimate estimate = node.finish();
-    output::Document document = output::calibrationDocument(estimate);
+    output::Document document = output::calibrationDocument(estimate, options);
     document["input"] = node.inputDocument(config.lcm_url);
     const std::string path = config.output.empty() ? (config.json ? "obscal_result.json" : "obscal_result.yaml")
                                                    : config.output;

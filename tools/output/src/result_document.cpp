@@ -93,14 +93,26 @@ void emit(YAML::Emitter& out, const Document& j) {
 
 }  // namespace
 
-Document calibrationDocument(const CalibrationEstimate& e) {
+Document calibrationDocument(const CalibrationEstimate& e, const CalibratorOptions& options) {
   const bool position_sensor = e.sensor == GlobalSensorKind::kPosition;
+  // Increments are used only for a pose sensor against an IMU (the calibrator refuses the rest).
+  const bool odometry_sensor = !position_sensor && options.pose_residuals == PoseResiduals::kIncrements;
   Document doc;
   doc["obscal_version"] = "0.1.0";
   doc["valid"] = e.valid;
   doc["all_trusted"] = e.allTrusted();
   doc["status"] = e.status;
-  doc["sensor"] = position_sensor ? "global_position" : "global_pose";
+  if (odometry_sensor) {
+    doc["sensor"] = "local_odometry";
+    doc["sensor_poses"] = "increments: only the motion between consecutive odometry poses entered the estimate "
+                          "(IMU configuration F), never the absolute poses";
+    doc["world"] = "none in the result: T_body_sensor (the odometry's child frame in the IMU frame) and the time "
+                   "offset relate the two sensors only. The odometry's world, which drifts against the IMU's and need "
+                   "not be gravity-aligned, cancels from the increments; the window's own world (the odometry frame at "
+                   "its first keyframe, with gravity estimated in it) is a nuisance and is not reported";
+  } else {
+    doc["sensor"] = position_sensor ? "global_position" : "global_pose";
+  }
   if (e.valid) {
     doc["T_body_sensor"] = matrix(e.T_bc.matrix());
     doc["T_body_sensor_quaternion_xyzw"] = vector(e.T_bc.rotation().quaternion().coeffs());
@@ -132,6 +144,10 @@ Document calibrationDocument(const CalibrationEstimate& e) {
                          {"local_translation_m_per_sqrt_s", e.noise.local_translation_m_per_sqrt_s},
                          {"global_rotation_rad", e.noise.global_rotation_rad},
                          {"global_translation_m", e.noise.global_translation_m}};
+  if (odometry_sensor) {
+    doc["noise_levels"]["note"] = "local_*: the random walk of the sensor odometry's increments (the IMU's noise is "
+                                  "its densities)";
+  }
   doc["consistency_check"] = e.consistency.note;
   const MeasurementCounts& c = e.counts;
   doc["calibrator_counts"] = {{"local_accepted", c.local_accepted},

@@ -46,15 +46,24 @@ output::Document streamDocument(const StreamConverter& s) {
   return out;
 }
 
+// The sensor stream: ~global_topic, or with ~imu_topic and ~local_topic the odometry (configuration F),
+// which takes the local stream's types and TFMessage frame pair.
+StreamConverter sensorStream(ros::NodeHandle& nh, const tools::CalibrateConfig& c) {
+  if (tools::sensorIsOdometry(c)) {
+    return StreamConverter(StreamRole::kLocal, nh.resolveName(c.local_topic), c.local_parent_frame, c.local_child_frame,
+                           c.use_record_time);
+  }
+  return StreamConverter(StreamRole::kGlobal, nh.resolveName(c.global_topic), c.global_parent_frame,
+                         c.global_child_frame, c.use_record_time);
+}
+
 }  // namespace
 
 CalibrationNode::CalibrationNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, NodeParameters parameters)
     : parameters_(std::move(parameters)),
       local_(StreamRole::kLocal, nh.resolveName(parameters_.calibrate.local_topic), parameters_.calibrate.local_parent_frame,
              parameters_.calibrate.local_child_frame, parameters_.calibrate.use_record_time),
-      global_(StreamRole::kGlobal, nh.resolveName(parameters_.calibrate.global_topic),
-              parameters_.calibrate.global_parent_frame, parameters_.calibrate.global_child_frame,
-              parameters_.calibrate.use_record_time) {
+      global_(sensorStream(nh, parameters_.calibrate)) {
   if (!parameters_.calibrate.imu_config.empty()) imu_noise_ = cli::readImuNoise(parameters_.calibrate.imu_config);
   // The calibrator's options are validated now (pose-sensor variant), so a bad value fails at start
   // and not at the first global message.
@@ -78,6 +87,7 @@ CalibratorOptions CalibrationNode::calibratorOptions(GlobalSensorKind sensor) co
     o.body_kind = BodySensorKind::kImu;
     if (!parameters_.calibrate.imu_config.empty()) o.imu_noise = imu_noise_;
   }
+  if (tools::sensorIsOdometry(parameters_.calibrate)) o.pose_residuals = PoseResiduals::kIncrements;
   return o;
 }
 
@@ -114,8 +124,11 @@ void CalibrationNode::onGlobal(const topic_tools::ShapeShifter::ConstPtr& messag
     if (!calibrator_) {
       calibrator_ = std::make_unique<Calibrator>(
           calibratorOptions(global_.isPositionStream() ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose));
-      ROS_INFO("obscal_ros_node: global stream %s is %s (%s); calibrating", global_.topic().c_str(),
-               global_.isPositionStream() ? "positions" : "poses", global_.type().c_str());
+      ROS_INFO("obscal_ros_node: sensor stream %s is %s (%s); calibrating", global_.topic().c_str(),
+               tools::sensorIsOdometry(parameters_.calibrate) ? "odometry poses, used by their increments"
+               : global_.isPositionStream()                   ? "positions"
+                                                              : "poses",
+               global_.type().c_str());
       for (const Sample& s : held_local_) calibrator_->addLocalPose(s.t_ns, s.T);
       for (const StampedImuSample& s : held_imu_) calibrator_->addImu(s.t_ns, s.sample);
       held_local_.clear();
@@ -188,7 +201,7 @@ void CalibrationNode::onTimer(const ros::WallTimerEvent&) {
 }
 
 output::Document CalibrationNode::document(const CalibrationEstimate& estimate) const {
-  output::Document doc = output::calibrationDocument(estimate);
+  output::Document doc = output::calibrationDocument(estimate, calibrator_ ? calibrator_->options() : calibratorOptions(estimate.sensor));
   output::Document input;
   const char* body = imuBody() ? "imu" : "local";
   if (imuBody()) {
@@ -264,7 +277,7 @@ CalibrationEstimate CalibrationNode::finish() {
     estimate = calibrator_->estimate(ConsistencyRefresh::kFresh);  // the final verdict, as the offline tool's
   } else {
     estimate.sensor = global_.isPositionStream() ? GlobalSensorKind::kPosition : GlobalSensorKind::kPose;
-    estimate.status = "waiting for data: no global message received on " + global_.topic();
+    estimate.status = "waiting for data: no sensor message received on " + global_.topic();
   }
   const output::Document doc = document(estimate);
   const std::string path = resultPath(parameters_);

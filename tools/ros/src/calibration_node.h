@@ -4,7 +4,11 @@
 // In: ~local_topic and ~global_topic, subscribed as topic_tools::ShapeShifter (the type is read
 // from each connection, see stream_converter.h), and /tf_static when either is a TFMessage topic.
 // With ~imu_topic instead of ~local_topic the body is an IMU (sensor_msgs/Imu, converted as the bag
-// reader does: io::imuReadingOf; noise from ~imu_config, else the engine's default).
+// reader does: io::imuReadingOf; noise from ~imu_config, else the engine's default). With ~imu_topic
+// and ~local_topic (no ~global_topic) the odometry on ~local_topic is the sensor, of which only the
+// increments enter (PoseResiduals::kIncrements, configuration F, as obscal_calibrate --imu-topic
+// --local-topic): it takes the local stream's types and frame pair, and fills the sensor's place
+// (global_, the "global" input section) in everything below.
 // The calibrator needs to know whether the global sensor gives poses or positions, so it is built
 // when the first global message shows its type; body samples received before that are held (up to
 // kMaxHeldLocal, oldest dropped) and fed first.
@@ -72,7 +76,7 @@ class CalibrationNode {
   void publish(const CalibrationEstimate& estimate);
 
   NodeParameters parameters_;
-  StreamConverter local_, global_;
+  StreamConverter local_, global_;  // body odometry; the sensor (~global_topic, or the odometry in configuration F)
   std::unique_ptr<Calibrator> calibrator_;  // built at the first global message
   std::vector<Sample> held_local_;
   std::vector<StampedImuSample> held_imu_;

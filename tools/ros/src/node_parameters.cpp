@@ -99,8 +99,20 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
   p.estimate_period_s = 1.0 / estimate_rate_hz;
   read(nh, "publish_tf", p.publish_tf, known);
 
-  if (c.local_topic.empty() == c.imu_topic.empty() || c.global_topic.empty()) {
-    throw InvalidArgument("parameters: ~global_topic and one of ~local_topic (odometry) or ~imu_topic (IMU) are required");
+  // Three configurations: ~local_topic + ~global_topic (odometry body), ~imu_topic + ~global_topic
+  // (IMU body), ~imu_topic + ~local_topic (IMU body, the odometry as the sensor: configuration F).
+  const int topics = !c.local_topic.empty() + !c.imu_topic.empty() + !c.global_topic.empty();
+  if (topics == 3) {
+    throw InvalidArgument("parameters ~imu_topic with ~local_topic calibrate the IMU against that odometry: "
+                          "give no ~global_topic (or leave ~local_topic empty to calibrate the IMU against ~global_topic)");
+  }
+  if (topics < 2) {
+    throw InvalidArgument("parameters: give ~local_topic (odometry) or ~imu_topic (IMU) with ~global_topic, or "
+                          "~imu_topic with ~local_topic (the IMU against that odometry)");
+  }
+  if (tools::sensorIsOdometry(c) && !(c.global_parent_frame.empty() && c.global_child_frame.empty())) {
+    throw InvalidArgument("parameters ~global_parent_frame/~global_child_frame need ~global_topic; with ~imu_topic and "
+                          "~local_topic the odometry's TFMessage frames are ~local_parent_frame/~local_child_frame");
   }
   if (!c.imu_config.empty() && c.imu_topic.empty()) throw InvalidArgument("parameter ~imu_config needs ~imu_topic");
   if (c.calibration.time_offset_search.size() != 2 || !(c.calibration.time_offset_search[0] < c.calibration.time_offset_search[1])) {

@@ -30,7 +30,9 @@ struct NodeParameters {
 };
 
 // Reads every parameter from `private_nh`; throws InvalidArgument naming the parameter when a
-// value has the wrong type or is out of range. Unknown private parameters are returned in
+// value has the wrong type or is out of range, or when the topics name no configuration or two:
+// ~local_topic or ~imu_topic with ~global_topic, or ~imu_topic with ~local_topic (the IMU against
+// that odometry, tools::sensorIsOdometry), never all three. Unknown private parameters are returned in
 // `unknown` (likely typos), so the caller can warn about them.
 NodeParameters readParameters(const ros::NodeHandle& private_nh, std::vector<std::string>& unknown);
 

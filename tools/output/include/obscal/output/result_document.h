@@ -7,6 +7,11 @@
 // trusted flag, verdict, standard deviations, unobservable directions, reason and advice, and the
 // calibrator's counts. Each tool adds an "input" section of its own. Infinite standard deviations
 // are written as .inf in YAML and null in JSON.
+// What the sensor's poses were used as is not in the estimate but in the options the tool built the
+// calibrator with: with PoseResiduals::kIncrements (an IMU against a local odometry, configuration F)
+// `sensor` is "local_odometry", and `sensor_poses` and `world` say that only the odometry's
+// increments entered and that no world frame is part of the result. Every other configuration's
+// document is the same with or without the options.
 #pragma once
 
 #include <string>
@@ -14,12 +19,13 @@
 #include <nlohmann/json.hpp>
 
 #include "obscal/calib/calibration_result.h"
+#include "obscal/calib/calibrator_options.h"
 
 namespace obscal::output {
 
 using Document = nlohmann::ordered_json;
 
-Document calibrationDocument(const CalibrationEstimate& estimate);
+Document calibrationDocument(const CalibrationEstimate& estimate, const CalibratorOptions& options);
 std::string renderYaml(const Document& document);
 std::string renderJson(const Document& document);
 
