@@ -34,8 +34,10 @@ add_subdirectory(package)
 if(OBSCAL_WITH_LCM)
   add_subdirectory(lcm)
 endif()
-# The verdict texts of the output layer (reason and advice from the structured causes).
-obscal_add_test(output_test SOURCES output/verdict_text_test.cpp output/null_direction_text_test.cpp LIBS obscal::output)
+# The output layer: the verdict texts (reason and advice from the structured causes) and the result
+# document.
+obscal_add_test(output_test SOURCES output/verdict_text_test.cpp output/null_direction_text_test.cpp
+                output/result_document_test.cpp LIBS obscal::output)
 
 add_subdirectory(calibrate)
 add_subdirectory(cli)

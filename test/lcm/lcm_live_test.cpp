@@ -203,6 +203,8 @@ TEST(LcmLogReplayTest, RecoversTheExtrinsicOfAnImuAgainstAnOdometry) {
   expectNearTruth(poseOf(result["T_body_sensor_translation"], result["T_body_sensor_quaternion_xyzw"]),
                   result["timeshift_sensor_body"].get<double>(), truth);
   EXPECT_EQ(result["input"]["global"]["messages"].get<std::size_t>(), countWhere(events, true));
+  EXPECT_EQ(result["sensor"], "local_odometry") << "the result file says what the sensor's poses were used as";
+  EXPECT_EQ(result["sensor_poses"].get<std::string>().rfind("increments:", 0), 0u);
 }
 
 // (c) Faults in a log (deterministic: the log provider never drops) are counted by reason, exactly,
