@@ -10,6 +10,9 @@
 #                              # PoseWithCovarianceStamped, TransformStamped or tf2_msgs/TFMessage
 # global_topic: /global/pose   # the sensor c: any pose type above, or sensor_msgs/NavSatFix or
 #                              # geometry_msgs/PointStamped (positions: GPS, total station)
+# imu_topic: /imu/data         # sensor_msgs/Imu as the body instead of local_topic; with local_topic
+#                              # and no global_topic the odometry is the sensor (IMU against wheel
+#                              # odometry, configuration F: only its increments are used)
 # The type is read from each topic's connection (no type parameter). For a tf2_msgs/TFMessage
 # topic (e.g. /tf) name the frame pair whose transform is the pose (parent -> child):
 local_parent_frame: ""
