@@ -382,7 +382,8 @@ TEST_F(RosNodeTest, ImuAgainstWheelOdometryRecoversTheTruthWithTheOfflineVerdict
   const std::string rotation_noise = std::to_string(truth.local_rotation_drift_rad_per_sqrt_s);
   const std::string translation_noise = std::to_string(truth.local_position_drift_m_per_sqrt_s);
 
-  auto contradiction = startNode("obscal_three_topics", {"_imu_topic:=" + bag.imu_topic, "_local_topic:=" + bag.odometry_topic,
+  auto contradiction = startNode("obscal_three_topics", {"_imu_topic:=" + bag.imu_topic,
+                                                         "_local_topic:=" + bag.odometry_topic,
                                                          "_global_topic:=/global/pose"});
   const std::string result = dir_ + "/imu_odometry_node.yaml";
   auto node = startNode("obscal_imu_odom", {"_imu_topic:=" + bag.imu_topic, "_local_topic:=" + bag.odometry_topic,
@@ -398,10 +399,12 @@ TEST_F(RosNodeTest, ImuAgainstWheelOdometryRecoversTheTruthWithTheOfflineVerdict
   ASSERT_EQ(play(bag_path), 0);
   // The live estimates: until the one on every message, or a published transform.
   const std::string summary = "/obscal_imu_odom: calibration";
-  waitUntil([&] { return recorder_->transform("wheels") || recorder_->diagnostic(summary, "global_accepted") == "801"; }, 20s);
+  waitUntil([&] { return recorder_->transform("wheels") || recorder_->diagnostic(summary, "global_accepted") == "801"; },
+            20s);
   const bool published = recorder_->transform("wheels").has_value();
   const std::string withheld = recorder_->diagnostic(summary, "static_transform_reason");
-  std::printf("live: global_accepted %s, static transform %s (%s)\n", recorder_->diagnostic(summary, "global_accepted").c_str(),
+  std::printf("live: global_accepted %s, static transform %s (%s)\n",
+              recorder_->diagnostic(summary, "global_accepted").c_str(),
               recorder_->diagnostic(summary, "static_transform").c_str(), withheld.c_str());
   const int node_code = node->stop(60s);
   ASSERT_TRUE(fs::exists(result)) << node->log();
@@ -433,7 +436,8 @@ TEST_F(RosNodeTest, ImuAgainstWheelOdometryRecoversTheTruthWithTheOfflineVerdict
   // check of three quarters of the data (ConsistencyRefresh::kIfStale), which on this recording
   // rejects the extrinsic (configuration F's sigmas are optimistic on short recordings,
   // docs/calibrator.md), so the transform may be withheld; whatever is published is the truth.
-  EXPECT_TRUE(waitUntil([&] { return recorder_->diagnostic(summary, "static_transform") == (published ? "published" : "withheld"); },
+  const std::string expected_state = published ? "published" : "withheld";
+  EXPECT_TRUE(waitUntil([&] { return recorder_->diagnostic(summary, "static_transform") == expected_state; },
                         5s))  // the diagnostics follow the transform
       << recorder_->diagnostic(summary, "static_transform");
   if (published) {
@@ -461,7 +465,8 @@ TEST_F(RosNodeTest, ImuAgainstWheelOdometryRecoversTheTruthWithTheOfflineVerdict
   difference["extrinsic_rotation"] =
       M_PI / 180.0 * angleDeg(q, quaternionOf(off["T_body_sensor_quaternion_xyzw"]));
   difference["extrinsic_translation"] = (t - vectorOf(off["T_body_sensor_translation"])).norm();
-  difference["time_offset"] = std::abs(doc["timeshift_sensor_body"].as<double>() - off["timeshift_sensor_body"].as<double>());
+  difference["time_offset"] =
+      std::abs(doc["timeshift_sensor_body"].as<double>() - off["timeshift_sensor_body"].as<double>());
   for (const auto& [block, d] : difference) {
     const YAML::Node n = doc["parameters"][block], o = off["parameters"][block];
     EXPECT_EQ(n["trusted"].as<bool>(), o["trusted"].as<bool>()) << block << ": node " << n["reason"].as<std::string>()
@@ -471,7 +476,8 @@ TEST_F(RosNodeTest, ImuAgainstWheelOdometryRecoversTheTruthWithTheOfflineVerdict
     const double smallest = *std::min_element(stddev.begin(), stddev.end());
     EXPECT_LT(d, 0.1 * smallest) << block;
     std::printf("%s: node and offline %s, %s; difference %.3g sigma\n", block.c_str(),
-                n["trusted"].as<bool>() ? "trusted" : "untrusted", n["verdict"].as<std::string>().c_str(), d / smallest);
+                n["trusted"].as<bool>() ? "trusted" : "untrusted", n["verdict"].as<std::string>().c_str(),
+                d / smallest);
   }
 }
 

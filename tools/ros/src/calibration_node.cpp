@@ -201,7 +201,8 @@ void CalibrationNode::onTimer(const ros::WallTimerEvent&) {
 }
 
 output::Document CalibrationNode::document(const CalibrationEstimate& estimate) const {
-  output::Document doc = output::calibrationDocument(estimate, calibrator_ ? calibrator_->options() : calibratorOptions(estimate.sensor));
+  const CalibratorOptions options = calibrator_ ? calibrator_->options() : calibratorOptions(estimate.sensor);
+  output::Document doc = output::calibrationDocument(estimate, options);
   output::Document input;
   const char* body = imuBody() ? "imu" : "local";
   if (imuBody()) {

@@ -48,7 +48,7 @@ static int runTool(int argc, char** argv) {
                  "publishes ~result (JSON), /diagnostics and the trusted extrinsic on /tf_static; writes ~result_path\n"
                  "on shutdown. Parameters: docs/ros.md.\n"
                  "Examples: obscal_ros_node _local_topic:=/odom _global_topic:=/global/pose\n"
-                 "          obscal_ros_node _imu_topic:=/imu/data _local_topic:=/wheel/odom   (IMU against wheel odometry)\n"
+                 "          obscal_ros_node _imu_topic:=/imu/data _local_topic:=/wheel/odom   (IMU vs wheel odometry)\n"
                  "Exit codes: 0 trusted, 3 some parameter untrusted, 2 bad parameters, 1 result not written.\n"
                  "Calibration parameters (obscal_calibrate's options with underscores; unset: the default shown):\n"
               << obscal::ros_node::calibrationParameterHelp();

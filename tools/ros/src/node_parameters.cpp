@@ -103,8 +103,8 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
   // (IMU body), ~imu_topic + ~local_topic (IMU body, the odometry as the sensor: configuration F).
   const int topics = !c.local_topic.empty() + !c.imu_topic.empty() + !c.global_topic.empty();
   if (topics == 3) {
-    throw InvalidArgument("parameters ~imu_topic with ~local_topic calibrate the IMU against that odometry: "
-                          "give no ~global_topic (or leave ~local_topic empty to calibrate the IMU against ~global_topic)");
+    throw InvalidArgument("parameters ~imu_topic with ~local_topic calibrate the IMU against that odometry: give no "
+                          "~global_topic (or leave ~local_topic empty to calibrate the IMU against ~global_topic)");
   }
   if (topics < 2) {
     throw InvalidArgument("parameters: give ~local_topic (odometry) or ~imu_topic (IMU) with ~global_topic, or "
