@@ -13,6 +13,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -37,6 +38,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "child_process.h"
+#include "imu_odometry_bag.h"
 
 namespace {
 
@@ -84,6 +86,16 @@ Truth readTruth(const std::string& path) {
 
 double angleDeg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return a.angularDistance(b) * 180.0 / M_PI;
+}
+
+// A result file's quaternion [x, y, z, w] and translation [x, y, z].
+Eigen::Quaterniond quaternionOf(const YAML::Node& xyzw) {
+  const auto q = xyzw.as<std::vector<double>>();
+  return Eigen::Quaterniond(q[3], q[0], q[1], q[2]);
+}
+Eigen::Vector3d vectorOf(const YAML::Node& xyz) {
+  const auto v = xyz.as<std::vector<double>>();
+  return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
 // What the node published, as seen by a subscriber in the test process.
@@ -352,6 +364,121 @@ TEST_F(RosNodeTest, ImuTopicAsTheBodyRecoversTheTruth) {
   EXPECT_EQ(doc["input"]["imu"]["type"].as<std::string>(), "sensor_msgs/Imu");
   EXPECT_EQ(doc["input"]["imu"]["messages"].as<int>(), 6001) << "every IMU message of the bag arrived (30 s, 200 Hz)";
   EXPECT_FALSE(doc["input"]["local"]);
+}
+
+// IMU configuration F (~imu_topic with ~local_topic, no ~global_topic): the IMU against a wheel
+// odometry whose world is tilted 4 deg against gravity and drifts (1 mrad, 3 mm per sqrt(s)), 40 s of
+// general motion (imu_odometry_bag.h). The node recovers T_imu_odometry and the time offset within the
+// trust tolerances of the truth, its result file says that only the odometry's increments were used,
+// and its final verdict (exit code, every block's trust and verdict) is obscal_calibrate's on the same
+// bag, with the same estimate to a tenth of a standard deviation.
+// A node given all three topics refuses the contradiction, naming ~global_topic.
+TEST_F(RosNodeTest, ImuAgainstWheelOdometryRecoversTheTruthWithTheOfflineVerdict) {
+  const obscal::test::ImuOdometryBag bag = obscal::test::imuOdometryBagCase();
+  const obscal::test::CalibrationCase& truth = bag.truth;
+  const std::string bag_path = dir_ + "/imu_odometry.bag", imu_yaml = dir_ + "/imu_odometry_imu.yaml";
+  obscal::test::writeImuOdometryBag(bag_path, bag);
+  std::ofstream(imu_yaml) << obscal::test::kalibrImuYaml(truth);
+  const std::string rotation_noise = std::to_string(truth.local_rotation_drift_rad_per_sqrt_s);
+  const std::string translation_noise = std::to_string(truth.local_position_drift_m_per_sqrt_s);
+
+  auto contradiction = startNode("obscal_three_topics", {"_imu_topic:=" + bag.imu_topic,
+                                                         "_local_topic:=" + bag.odometry_topic,
+                                                         "_global_topic:=/global/pose"});
+  const std::string result = dir_ + "/imu_odometry_node.yaml";
+  auto node = startNode("obscal_imu_odom", {"_imu_topic:=" + bag.imu_topic, "_local_topic:=" + bag.odometry_topic,
+                                            "_imu_config:=" + imu_yaml, "_local_rotation_noise:=" + rotation_noise,
+                                            "_local_translation_noise:=" + translation_noise, "_body_frame:=imu_f",
+                                            "_sensor_frame:=wheels", "_result_path:=" + result});
+  const auto contradiction_code = contradiction->waitFor(20s);
+  ASSERT_TRUE(contradiction_code.has_value()) << contradiction->log();
+  EXPECT_EQ(*contradiction_code, 2);
+  EXPECT_NE(contradiction->log().find("give no ~global_topic"), std::string::npos) << contradiction->log();
+
+  ASSERT_TRUE(waitForNode("obscal_imu_odom")) << node->log();
+  ASSERT_EQ(play(bag_path), 0);
+  // The live estimates: until the one on every message, or a published transform.
+  const std::string summary = "/obscal_imu_odom: calibration";
+  waitUntil([&] { return recorder_->transform("wheels") || recorder_->diagnostic(summary, "global_accepted") == "801"; },
+            20s);
+  const bool published = recorder_->transform("wheels").has_value();
+  const std::string withheld = recorder_->diagnostic(summary, "static_transform_reason");
+  std::printf("live: global_accepted %s, static transform %s (%s)\n",
+              recorder_->diagnostic(summary, "global_accepted").c_str(),
+              recorder_->diagnostic(summary, "static_transform").c_str(), withheld.c_str());
+  const int node_code = node->stop(60s);
+  ASSERT_TRUE(fs::exists(result)) << node->log();
+  const YAML::Node doc = YAML::LoadFile(result);
+  ASSERT_TRUE(doc["valid"].as<bool>()) << doc["status"].as<std::string>();
+  const Eigen::Quaterniond q = quaternionOf(doc["T_body_sensor_quaternion_xyzw"]);
+  const Eigen::Vector3d t = vectorOf(doc["T_body_sensor_translation"]);
+  const Eigen::Quaterniond q_true = truth.T_bc.rotation().quaternion();
+  const double rotation_error_deg = angleDeg(q, q_true);
+  const double translation_error_m = (t - truth.T_bc.translation()).norm();
+  const double time_error_s = doc["timeshift_sensor_body"].as<double>() - truth.tau_bc_s;
+  std::printf("node: rotation error %.4f deg, translation error %.2f mm, time offset error %.3f ms, exit %d\n",
+              rotation_error_deg, 1e3 * translation_error_m, 1e3 * time_error_s, node_code);
+  EXPECT_LT(rotation_error_deg, 0.5);
+  EXPECT_LT(translation_error_m, 0.02);
+  EXPECT_LT(std::abs(time_error_s), 0.002);
+  EXPECT_EQ(doc["sensor"].as<std::string>(), "local_odometry");
+  EXPECT_EQ(doc["sensor_poses"].as<std::string>().rfind("increments:", 0), 0u);
+  EXPECT_TRUE(doc["world"].IsScalar());
+  EXPECT_EQ(doc["input"]["imu"]["messages"].as<std::size_t>(), 8001u) << "40 s at 200 Hz";
+  EXPECT_EQ(doc["input"]["global"]["topic"].as<std::string>(), bag.odometry_topic);
+  EXPECT_EQ(doc["input"]["global"]["type"].as<std::string>(), "nav_msgs/Odometry");
+  EXPECT_EQ(doc["input"]["global"]["messages"].as<std::size_t>(), 801u) << "40 s at 20 Hz";
+  EXPECT_EQ(doc["calibrator_counts"]["global_accepted"].as<std::size_t>(), 801u);
+  const bool extrinsic_trusted = doc["parameters"]["extrinsic_rotation"]["trusted"].as<bool>() &&
+                                 doc["parameters"]["extrinsic_translation"]["trusted"].as<bool>();
+  EXPECT_TRUE(extrinsic_trusted) << node->log();
+  // Live, the node publishes only what its live estimate trusts; that estimate reuses the split-half
+  // check of three quarters of the data (ConsistencyRefresh::kIfStale), which on this recording
+  // rejects the extrinsic (configuration F's sigmas are optimistic on short recordings,
+  // docs/calibrator.md), so the transform may be withheld; whatever is published is the truth.
+  const std::string expected_state = published ? "published" : "withheld";
+  EXPECT_TRUE(waitUntil([&] { return recorder_->diagnostic(summary, "static_transform") == expected_state; },
+                        5s))  // the diagnostics follow the transform
+      << recorder_->diagnostic(summary, "static_transform");
+  if (published) {
+    const auto transform = *recorder_->transform("wheels");
+    EXPECT_EQ(transform.header.frame_id, "imu_f");
+    const auto& r = transform.transform.rotation;
+    EXPECT_LT(angleDeg(Eigen::Quaterniond(r.w, r.x, r.y, r.z), q_true), 0.5);
+  }
+
+  // The offline tool on the same bag with the same options: one verdict.
+  const std::string offline = dir_ + "/imu_odometry_offline.yaml";
+  ChildProcess calibrate({OBSCAL_CALIBRATE_EXE, "--bag", bag_path, "--imu-topic", bag.imu_topic, "--local-topic",
+                          bag.odometry_topic, "--imu-config", imu_yaml, "--local-rotation-noise", rotation_noise,
+                          "--local-translation-noise", translation_noise, "-q", "-o", offline},
+                         dir_ + "/calibrate_imu_odometry.log");
+  const auto offline_code = calibrate.waitFor(120s);
+  ASSERT_TRUE(offline_code.has_value()) << calibrate.log();
+  EXPECT_EQ(node_code, *offline_code) << calibrate.log();
+  const YAML::Node off = YAML::LoadFile(offline);
+  EXPECT_EQ(doc["all_trusted"].as<bool>(), off["all_trusted"].as<bool>());
+  EXPECT_EQ(off["sensor"].as<std::string>(), "local_odometry");
+  // Same trust, same verdict, and the same estimate to within a tenth of its standard deviation (the
+  // node estimates as data arrive, the offline tool once; both end with the same final solve).
+  std::map<std::string, double> difference;
+  difference["extrinsic_rotation"] =
+      M_PI / 180.0 * angleDeg(q, quaternionOf(off["T_body_sensor_quaternion_xyzw"]));
+  difference["extrinsic_translation"] = (t - vectorOf(off["T_body_sensor_translation"])).norm();
+  difference["time_offset"] =
+      std::abs(doc["timeshift_sensor_body"].as<double>() - off["timeshift_sensor_body"].as<double>());
+  for (const auto& [block, d] : difference) {
+    const YAML::Node n = doc["parameters"][block], o = off["parameters"][block];
+    EXPECT_EQ(n["trusted"].as<bool>(), o["trusted"].as<bool>()) << block << ": node " << n["reason"].as<std::string>()
+                                                                << "; offline " << o["reason"].as<std::string>();
+    EXPECT_EQ(n["verdict"].as<std::string>(), o["verdict"].as<std::string>()) << block;
+    const auto stddev = o["stddev"].as<std::vector<double>>();
+    const double smallest = *std::min_element(stddev.begin(), stddev.end());
+    EXPECT_LT(d, 0.1 * smallest) << block;
+    std::printf("%s: node and offline %s, %s; difference %.3g sigma\n", block.c_str(),
+                n["trusted"].as<bool>() ? "trusted" : "untrusted", n["verdict"].as<std::string>().c_str(),
+                d / smallest);
+  }
 }
 
 // SIGINT the moment the test itself receives the last global message, with the bag played at 10x and
