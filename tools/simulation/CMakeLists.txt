@@ -3,7 +3,7 @@
 # obscal::simulation_ros (the ROS 1 bag writer) and the obscal_simulate executable.
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d imgcodecs)
 # GeographicLib is found by cmake/ObscalDependencies.cmake.
 
 add_library(obscal_simulation
@@ -17,7 +17,11 @@ add_library(obscal_simulation
   src/imu_csv_writer.cpp
   src/truth_yaml_writer.cpp
   src/target_texture.cpp
-  src/target_renderer.cpp)
+  src/target_renderer.cpp
+  src/target_motion.cpp
+  src/camera_imu_scenario.cpp
+  src/camera_imu_files.cpp
+  src/camera_imu_folder_writer.cpp)
 add_library(obscal::simulation ALIAS obscal_simulation)
 set_target_properties(obscal_simulation PROPERTIES EXPORT_NAME simulation POSITION_INDEPENDENT_CODE ON)
 target_include_directories(obscal_simulation PUBLIC
@@ -28,7 +32,7 @@ target_link_libraries(obscal_simulation PUBLIC obscal::core obscal::io obscal::m
 obscal_set_warnings(obscal_simulation)
 
 if(OBSCAL_WITH_ROS)
-  add_library(obscal_simulation_ros src/bag_writer.cpp)
+  add_library(obscal_simulation_ros src/bag_writer.cpp src/camera_bag_writer.cpp)
   add_library(obscal::simulation_ros ALIAS obscal_simulation_ros)
   set_target_properties(obscal_simulation_ros PROPERTIES EXPORT_NAME simulation_ros POSITION_INDEPENDENT_CODE ON)
   # ROS and GeographicLib headers are third-party: SYSTEM keeps their warnings out of ours.

@@ -12,23 +12,14 @@
 #include "obscal/core/errors.h"
 #include "obscal/io/atomic_file.h"
 #include "obscal/io/ros_message_conversion.h"
+#include "ros_imu_message.h"
 
 namespace obscal {
 namespace simulation {
 namespace {
 
-geometry_msgs::Vector3 vectorMessage(const Eigen::Vector3d& v) {
-  geometry_msgs::Vector3 m;
-  m.x = v.x();
-  m.y = v.y();
-  m.z = v.z();
-  return m;
-}
-
-template <std::size_t N>
-void setDiagonal3(boost::array<double, N>& covariance, const Eigen::Vector3d& sigma) {
-  for (int i = 0; i < 3; ++i) covariance[static_cast<std::size_t>(4 * i)] = sigma[i] * sigma[i];
-}
+using detail::setDiagonal3;
+using detail::vectorMessage;
 
 void writeLocalPoses(rosbag::Bag& bag, const Scenario& scenario, const SimulatedData& data, const BagTopics& topics) {
   const PoseNoise& noise = scenario.local_pose.noise;
@@ -84,19 +75,8 @@ void writeGlobalPositions(rosbag::Bag& bag, const Scenario& scenario, const Simu
 }
 
 void writeImu(rosbag::Bag& bag, const Scenario& scenario, const SimulatedData& data, const BagTopics& topics) {
-  const double dt = 1.0 / scenario.imu.rate_hz;
-  const double sigma_gyro = scenario.imu.noise.gyroscope_noise_density / std::sqrt(dt);
-  const double sigma_accel = scenario.imu.noise.accelerometer_noise_density / std::sqrt(dt);
   for (const ImuSample& sample : data.imu) {
-    sensor_msgs::Imu msg;
-    msg.header.stamp = io::rosTime(sample.t_ns);
-    msg.header.frame_id = topics.body_frame;
-    msg.orientation.w = 1.0;
-    msg.orientation_covariance[0] = -1.0;  // ROS convention: no orientation estimate
-    msg.angular_velocity = vectorMessage(sample.gyro_b);
-    msg.linear_acceleration = vectorMessage(sample.accel_b);
-    setDiagonal3(msg.angular_velocity_covariance, Eigen::Vector3d::Constant(sigma_gyro));
-    setDiagonal3(msg.linear_acceleration_covariance, Eigen::Vector3d::Constant(sigma_accel));
+    const sensor_msgs::Imu msg = detail::imuMessage(sample, scenario.imu, topics.body_frame);
     bag.write(topics.imu_topic, msg.header.stamp, msg);
   }
 }

@@ -104,6 +104,7 @@ struct KinematicState {
 namespace detail {
 class MotionModel;  // the closed-form curve behind a Motion (src/motion_model.h)
 }
+struct TargetMotionOptions;  // target_motion.h
 
 class Motion {
  public:
@@ -125,6 +126,7 @@ class Motion {
 
  private:
   friend Motion makeMotion(MotionType type, const MotionOptions& options);
+  friend Motion makeTargetMotion(const TargetMotionOptions& options, const SE3& T_bc);
   Motion(MotionType type, const MotionOptions& options, std::shared_ptr<const detail::MotionModel> model);
 
   MotionType type_;
