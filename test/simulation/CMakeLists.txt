@@ -14,10 +14,15 @@ target_include_directories(simulation_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/s
 target_compile_definitions(simulation_test PRIVATE OBSCAL_SIMULATE_EXECUTABLE="$<TARGET_FILE:obscal_simulate>")
 add_dependencies(simulation_test obscal_simulate)
 
+# Camera-IMU recordings: rendering, detection of the rendered frames, the folder writer.
+obscal_add_test(simulation_camera_test
+  SOURCES camera_imu_test.cpp camera_imu_folder_test.cpp
+  LIBS obscal::simulation obscal::vision obscal::stm yaml-cpp)
+
 if(OBSCAL_WITH_ROS)
   obscal_add_test(simulation_ros_test
-    SOURCES bag_writer_test.cpp
-    LIBS obscal::simulation_ros ${rosbag_LIBRARIES} ${GeographicLib_LIBRARIES})
+    SOURCES bag_writer_test.cpp camera_bag_writer_test.cpp
+    LIBS obscal::simulation_ros obscal::io_ros ${rosbag_LIBRARIES} ${GeographicLib_LIBRARIES})
   target_include_directories(simulation_ros_test SYSTEM PRIVATE
     ${rosbag_INCLUDE_DIRS} ${nav_msgs_INCLUDE_DIRS} ${geometry_msgs_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS}
     ${GeographicLib_INCLUDE_DIRS})

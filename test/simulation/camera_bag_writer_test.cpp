@@ -1,0 +1,52 @@
+// The camera-IMU bag (camera_bag_writer.h) reads back through io::BagImageSource and io::readBagImu
+// with the same stamps, pixels and IMU samples.
+#include "obscal/simulation/camera_bag_writer.h"
+
+#include <optional>
+
+#include <gtest/gtest.h>
+
+#include "obscal/io/bag_image_source.h"
+#include "obscal/io/bag_reader.h"
+#include "test_directory.h"
+
+namespace obscal {
+namespace simulation {
+namespace {
+
+TEST(CameraBagWriterTest, ReadsBackWithTheSameStampsPixelsAndImu) {
+  const TestDirectory directory;
+  CameraImuOptions options;
+  options.motion.duration_s = 0.5;
+  options.camera = scaledCamera(eurocCam0(), 0.5);
+  options.render.supersampling = 1;
+  options.seed = 4;
+  const CameraImuRecording recording = simulateCameraImu(options);
+  const std::string bag = directory.file("recording.bag");
+  std::size_t frames_written = 0;
+  writeCameraImuBag(bag, recording, {}, [&](std::size_t done, std::size_t) { frames_written = done; });
+  EXPECT_EQ(frames_written, recording.frameCount());
+
+  io::BagImageSource source(bag, "/cam0/image_raw");
+  ASSERT_EQ(source.frameCount(), recording.frameCount());
+  for (std::size_t i = 0; i < recording.frameCount(); ++i) {
+    const std::optional<io::ImageFrame> frame = source.next();
+    ASSERT_TRUE(frame.has_value());
+    EXPECT_EQ(frame->t_ns, recording.frameTimes()[i]);
+    EXPECT_EQ(cv::norm(frame->image, recording.frame(i).rendered.image, cv::NORM_INF), 0.0) << "frame " << i;
+  }
+  EXPECT_FALSE(source.next().has_value());
+
+  const std::vector<io::ImuReading> imu = io::readBagImu(bag, "/imu0");
+  ASSERT_EQ(imu.size(), recording.imu().size());
+  for (std::size_t k = 0; k < imu.size(); ++k) {
+    EXPECT_EQ(imu[k].t_ns, recording.imu()[k].t_ns);
+    EXPECT_EQ(imu[k].gyro, recording.imu()[k].gyro_b);
+    EXPECT_EQ(imu[k].accel, recording.imu()[k].accel_b);
+  }
+  EXPECT_THROW(writeCameraImuBag(directory.file("x.bag"), recording, {"", "/imu0"}), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace simulation
+}  // namespace obscal
