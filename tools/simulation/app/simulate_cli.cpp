@@ -78,6 +78,58 @@ const CLI::Validator kNonNegative(
     },
     "NON-NEGATIVE");
 
+// "WxH": EuRoC cam0's 752 x 480 times a scale (its lens at another resolution, scaledCamera).
+SimulatedCamera parseImageSize(const std::string& text) {
+  int width = 0, height = 0;
+  char x = 0;
+  std::istringstream in(text);
+  const SimulatedCamera euroc = eurocCam0();
+  if (!(in >> width >> x >> height) || x != 'x' || !in.eof() || width < 1 || height < 1 ||
+      width * euroc.height != height * euroc.width) {
+    throw InvalidArgument("--image-size: expected 'WxH' with the aspect of EuRoC cam0's 752x480 (e.g. 376x240), got '" +
+                          text + "'");
+  }
+  return scaledCamera(euroc, static_cast<double>(width) / euroc.width);
+}
+
+CameraImuCommand toCameraImuCommand(const SimulateArguments& a, const Scenario& s, bool bag_available) {
+  if (a.folder.empty() && a.camera_bag.empty()) {
+    throw InvalidArgument("--camera-imu: give --write-folder DIR, --write-camera-bag FILE, or both");
+  }
+  if (!a.camera_bag.empty() && !bag_available) {
+    throw InvalidArgument("--write-camera-bag: this obscal_simulate was built without ROS");
+  }
+  CameraImuCommand command;
+  CameraImuOptions& o = command.options;
+  if (a.camera_motion != "target-wave" && a.camera_motion != "target-wave-one-axis") {
+    throw InvalidArgument("--camera-motion: expected target-wave or target-wave-one-axis, got '" + a.camera_motion + "'");
+  }
+  o.motion.one_axis = a.camera_motion == "target-wave-one-axis";
+  o.motion.duration_s = s.motion.duration_s;
+  o.motion.start_time_ns = s.motion.start_time_ns;
+  if (a.target == "aprilgrid") {
+    o.target = kalibrAprilGrid();
+  } else if (a.target == "checkerboard") {
+    o.target = defaultCheckerboard();
+  } else {
+    throw InvalidArgument("--target: expected aprilgrid or checkerboard, got '" + a.target + "'");
+  }
+  o.camera = parseImageSize(a.image_size);
+  o.render.supersampling = a.supersampling;
+  o.image_rate_hz = a.image_rate_hz;
+  o.image_noise_sigma_grey = a.image_noise_grey;
+  o.exposure_s = a.exposure_s;
+  if (a.extrinsic_given) o.extrinsic.T_bc = s.extrinsic.T_bc;
+  o.extrinsic.tau_bc_s = s.extrinsic.tau_bc_s;
+  o.imu = s.imu;
+  o.seed = s.seed;
+  command.topics = {a.image_topic, a.imu_topic};
+  if (a.image_topic.empty() || a.imu_topic.empty()) throw InvalidArgument("--image-topic, --imu-topic: must not be empty");
+  command.folder = a.folder;
+  command.camera_bag = a.camera_bag;
+  return command;
+}
+
 std::string motionTypeList() {
   std::string list;
   for (const MotionType type : allMotionTypes()) list += "\n  " + motionTypeName(type) + ": " + motionTypeDescription(type);
@@ -118,7 +170,8 @@ void defineOptions(CLI::App& app, SimulateArguments& a) {
   app.add_option("--extrinsic", a.extrinsic,
                  "T_bc, the pose of sensor c in the body frame: 'x y z qx qy qz qw' (Hamilton, normalised); its "
                  "translation is also the GPS lever arm")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each([&a](const std::string&) { a.extrinsic_given = true; });
   app.add_option("--time-offset", a.time_offset_s, "tau_bc in seconds: t_body = t_sensor + tau_bc")->capture_default_str();
   // The noise names are the calibrator's (docs/naming.md): --global-*-noise is the global sensor's
   // noise per measurement. --local-*-noise is the odometry's random walk there, not the white noise
@@ -159,8 +212,53 @@ void defineOptions(CLI::App& app, SimulateArguments& a) {
                "(EuRoC IMU CSV: t[ns], gyro, specific force; body time)");
   app.add_flag("--write-bag", a.bag, "write simulation.bag (ROS 1: odometry, global pose, NavSatFix, IMU)");
   app.add_flag("--write-truth", a.truth, "write truth.yaml (extrinsic, time offset, motion, rates, noise, seed)");
+  const std::string camera = "Camera-IMU recording (--camera-imu)";
+  app.add_flag("--camera-imu", a.camera_imu,
+               "simulate a camera-IMU calibration recording instead (Kalibr's kalibr_calibrate_imu_camera input): "
+               "the rig waved in front of a target, images rendered with EuRoC cam0's radtan lens, IMU with the "
+               "--imu-* noise; T_bc = --extrinsic (default: EuRoC cam0's T_imu_cam), tau_bc = --time-offset, "
+               "length --duration, --seed")
+      ->group(camera);
+  app.add_option("--camera-motion", a.camera_motion,
+                 "target-wave: rotation about all axes; target-wave-one-axis: rotation about the optical axis only "
+                 "(degenerate: no rotation about two axes)")
+      ->capture_default_str()
+      ->group(camera);
+  app.add_option("--target", a.target, "aprilgrid (6x6 tag36h11, tagSize 0.088, tagSpacing 0.3) or checkerboard "
+                                       "(7x6 inner corners of 0.06 m)")
+      ->capture_default_str()
+      ->group(camera);
+  app.add_option("--image-size", a.image_size, "WxH, EuRoC cam0's lens scaled to it (e.g. 376x240 for fast runs)")
+      ->capture_default_str()
+      ->group(camera);
+  app.add_option("--supersampling", a.supersampling, "n x n samples per pixel (anti-aliasing; 1 is fastest)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16))
+      ->group(camera);
+  app.add_option("--image-rate", a.image_rate_hz, "image rate, Hz (camera clock)")
+      ->capture_default_str()
+      ->check(kPositive)
+      ->group(camera);
+  app.add_option("--image-noise", a.image_noise_grey, "Gaussian image noise, grey levels (of 255)")
+      ->capture_default_str()
+      ->check(kNonNegative)
+      ->group(camera);
+  app.add_option("--exposure", a.exposure_s, "exposure time of the motion blur, s (0: none)")
+      ->capture_default_str()
+      ->check(kNonNegative)
+      ->group(camera);
+  app.add_option("--write-folder", a.folder,
+                 "write Kalibr's bagcreater folder DIR: cam0/<t_ns>.png, imu0.csv, camchain.yaml (no T_cam_imu), "
+                 "target.yaml, imu.yaml, truth.yaml; DIR must not exist or be empty")
+      ->group(camera);
+  app.add_option("--write-camera-bag", a.camera_bag,
+                 "write a ROS 1 bag FILE (sensor_msgs/Image mono8, sensor_msgs/Imu) and beside it "
+                 "FILE-stem-camchain.yaml, -target.yaml, -imu.yaml, -truth.yaml")
+      ->group(camera);
+  app.add_option("--image-topic", a.image_topic, "image topic of the camera bag")->capture_default_str()->group(camera);
+  app.add_option("--imu-topic", a.imu_topic, "IMU topic of the camera bag")->capture_default_str()->group(camera);
   app.footer(
-      "With none of --write-tum, --write-bag, --write-truth, every output is written.\n"
+      "With none of --write-tum, --write-bag, --write-truth, every output is written (without --camera-imu).\n"
       "Exit codes: 0 success, 1 an output could not be written, 2 bad usage or input.");
 }
 
@@ -204,6 +302,14 @@ SimulateCommand toCommand(const SimulateArguments& a, bool bag_available) {
                  parseVector("--imu-accel-bias", a.accel_bias)};
   s.origin = parseOrigin(a.gps_origin);
 
+  if (a.camera_imu) {
+    command.camera_imu = toCameraImuCommand(a, s, bag_available);
+    return command;
+  }
+  if (!a.folder.empty() || !a.camera_bag.empty()) {
+    throw InvalidArgument(std::string(a.folder.empty() ? "--write-camera-bag" : "--write-folder") +
+                          ": needs --camera-imu");
+  }
   if (a.bag && !bag_available) throw InvalidArgument("--write-bag: this obscal_simulate was built without ROS");
   const bool all = !a.tum && !a.bag && !a.truth;
   command.output_directory = a.output_directory;

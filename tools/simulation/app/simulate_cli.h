@@ -5,10 +5,13 @@
 // message that starts with the name of the option at fault.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "obscal/simulation/camera_imu_files.h"
+#include "obscal/simulation/camera_imu_scenario.h"
 #include "obscal/simulation/scenario.h"
 
 namespace obscal {
@@ -33,6 +36,7 @@ struct SimulateArguments {
   double imu_rate_hz = 200.0;
   // 45 deg about z and a lever arm on every axis: a non-trivial default calibration.
   std::string extrinsic = "0.2 -0.1 0.3 0 0 0.38268343236508978 0.92387953251128674";
+  bool extrinsic_given = false;  // --camera-imu: EuRoC cam0's T_imu_cam unless --extrinsic is given
   double time_offset_s = 0.015;
   std::string local_rotation_noise = "0.001";
   std::string local_position_noise = "0.001";
@@ -51,6 +55,27 @@ struct SimulateArguments {
   bool tum = false;
   bool bag = false;
   bool truth = false;
+  // Camera-IMU recordings (--camera-imu).
+  bool camera_imu = false;
+  std::string camera_motion = "target-wave";
+  std::string target = "aprilgrid";
+  std::string image_size = "752x480";
+  int supersampling = 4;
+  double image_rate_hz = 20.0;
+  double image_noise_grey = 2.0;
+  double exposure_s = 0.002;
+  std::string folder;
+  std::string camera_bag;
+  std::string image_topic = "/cam0/image_raw";
+  std::string imu_topic = "/imu0";
+};
+
+// What --camera-imu writes: the recording's options, and where.
+struct CameraImuCommand {
+  CameraImuOptions options;
+  CameraImuTopics topics;
+  std::string folder;      // empty: none
+  std::string camera_bag;  // empty: none
 };
 
 struct SimulateCommand {
@@ -59,6 +84,7 @@ struct SimulateCommand {
   bool write_tum = false;
   bool write_bag = false;
   bool write_truth = false;
+  std::optional<CameraImuCommand> camera_imu;  // set with --camera-imu: then nothing else is written
 };
 
 void defineOptions(CLI::App& app, SimulateArguments& arguments);
