@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "obscal/io/image_folder_source.h"
 #include "obscal/io/imu_files.h"
 #include "simulate_cli.h"
 #include "test_directory.h"
@@ -112,6 +113,56 @@ TEST(SimulateCliTest, ImuCsvHoldsTheSimulatedSamples) {
   // The options reached the scenario compared against (the bias is in every sample).
   EXPECT_EQ(data.imu.front().gyro_bias_b, Eigen::Vector3d(0.01, -0.02, 0.003));
   EXPECT_EQ(data.imu.front().accel_bias_b, Eigen::Vector3d(0.1, 0, -0.05));
+}
+
+TEST(SimulateCliTest, CameraImuBadUsageExitsTwoNamingTheOption) {
+  const TestDirectory directory;
+  const std::string folder = " --write-folder " + directory.file("rec");
+  struct Case {
+    std::string arguments;
+    std::string option;
+  };
+  for (const Case& c : {Case{"--camera-imu", "--camera-imu"}, Case{"--camera-imu --target circles" + folder, "--target"},
+                        Case{"--camera-imu --image-size 700x480" + folder, "--image-size"},
+                        Case{"--camera-imu --camera-motion spin" + folder, "--camera-motion"},
+                        Case{"--camera-imu --exposure -1" + folder, "--exposure"}, Case{folder, "--write-folder"}}) {
+    std::string output;
+    EXPECT_EQ(runSimulate(c.arguments, directory, &output), 2) << c.arguments;
+    EXPECT_NE(output.find(c.option), std::string::npos) << c.arguments << " printed: " << output;
+    EXPECT_FALSE(std::filesystem::exists(directory.file("rec"))) << c.arguments;
+  }
+}
+
+// The folder the tool writes is the recording of its parsed options: same frames, same pixels.
+TEST(SimulateCliTest, CameraImuFolderHoldsTheParsedRecording) {
+  const TestDirectory directory;
+  const std::string arguments =
+      "--camera-imu --duration 0.4 --seed 3 --image-size 188x120 --supersampling 1 --target checkerboard "
+      "--camera-motion target-wave-one-axis --time-offset 0.01";
+  ASSERT_EQ(runSimulate(arguments + " --write-folder " + directory.file("rec"), directory), 0);
+  CLI::App app;
+  obscal::simulation::SimulateArguments parsed;
+  obscal::simulation::defineOptions(app, parsed);
+  app.parse(arguments + " --write-folder unused");
+  const obscal::simulation::SimulateCommand command = obscal::simulation::toCommand(parsed, false);
+  ASSERT_TRUE(command.camera_imu.has_value());
+  const obscal::simulation::CameraImuOptions& options = command.camera_imu->options;
+  EXPECT_TRUE(options.motion.one_axis);
+  EXPECT_EQ(options.target.kind(), obscal::TargetKind::kCheckerboard);
+  EXPECT_EQ(options.extrinsic.tau_bc_s, 0.01);
+  // Without --extrinsic: EuRoC cam0's T_imu_cam, not the odometry default.
+  EXPECT_EQ(options.extrinsic.T_bc.matrix(), obscal::simulation::eurocCam0ImuFromCamera().matrix());
+  const obscal::simulation::CameraImuRecording recording = obscal::simulation::simulateCameraImu(options);
+  obscal::io::ImageFolderSource source(directory.file("rec"));
+  ASSERT_EQ(source.frameCount(), recording.frameCount());
+  ASSERT_EQ(recording.frameCount(), 8U);
+  for (std::size_t i = 0; i < recording.frameCount(); ++i) {
+    const auto frame = source.next();
+    ASSERT_TRUE(frame.has_value());
+    EXPECT_EQ(frame->image.cols, 188);
+    EXPECT_EQ(cv::norm(frame->image, recording.frame(i).rendered.image, cv::NORM_INF), 0.0) << i;
+  }
+  EXPECT_NE(readFile(directory.file("rec/truth.yaml")).find("target-wave-one-axis"), std::string::npos);
 }
 
 }  // namespace
