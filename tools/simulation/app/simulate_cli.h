@@ -63,7 +63,7 @@ struct SimulateArguments {
   int supersampling = 4;
   double image_rate_hz = 20.0;
   double image_noise_grey = 2.0;
-  double exposure_s = 0.002;
+  double exposure_s = 0.004;
   std::string folder;
   std::string camera_bag;
   std::string image_topic = "/cam0/image_raw";

@@ -1,5 +1,6 @@
 #include "obscal/simulation/camera_imu_scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -25,6 +26,32 @@ std::uint64_t frameNoiseSeed(std::uint32_t seed, std::size_t i) {
   std::seed_seq sequence{seed, kImageNoiseTag, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i >> 32)};
   std::mt19937 rng(sequence);
   return (static_cast<std::uint64_t>(rng()) << 32) | rng();
+}
+
+// Spacing of the blur instants: each corner moves at most this far between two of them, so the mean
+// of the renders is a box blur to a fraction of a pixel.
+constexpr double kBlurStepPx = 0.25;
+
+// The largest distance a corner in view moves in the image over the exposure, T_ct(s) =
+// Exp(-s (omega, v)) T_ct for s in [-exposure/2, exposure/2] (target_renderer.h).
+double blurExtentPx(const TargetRenderer& renderer, const SE3& T_ct, const ImageDegradation& d) {
+  SE3::Tangent xi;
+  xi << d.omega_tc_c, d.v_tc_c;
+  std::vector<int> ids_begin, ids_end;
+  std::vector<Eigen::Vector2d> begin, end;
+  renderer.cornersInView(SE3::Exp(0.5 * d.exposure_s * xi) * T_ct, &ids_begin, &begin);
+  renderer.cornersInView(SE3::Exp(-0.5 * d.exposure_s * xi) * T_ct, &ids_end, &end);
+  double extent = 0.0;
+  for (std::size_t a = 0, b = 0; a < ids_begin.size() && b < ids_end.size();) {
+    if (ids_begin[a] < ids_end[b]) {
+      ++a;
+    } else if (ids_end[b] < ids_begin[a]) {
+      ++b;
+    } else {
+      extent = std::max(extent, (begin[a++] - end[b++]).norm());
+    }
+  }
+  return extent;
 }
 
 }  // namespace
@@ -99,8 +126,13 @@ CameraFrame CameraImuRecording::frame(std::size_t i) const {
   degradation.exposure_s = options_.exposure_s;
   degradation.omega_tc_c = frame.pose.omega_tc_c;
   degradation.v_tc_c = frame.pose.v_tc_c;
-  degradation.blur_samples = options_.blur_samples;
-  frame.rendered = renderer_.render(frame.pose.T_tc.inverse(), degradation);
+  const SE3 T_ct = frame.pose.T_tc.inverse();
+  if (options_.exposure_s > 0.0) {
+    const double steps = std::ceil(blurExtentPx(renderer_, T_ct, degradation) / kBlurStepPx);
+    degradation.blur_samples = static_cast<int>(std::clamp(steps, 1.0, static_cast<double>(options_.blur_samples)));
+  }
+  frame.rendered = renderer_.render(T_ct, degradation);
+  frame.blur_samples = degradation.blur_samples;
   return frame;
 }
 

@@ -16,7 +16,10 @@
 //   world = target) is the camera's pose at mid-exposure, stateAt(t_c, tau_bc).T_ab * T_bc; its image
 //   is TargetRenderer::render(T_tc^-1, degradation) with the relative twist of the camera at that
 //   instant (omega_tc_c = C_bc^T omega_ba_b, v_tc_c = C_tc^T v of the camera's origin in t), exposure
-//   exposure_s, image noise image_noise_sigma_grey seeded per frame from (seed, i).
+//   exposure_s, image noise image_noise_sigma_grey seeded per frame from (seed, i). The blur takes
+//   as many renders as keep the instants 0.25 px apart (the largest image motion of a corner in view
+//   over the exposure / 0.25 px, rounded up), at least 1 and at most blur_samples: a slow frame costs
+//   one render, a fast one up to blur_samples (CameraFrame::blur_samples says how many).
 //
 // Defaults: EuRoC cam0 (eurocCam0(): pinhole-radtan, 752 x 480, shared/data/kalibr_configs), its
 //   T_bc = T_imu_cam and a time offset of 5 ms; Kalibr's usual 6 x 6 AprilGrid (tagSize 0.088 m,
@@ -76,8 +79,8 @@ struct CameraImuOptions {
   TargetRenderOptions render;
   double image_rate_hz = 20.0;
   double image_noise_sigma_grey = 2.0;  // >= 0
-  double exposure_s = 0.002;            // >= 0; 0: no motion blur
-  int blur_samples = 9;                 // >= 1
+  double exposure_s = 0.004;            // >= 0; 0: no motion blur
+  int blur_samples = 9;                 // >= 1: the most renders of one frame's blur
   std::uint32_t seed = 1;
 };
 
@@ -92,6 +95,7 @@ struct CameraFramePose {
 struct CameraFrame {
   CameraFramePose pose;
   RenderedTarget rendered;  // image and the true pixels of the corners in view
+  int blur_samples = 1;     // renders averaged into the image
 };
 
 class CameraImuRecording {
