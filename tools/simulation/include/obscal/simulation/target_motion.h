@@ -31,7 +31,8 @@
 //   r_ba_a = r_ct_t + C_tc r_bc_c, v = v_c + C_tc (omega_c x r_bc_c),
 //   a = a_c + C_tc (alpha_c x r_bc_c + omega_c x (omega_c x r_bc_c)).
 // The returned Motion has type() kGeneral and no constraints() in motion_type.h's sense (whose
-// fixed rotation axis must be the same vector in a and b); rotationAxis() is -z_t for one_axis.
+// fixed rotation axis must be the same vector in a and b); rotationAxis() is -z_t, the one-axis
+// variant's world rotation axis (C_ab(s) C_ab(0)^T = Exp(angle (-z_t))).
 #pragma once
 
 #include <cstdint>
