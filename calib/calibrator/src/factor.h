@@ -40,7 +40,8 @@ Linearization linearize(const Factor& factor, double huber_scale);
 // The Huber threshold of a robust factor, in whitened units: huber_scale for a factor of up to 6
 // residuals (a pose), growing as sqrt(residuals / 6) beyond (a target image's 2 per corner): the
 // loss acts on the factor's summed square, whose expected value is its residual count, so that an
-// image of many corners is down-weighted at the per-residual level of a pose, not always.
+// image of many corners is down-weighted at the per-residual level of a pose, not always
+// (docs/derivations.md (D115)).
 double huberThreshold(const Factor& factor, double huber_scale);
 
 // x [-] x0 for a block: the manifold's Minus, or the difference for a Euclidean block.

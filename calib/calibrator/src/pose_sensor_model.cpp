@@ -132,7 +132,7 @@ class PoseSensorModel final : public GlobalSensorModel {
 
   // The pixel noise of target images from their own camera poses (the least-squares fit of 6
   // parameters to 2 N pixels, estimateTargetPose): sigma^2 = sum |e|^2 / sum (2 N - 6), unbiased
-  // to first order for Gaussian corner noise of sigma per axis.
+  // to first order for Gaussian corner noise of sigma per axis (docs/derivations.md (D114)).
   NoiseLevels estimateOwnNoise(const GlobalMeasurements& globals, const NoiseLevels& given,
                                std::string* note) const override {
     if (!targetCorners()) return given;
