@@ -121,10 +121,12 @@ TEST_P(MarginalizationTest, GivesTheMarginalInformationAndMean) {
     plain.robust = false;
     Linearization lin = linearize(plain, kHuber);  // tangent Jacobians A_k, residual -b
     if (factors[f].robust) {
-      // Huber: rho(s) = 2 k sqrt(s) - k^2 beyond s = k^2; the rows are weighted by sqrt(rho'(s)) = sqrt(k / |r|).
+      // Huber: rho(s) = 2 k sqrt(s) - k^2 beyond s = k^2; the rows are weighted by sqrt(rho'(s)) = sqrt(k / |r|),
+      // k the factor's threshold (kHuber scaled by its residual count, D115).
+      const double k = huberThreshold(factors[f], kHuber);
       const double norm = lin.residual.norm();
-      EXPECT_EQ(norm > kHuber, c.huber_active) << norm;
-      const double w = norm > kHuber ? std::sqrt(kHuber / norm) : 1.0;
+      EXPECT_EQ(norm > k, c.huber_active) << norm;
+      const double w = norm > k ? std::sqrt(k / norm) : 1.0;
       lin.residual *= w;
       for (Eigen::MatrixXd& J : lin.jacobians) J *= w;
     }

@@ -53,6 +53,7 @@ std::optional<ImuInitialState> Initialiser::tryInitialiseImu(const ImuStream& im
     status_ = "waiting for data: need IMU and global measurements";
     return std::nullopt;
   }
+  if (!readyToTry(imu.frontTime(), imu.backTime(), globals, force)) return std::nullopt;
   const Trajectory attitude = imu.attitudeTrajectory(Eigen::Vector3d::Zero());
   const bool pose_sensor = model_.kind() == GlobalSensorKind::kPose;
   std::ostringstream notes;
@@ -91,8 +92,8 @@ std::optional<ImuInitialState> Initialiser::tryInitialiseImu(const ImuStream& im
       alignments.push_back((C_ab * attitude.poseAt(t_b).rotation().inverse()).matrix());
     }
     if (alignments.empty() || mean_force.norm() < 1e-6) {
-      status_ = "initialisation refused: the IMU and the global poses do not overlap at the initial time offset (" +
-                notes.str() + ")";
+      refuse("the IMU and the global poses do not overlap at the initial time offset (" + notes.str() + ")",
+             globals.size());
       return std::nullopt;
     }
     state.g_ref_a_unit = -mean_force.normalized();
@@ -127,9 +128,9 @@ std::optional<ImuInitialState> Initialiser::tryInitialiseImu(const ImuStream& im
     }
     const std::optional<SO3> C_ao = wahba(pairs);
     if (!C_ao) {
-      status_ = "initialisation refused: the velocity changes do not fix the IMU's attitude (" +
-                std::to_string(pairs.size()) + " horizons of " + std::to_string(kVelocityHorizon_s) + " s; " +
-                notes.str() + ")";
+      refuse("the velocity changes do not fix the IMU's attitude (" + std::to_string(pairs.size()) + " horizons of " +
+                 std::to_string(kVelocityHorizon_s) + " s; " + notes.str() + ")",
+             globals.size());
       return std::nullopt;
     }
     state.C_ao = *C_ao;

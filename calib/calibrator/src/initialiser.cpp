@@ -30,6 +30,7 @@ std::optional<InitialState> Initialiser::tryInitialise(const LocalStream& local,
     status_ = "waiting for data: need local and global measurements";
     return std::nullopt;
   }
+  if (!readyToTry(local.frontTime(), local.backTime(), globals, force)) return std::nullopt;
   const Trajectory local_traj = local.trajectory();
   std::ostringstream notes;
   const std::optional<double> tau = initialTimeOffset(local_traj, globals, force, true, notes);
@@ -38,7 +39,7 @@ std::optional<InitialState> Initialiser::tryInitialise(const LocalStream& local,
   state.tau_bc_s = *tau;
   const WorldAlignment alignment = model_.initialise(local_traj, globals, state.tau_bc_s, notes);
   if (!alignment.ok) {
-    status_ = "initialisation refused: " + alignment.reason + " (" + notes.str() + ")";
+    refuse(alignment.reason + " (" + notes.str() + ")", globals.size());
     return std::nullopt;
   }
   state.T_ao = alignment.T_ao;
@@ -52,17 +53,28 @@ std::optional<InitialState> Initialiser::tryInitialise(const LocalStream& local,
   return state;
 }
 
+bool Initialiser::readyToTry(Timestamp body_front, Timestamp body_back, const GlobalMeasurements& globals,
+                             bool force) {
+  if (force) return true;
+  const double overlap_s = bestShiftOverlap(body_front, body_back, globals);
+  if (overlap_s < options_.initialisation_duration_s) {
+    status_ = "waiting for data: " + std::to_string(overlap_s) +
+              " s of data overlap at the best time offset in the search range so far";
+    return false;
+  }
+  // A refused attempt is retried once the global data have grown by a quarter (an attempt costs
+  // up to a few hundred ms and grows with the data), until estimate() forces the initialisation.
+  return globals.size() >= next_attempt_size_;
+}
+
+void Initialiser::refuse(const std::string& reason, std::size_t global_count) {
+  status_ = "initialisation refused: " + reason;
+  next_attempt_size_ = global_count + global_count / 4;
+}
+
 std::optional<double> Initialiser::initialTimeOffset(const Trajectory& body, const GlobalMeasurements& globals,
                                                      bool force, bool search, std::ostream& notes) {
   const double overlap_s = bestShiftOverlap(body.startTime(), body.endTime(), globals);
-  if (!force && overlap_s < options_.initialisation_duration_s) {
-    status_ = "waiting for data: " + std::to_string(overlap_s) +
-              " s of data overlap at the best time offset in the search range so far";
-    return std::nullopt;
-  }
-  // A refused search is retried once the global data have grown by a quarter (a search costs up
-  // to a few hundred ms), until estimate() forces the initialisation.
-  if (!force && globals.size() < next_attempt_size_) return std::nullopt;
   if (!options_.initialise_from_data || !search) return options_.prior_tau_bc_s;
   const TimeOffsetEstimate t = model_.searchTimeOffset(body, globals);
   time_offset_search_ = t;

@@ -58,6 +58,11 @@ class Initialiser {
   const std::optional<TimeOffsetEstimate>& timeOffsetSearch() const { return time_offset_search_; }
 
  private:
+  // Whether an attempt may run now: the streams overlap by initialisation_duration_s at the best
+  // offset, and the global data have grown by a quarter since the last refusal (or `force`).
+  bool readyToTry(Timestamp body_front, Timestamp body_back, const GlobalMeasurements& globals, bool force);
+  // Records a refusal and when to try again.
+  void refuse(const std::string& reason, std::size_t global_count);
   // The initial offset once the data suffice (nothing while waiting; status() says why): with
   // `search`, searched on the body trajectory's signal against the global measurements, else the prior.
   std::optional<double> initialTimeOffset(const Trajectory& body, const GlobalMeasurements& globals, bool force,
