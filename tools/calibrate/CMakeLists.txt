@@ -12,11 +12,13 @@ add_executable(obscal_calibrate
   src/main.cpp
   src/input_streams.cpp
   src/input_document.cpp
+  src/target_images.cpp
+  src/camchain_output.cpp
   src/summary.cpp
   src/report_adapter.cpp
   src/report_alignment.cpp
   src/report_observability.cpp
   src/report_time_offset.cpp)
 target_link_libraries(obscal_calibrate PRIVATE obscal::calibrate_config obscal::io_streams obscal::output
-                                               obscal::report_estimate)
+                                               obscal::report_estimate obscal::vision)
 obscal_set_warnings(obscal_calibrate)

@@ -1,22 +1,59 @@
 #include "input_streams.h"
 
 #include <sstream>
+#include <utility>
 
+#include "obscal/io/image_folder_source.h"
 #include "obscal/io/input_error.h"
 
 namespace obscal::tools {
 namespace {
 
+// --images' IMU: --imu FILE, --imu-topic in the images' bag, or the bagcreater folder's imu0.csv.
+io::ImuStreamRequest targetImagesImuRequest(const CalibrateConfig& c) {
+  if (!c.imu_file.empty()) return io::imuFileRequest(c.imu_file);
+  if (!c.imu_topic.empty()) return io::imuBagTopicRequest(c.images, c.imu_topic);
+  io::ReadOptions read;
+  read.skip_invalid_lines = c.skip_invalid;
+  const std::optional<std::string> file = io::ImageFolderSource(c.images, io::imageFolderCamera(c.image_topic), read).imuFile();
+  if (!file) throw io::InputError(c.images, 0, "holds no imu0.csv (Kalibr's folder layout): give --imu FILE");
+  return io::imuFileRequest(*file);
+}
+
 io::LoadedImuStream loadImu(const CalibrateConfig& c) {
-  io::ImuStreamRequest r = c.bag.empty() ? io::imuFileRequest(c.imu_file) : io::imuBagTopicRequest(c.bag, c.imu_topic);
+  io::ImuStreamRequest r = targetImages(c)  ? targetImagesImuRequest(c)
+                           : c.bag.empty() ? io::imuFileRequest(c.imu_file)
+                                           : io::imuBagTopicRequest(c.bag, c.imu_topic);
   r.read.skip_invalid_lines = c.skip_invalid;
   r.use_record_time = c.use_record_time;
   return io::loadImuStream(r);
 }
 
+TargetImages loadTargetImages(const CalibrateConfig& c, bool progress) {
+  TargetImagesRequest r;
+  r.images.path = c.images;
+  r.images.topic = c.image_topic;
+  r.images.read.skip_invalid_lines = c.skip_invalid;
+  r.images.use_record_time = c.use_record_time;
+  r.target_file = c.target;
+  r.camchain_file = c.camchain;
+  r.camera_name = cameraName(c);
+  r.cache_path = detectionCachePath(c);
+  r.progress = progress;
+  return detectTargetImages(r);
+}
+
 }  // namespace
 
-LoadedInput loadInput(const CalibrateConfig& c) {
+LoadedInput loadInput(const CalibrateConfig& c, bool progress) {
+  if (targetImages(c)) {
+    LoadedInput in;
+    in.body = BodySensorKind::kImu;
+    in.imu = loadImu(c);  // first: a missing IMU is found before the images are detected
+    in.target_images = loadTargetImages(c, progress);
+    in.global.summary = in.target_images->summary;
+    return in;
+  }
   io::StreamRequest local, global;
   if (!c.bag.empty()) {
     local = io::bagTopicRequest("local", c.bag, c.local_topic, c.local_parent_frame, c.local_child_frame);
@@ -55,7 +92,7 @@ void checkOverlap(const LoadedInput& in, double min_s, double max_s) {
     std::ostringstream msg;
     msg.precision(3);
     msg << std::fixed << "the streams do not overlap in time: " << local.role << " spans [" << toSeconds(local.first_ns) << ", "
-        << toSeconds(local.last_ns) << "] s, global spans [" << toSeconds(global.first_ns) << ", "
+        << toSeconds(local.last_ns) << "] s, " << global.role << " spans [" << toSeconds(global.first_ns) << ", "
         << toSeconds(global.last_ns) << "] s, and the time-offset search covers [" << min_s << ", " << max_s
         << "] s (use --time-offset-search or --wide-time-offset-search if the clocks differ)";
     throw io::InputError(local.source + " / " + global.source, 0, msg.str());
@@ -69,6 +106,14 @@ MeasurementLog measurementLog(const LoadedInput& in) {
   log.local = in.local.poses;
   if (in.imu) {
     for (const io::ImuReading& r : in.imu->readings) log.imu.push_back({r.t_ns, {r.gyro, r.accel}});
+  }
+  if (in.target_images) {
+    for (const TargetImageCorners& image : in.target_images->images) {
+      GlobalMeasurement m;
+      m.t_c_ns = image.t_c_ns;
+      m.corners = image.corners;
+      log.global.push_back(std::move(m));
+    }
   }
   const io::LoadedStream& g = in.global;
   for (std::size_t j = 0; j < g.positions.size(); ++j) {

@@ -1,5 +1,6 @@
 // obscal_calibrate: offline calibration of the extrinsic and time offset between a body stream (local
-// odometry or an IMU) and a global pose or position stream, from files or a ROS 1 bag.
+// odometry or an IMU) and a global pose or position stream, from files or a ROS 1 bag, or between an
+// IMU and a camera seeing a calibration target (--images).
 //
 // Exit codes: 0 every parameter trusted; 3 finished, but some parameter is unobservable or
 // untrusted (or no estimate could be formed from the data); 2 bad input or usage; 1 an output could
@@ -9,17 +10,21 @@
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <utility>
 #include <optional>
 
 #include <CLI/CLI.hpp>
 
 #include "calibrate_config.h"
+#include "camchain_output.h"
 #include "input_document.h"
 #include "input_streams.h"
 #include "obscal/calib/calibrator.h"
 #include "obscal/cli/imu_noise_file.h"
 #include "obscal/core/errors.h"
 #include "obscal/io/atomic_file.h"
+#include "obscal/io/kalibr_camchain.h"
 #include "obscal/output/result_document.h"
 #include "progress_bar.h"
 #include "obscal/report/html_report.h"
@@ -47,7 +52,10 @@ static int runTool(int argc, char** argv) {
       "  obscal_calibrate --local odom.csv --global-position gps.txt\n"
       "  obscal_calibrate --imu imu0.csv --imu-config imu.yaml --global mocap.tum\n"
       "  obscal_calibrate --bag run.bag --imu-topic /imu/data --local-topic /odom   (IMU against wheel odometry)\n"
-      "  obscal_calibrate --bag run.bag --local-topic /odom --global-topic /mocap/pose"};
+      "  obscal_calibrate --bag run.bag --local-topic /odom --global-topic /mocap/pose\n"
+      "  obscal_calibrate --images run.bag --image-topic /cam0/image_raw --imu-topic /imu0 --target april.yaml \\\n"
+      "                   --camchain camchain.yaml --imu-config imu.yaml --camchain-out camchain-imucam.yaml\n"
+      "  obscal_calibrate --images folder --target april.yaml --camchain camchain.yaml   (cam0/<t_ns>.png, imu0.csv)"};
   CalibrateConfig config;
   addOptions(app, config);
   try {
@@ -60,18 +68,26 @@ static int runTool(int argc, char** argv) {
   try {
     validate(config);
     if (!config.quiet) std::cout << "# effective configuration\n" << app.config_to_str(true, false) << "\n";
-    const LoadedInput input = loadInput(config);
+    const bool progress_bars = !config.quiet && isatty(STDERR_FILENO);
+    const LoadedInput input = loadInput(config, progress_bars);
     CalibratorOptions options = cli::toCalibratorOptions(config.calibration, input.sensor);
     options.consistency_check = !config.no_consistency_check;
     options.body_kind = input.body;
     if (input.sensor_is_odometry) options.pose_residuals = PoseResiduals::kIncrements;
+    if (input.target_images) {
+      options.pose_residuals = PoseResiduals::kTargetCorners;
+      auto target_camera =
+          std::make_shared<TargetCamera>(TargetCamera{input.target_images->camera.camera, input.target_images->target});
+      if (config.pixel_noise_px) target_camera->pixel_sigma_px = *config.pixel_noise_px;
+      options.target_camera = std::move(target_camera);
+    }
     if (!config.imu_config.empty()) options.imu_noise = cli::readImuNoise(config.imu_config);
     checkOverlap(input, options.time_offset_search_min_s, options.time_offset_search_max_s);
 
     Calibrator calibrator(options);
     {
       const MeasurementLog log = measurementLog(input);
-      ProgressBar progress(log.local.size() + log.imu.size() + log.global.size(), !config.quiet && isatty(STDERR_FILENO));
+      ProgressBar progress(log.local.size() + log.imu.size() + log.global.size(), progress_bars);
       replay(log, calibrator, [&](const ReplayProgress& p) { progress.update(p.done()); });
     }
     const CalibrationEstimate estimate = calibrator.estimate(ConsistencyRefresh::kFresh);
@@ -87,16 +103,19 @@ static int runTool(int argc, char** argv) {
     output::Document document = output::calibrationDocument(estimate, options);
     document["consistency_check"] = consistency;
     document["input"] = inputDocument(input);
-    const std::string output_path = config.output.empty() ? (config.json ? "obscal_result.json" : "obscal_result.yaml")
-                                                     : config.output;
+    const std::string output_path = outputPath(config);
+    const bool write_camchain = !config.camchain_out.empty() && estimate.valid;
     try {
-      // The result, the launch file and the report are written all or none.
+      // The result, the launch file, the camchain and the report are written all or none.
       std::vector<std::pair<std::string, std::string>> outputs = {
           {output_path, config.json ? output::renderJson(document) : output::renderYaml(document)}};
       if (!config.launch.empty()) {
         outputs.emplace_back(config.launch, output::renderLaunch(estimate, config.body_frame, config.sensor_frame));
       }
       if (report_data) outputs.emplace_back(config.report, report::renderHtmlReport(*report_data));
+      if (write_camchain) {
+        outputs.emplace_back(config.camchain_out, io::kalibrCamchainImucamText({imucamCamera(*input.target_images, estimate)}));
+      }
       io::writeTextFilesAtomically(outputs);
     } catch (const Error& e) {
       std::cerr << "obscal_calibrate: " << e.what() << "\n";
@@ -106,6 +125,11 @@ static int runTool(int argc, char** argv) {
       std::cout << humanSummary(estimate, input, config.verbose);
       if (config.verbose) std::cout << "consistency check: " << consistency << "\n";
       std::cout << "result written to " << output_path << "\n";
+      if (write_camchain) std::cout << "camchain-imucam written to " << config.camchain_out << "\n";
+    }
+    if (!config.camchain_out.empty() && !write_camchain) {
+      std::cerr << "obscal_calibrate: --camchain-out " << config.camchain_out << " not written: no estimate ("
+                << estimate.status << ")\n";
     }
     return estimate.allTrusted() ? kExitTrusted : kExitUntrusted;
   } catch (const InvalidArgument& e) {

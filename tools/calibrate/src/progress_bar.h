@@ -1,8 +1,10 @@
-// A progress bar on stderr for obscal_calibrate's replay ("calibrating [####    ]  42%"), redrawn
+// A progress bar on stderr for obscal_calibrate's stages ("calibrating [####    ]  42%", "detecting
+// [#   ]   5%"), redrawn
 // only when the percentage changes and erased when it goes out of scope; disabled when stderr is
 // not a terminal or --quiet.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdio>
 
@@ -10,18 +12,20 @@ namespace obscal::tools {
 
 class ProgressBar {
  public:
-  ProgressBar(std::size_t total, bool enabled) : total_(total), enabled_(enabled && total > 0) {}
+  // `label`: a string literal naming the stage.
+  ProgressBar(std::size_t total, bool enabled, const char* label = "calibrating")
+      : total_(total), enabled_(enabled && total > 0), label_(label) {}
   ~ProgressBar() {
     if (enabled_) std::fprintf(stderr, "\r%60s\r", "");
   }
   void update(std::size_t done) {
     if (!enabled_) return;
-    const int percent = static_cast<int>(100 * done / total_);
+    const int percent = static_cast<int>(100 * std::min(done, total_) / total_);
     if (percent == last_) return;
     last_ = percent;
     const int width = 40;
     const int filled = width * percent / 100;
-    std::fprintf(stderr, "\rcalibrating [%.*s%*s] %3d%%", filled, "########################################",
+    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", label_, filled, "########################################",
                  width - filled, "", percent);
     std::fflush(stderr);
   }
@@ -29,6 +33,7 @@ class ProgressBar {
  private:
   std::size_t total_;
   bool enabled_;
+  const char* label_;
   int last_ = -1;
 };
 

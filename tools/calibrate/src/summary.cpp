@@ -41,6 +41,17 @@ std::string humanSummary(const CalibrationEstimate& e, const LoadedInput& input,
   out << "input\n";
   streamLine(out, input.bodySummary(), verbose);
   streamLine(out, input.global.summary, verbose);
+  if (input.target_images) {
+    const TargetImages& t = *input.target_images;
+    out << "    detection: " << t.detections.text() << "\n";
+    if (e.counts.rejected_bad_target_view > 0) {
+      out << "    refused by the calibrator: " << e.counts.rejected_bad_target_view
+          << " images whose camera pose the corners do not determine\n";
+    }
+    out << "    detection cache: " << t.cache_path << " (" << t.cache_hits << " of " << t.detections.images()
+        << " images from it)\n";
+    if (!t.cache_note.empty()) out << "    note: " << t.cache_note << "\n";
+  }
   if (!e.valid) {
     out << "no estimate: " << e.status << "\n";
     return out.str();
@@ -48,7 +59,9 @@ std::string humanSummary(const CalibrationEstimate& e, const LoadedInput& input,
   if (verbose) out << "status: " << e.status << "\n";
   const Eigen::Vector3d r = e.T_bc.translation();
   const Eigen::Vector3d rpy = e.T_bc.rotation().Log() * 180.0 / M_PI;
-  out << "result (T_body_sensor, timeshift_sensor_body)\n";
+  out << (input.target_images ? "result (T_imu_cam = T_body_sensor, the inverse of Kalibr's T_cam_imu; "
+                                 "timeshift_cam_imu = timeshift_sensor_body)\n"
+                               : "result (T_body_sensor, timeshift_sensor_body)\n");
   for (const ParameterReport& p : e.parameters) {
     out << "  " << std::left << std::setw(22) << calibrationBlockName(p.block) << std::setw(18)
         << verdictName(p.verdict)
