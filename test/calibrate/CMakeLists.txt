@@ -26,3 +26,11 @@ if(OBSCAL_WITH_ROS)
   add_dependencies(time_offset_cli_test obscal_calibrate)
   target_compile_definitions(time_offset_cli_test PRIVATE OBSCAL_CALIBRATE_EXE="$<TARGET_FILE:obscal_calibrate>")
 endif()
+
+# obscal_calibrate --images on rendered target images in Kalibr's folder layout (no ROS needed).
+find_package(nlohmann_json 3 REQUIRED)
+obscal_add_test(calibrate_camera_test
+  SOURCES process_directory.cpp camera_imu_cli_test.cpp
+  LIBS obscal_test_support_images nlohmann_json::nlohmann_json)
+add_dependencies(calibrate_camera_test obscal_calibrate)
+target_compile_definitions(calibrate_camera_test PRIVATE OBSCAL_CALIBRATE_EXE="$<TARGET_FILE:obscal_calibrate>")

@@ -118,12 +118,19 @@ MeasurementLog measurementLog(const LoadedInput& in) {
   const io::LoadedStream& g = in.global;
   for (std::size_t j = 0; j < g.positions.size(); ++j) {
     const auto& cov = g.position_covariances[j];
-    log.global.push_back({g.positions[j].t_ns, SE3(), g.positions[j].r, cov ? Eigen::MatrixXd(*cov) : Eigen::MatrixXd()});
+    GlobalMeasurement m;
+    m.t_c_ns = g.positions[j].t_ns;
+    m.r_ca_a = g.positions[j].r;
+    if (cov) m.covariance = *cov;
+    log.global.push_back(std::move(m));
   }
   for (std::size_t j = 0; j < g.poses.size(); ++j) {
     const auto& cov = g.pose_covariances[j];
-    log.global.push_back({g.poses[j].t_ns, g.poses[j].T_ab, Eigen::Vector3d::Zero(),
-                          cov ? Eigen::MatrixXd(*cov) : Eigen::MatrixXd()});
+    GlobalMeasurement m;
+    m.t_c_ns = g.poses[j].t_ns;
+    m.T_ac = g.poses[j].T_ab;
+    if (cov) m.covariance = *cov;
+    log.global.push_back(std::move(m));
   }
   return log;
 }

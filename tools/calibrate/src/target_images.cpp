@@ -49,8 +49,8 @@ std::vector<CornerObservation> cornersOf(const vision::TargetDetection& detectio
 }  // namespace
 
 TargetImages detectTargetImages(const TargetImagesRequest& request) {
-  TargetImages out{camchainEntry(request.camchain_file, request.camera_name),
-                   io::readKalibrTargetConfig(request.target_file)};
+  TargetImages out(camchainEntry(request.camchain_file, request.camera_name),
+                   io::readKalibrTargetConfig(request.target_file));
   out.rostopic = rostopicOf(request.images);
   out.cache_path = request.cache_path;
   const std::unique_ptr<io::ImageSource> source = io::openImageSource(request.images);

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "obscal/core/time.h"
@@ -47,6 +48,9 @@ struct TargetImageCorners {
 };
 
 struct TargetImages {
+  TargetImages(io::KalibrCamera camera_, CalibrationTarget target_)
+      : camera(std::move(camera_)), target(std::move(target_)) {}
+
   io::KalibrCamera camera;  // the camchain entry as read: the intrinsics pass through unchanged
   CalibrationTarget target;
   std::vector<TargetImageCorners> images;  // the images with the target, stamp order
