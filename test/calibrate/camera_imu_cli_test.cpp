@@ -67,6 +67,7 @@ TEST(CameraImuCliTest, RecoversTheCameraExtrinsicAndTimeShiftAndWritesKalibrsCam
   EXPECT_EQ(detection.at("images").get<std::size_t>(), f.images);
   EXPECT_GE(detection.at("with_target").get<std::size_t>() + 2, f.images_with_corners);
   EXPECT_NE(run.out.find(std::to_string(f.images) + " images: "), std::string::npos) << run.out;
+  EXPECT_EQ(result.at("calibrator_counts").at("rejected_bad_target_view").get<std::size_t>(), 0u);
   EXPECT_EQ(result.at("input").at("imu").at("used").get<std::size_t>(), static_cast<std::size_t>(20 * 200 + 1));
 
   // Kalibr's file: T_cam_imu the inverse of the result's T_imu_cam, the same time shift, the

@@ -162,6 +162,17 @@ TEST_F(CliVocabularyTest, CalibratingToolsShowTheCalibratorsDefaults) {
   }
 }
 
+// --images: the corner noise is the engine's TargetCamera default (a TargetCamera needs a camera and a
+// target, any valid ones).
+TEST_F(CliVocabularyTest, CalibrateShowsTheTargetCamerasPixelNoise) {
+  const TargetCamera engine{PinholeCamera(DistortionModel::kNone, {1.0, 1.0, 0.0, 0.0}, {}),
+                            CalibrationTarget::checkerboard({2, 3, 1.0, 1.0})};
+  const Tool& tool = find(*tools_, "obscal_calibrate");
+  expectDefault(tool, "--pixel-noise", {engine.pixel_sigma_px});
+  expectListed(tool, {"--images", "--image-topic", "--target", "--camchain", "--camera", "--camchain-out",
+                      "--detection-cache"});
+}
+
 TEST_F(CliVocabularyTest, DegeneracyShowsTheDegeneracyChecksDefaults) {
   const DegeneracyOptions engine;
   const Tool& tool = find(*tools_, "obscal_degeneracy");
@@ -185,7 +196,7 @@ TEST_F(CliVocabularyTest, SharedNamesHaveOneUnitInEveryTool) {
       {"--initial-time-offset", ", s"},               {"--local-rotation-noise", ", rad/sqrt(s)"},
       {"--local-translation-noise", ", m/sqrt(s)"},   {"--global-rotation-noise", ", rad"},
       {"--global-translation-noise", ", m"},          {"--window", "keyframes"},
-      {"--config", "YAML file"}};
+      {"--pixel-noise", ", px"},                      {"--config", "YAML file"}};
   std::map<std::string, int> tools_listing;
   for (const Tool& tool : *tools_) {
     for (const auto& [option, entry] : tool.options) {

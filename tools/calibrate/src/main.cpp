@@ -103,6 +103,9 @@ static int runTool(int argc, char** argv) {
     output::Document document = output::calibrationDocument(estimate, options);
     document["consistency_check"] = consistency;
     document["input"] = inputDocument(input);
+    if (input.target_images) {
+      document["calibrator_counts"]["rejected_bad_target_view"] = estimate.counts.rejected_bad_target_view;
+    }
     const std::string output_path = outputPath(config);
     const bool write_camchain = !config.camchain_out.empty() && estimate.valid;
     try {

@@ -44,9 +44,13 @@ std::string humanSummary(const CalibrationEstimate& e, const LoadedInput& input,
   if (input.target_images) {
     const TargetImages& t = *input.target_images;
     out << "    detection: " << t.detections.text() << "\n";
-    if (e.counts.rejected_bad_target_view > 0) {
-      out << "    refused by the calibrator: " << e.counts.rejected_bad_target_view
-          << " images whose camera pose the corners do not determine\n";
+    const std::size_t refused = e.counts.rejected_bad_target_view;
+    if (refused > 0) {
+      out << "    refused by the calibrator: " << refused << " of " << t.images.size()
+          << " images with the target (their corners give no camera pose)";
+      // Most images refused: the geometry the corners are matched against is not the recorded one.
+      if (2 * refused > t.images.size()) out << ": does --target describe the printed target, --camchain this camera?";
+      out << "\n";
     }
     out << "    detection cache: " << t.cache_path << " (" << t.cache_hits << " of " << t.detections.images()
         << " images from it)\n";
