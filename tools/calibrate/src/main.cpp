@@ -46,7 +46,7 @@ static int runTool(int argc, char** argv) {
   CLI::App app{
       "obscal_calibrate: estimate the extrinsic T_body_sensor and the time offset between a body stream (a\n"
       "local odometry or an IMU) and a sensor stream (global poses or positions, or with an IMU a local\n"
-      "odometry), and say which parameters the motion determines.\n"
+      "odometry or a camera seeing a calibration target), and say which parameters the motion determines.\n"
       "Examples:\n"
       "  obscal_calibrate --local odom.tum --global mocap.tum\n"
       "  obscal_calibrate --local odom.csv --global-position gps.txt\n"
