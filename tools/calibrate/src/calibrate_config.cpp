@@ -63,7 +63,10 @@ void addOptions(CLI::App& app, CalibrateConfig& c) {
       ->group(camera);
   app.add_option("--target", c.target, "the target: Kalibr target.yaml (aprilgrid or checkerboard)")->group(camera);
   app.add_option("--camchain", c.camchain, "the camera's intrinsics and distortion: Kalibr camchain.yaml")->group(camera);
-  app.add_option("--camera", c.camera, "the camchain entry of the camera (default cam0)")->group(camera);
+  app.add_option("--camera", c.camera,
+                 "the camchain entry of the camera (default: a folder's camera folder, cam0 unless --image-topic "
+                 "names another; for a bag cam0)")
+      ->group(camera);
   app.add_option("--pixel-noise", c.pixel_noise_px, "corner noise per image axis, px")
       ->check(cli::positiveNumber())
       ->default_str(cli::formatNumber(defaultPixelNoisePx()))

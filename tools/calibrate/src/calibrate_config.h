@@ -30,7 +30,7 @@ struct CalibrateConfig {
   std::string image_topic;  // the bag's image topic (a folder: the camera folder, default cam0)
   std::string target;       // Kalibr target.yaml
   std::string camchain;     // Kalibr camchain.yaml holding the camera's intrinsics
-  std::string camera;       // the camchain entry; empty: cam0
+  std::string camera;       // the camchain entry; empty: a folder's camera folder, for a bag cam0
   std::optional<double> pixel_noise_px;  // unset: TargetCamera::pixel_sigma_px (calibrator_options.h)
   std::string detection_cache;  // empty: beside the result file (detectionCachePath)
   std::string local_parent_frame, local_child_frame, global_parent_frame, global_child_frame;
@@ -65,8 +65,6 @@ inline bool sensorIsOdometry(const CalibrateConfig& config) {
   return imuBody(config) && (!config.local_file.empty() || !config.local_topic.empty());
 }
 
-// The camchain entry --camera names ("cam0" when not given).
-inline std::string cameraName(const CalibrateConfig& config) { return config.camera.empty() ? "cam0" : config.camera; }
 // The result file: -o, or obscal_result.yaml (.json with --json).
 std::string outputPath(const CalibrateConfig& config);
 // The detection cache of --images: --detection-cache, or the result file's path + ".detections".

@@ -1,9 +1,11 @@
 #include "input_streams.h"
 
+#include <filesystem>
 #include <sstream>
 #include <utility>
 
 #include "obscal/io/image_folder_source.h"
+#include "obscal/io/image_input.h"
 #include "obscal/io/input_error.h"
 
 namespace obscal::tools {
@@ -27,6 +29,14 @@ io::LoadedImuStream loadImu(const CalibrateConfig& c) {
   r.read.skip_invalid_lines = c.skip_invalid;
   r.use_record_time = c.use_record_time;
   return io::loadImuStream(r);
+}
+
+// The camchain entry of --images' camera: --camera; when not given, a folder's camera folder (cam0, or
+// the one --image-topic names), for a bag cam0.
+std::string cameraName(const CalibrateConfig& c) {
+  if (!c.camera.empty()) return c.camera;
+  std::error_code error;
+  return std::filesystem::is_directory(c.images, error) ? io::imageFolderCamera(c.image_topic) : "cam0";
 }
 
 TargetImages loadTargetImages(const CalibrateConfig& c, bool progress) {
