@@ -230,6 +230,12 @@ TEST(CameraImuCliTest, ATargetFileThatIsNotThePrintedTargetIsRefused) {
   io::writeKalibrTargetConfig(checkerboard, CalibrationTarget::checkerboard({7, 6, 0.04, 0.04}));
   expectRejected("--images " + t.folder + " --target " + checkerboard + " --camchain " + t.camchain_yaml,
                  {"no image shows the target of " + checkerboard, "3 no target"});
+  // A 7 x 7 grid for the 6 x 6 print: every tag decodes, but at the wrong place in the grid, so no
+  // image's corners give a camera pose.
+  const std::string seven = t.folder + "/april_7x7.yaml";
+  io::writeKalibrTargetConfig(seven, testAprilGrid(7, 7));
+  expectRejected("--images " + t.folder + " --target " + seven + " --camchain " + t.camchain_yaml,
+                 {"the corners of none of the 3 images with the target give a camera pose", "--target " + seven});
   // A file that is not a target file at all names itself and the key at fault.
   const std::string broken = t.folder + "/broken.yaml";
   io::writeTextFileAtomically(broken, "target_type: 'aprilgrid'\ntagCols: 6\ntagRows: 6\ntagSpacing: 0.3\n");

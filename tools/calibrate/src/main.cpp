@@ -24,6 +24,7 @@
 #include "obscal/cli/imu_noise_file.h"
 #include "obscal/core/errors.h"
 #include "obscal/io/atomic_file.h"
+#include "obscal/io/input_error.h"
 #include "obscal/io/kalibr_camchain.h"
 #include "obscal/output/result_document.h"
 #include "progress_bar.h"
@@ -37,6 +38,18 @@ constexpr int kExitTrusted = 0;
 constexpr int kExitWriteFailure = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitUntrusted = 3;
+
+// Every image with the target refused by the calibrator (no camera pose from its corners): the
+// geometry the corners were matched against is not the recording's, an input error.
+void refuseIfNoImageHadAPose(const obscal::tools::TargetImages& images, const obscal::MeasurementCounts& counts,
+                             const obscal::tools::CalibrateConfig& config) {
+  if (counts.rejected_bad_target_view < images.images.size()) return;
+  throw obscal::io::InputError(images.summary.source, 0,
+                               "the corners of none of the " + std::to_string(images.images.size()) +
+                                   " images with the target give a camera pose: does --target " + config.target +
+                                   " describe the printed target, and --camchain " + config.camchain +
+                                   " this camera's lens?");
+}
 
 }  // namespace
 
@@ -90,6 +103,7 @@ static int runTool(int argc, char** argv) {
       ProgressBar progress(log.local.size() + log.imu.size() + log.global.size(), progress_bars);
       replay(log, calibrator, [&](const ReplayProgress& p) { progress.update(p.done()); });
     }
+    if (input.target_images) refuseIfNoImageHadAPose(*input.target_images, calibrator.counts(), config);
     const CalibrationEstimate estimate = calibrator.estimate(ConsistencyRefresh::kFresh);
     const std::string consistency =
         config.no_consistency_check ? "not checked: --no-consistency-check" : estimate.consistency.note;
