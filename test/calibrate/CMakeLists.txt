@@ -27,10 +27,12 @@ if(OBSCAL_WITH_ROS)
   target_compile_definitions(time_offset_cli_test PRIVATE OBSCAL_CALIBRATE_EXE="$<TARGET_FILE:obscal_calibrate>")
 endif()
 
-# obscal_calibrate --images on rendered target images in Kalibr's folder layout (no ROS needed).
+# obscal_calibrate --images on rendered target images in Kalibr's folder layout (obscal::simulation's
+# camera-IMU recording; no ROS needed).
 find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
 obscal_add_test(calibrate_camera_test
   SOURCES process_directory.cpp camera_imu_cli_test.cpp
-  LIBS obscal_test_support_images nlohmann_json::nlohmann_json)
+  LIBS obscal::simulation obscal::io opencv_imgcodecs nlohmann_json::nlohmann_json)
 add_dependencies(calibrate_camera_test obscal_calibrate)
 target_compile_definitions(calibrate_camera_test PRIVATE OBSCAL_CALIBRATE_EXE="$<TARGET_FILE:obscal_calibrate>")

@@ -1,6 +1,7 @@
 // obscal_calibrate --images: a camera calibrated against the IMU from images of a calibration target
-// (issue 14). End to end on a small rendered recording with a known truth (camera_imu_folder.h:
-// 20 s, 10 Hz, 376 x 240, the general motion), the Kalibr camchain-imucam output read back, the
+// (issue 14). End to end on a small rendered recording with a known truth (the simulator's
+// camera_imu_scenario.h: 20 s of its target wave, 10 Hz images at 376 x 240 with supersampling 2),
+// the Kalibr camchain-imucam output read back, the
 // detection cache on a rerun, and the bad inputs: each usage error named, intrinsics for another
 // resolution, no target in view, a target file that is not the printed target.
 #include <cmath>
@@ -11,15 +12,14 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
-#include "camera_imu_folder.h"
 #include "obscal/io/atomic_file.h"
 #include "obscal/io/kalibr_camchain.h"
 #include "obscal/io/kalibr_target_config.h"
+#include "obscal/simulation/camera_imu_folder_writer.h"
 #include "obscal/simulation/imu_csv_writer.h"
 #include "obscal/simulation/target_renderer.h"
 #include "process_directory.h"
 #include "result_file.h"
-#include "target_views.h"
 #include "tool_run.h"
 
 namespace obscal::test {
@@ -27,8 +27,51 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// EuRoC's cam0 at half resolution, 376 x 240.
+const simulation::SimulatedCamera& halfEurocCamera() {
+  static const simulation::SimulatedCamera camera = simulation::scaledCamera(simulation::eurocCam0(), 0.5);
+  return camera;
+}
+
+// The recording, written once per test process as Kalibr's bagcreater folder (cam0/, imu0.csv,
+// camchain.yaml, target.yaml, imu.yaml), with its truth.
+struct CameraImuFolder {
+  std::string folder, target_yaml, camchain_yaml, imu_yaml;
+  SE3 T_bc;
+  double tau_bc_s = 0.0;
+  std::size_t images = 0;
+  std::size_t images_with_corners = 0;  // images in which at least 16 corners are in view
+  std::size_t imu_samples = 0;
+};
+
 const CameraImuFolder& recording() {
-  static const CameraImuFolder folder = writeCameraImuFolder(processDirectory() + "camera_imu");
+  static const CameraImuFolder folder = [] {
+    simulation::CameraImuOptions o;
+    o.motion.duration_s = 20.0;
+    o.camera = halfEurocCamera();
+    o.render.supersampling = 2;
+    o.image_rate_hz = 10.0;
+    o.blur_samples = 3;
+    o.seed = 3;
+    const simulation::CameraImuRecording r = simulation::simulateCameraImu(o);
+    CameraImuFolder f;
+    f.folder = processDirectory() + "camera_imu";
+    simulation::writeCameraImuFolder(f.folder, r);
+    f.target_yaml = f.folder + "/target.yaml";
+    f.camchain_yaml = f.folder + "/camchain.yaml";
+    f.imu_yaml = f.folder + "/imu.yaml";
+    f.T_bc = o.extrinsic.T_bc;
+    f.tau_bc_s = o.extrinsic.tau_bc_s;
+    f.images = r.frameCount();
+    f.imu_samples = r.imu().size();
+    for (std::size_t i = 0; i < r.frameCount(); ++i) {
+      std::vector<int> ids;
+      std::vector<Eigen::Vector2d> pixels;
+      r.cornersInView(i, &ids, &pixels);
+      if (ids.size() >= 16) ++f.images_with_corners;
+    }
+    return f;
+  }();
   return folder;
 }
 
@@ -68,7 +111,7 @@ TEST(CameraImuCliTest, RecoversTheCameraExtrinsicAndTimeShiftAndWritesKalibrsCam
   EXPECT_GE(detection.at("with_target").get<std::size_t>() + 2, f.images_with_corners);
   EXPECT_NE(run.out.find(std::to_string(f.images) + " images: "), std::string::npos) << run.out;
   EXPECT_EQ(result.at("calibrator_counts").at("rejected_bad_target_view").get<std::size_t>(), 0u);
-  EXPECT_EQ(result.at("input").at("imu").at("used").get<std::size_t>(), static_cast<std::size_t>(20 * 200 + 1));
+  EXPECT_EQ(result.at("input").at("imu").at("used").get<std::size_t>(), f.imu_samples);
 
   // Kalibr's file: T_cam_imu the inverse of the result's T_imu_cam, the same time shift, the
   // intrinsics passed through exactly, the folder's topic.
@@ -107,19 +150,20 @@ struct TinyFolder {
   std::string folder, target_yaml, camchain_yaml;
 };
 
-TinyFolder tinyFolder(const std::string& name, bool show_target, int width = kHalfEurocWidth,
-                      int height = kHalfEurocHeight) {
+TinyFolder tinyFolder(const std::string& name, bool show_target, int width = halfEurocCamera().width,
+                      int height = halfEurocCamera().height) {
+  const simulation::SimulatedCamera& camera = halfEurocCamera();
   TinyFolder t;
   t.folder = processDirectory() + name;
   fs::create_directories(fs::path(t.folder) / "cam0");
-  const CalibrationTarget target = testAprilGrid(6, 6);
-  const simulation::TargetRenderer renderer(target, halfResolutionEurocCamera(), kHalfEurocWidth, kHalfEurocHeight,
-                                            {2, 30.0, 220.0, 128.0, {}});
-  const SE3 T_ct = simulation::cameraLookingAt(targetCentre(target) + Eigen::Vector3d(0.05, -0.03, 0.9), targetCentre(target));
+  const CalibrationTarget target = simulation::kalibrAprilGrid();
+  const simulation::TargetRenderer renderer(target, camera.camera, camera.width, camera.height, {2, 30.0, 220.0, 128.0, {}});
+  const Eigen::Vector3d centre = simulation::targetCentre(target);
+  const SE3 T_ct = simulation::cameraLookingAt(centre + Eigen::Vector3d(0.05, -0.03, 0.9), centre);
   const Timestamp t0 = 1'700'000'000'000'000'000;
   for (int k = 0; k < 3; ++k) {
     const cv::Mat image = show_target ? renderer.render(T_ct).image
-                                      : cv::Mat(kHalfEurocHeight, kHalfEurocWidth, CV_8UC1, cv::Scalar(200));
+                                      : cv::Mat(camera.height, camera.width, CV_8UC1, cv::Scalar(200));
     cv::imwrite(t.folder + "/cam0/" + std::to_string(t0 + k * 100'000'000) + ".png", image);
   }
   std::vector<simulation::ImuSample> imu;
@@ -133,7 +177,7 @@ TinyFolder tinyFolder(const std::string& name, bool show_target, int width = kHa
   t.target_yaml = t.folder + "/target.yaml";
   io::writeKalibrTargetConfig(t.target_yaml, target);
   t.camchain_yaml = t.folder + "/camchain.yaml";
-  io::writeKalibrCamchainImucam(t.camchain_yaml, {io::KalibrCamera("cam0", halfResolutionEurocCamera(), width, height)});
+  io::writeKalibrCamchainImucam(t.camchain_yaml, {io::KalibrCamera("cam0", camera.camera, width, height)});
   return t;
 }
 
@@ -233,7 +277,7 @@ TEST(CameraImuCliTest, ATargetFileThatIsNotThePrintedTargetIsRefused) {
   // A 7 x 7 grid for the 6 x 6 print: every tag decodes, but at the wrong place in the grid, so no
   // image's corners give a camera pose.
   const std::string seven = t.folder + "/april_7x7.yaml";
-  io::writeKalibrTargetConfig(seven, testAprilGrid(7, 7));
+  io::writeKalibrTargetConfig(seven, CalibrationTarget::aprilGrid({7, 7, 0.088, 0.3}));
   expectRejected("--images " + t.folder + " --target " + seven + " --camchain " + t.camchain_yaml,
                  {"the corners of none of the 3 images with the target give a camera pose", "--target " + seven});
   // A file that is not a target file at all names itself and the key at fault.

@@ -18,11 +18,3 @@ if(OBSCAL_WITH_LCM)
   target_link_libraries(obscal_test_support_lcm PUBLIC obscal::lcm obscal::simulation)
   obscal_set_warnings(obscal_test_support_lcm)
 endif()
-
-# obscal_test_support_images: a small camera <-> IMU recording of rendered target images in Kalibr's
-# folder layout (camera_imu_folder.h), for obscal_calibrate --images.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
-add_library(obscal_test_support_images STATIC camera_imu_folder.cpp)
-target_include_directories(obscal_test_support_images PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(obscal_test_support_images PUBLIC obscal::simulation obscal::io opencv_imgcodecs)
-obscal_set_warnings(obscal_test_support_images)
