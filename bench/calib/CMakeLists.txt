@@ -29,3 +29,9 @@ add_executable(camera_cost_bench camera_cost_bench.cpp)
 target_include_directories(camera_cost_bench PRIVATE ${PROJECT_SOURCE_DIR}/test/support)
 target_link_libraries(camera_cost_bench PRIVATE obscal::calib obscal::initialization)
 obscal_set_warnings(camera_cost_bench)
+
+# camera_imu_bench: camera-IMU calibration against its Cramer-Rao bound over Monte Carlo runs, and the
+# pipeline time of 60 s of 20 Hz images + 200 Hz IMU (issue 14; docs/camera_target.md "Bench").
+add_executable(camera_imu_bench camera_imu_bench.cpp camera_imu_case.cpp camera_imu_cramer_rao.cpp)
+target_link_libraries(camera_imu_bench PRIVATE obscal::calib obscal::simulation obscal::vision CLI11::CLI11)
+obscal_set_warnings(camera_imu_bench)
