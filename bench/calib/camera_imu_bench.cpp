@@ -8,10 +8,13 @@
 //             20 Hz images + 200 Hz IMU (projected corners), total = images x detection + calibration,
 //             and the real-time factor, with and without the split-half check.
 // Not a test (no ctest): run the Release build. Every seed is fixed.
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -39,6 +42,15 @@ constexpr Block kBlocks[] = {{"rotation", 0, 3, 180.0 / M_PI, "deg"},
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The process's CPU seconds (user + system, all threads): on this shared 2-core machine the wall
+// time scatters with the other engineers' builds, the CPU time much less.
+double cpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return s(usage.ru_utime) + s(usage.ru_stime);
 }
 
 // Estimate minus truth in the covariance's tangent (dphi_bc, dr_cb_b, dtau), C_est = Exp(dphi) C_true.
@@ -147,25 +159,30 @@ void runMonteCarlo(int runs, double duration_s, double pixel_sigma_px) {
 }
 
 struct DetectionTimes {
-  double median_ms = 0.0, p90_ms = 0.0;
+  double median_ms = 0.0, p90_ms = 0.0;          // wall
+  double cpu_median_ms = 0.0, cpu_p90_ms = 0.0;  // CPU
   int frames = 0, accepted = 0;
 };
 
 DetectionTimes detectionTimes(const simulation::CameraImuRecording& recording, int frames) {
   vision::TargetDetector detector(recording.options().target);
-  std::vector<double> ms;
+  std::vector<double> ms, cpu_ms;
   DetectionTimes out;
   for (int k = 0; k < frames; ++k) {
     const std::size_t i = recording.frameCount() * static_cast<std::size_t>(k) / static_cast<std::size_t>(frames);
     const simulation::CameraFrame frame = recording.frame(i);  // rendering is not timed
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = cpuSeconds();
     const vision::TargetDetection detection = detector.detect(frame.rendered.image);
+    cpu_ms.push_back(1e3 * (cpuSeconds() - cpu_start));
     ms.push_back(1e3 * secondsSince(start));
     out.accepted += detection.accepted();
   }
   out.frames = frames;
   out.median_ms = quantile(ms, 0.5);
   out.p90_ms = quantile(ms, 0.9);
+  out.cpu_median_ms = quantile(cpu_ms, 0.5);
+  out.cpu_p90_ms = quantile(cpu_ms, 0.9);
   return out;
 }
 
@@ -179,20 +196,28 @@ void runPipeline(int detection_frames, double pixel_sigma_px) {
               "(%zu samples), one process\n",
               duration_s, recording.options().image_rate_hz, recording.frameCount(), camera.width, camera.height,
               recording.options().imu.rate_hz, recording.imu().size());
-  std::printf("detection: median %.2f ms, p90 %.2f ms per image over %d rendered frames of the wave (%d accepted); "
-              "render time excluded\n",
-              d.median_ms, d.p90_ms, d.frames, d.accepted);
-  std::printf("%-30s %14s %14s %12s %14s\n", "run", "detection s", "calibration s", "total s", "x real time");
-  const double detection_s = 1e-3 * d.median_ms * static_cast<double>(recording.frameCount());
+  std::printf("detection per image over %d rendered frames of the wave (%d accepted), render time excluded:\n"
+              "  wall median %.2f ms, p90 %.2f ms; CPU median %.2f ms, p90 %.2f ms\n",
+              d.frames, d.accepted, d.median_ms, d.p90_ms, d.cpu_median_ms, d.cpu_p90_ms);
+  std::printf("total = %zu x median detection + calibration; real-time factor = %.0f s / total\n",
+              recording.frameCount(), duration_s);
+  std::printf("%-28s %-5s %12s %14s %10s %12s\n", "run", "clock", "detection s", "calibration s", "total s",
+              "x real time");
+  const double frames = static_cast<double>(recording.frameCount());
   for (bool check : {false, true}) {
     CalibratorOptions options = calibratorOptions(recording, pixel_sigma_px);
     options.consistency_check = check;
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = cpuSeconds();
     const CalibrationEstimate e = calibrate(recording, images, options);
-    const double calibration_s = secondsSince(start);
-    const double total = detection_s + calibration_s;
-    std::printf("%-30s %14.2f %14.2f %12.2f %14.1f%s\n", check ? "with the split-half check" : "without it",
-                detection_s, calibration_s, total, duration_s / total, e.valid ? "" : "  (invalid estimate)");
+    const double cpu_s = cpuSeconds() - cpu_start, wall_s = secondsSince(start);
+    const char* name = check ? "with the split-half check" : "without the split-half check";
+    for (const auto& [clock, detection_s, calibration_s] :
+         {std::tuple{"wall", 1e-3 * d.median_ms * frames, wall_s}, std::tuple{"CPU", 1e-3 * d.cpu_median_ms * frames, cpu_s}}) {
+      const double total = detection_s + calibration_s;
+      std::printf("%-28s %-5s %12.2f %14.2f %10.2f %12.2f%s\n", name, clock, detection_s, calibration_s, total,
+                  duration_s / total, e.valid ? "" : "  (invalid estimate)");
+    }
   }
 }
 
