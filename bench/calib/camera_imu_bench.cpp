@@ -164,8 +164,9 @@ struct DetectionTimes {
   int frames = 0, accepted = 0;
 };
 
-DetectionTimes detectionTimes(const simulation::CameraImuRecording& recording, int frames) {
-  vision::TargetDetector detector(recording.options().target);
+DetectionTimes detectionTimes(const simulation::CameraImuRecording& recording, int frames,
+                              const vision::TargetDetectorOptions& detector_options) {
+  vision::TargetDetector detector(recording.options().target, detector_options);
   std::vector<double> ms, cpu_ms;
   DetectionTimes out;
   for (int k = 0; k < frames; ++k) {
@@ -189,7 +190,10 @@ DetectionTimes detectionTimes(const simulation::CameraImuRecording& recording, i
 void runPipeline(int detection_frames, double pixel_sigma_px) {
   const double duration_s = 60.0;
   const simulation::CameraImuRecording recording = simulation::simulateCameraImu(cameraImuOptions(duration_s, 7));
-  const DetectionTimes d = detectionTimes(recording, detection_frames);
+  const DetectionTimes d = detectionTimes(recording, detection_frames, {});
+  vision::TargetDetectorOptions decimated;
+  decimated.quad_decimate = 2.0;
+  const DetectionTimes d2 = detectionTimes(recording, detection_frames, decimated);
   const std::vector<ProjectedImage> images = projectedImages(recording, pixel_sigma_px, 7);
   const simulation::SimulatedCamera& camera = recording.options().camera;
   std::printf("\n## Pipeline: %.0f s of %.0f Hz images (%zu frames, %d x %d, AprilGrid 6 x 6) + %.0f Hz IMU "
@@ -199,6 +203,8 @@ void runPipeline(int detection_frames, double pixel_sigma_px) {
   std::printf("detection per image over %d rendered frames of the wave (%d accepted), render time excluded:\n"
               "  wall median %.2f ms, p90 %.2f ms; CPU median %.2f ms, p90 %.2f ms\n",
               d.frames, d.accepted, d.median_ms, d.p90_ms, d.cpu_median_ms, d.cpu_p90_ms);
+  std::printf("  quad_decimate 2 (not used below): wall median %.2f ms, CPU median %.2f ms (%d accepted)\n",
+              d2.median_ms, d2.cpu_median_ms, d2.accepted);
   std::printf("total = %zu x median detection + calibration; real-time factor = %.0f s / total\n",
               recording.frameCount(), duration_s);
   std::printf("%-28s %-5s %12s %14s %10s %12s\n", "run", "clock", "detection s", "calibration s", "total s",

@@ -22,6 +22,9 @@ using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 
 constexpr int kKeyframeSize = 15;  // pose 6, velocity 3, biases 6
 constexpr int kPose = 0, kVelocity = 6, kBias = 9;
+// The calibrator's weak prior on the first keyframe's biases (sliding_window.cpp, not public).
+constexpr double kGyroBiasPriorSigma = 0.1;   // rad/s
+constexpr double kAccelBiasPriorSigma = 1.0;  // m/s^2
 
 struct TrueKeyframe {
   Timestamp t_k_ns = 0;
@@ -31,13 +34,14 @@ struct TrueKeyframe {
   Eigen::Vector3d omega_ba_b = Eigen::Vector3d::Zero();
 };
 
-// The simulator's sample at body time t, linearly interpolated (the calibrator's ImuStream::at).
+// The simulator's last sample at or before body time t (its true biases are the keyframe's).
 const simulation::ImuSample& sampleBefore(const std::vector<simulation::ImuSample>& imu, Timestamp t) {
   const auto after = std::upper_bound(imu.begin(), imu.end(), t,
                                       [](Timestamp value, const simulation::ImuSample& s) { return value < s.t_ns; });
   return after == imu.begin() ? imu.front() : *(after - 1);
 }
 
+// The sample at body time t, linearly interpolated between the simulator's (the calibrator's ImuStream::at).
 ImuSample interpolated(const std::vector<simulation::ImuSample>& imu, Timestamp t) {
   const auto after = std::upper_bound(imu.begin(), imu.end(), t,
                                       [](Timestamp value, const simulation::ImuSample& s) { return value < s.t_ns; });
@@ -171,7 +175,8 @@ Eigen::Matrix<double, 7, 7> cameraImuCramerRao(const simulation::CameraImuRecord
     information.add(J, {{base + kPose, 6}, {base + kVelocity, 3}, {calibration, 7}});
     if (k == 0) {
       RowMatrix prior = RowMatrix::Zero(6, 6);
-      prior.diagonal() << Eigen::Vector3d::Constant(1.0 / 0.1), Eigen::Vector3d::Constant(1.0 / 1.0);
+      prior.diagonal() << Eigen::Vector3d::Constant(1.0 / kGyroBiasPriorSigma),
+          Eigen::Vector3d::Constant(1.0 / kAccelBiasPriorSigma);
       information.add(prior, {{base + kBias, 6}});
       continue;
     }
