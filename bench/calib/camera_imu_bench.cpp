@@ -65,17 +65,14 @@ Vector7d calibrationError(const CalibrationEstimate& e, const simulation::Sensor
 double blockNorm(const Vector7d& squares, const Block& b) { return std::sqrt(squares.segment(b.offset, b.size).sum()); }
 
 void runBoundCheck(double duration_s, double pixel_sigma_px) {
-  const simulation::CameraImuOptions sim_options = [&] {
-    simulation::CameraImuOptions o = cameraImuOptions(duration_s, 1);
-    o.imu.noise.gyroscope_noise_density = o.imu.noise.gyroscope_random_walk = 0.0;
-    o.imu.noise.accelerometer_noise_density = o.imu.noise.accelerometer_random_walk = 0.0;
-    return o;
-  }();
-  const simulation::CameraImuRecording exact = simulation::simulateCameraImu(sim_options);
+  const simulation::CameraImuOptions noisy = cameraImuOptions(duration_s, 1);
+  simulation::CameraImuOptions noise_free = noisy;
+  noise_free.imu.noise.gyroscope_noise_density = noise_free.imu.noise.gyroscope_random_walk = 0.0;
+  noise_free.imu.noise.accelerometer_noise_density = noise_free.imu.noise.accelerometer_random_walk = 0.0;
+  const simulation::CameraImuRecording exact = simulation::simulateCameraImu(noise_free);
   const std::vector<ProjectedImage> images = projectedImages(exact, 0.0, 1);
-  // The noise levels the recording would have: the defaults' densities, the bench's pixel sigma.
-  CalibratorOptions options = calibratorOptions(simulation::simulateCameraImu(cameraImuOptions(duration_s, 1)),
-                                                pixel_sigma_px);
+  // The noise levels the noisy recording has: the factors weigh the exact data as they would it.
+  CalibratorOptions options = calibratorOptions(noisy, pixel_sigma_px);
   options.consistency_check = false;
   const Matrix7d bound = cameraImuCramerRao(exact, images, options);
   const CalibrationEstimate e = calibrate(exact, images, options);
@@ -109,7 +106,7 @@ void runMonteCarlo(int runs, double duration_s, double pixel_sigma_px) {
     const auto seed = static_cast<std::uint32_t>(100 + k);
     const simulation::CameraImuRecording recording = simulation::simulateCameraImu(cameraImuOptions(duration_s, seed));
     const std::vector<ProjectedImage> images = projectedImages(recording, pixel_sigma_px, seed);
-    CalibratorOptions options = calibratorOptions(recording, pixel_sigma_px);
+    CalibratorOptions options = calibratorOptions(recording.options(), pixel_sigma_px);
     options.consistency_check = false;
     auto start = std::chrono::steady_clock::now();
     const CalibrationEstimate e = calibrate(recording, images, options);
@@ -211,7 +208,7 @@ void runPipeline(int detection_frames, double pixel_sigma_px) {
               "x real time");
   const double frames = static_cast<double>(recording.frameCount());
   for (bool check : {false, true}) {
-    CalibratorOptions options = calibratorOptions(recording, pixel_sigma_px);
+    CalibratorOptions options = calibratorOptions(recording.options(), pixel_sigma_px);
     options.consistency_check = check;
     const auto start = std::chrono::steady_clock::now();
     const double cpu_start = cpuSeconds();

@@ -31,8 +31,7 @@ std::vector<ProjectedImage> projectedImages(const simulation::CameraImuRecording
   return images;
 }
 
-CalibratorOptions calibratorOptions(const simulation::CameraImuRecording& recording, double pixel_sigma_px) {
-  const simulation::CameraImuOptions& sim = recording.options();
+CalibratorOptions calibratorOptions(const simulation::CameraImuOptions& sim, double pixel_sigma_px) {
   CalibratorOptions o;
   o.body_kind = BodySensorKind::kImu;
   o.pose_residuals = PoseResiduals::kTargetCorners;

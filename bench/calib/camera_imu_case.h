@@ -7,8 +7,8 @@
 //   independent N(0, sigma^2) noise per pixel coordinate (std::mt19937 from seed); frames with fewer
 //   than kMinCornersPerImage corners are left out (the same images for every sigma and seed, so the
 //   Cramer-Rao bound and the runs see one set of images).
-//   calibratorOptions(recording, pixel_sigma_px): the calibrator against the recording's camera and
-//   target, with the true noise levels (pixel sigma, the IMU's densities), not estimated from data.
+//   calibratorOptions(sim, pixel_sigma_px): the calibrator against the simulation's camera and
+//   target, with its noise levels (pixel sigma, the IMU's densities), not estimated from data.
 //   calibrate(...) replays IMU and images in time order and returns the estimate.
 #pragma once
 
@@ -33,7 +33,7 @@ simulation::CameraImuOptions cameraImuOptions(double duration_s, std::uint32_t s
 std::vector<ProjectedImage> projectedImages(const simulation::CameraImuRecording& recording, double pixel_sigma_px,
                                             std::uint32_t seed);
 
-CalibratorOptions calibratorOptions(const simulation::CameraImuRecording& recording, double pixel_sigma_px);
+CalibratorOptions calibratorOptions(const simulation::CameraImuOptions& sim, double pixel_sigma_px);
 
 CalibrationEstimate calibrate(const simulation::CameraImuRecording& recording,
                               const std::vector<ProjectedImage>& images, const CalibratorOptions& options);
