@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <iterator>
 #include <map>
 #include <memory>
@@ -39,6 +40,7 @@
 
 #include "child_process.h"
 #include "imu_odometry_bag.h"
+#include "obscal/io/kalibr_camchain.h"
 
 namespace {
 
@@ -550,6 +552,111 @@ TEST_F(RosNodeTest, PlanarMotionWithholdsTheStaticTransform) {
   EXPECT_FALSE(doc["parameters"]["extrinsic_translation"]["trusted"].as<bool>());
   EXPECT_EQ(doc["parameters"]["extrinsic_translation"]["verdict"].as<std::string>(), "unobservable");
   EXPECT_FALSE(doc["parameters"]["extrinsic_translation"]["reason"].as<std::string>().empty());
+}
+
+// A camera against a calibration target (~image_topic with ~imu_topic, issue 14): a simulated camera-IMU
+// bag (obscal_simulate --camera-imu: 20 s, 20 Hz 376x240 images rendered with 2x2 supersampling, EuRoC
+// cam0's lens scaled, its T_imu_cam, a 5 ms time shift, the AprilGrid), played in real time. Detection
+// runs off the callbacks and may drop images when it falls behind: the test asserts that every image
+// is accounted for (with the target, without it, or dropped) rather than that none is dropped, and
+// prints the counts. The node publishes the trusted T_imu_cam on /tf_static, recovers it and the time
+// shift within the trust tolerances (0.5 deg, 2 cm, 2 ms), says so in the result file and writes a
+// camchain-imucam that reads back with the input's intrinsics. Two nodes refuse their configuration:
+// a camchain for another resolution (at the first image, naming the camchain) and ~image_topic with
+// ~global_topic (at start, naming ~global_topic).
+TEST_F(RosNodeTest, CameraAgainstATargetRecoversTheCameraImuCalibration) {
+  const std::string rec = dir_ + "/camera";
+  ChildProcess sim({OBSCAL_SIMULATE_EXE, "--camera-imu", "--duration", "20", "--image-size", "376x240",
+                    "--supersampling", "2", "--write-camera-bag", rec + ".bag"},
+                   dir_ + "/simulate_camera.log");
+  const auto sim_code = sim.waitFor(60s);
+  ASSERT_TRUE(sim_code && *sim_code == 0) << sim.log();
+  const YAML::Node truth = YAML::LoadFile(rec + "-truth.yaml");
+  const Eigen::Quaterniond q_true = quaternionOf(truth["q_imu_cam_xyzw"]);
+  const Eigen::Vector3d r_true = vectorOf(truth["r_imu_cam"]);
+  const double shift_true = truth["timeshift_cam_imu"].as<double>();
+
+  // The same lens at twice the resolution: a camchain that does not describe these images.
+  std::vector<obscal::io::KalibrCamera> wrong = obscal::io::readKalibrCamchain(rec + "-camchain.yaml");
+  ASSERT_EQ(wrong.front().width, 376);
+  wrong.front().width *= 2;
+  wrong.front().height *= 2;
+  obscal::io::writeKalibrCamchainImucam(rec + "-camchain-752.yaml", wrong);
+
+  const std::string result = dir_ + "/camera_result.yaml", camchain_out = dir_ + "/camera-camchain-imucam.yaml";
+  const std::vector<std::string> camera = {"_imu_topic:=/imu0", "_imu_config:=" + rec + "-imu.yaml",
+                                           "_image_topic:=/cam0/image_raw", "_target:=" + rec + "-target.yaml"};
+  std::vector<std::string> good = camera;
+  good.insert(good.end(), {"_camchain:=" + rec + "-camchain.yaml", "_camchain_out:=" + camchain_out,
+                           "_body_frame:=imu0", "_sensor_frame:=cam0", "_result_path:=" + result});
+  std::vector<std::string> resized = camera;
+  resized.insert(resized.end(), {"_camchain:=" + rec + "-camchain-752.yaml", "_result_path:=" + dir_ + "/resized.yaml"});
+  std::vector<std::string> contradiction = good;
+  contradiction.push_back("_global_topic:=/global/pose");
+  auto node = startNode("obscal_camera", good);
+  auto resized_node = startNode("obscal_camera_resized", resized);
+  auto contradiction_node = startNode("obscal_camera_contradiction", contradiction);
+  ASSERT_TRUE(waitForNode("obscal_camera")) << node->log();
+  ASSERT_TRUE(waitForNode("obscal_camera_resized")) << resized_node->log();
+
+  const auto contradiction_code = contradiction_node->waitFor(20s);
+  ASSERT_TRUE(contradiction_code.has_value());
+  EXPECT_EQ(*contradiction_code, 2);
+  EXPECT_NE(contradiction_node->log().find("~global_topic"), std::string::npos) << contradiction_node->log();
+
+  ASSERT_EQ(play(rec + ".bag", "1"), 0);
+  const auto resized_code = resized_node->waitFor(10s);
+  ASSERT_TRUE(resized_code.has_value()) << "a camchain for another image size must stop the node";
+  EXPECT_EQ(*resized_code, 2);
+  EXPECT_NE(resized_node->log().find("376x240 pixels, but " + rec + "-camchain-752.yaml (cam0) gives the resolution 752x480"),
+            std::string::npos)
+      << resized_node->log();
+  EXPECT_FALSE(fs::exists(dir_ + "/resized.yaml"));
+
+  ASSERT_TRUE(waitUntil([&] { return recorder_->transform("cam0").has_value(); }, 20s)) << node->log();
+  const auto published = *recorder_->transform("cam0");
+  EXPECT_EQ(published.header.frame_id, "imu0");
+  const Eigen::Quaterniond q(published.transform.rotation.w, published.transform.rotation.x,
+                             published.transform.rotation.y, published.transform.rotation.z);
+  EXPECT_LT(angleDeg(q, q_true), 0.5);
+  EXPECT_NE(recorder_->diagnostic("/obscal_camera: calibration", "images_received"), "");
+
+  EXPECT_EQ(node->stop(60s), 0) << node->log();
+  const YAML::Node doc = YAML::LoadFile(result);
+  EXPECT_TRUE(doc["all_trusted"].as<bool>()) << node->log();
+  EXPECT_LT(angleDeg(quaternionOf(doc["T_body_sensor_quaternion_xyzw"]), q_true), 0.5);
+  EXPECT_LT((vectorOf(doc["T_body_sensor_translation"]) - r_true).norm(), 0.02);
+  EXPECT_NEAR(doc["timeshift_sensor_body"].as<double>(), shift_true, 0.002);
+
+  const YAML::Node images = doc["input"]["camera"];
+  const int messages = images["messages"].as<int>();
+  EXPECT_EQ(messages, topicCounts(rec + ".bag").at("/cam0/image_raw")) << "every image arrived";
+  const YAML::Node rejected = images["rejected"];
+  const int dropped = rejected["dropped_detection_queue_full"].as<int>();
+  EXPECT_EQ(images["detected"].as<int>() + dropped, messages);
+  EXPECT_EQ(images["with_target"].as<int>() + rejected["no_target"].as<int>() + rejected["only_foreign_tags"].as<int>() +
+                rejected["too_few_corners"].as<int>() + rejected["ambiguous_orientation"].as<int>(),
+            images["detected"].as<int>());
+  EXPECT_GE(images["with_target"].as<int>(), messages / 2) << "detection fell far behind the camera";
+  EXPECT_EQ(doc["calibrator_counts"]["global_accepted"].as<int>(), images["with_target"].as<int>());
+  std::cout << "images: " << messages << " received, " << images["with_target"].as<int>() << " with the target, "
+            << dropped << " dropped" << std::endl;
+
+  // The camchain-imucam: the input's camera with T_cam_imu = T_imu_cam^-1 and the time shift.
+  const std::vector<obscal::io::KalibrCamera> out = obscal::io::readKalibrCamchain(camchain_out);
+  ASSERT_EQ(out.size(), 1u);
+  ASSERT_TRUE(out[0].T_cam_imu.has_value());
+  const obscal::SE3 T_imu_cam = out[0].T_cam_imu->inverse();
+  const Eigen::Quaterniond q_out = T_imu_cam.rotation().quaternion();
+  EXPECT_LT(angleDeg(q_out, q_true), 0.5);
+  EXPECT_LT((T_imu_cam.translation() - r_true).norm(), 0.02);
+  ASSERT_TRUE(out[0].timeshift_cam_imu_s.has_value());
+  EXPECT_NEAR(*out[0].timeshift_cam_imu_s, shift_true, 0.002);
+  EXPECT_EQ(out[0].rostopic.value_or(""), "/cam0/image_raw");
+  const YAML::Node in_yaml = YAML::LoadFile(rec + "-camchain.yaml")["cam0"], out_yaml = YAML::LoadFile(camchain_out)["cam0"];
+  for (const char* key : {"intrinsics", "distortion_coeffs", "resolution"}) {
+    EXPECT_EQ(out_yaml[key].as<std::vector<double>>(), in_yaml[key].as<std::vector<double>>()) << key;
+  }
 }
 
 }  // namespace

@@ -3,12 +3,17 @@
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/callback_queue.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <sensor_msgs/CompressedImage.h>
+#include <sensor_msgs/Image.h>
 #include <std_msgs/String.h>
 
 #include "diagnostics.h"
 #include "obscal/cli/imu_noise_file.h"
 #include "obscal/core/errors.h"
 #include "obscal/io/atomic_file.h"
+#include "obscal/io/image_decoding.h"
+#include "obscal/io/input_error.h"
+#include "obscal/io/kalibr_target_config.h"
 #include "obscal/io/ros_message_conversion.h"
 #include "obscal/io/ros_message_sample.h"
 #include "obscal/report/html_report.h"
@@ -57,6 +62,37 @@ StreamConverter sensorStream(ros::NodeHandle& nh, const tools::CalibrateConfig& 
                          c.global_child_frame, c.use_record_time);
 }
 
+// The camchain entry `name` of `path`; InputError naming the file and the entries present otherwise.
+io::KalibrCamera camchainEntry(const std::string& path, const std::string& name) {
+  std::vector<io::KalibrCamera> cameras = io::readKalibrCamchain(path);
+  std::string present;
+  for (io::KalibrCamera& camera : cameras) {
+    if (camera.name == name) return std::move(camera);
+    present += (present.empty() ? "" : ", ") + camera.name;
+  }
+  throw io::InputError(path, 0, "no entry " + name + " (~camera); the file has " + present);
+}
+
+// How to decode one image message to grey, run later on the detection worker. Empty for another type.
+std::function<cv::Mat()> imageDecoder(const topic_tools::ShapeShifter& message, const std::string& source,
+                                      Timestamp& header_stamp_ns) {
+  if (message.getDataType() == "sensor_msgs/Image") {
+    const sensor_msgs::Image::ConstPtr image = message.instantiate<sensor_msgs::Image>();
+    header_stamp_ns = static_cast<Timestamp>(image->header.stamp.toNSec());
+    return [image, source] {
+      return io::grayFromRawImage({image->encoding, image->width, image->height, image->step,
+                                   image->is_bigendian != 0, image->data.data(), image->data.size()},
+                                  source);
+    };
+  }
+  if (message.getDataType() == "sensor_msgs/CompressedImage") {
+    const sensor_msgs::CompressedImage::ConstPtr image = message.instantiate<sensor_msgs::CompressedImage>();
+    header_stamp_ns = static_cast<Timestamp>(image->header.stamp.toNSec());
+    return [image, source] { return io::grayFromEncodedImage(image->data.data(), image->data.size(), source); };
+  }
+  return {};
+}
+
 }  // namespace
 
 CalibrationNode::CalibrationNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, NodeParameters parameters)
@@ -65,6 +101,13 @@ CalibrationNode::CalibrationNode(ros::NodeHandle& nh, ros::NodeHandle& private_n
              parameters_.calibrate.local_child_frame, parameters_.calibrate.use_record_time),
       global_(sensorStream(nh, parameters_.calibrate)) {
   if (!parameters_.calibrate.imu_config.empty()) imu_noise_ = cli::readImuNoise(parameters_.calibrate.imu_config);
+  if (parameters_.targetImages()) {
+    camera_ = camchainEntry(parameters_.camchain, parameters_.camera);
+    auto target_camera = std::make_shared<TargetCamera>(
+        TargetCamera{camera_->camera, io::readKalibrTargetConfig(parameters_.target)});
+    if (parameters_.pixel_noise_px) target_camera->pixel_sigma_px = *parameters_.pixel_noise_px;
+    target_camera_ = std::move(target_camera);
+  }
   // The calibrator's options are validated now (pose-sensor variant), so a bad value fails at start
   // and not at the first global message.
   Calibrator check(calibratorOptions(GlobalSensorKind::kPose));
@@ -74,7 +117,17 @@ CalibrationNode::CalibrationNode(ros::NodeHandle& nh, ros::NodeHandle& private_n
   } else {
     local_sub_ = nh.subscribe(local_.topic(), kQueueSize, &CalibrationNode::onLocal, this);
   }
-  global_sub_ = nh.subscribe(global_.topic(), kQueueSize, &CalibrationNode::onGlobal, this);
+  if (parameters_.targetImages()) {
+    image_topic_ = nh.resolveName(parameters_.image_topic);
+    detection_ = std::make_unique<TargetDetectionWorker>(
+        target_camera_->target, camera_->width, camera_->height, image_topic_,
+        parameters_.camchain + " (" + parameters_.camera + ")", kMaxQueuedImages);
+    calibrator_ = std::make_unique<Calibrator>(calibratorOptions(GlobalSensorKind::kPose));
+    // Images are handed to the worker at once, so this queue only spans the node's thread being busy.
+    image_sub_ = nh.subscribe(image_topic_, 100, &CalibrationNode::onImage, this);
+  } else {
+    global_sub_ = nh.subscribe(global_.topic(), kQueueSize, &CalibrationNode::onGlobal, this);
+  }
   tf_static_sub_ = nh.subscribe("/tf_static", 100, &CalibrationNode::onTfStatic, this);
   result_pub_ = private_nh.advertise<std_msgs::String>("result", 1, /*latch=*/true);
   diagnostics_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
@@ -88,6 +141,11 @@ CalibratorOptions CalibrationNode::calibratorOptions(GlobalSensorKind sensor) co
     if (!parameters_.calibrate.imu_config.empty()) o.imu_noise = imu_noise_;
   }
   if (tools::sensorIsOdometry(parameters_.calibrate)) o.pose_residuals = PoseResiduals::kIncrements;
+  if (parameters_.targetImages()) {
+    o.pose_residuals = PoseResiduals::kTargetCorners;
+    o.target_camera = target_camera_;
+    if (parameters_.pixel_noise_px) o.estimate_noise_from_data = false;  // a given noise level is used as given
+  }
   return o;
 }
 
@@ -142,6 +200,38 @@ void CalibrationNode::onGlobal(const topic_tools::ShapeShifter::ConstPtr& messag
   }
 }
 
+void CalibrationNode::onImage(const topic_tools::ShapeShifter::ConstPtr& message) {
+  ++inputs_handled_;
+  if (configuration_failed_) return;
+  const std::string& type = message->getDataType();
+  if (!image_type_.empty() && type != image_type_) {
+    failConfiguration("topic " + image_topic_ + " changed its type from " + image_type_ + " to " + type);
+    return;
+  }
+  Timestamp header_ns = 0;
+  std::function<cv::Mat()> decode =
+      imageDecoder(*message, image_topic_ + " message " + std::to_string(detection_->received() + 1), header_ns);
+  if (!decode) {
+    failConfiguration("topic " + image_topic_ + " (~image_topic) has type " + type +
+                      "; supported: sensor_msgs/Image, sensor_msgs/CompressedImage");
+    return;
+  }
+  image_type_ = type;
+  const Timestamp t_ns =
+      parameters_.calibrate.use_record_time ? static_cast<Timestamp>(ros::Time::now().toNSec()) : header_ns;
+  detection_->push({t_ns, std::move(decode)});
+  feedDetections();
+}
+
+void CalibrationNode::feedDetections() {
+  if (!detection_ || configuration_failed_) return;
+  for (const DetectedImage& image : detection_->takeDetected()) {
+    calibrator_->addTargetCorners(image.t_ns, image.corners);  // refusals counted (rejected_bad_target_view)
+    new_data_ = true;
+  }
+  if (const std::optional<std::string> error = detection_->error()) failConfiguration(*error);
+}
+
 void CalibrationNode::onTfStatic(const tf2_msgs::TFMessage::ConstPtr& message) {
   local_.addStatic(*message);
   global_.addStatic(*message);
@@ -183,7 +273,8 @@ void CalibrationNode::feedGlobal(const Sample& s) {
 }
 
 void CalibrationNode::onTimer(const ros::WallTimerEvent&) {
-  if (!calibrator_ || !new_data_) return;
+  feedDetections();
+  if (!calibrator_ || !new_data_ || configuration_failed_) return;
   new_data_ = false;
   // estimate() initialises the calibrator with whatever data it holds; asked too early it would
   // initialise from a few seconds of data instead of options.initialisation_duration_s. Until the
@@ -210,7 +301,11 @@ output::Document CalibrationNode::document(const CalibrationEstimate& estimate) 
   } else {
     input[body] = streamDocument(local_);
   }
-  input["global"] = streamDocument(global_);
+  if (parameters_.targetImages()) {
+    input["camera"] = cameraDocument();
+  } else {
+    input["global"] = streamDocument(global_);
+  }
   if (dropped_held_local_ > 0) input[body]["rejected"]["held_before_global_overflow"] = dropped_held_local_;
   if (const auto& o = global_.enuOrigin()) {
     input["global"]["enu_origin_lat_lon_alt"] = {o->latitude_deg, o->longitude_deg, o->altitude_m};
@@ -218,6 +313,32 @@ output::Document CalibrationNode::document(const CalibrationEstimate& estimate) 
   input["stamps"] = parameters_.calibrate.use_record_time ? "receipt time" : "header stamps";
   doc["input"] = input;
   return doc;
+}
+
+output::Document CalibrationNode::cameraDocument() const {
+  const vision::DetectionSummary d = detection_->summary();
+  using vision::RejectionReason;
+  output::Document out;
+  out["topic"] = image_topic_;
+  out["type"] = image_type_;
+  out["messages"] = detection_->received();
+  out["camchain"] = parameters_.camchain;
+  out["camera"] = parameters_.camera;
+  out["target"] = parameters_.target;
+  out["detected"] = d.images();
+  out["with_target"] = d.accepted();
+  out["rejected"] = {{"no_target", d.rejected(RejectionReason::kNoTarget)},
+                     {"only_foreign_tags", d.rejected(RejectionReason::kForeignTagsOnly)},
+                     {"too_few_corners", d.rejected(RejectionReason::kTooFewCorners)},
+                     {"ambiguous_orientation", d.rejected(RejectionReason::kAmbiguousOrientation)},
+                     {"dropped_detection_queue_full", detection_->dropped()}};
+  return out;
+}
+
+ImageCounts CalibrationNode::imageCounts() const {
+  const vision::DetectionSummary d = detection_->summary();
+  return {detection_->received(), static_cast<std::size_t>(d.accepted()),
+          static_cast<std::size_t>(d.images() - d.accepted()), detection_->dropped()};
 }
 
 void CalibrationNode::publish(const CalibrationEstimate& estimate) {
@@ -242,6 +363,7 @@ void CalibrationNode::publish(const CalibrationEstimate& estimate) {
   diagnostics.header.stamp = ros::Time::now();
   diagnostics.status = diagnosticsOf(estimate, ros::this_node::getName(), parameters_.calibrate.sensor_frame,
                                      published_T_bc_.has_value());
+  if (detection_) addImageCounts(diagnostics.status.front(), imageCounts());
   diagnostics_pub_.publish(diagnostics);
 }
 
@@ -261,12 +383,17 @@ std::size_t CalibrationNode::drain() {
     }
     if (!queue.isEmpty()) continue;
     ros::Subscriber& body = imuBody() ? imu_sub_ : local_sub_;
-    const bool senders_gone = body.getNumPublishers() == 0 && global_sub_.getNumPublishers() == 0;
+    ros::Subscriber& sensor = parameters_.targetImages() ? image_sub_ : global_sub_;
+    const bool senders_gone = body.getNumPublishers() == 0 && sensor.getNumPublishers() == 0;
     if (senders_gone || now - last_input > kDrainQuiet) break;
   }
   if (ros::WallTime::now() >= deadline) {
     ROS_WARN("obscal_ros_node: inputs still arriving after %.0f s of shutdown; finishing with what was received",
              kDrainLimit.toSec());
+  }
+  if (detection_) {  // every image received is detected and fed, as every message is
+    detection_->waitIdle();
+    feedDetections();
   }
   return inputs_handled_ - before;
 }
@@ -284,13 +411,41 @@ CalibrationEstimate CalibrationNode::finish() {
   const std::string path = resultPath(parameters_);
   io::writeTextFileAtomically(path, parameters_.calibrate.json ? output::renderJson(doc) : output::renderYaml(doc));
   ROS_INFO("obscal_ros_node: result written to %s", path.c_str());
+  if (detection_) {
+    const ImageCounts images = imageCounts();
+    ROS_INFO("obscal_ros_node: %zu images on %s: %zu with the target, %zu without, %zu dropped (detection behind)",
+             images.received, image_topic_.c_str(), images.with_target, images.without_target, images.dropped);
+    writeCamchain(estimate);
+  }
   if (!parameters_.report_path.empty()) {
     report::writeHtmlReport(parameters_.report_path,
-                            report::liveReport("obscal_ros_node", "obscal_ros_node: " + (imuBody() ? imu_topic_ : local_.topic()) + " vs " + global_.topic(),
+                            report::liveReport("obscal_ros_node", "obscal_ros_node: " + (imuBody() ? imu_topic_ : local_.topic()) + " vs " +
+                                                   (parameters_.targetImages() ? image_topic_ : global_.topic()),
                                                estimate, doc.at("input")));
     ROS_INFO("obscal_ros_node: report written to %s", parameters_.report_path.c_str());
   }
   return estimate;
+}
+
+void CalibrationNode::writeCamchain(const CalibrationEstimate& estimate) const {
+  if (parameters_.camchain_out.empty()) return;
+  if (!estimate.valid) {
+    ROS_WARN("obscal_ros_node: ~camchain_out %s not written: no estimate (%s)", parameters_.camchain_out.c_str(),
+             estimate.status.c_str());
+    return;
+  }
+  // Kalibr's camchain-imucam of this one camera, named cam0 (the writer wants cam0 first): the
+  // intrinsics, distortion and resolution as read, T_cam_imu = T_bc^-1 (T_bc = T_imu_cam),
+  // timeshift_cam_imu = tau_bc (t_imu = t_cam + shift); what relates it to other cameras is dropped.
+  io::KalibrCamera camera = *camera_;
+  camera.name = "cam0";
+  camera.T_cam_imu = estimate.T_bc.inverse();
+  camera.timeshift_cam_imu_s = estimate.tau_bc_s;
+  camera.rostopic = image_topic_;
+  camera.T_cn_cnm1.reset();
+  camera.cam_overlaps.clear();
+  io::writeKalibrCamchainImucam(parameters_.camchain_out, {camera});
+  ROS_INFO("obscal_ros_node: camchain-imucam written to %s", parameters_.camchain_out.c_str());
 }
 
 }  // namespace obscal::ros_node

@@ -12,6 +12,13 @@
 // The calibrator needs to know whether the global sensor gives poses or positions, so it is built
 // when the first global message shows its type; body samples received before that are held (up to
 // kMaxHeldLocal, oldest dropped) and fed first.
+// With ~image_topic (and ~imu_topic as the body) the sensor is a camera seeing a calibration target
+// (PoseResiduals::kTargetCorners; ~target, ~camchain's entry ~camera): images (sensor_msgs/Image or
+// CompressedImage, told by each connection's type) are detected off the callbacks by a
+// TargetDetectionWorker (bounded queue, newest kept, drops counted), and their corners reach the
+// calibrator on the node's thread, in arrival order, later than the IMU samples of their time (the
+// calibrator takes the two streams interleaved in any order, each in time order). The calibrator is
+// built at start (the sensor's kind is known). finish() also writes ~camchain_out.
 // Out, every ~estimate_period_s of wall time while new data arrive (before the calibrator has
 // initialised itself only its waiting state, see onTimer): ~result (std_msgs/String, latched:
 // the JSON result document, same schema as obscal_calibrate's file), /diagnostics
@@ -36,16 +43,22 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <topic_tools/shape_shifter.h>
 
+#include "diagnostics.h"
 #include "node_parameters.h"
 #include "obscal/calib/calibrator.h"
+#include "obscal/io/kalibr_camchain.h"
 #include "obscal/output/result_document.h"
 #include "stream_converter.h"
+#include "target_detection_worker.h"
 
 namespace obscal::ros_node {
 
 class CalibrationNode {
  public:
   static constexpr std::size_t kMaxHeldLocal = 200000;
+  // Images waiting for detection (~image_topic): half a second of a 20 Hz camera, so that an
+  // estimate blocking the node's thread for a few hundred milliseconds drops none.
+  static constexpr std::size_t kMaxQueuedImages = 10;
 
   CalibrationNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, NodeParameters parameters);
 
@@ -54,8 +67,9 @@ class CalibrationNode {
   // exited: its connection was read to the end) or no input arrived for kDrainQuiet; at most
   // kDrainLimit (a publisher that never pauses). Returns the number of input messages handled.
   std::size_t drain();
-  // Final estimate (no publishing: the node may be shutting down) and the result file.
-  // Returns the estimate; throws obscal::Error if the file cannot be written.
+  // Final estimate (no publishing: the node may be shutting down) and the result file (and
+  // ~camchain_out when the estimate is valid). Returns the estimate; throws obscal::Error if a file
+  // cannot be written.
   CalibrationEstimate finish();
   // True when a topic delivered an unsupported type (the node then requested shutdown).
   bool configurationFailed() const { return configuration_failed_; }
@@ -63,6 +77,12 @@ class CalibrationNode {
  private:
   void onLocal(const topic_tools::ShapeShifter::ConstPtr& message);
   void onImu(const sensor_msgs::Imu::ConstPtr& message);
+  void onImage(const topic_tools::ShapeShifter::ConstPtr& message);
+  // Feeds the finished detections to the calibrator; fails the configuration on the worker's error.
+  void feedDetections();
+  void writeCamchain(const CalibrationEstimate& estimate) const;
+  output::Document cameraDocument() const;  // the result's input.camera
+  ImageCounts imageCounts() const;
   void onGlobal(const topic_tools::ShapeShifter::ConstPtr& message);
   void onTfStatic(const tf2_msgs::TFMessage::ConstPtr& message);
   void onTimer(const ros::WallTimerEvent& event);
@@ -81,6 +101,12 @@ class CalibrationNode {
   std::vector<Sample> held_local_;
   std::vector<StampedImuSample> held_imu_;
   ImuNoiseDensities imu_noise_;     // from ~imu_config (read once, at start)
+  // ~image_topic: the camchain entry (intrinsics passed through to ~camchain_out), the camera and
+  // target for the calibrator, the detection worker, the image topic's type once known.
+  std::optional<io::KalibrCamera> camera_;
+  std::shared_ptr<const TargetCamera> target_camera_;
+  std::unique_ptr<TargetDetectionWorker> detection_;
+  std::string image_topic_, image_type_;
   std::string imu_topic_;           // resolved
   std::size_t imu_messages_ = 0;
   std::size_t dropped_held_local_ = 0;
@@ -88,7 +114,7 @@ class CalibrationNode {
   std::size_t inputs_handled_ = 0;  // local and global messages, for drain()
   bool configuration_failed_ = false;
 
-  ros::Subscriber local_sub_, imu_sub_, global_sub_, tf_static_sub_;
+  ros::Subscriber local_sub_, imu_sub_, global_sub_, image_sub_, tf_static_sub_;
   ros::Publisher result_pub_, diagnostics_pub_;
   tf2_ros::StaticTransformBroadcaster static_broadcaster_;
   std::optional<SE3> published_T_bc_;

@@ -107,4 +107,11 @@ std::vector<DiagnosticStatus> diagnosticsOf(const CalibrationEstimate& e, const 
   return out;
 }
 
+void addImageCounts(DiagnosticStatus& summary, const ImageCounts& counts) {
+  summary.values.push_back(keyValue("images_received", text(counts.received)));
+  summary.values.push_back(keyValue("images_with_target", text(counts.with_target)));
+  summary.values.push_back(keyValue("images_without_target", text(counts.without_target)));
+  summary.values.push_back(keyValue("images_dropped", text(counts.dropped)));
+}
+
 }  // namespace obscal::ros_node

@@ -3,9 +3,11 @@
 // "...: time_offset") with level OK when trusted and WARN otherwise, the verdict and reason as the
 // message and key/values for value, std per axis, tolerance, trusted, verdict, reason, advice;
 // plus one summary entry ("<node>: calibration") with the calibrator's status, the counts, and
-// whether the static transform is published or withheld and why.
+// whether the static transform is published or withheld and why; for a camera (~image_topic) also the
+// image counts (addImageCounts).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -23,5 +25,17 @@ std::vector<diagnostic_msgs::DiagnosticStatus> diagnosticsOf(const CalibrationEs
                                                              const std::string& node_name,
                                                              const std::string& hardware_id,
                                                              bool transform_published);
+
+// A camera's images (~image_topic): received, detected with the target, without it (rejected by the
+// detector), dropped before detection (the detection queue was full: detection behind the camera).
+struct ImageCounts {
+  std::size_t received = 0;
+  std::size_t with_target = 0;
+  std::size_t without_target = 0;
+  std::size_t dropped = 0;
+};
+
+// Appends images_received, images_with_target, images_without_target, images_dropped to `summary`.
+void addImageCounts(diagnostic_msgs::DiagnosticStatus& summary, const ImageCounts& counts);
 
 }  // namespace obscal::ros_node

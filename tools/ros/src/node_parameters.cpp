@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <ros/console.h>
 
@@ -41,6 +42,35 @@ void readDegrees(const ros::NodeHandle& nh, const std::string& name, double& val
   double degrees = value_rad / cli::kRadiansPerDegree;
   readPositive(nh, name, degrees, known);
   if (nh.hasParam(name)) value_rad = degrees * cli::kPi / 180.0;
+}
+
+// The camera against a target: ~image_topic and what it needs.
+void readCameraParameters(const ros::NodeHandle& nh, NodeParameters& p, std::vector<std::string>& known) {
+  read(nh, "image_topic", p.image_topic, known);
+  read(nh, "target", p.target, known);
+  read(nh, "camchain", p.camchain, known);
+  read(nh, "camera", p.camera, known);
+  read(nh, "camchain_out", p.camchain_out, known);
+  if (nh.hasParam("pixel_noise")) {
+    double sigma = 0.0;
+    readPositive(nh, "pixel_noise", sigma, known);
+    p.pixel_noise_px = sigma;
+  } else {
+    known.push_back("pixel_noise");
+  }
+}
+
+void checkCameraConfiguration(const NodeParameters& p) {
+  const tools::CalibrateConfig& c = p.calibrate;
+  if (!c.global_topic.empty() || !c.local_topic.empty()) {
+    throw InvalidArgument(std::string("parameter ~image_topic makes the camera the sensor: give no ") +
+                          (c.global_topic.empty() ? "~local_topic" : "~global_topic") +
+                          " (the camera is calibrated against ~imu_topic)");
+  }
+  if (c.imu_topic.empty()) throw InvalidArgument("parameter ~image_topic needs ~imu_topic (the camera is calibrated against an IMU)");
+  if (p.target.empty()) throw InvalidArgument("parameter ~image_topic needs ~target (Kalibr target.yaml)");
+  if (p.camchain.empty()) throw InvalidArgument("parameter ~image_topic needs ~camchain (Kalibr camchain.yaml with the intrinsics)");
+  if (p.camera.empty()) throw InvalidArgument("parameter ~camera must name a camchain entry (cam0, cam1, ...)");
 }
 
 }  // namespace
@@ -98,21 +128,34 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
   }
   p.estimate_period_s = 1.0 / estimate_rate_hz;
   read(nh, "publish_tf", p.publish_tf, known);
+  readCameraParameters(nh, p, known);
 
-  // Three configurations: ~local_topic + ~global_topic (odometry body), ~imu_topic + ~global_topic
-  // (IMU body), ~imu_topic + ~local_topic (IMU body, the odometry as the sensor: configuration F).
+  // Four configurations: ~local_topic + ~global_topic (odometry body), ~imu_topic + ~global_topic
+  // (IMU body), ~imu_topic + ~local_topic (IMU body, the odometry as the sensor: configuration F),
+  // ~imu_topic + ~image_topic (IMU body, a camera seeing a target).
   const int topics = !c.local_topic.empty() + !c.imu_topic.empty() + !c.global_topic.empty();
-  if (topics == 3) {
+  if (p.targetImages()) {
+    checkCameraConfiguration(p);
+  } else if (topics == 3) {
     throw InvalidArgument("parameters ~imu_topic with ~local_topic calibrate the IMU against that odometry: give no "
                           "~global_topic (or leave ~local_topic empty to calibrate the IMU against ~global_topic)");
   }
-  if (topics < 2) {
+  if (!p.targetImages() && topics < 2) {
     throw InvalidArgument("parameters: give ~local_topic (odometry) or ~imu_topic (IMU) with ~global_topic, or "
-                          "~imu_topic with ~local_topic (the IMU against that odometry)");
+                          "~imu_topic with ~local_topic (the IMU against that odometry) or ~image_topic (a camera)");
   }
   if (tools::sensorIsOdometry(c) && !(c.global_parent_frame.empty() && c.global_child_frame.empty())) {
     throw InvalidArgument("parameters ~global_parent_frame/~global_child_frame need ~global_topic; with ~imu_topic and "
                           "~local_topic the odometry's TFMessage frames are ~local_parent_frame/~local_child_frame");
+  }
+  if (!p.targetImages()) {
+    for (const auto& [name, given] : {std::pair<const char*, bool>{"~target", !p.target.empty()},
+                                      {"~camchain", !p.camchain.empty()},
+                                      {"~camchain_out", !p.camchain_out.empty()},
+                                      {"~pixel_noise", p.pixel_noise_px.has_value()},
+                                      {"~camera", p.camera != "cam0"}}) {
+      if (given) throw InvalidArgument(std::string("parameter ") + name + " needs ~image_topic (a camera against a target)");
+    }
   }
   if (!c.imu_config.empty() && c.imu_topic.empty()) throw InvalidArgument("parameter ~imu_config needs ~imu_topic");
   if (c.calibration.time_offset_search.size() != 2 || !(c.calibration.time_offset_search[0] < c.calibration.time_offset_search[1])) {

@@ -8,6 +8,7 @@
 // spelling), ~publish_tf. docs/ros.md lists them all.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,12 +28,25 @@ struct NodeParameters {
   std::string report_path;        // HTML report written atomically on shutdown (docs/report.md); empty: none
   double estimate_period_s = 2.0;  // wall-clock period of estimate() while data arrive (1 / ~estimate_rate)
   bool publish_tf = true;          // broadcast the trusted extrinsic on /tf_static
+
+  // A camera against a calibration target, with ~imu_topic as the body (issue 14; as obscal_calibrate
+  // --images): the camera is the sensor, its images' target corners its measurements.
+  std::string image_topic;  // sensor_msgs/Image or sensor_msgs/CompressedImage
+  std::string target;       // Kalibr target.yaml
+  std::string camchain;     // Kalibr camchain.yaml with the camera's intrinsics and resolution
+  std::string camera = "cam0";           // the camchain entry
+  std::optional<double> pixel_noise_px;  // unset: estimated from the data (TargetCamera's value only starts)
+  std::string camchain_out;              // Kalibr camchain-imucam.yaml of the final estimate; empty: none
+
+  bool targetImages() const { return !image_topic.empty(); }
 };
 
 // Reads every parameter from `private_nh`; throws InvalidArgument naming the parameter when a
 // value has the wrong type or is out of range, or when the topics name no configuration or two:
 // ~local_topic or ~imu_topic with ~global_topic, or ~imu_topic with ~local_topic (the IMU against
-// that odometry, tools::sensorIsOdometry), never all three. Unknown private parameters are returned in
+// that odometry, tools::sensorIsOdometry), never all three; ~image_topic only with ~imu_topic (and then
+// no ~local_topic or ~global_topic), with ~target and ~camchain; the camera's parameters only with
+// ~image_topic. Unknown private parameters are returned in
 // `unknown` (likely typos), so the caller can warn about them.
 NodeParameters readParameters(const ros::NodeHandle& private_nh, std::vector<std::string>& unknown);
 
