@@ -1,6 +1,6 @@
 // obscal_ros_node: live calibration of the extrinsic T_body_sensor and the time offset between a
-// local odometry or IMU topic and a global pose or position topic, or an IMU and a local odometry,
-// gated by observability (docs/ros.md).
+// local odometry or IMU topic and a global pose or position topic, or an IMU and a local odometry
+// or a camera seeing a calibration target, gated by observability (docs/ros.md).
 //
 // Exit codes (docs/ros.md, as every obscal tool): 0 every parameter trusted at shutdown; 3 finished, but some
 // parameter is unobservable or untrusted (or no estimate could be formed); 2 bad parameters or an
@@ -44,11 +44,14 @@ static int runTool(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
     std::cout << "obscal_ros_node: calibrate T_body_sensor and the time offset between a body stream, ~local_topic\n"
                  "(odometry) or ~imu_topic (sensor_msgs/Imu), and ~global_topic (poses or positions), or between\n"
-                 "~imu_topic and ~local_topic (the IMU against that odometry's increments; no ~global_topic), live;\n"
+                 "~imu_topic and ~local_topic (the IMU against that odometry's increments; no ~global_topic), or\n"
+                 "between ~imu_topic and ~image_topic (a camera seeing a Kalibr ~target, intrinsics from ~camchain), live;\n"
                  "publishes ~result (JSON), /diagnostics and the trusted extrinsic on /tf_static; writes ~result_path\n"
                  "on shutdown. Parameters: docs/ros.md.\n"
                  "Examples: obscal_ros_node _local_topic:=/odom _global_topic:=/global/pose\n"
                  "          obscal_ros_node _imu_topic:=/imu/data _local_topic:=/wheel/odom   (IMU vs wheel odometry)\n"
+                 "          obscal_ros_node _imu_topic:=/imu0 _image_topic:=/cam0/image_raw _target:=target.yaml\n"
+                 "                          _camchain:=camchain.yaml _camchain_out:=camchain-imucam.yaml   (camera vs IMU)\n"
                  "Exit codes: 0 trusted, 3 some parameter untrusted, 2 bad parameters, 1 result not written.\n"
                  "Calibration parameters (obscal_calibrate's options with underscores; unset: the default shown):\n"
               << obscal::ros_node::calibrationParameterHelp();
