@@ -16,3 +16,10 @@ target_compile_definitions(ros_node_test PRIVATE
 add_dependencies(ros_node_test obscal_ros_node obscal_simulate obscal_calibrate)
 obscal_set_warnings(ros_node_test)
 gtest_discover_tests(ros_node_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE LABELS ros)
+
+# The node's detection worker alone (no ROS master): queue, order, errors, on blank and rendered images.
+add_executable(ros_target_detection_worker_test target_detection_worker_test.cpp)
+target_link_libraries(ros_target_detection_worker_test PRIVATE obscal_ros_target_detection obscal::simulation
+  GTest::gtest GTest::gtest_main)
+obscal_set_warnings(ros_target_detection_worker_test)
+gtest_discover_tests(ros_target_detection_worker_test DISCOVERY_TIMEOUT 60)
