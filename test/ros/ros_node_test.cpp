@@ -590,7 +590,8 @@ TEST_F(RosNodeTest, CameraAgainstATargetRecoversTheCameraImuCalibration) {
   good.insert(good.end(), {"_camchain:=" + rec + "-camchain.yaml", "_camchain_out:=" + camchain_out,
                            "_body_frame:=imu0", "_sensor_frame:=cam0", "_result_path:=" + result});
   std::vector<std::string> resized = camera;
-  resized.insert(resized.end(), {"_camchain:=" + rec + "-camchain-752.yaml", "_result_path:=" + dir_ + "/resized.yaml"});
+  resized.insert(resized.end(),
+                 {"_camchain:=" + rec + "-camchain-752.yaml", "_result_path:=" + dir_ + "/resized.yaml"});
   std::vector<std::string> contradiction = good;
   contradiction.push_back("_global_topic:=/global/pose");
   auto node = startNode("obscal_camera", good);
@@ -608,9 +609,8 @@ TEST_F(RosNodeTest, CameraAgainstATargetRecoversTheCameraImuCalibration) {
   const auto resized_code = resized_node->waitFor(10s);
   ASSERT_TRUE(resized_code.has_value()) << "a camchain for another image size must stop the node";
   EXPECT_EQ(*resized_code, 2);
-  EXPECT_NE(resized_node->log().find("376x240 pixels, but " + rec + "-camchain-752.yaml (cam0) gives the resolution 752x480"),
-            std::string::npos)
-      << resized_node->log();
+  const std::string size_error = "376x240 pixels, but " + rec + "-camchain-752.yaml (cam0) gives the resolution 752x480";
+  EXPECT_NE(resized_node->log().find(size_error), std::string::npos) << resized_node->log();
   EXPECT_FALSE(fs::exists(dir_ + "/resized.yaml"));
 
   ASSERT_TRUE(waitUntil([&] { return recorder_->transform("cam0").has_value(); }, 20s)) << node->log();
@@ -634,9 +634,11 @@ TEST_F(RosNodeTest, CameraAgainstATargetRecoversTheCameraImuCalibration) {
   const YAML::Node rejected = images["rejected"];
   const int dropped = rejected["dropped_detection_queue_full"].as<int>();
   EXPECT_EQ(images["detected"].as<int>() + dropped, messages);
-  EXPECT_EQ(images["with_target"].as<int>() + rejected["no_target"].as<int>() + rejected["only_foreign_tags"].as<int>() +
-                rejected["too_few_corners"].as<int>() + rejected["ambiguous_orientation"].as<int>(),
-            images["detected"].as<int>());
+  int detected = images["with_target"].as<int>();
+  for (const char* reason : {"no_target", "only_foreign_tags", "too_few_corners", "ambiguous_orientation"}) {
+    detected += rejected[reason].as<int>();
+  }
+  EXPECT_EQ(detected, images["detected"].as<int>());
   EXPECT_GE(images["with_target"].as<int>(), messages / 2) << "detection fell far behind the camera";
   // The calibrator takes the images with the target, but for the few whose camera pose it cannot find.
   EXPECT_LE(doc["calibrator_counts"]["global_accepted"].as<int>(), images["with_target"].as<int>());
@@ -655,7 +657,8 @@ TEST_F(RosNodeTest, CameraAgainstATargetRecoversTheCameraImuCalibration) {
   ASSERT_TRUE(out[0].timeshift_cam_imu_s.has_value());
   EXPECT_NEAR(*out[0].timeshift_cam_imu_s, shift_true, 0.002);
   EXPECT_EQ(out[0].rostopic.value_or(""), "/cam0/image_raw");
-  const YAML::Node in_yaml = YAML::LoadFile(rec + "-camchain.yaml")["cam0"], out_yaml = YAML::LoadFile(camchain_out)["cam0"];
+  const YAML::Node in_yaml = YAML::LoadFile(rec + "-camchain.yaml")["cam0"];
+  const YAML::Node out_yaml = YAML::LoadFile(camchain_out)["cam0"];
   for (const char* key : {"intrinsics", "distortion_coeffs", "resolution"}) {
     EXPECT_EQ(out_yaml[key].as<std::vector<double>>(), in_yaml[key].as<std::vector<double>>()) << key;
   }

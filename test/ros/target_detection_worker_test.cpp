@@ -115,8 +115,8 @@ TEST(TargetDetectionWorkerTest, AnImageOfAnotherSizeStopsTheWorkerNamingBothSize
   worker.waitIdle();
   ASSERT_TRUE(worker.error().has_value());
   EXPECT_NE(worker.error()->find("/cam image 2"), std::string::npos) << *worker.error();
-  EXPECT_NE(worker.error()->find("128x96 pixels, but camchain.yaml (cam0) gives the resolution 64x48"), std::string::npos)
-      << *worker.error();
+  const std::string sizes = "128x96 pixels, but camchain.yaml (cam0) gives the resolution 64x48";
+  EXPECT_NE(worker.error()->find(sizes), std::string::npos) << *worker.error();
   worker.push(blank(3));
   worker.waitIdle();
   EXPECT_EQ(worker.summary().images(), 1) << "nothing is detected after the error";

@@ -19,7 +19,8 @@ target_include_directories(obscal_ros_node SYSTEM PRIVATE
   ${roscpp_INCLUDE_DIRS} ${tf2_INCLUDE_DIRS} ${tf2_ros_INCLUDE_DIRS} ${tf2_msgs_INCLUDE_DIRS}
   ${topic_tools_INCLUDE_DIRS} ${std_msgs_INCLUDE_DIRS} ${nav_msgs_INCLUDE_DIRS} ${geometry_msgs_INCLUDE_DIRS}
   ${sensor_msgs_INCLUDE_DIRS} ${diagnostic_msgs_INCLUDE_DIRS})
-target_link_libraries(obscal_ros_node PRIVATE obscal::calibrate_config obscal::io_ros obscal_ros_target_detection obscal::output obscal::report_live
+target_link_libraries(obscal_ros_node PRIVATE obscal::calibrate_config obscal::io_ros obscal_ros_target_detection
+  obscal::output obscal::report_live
   ${roscpp_LIBRARIES} ${tf2_LIBRARIES} ${tf2_ros_LIBRARIES} ${topic_tools_LIBRARIES} ${GeographicLib_LIBRARIES})
 obscal_set_warnings(obscal_ros_node)
 

@@ -418,10 +418,9 @@ CalibrationEstimate CalibrationNode::finish() {
     writeCamchain(estimate);
   }
   if (!parameters_.report_path.empty()) {
-    report::writeHtmlReport(parameters_.report_path,
-                            report::liveReport("obscal_ros_node", "obscal_ros_node: " + (imuBody() ? imu_topic_ : local_.topic()) + " vs " +
-                                                   (parameters_.targetImages() ? image_topic_ : global_.topic()),
-                                               estimate, doc.at("input")));
+    const std::string sensor_topic = parameters_.targetImages() ? image_topic_ : global_.topic();
+    const std::string title = "obscal_ros_node: " + (imuBody() ? imu_topic_ : local_.topic()) + " vs " + sensor_topic;
+    report::writeHtmlReport(parameters_.report_path, report::liveReport("obscal_ros_node", title, estimate, doc.at("input")));
     ROS_INFO("obscal_ros_node: report written to %s", parameters_.report_path.c_str());
   }
   return estimate;
