@@ -189,6 +189,29 @@ TEST(KalibrCamchainTest, WriterRoundTripsEveryNumber) {
   std::filesystem::remove(path);
 }
 
+// A calibration's result keeps the input's lens, names itself cam0 and holds the inverse of T_imu_cam.
+TEST(KalibrCamchainTest, CalibratedEntryKeepsTheLensAndInvertsTheExtrinsic) {
+  std::mt19937 rng(15);
+  KalibrCamera input("cam1", PinholeCamera(DistortionModel::kRadTan, {458.654, 457.296, 367.215, 248.375},
+                                           {-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05}),
+                     752, 480);
+  input.T_cn_cnm1 = randomPose(rng);
+  input.cam_overlaps = {0};
+  const SE3 T_imu_cam = randomPose(rng);
+  const KalibrCamera out = calibratedImucamCamera(input, T_imu_cam, 0.0125, "/cam1/image_raw");
+  EXPECT_EQ(out.name, "cam0");
+  EXPECT_EQ(out.camera.intrinsics(), input.camera.intrinsics());
+  EXPECT_EQ(out.camera.distortionCoeffs(), input.camera.distortionCoeffs());
+  EXPECT_EQ(out.width, 752);
+  ASSERT_TRUE(out.T_cam_imu.has_value());
+  EXPECT_LT(((*out.T_cam_imu * T_imu_cam).translation()).norm(), 1e-12);
+  EXPECT_LT((*out.T_cam_imu * T_imu_cam).rotation().Log().norm(), 1e-12);
+  EXPECT_EQ(out.timeshift_cam_imu_s, 0.0125);
+  EXPECT_EQ(out.rostopic, "/cam1/image_raw");
+  EXPECT_FALSE(out.T_cn_cnm1.has_value());
+  EXPECT_TRUE(out.cam_overlaps.empty());
+}
+
 TEST(KalibrCamchainTest, WriterKeepsKalibrsKeysAndLayout) {
   const std::vector<KalibrCamera> chain = parseKalibrCamchain(kChain, "camchain.yaml");
   const std::string text = kalibrCamchainImucamText(chain);

@@ -13,7 +13,6 @@ add_executable(obscal_calibrate
   src/input_streams.cpp
   src/input_document.cpp
   src/target_images.cpp
-  src/camchain_output.cpp
   src/summary.cpp
   src/report_adapter.cpp
   src/report_alignment.cpp

@@ -67,7 +67,7 @@ void addOptions(CLI::App& app, CalibrateConfig& c) {
                  "the camchain entry of the camera (default: a folder's camera folder, cam0 unless --image-topic "
                  "names another; for a bag cam0)")
       ->group(camera);
-  app.add_option("--pixel-noise", c.pixel_noise_px, "corner noise per image axis, px")
+  app.add_option("--pixel-noise", c.pixel_noise_px, "corner noise per image axis, px (without it: estimated from the images, starting here)")
       ->check(cli::positiveNumber())
       ->default_str(cli::formatNumber(defaultPixelNoisePx()))
       ->group(camera);

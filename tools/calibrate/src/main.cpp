@@ -17,7 +17,6 @@
 #include <CLI/CLI.hpp>
 
 #include "calibrate_config.h"
-#include "camchain_output.h"
 #include "input_document.h"
 #include "input_streams.h"
 #include "obscal/calib/calibrator.h"
@@ -91,7 +90,10 @@ static int runTool(int argc, char** argv) {
       options.pose_residuals = PoseResiduals::kTargetCorners;
       auto target_camera =
           std::make_shared<TargetCamera>(TargetCamera{input.target_images->camera.camera, input.target_images->target});
-      if (config.pixel_noise_px) target_camera->pixel_sigma_px = *config.pixel_noise_px;
+      if (config.pixel_noise_px) {
+        target_camera->pixel_sigma_px = *config.pixel_noise_px;
+        options.estimate_noise_from_data = false;  // a level the user gives is used as given
+      }
       options.target_camera = std::move(target_camera);
     }
     if (!config.imu_config.empty()) options.imu_noise = cli::readImuNoise(config.imu_config);
@@ -131,7 +133,9 @@ static int runTool(int argc, char** argv) {
       }
       if (report_data) outputs.emplace_back(config.report, report::renderHtmlReport(*report_data));
       if (write_camchain) {
-        outputs.emplace_back(config.camchain_out, io::kalibrCamchainImucamText({imucamCamera(*input.target_images, estimate)}));
+        outputs.emplace_back(config.camchain_out, io::kalibrCamchainImucamText({io::calibratedImucamCamera(
+                                         input.target_images->camera, estimate.T_bc, estimate.tau_bc_s,
+                                         input.target_images->rostopic)}));
       }
       io::writeTextFilesAtomically(outputs);
     } catch (const Error& e) {

@@ -221,6 +221,18 @@ std::vector<KalibrCamera> readKalibrCamchain(const std::string& path) {
   return parseKalibrCamchain(detail::readWholeFile(path), path);
 }
 
+KalibrCamera calibratedImucamCamera(const KalibrCamera& input, const SE3& T_imu_cam, double timeshift_cam_imu_s,
+                                    const std::string& rostopic) {
+  KalibrCamera camera = input;
+  camera.name = "cam0";
+  camera.T_cam_imu = T_imu_cam.inverse();
+  camera.timeshift_cam_imu_s = timeshift_cam_imu_s;
+  camera.rostopic = rostopic;
+  camera.T_cn_cnm1.reset();
+  camera.cam_overlaps.clear();
+  return camera;
+}
+
 std::string kalibrCamchainImucamText(const std::vector<KalibrCamera>& cameras) {
   if (cameras.empty()) throw InvalidArgument("camchain writer: no camera to write");
   std::ostringstream out;

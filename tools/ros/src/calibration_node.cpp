@@ -433,16 +433,7 @@ void CalibrationNode::writeCamchain(const CalibrationEstimate& estimate) const {
              estimate.status.c_str());
     return;
   }
-  // Kalibr's camchain-imucam of this one camera, named cam0 (the writer wants cam0 first): the
-  // intrinsics, distortion and resolution as read, T_cam_imu = T_bc^-1 (T_bc = T_imu_cam),
-  // timeshift_cam_imu = tau_bc (t_imu = t_cam + shift); what relates it to other cameras is dropped.
-  io::KalibrCamera camera = *camera_;
-  camera.name = "cam0";
-  camera.T_cam_imu = estimate.T_bc.inverse();
-  camera.timeshift_cam_imu_s = estimate.tau_bc_s;
-  camera.rostopic = image_topic_;
-  camera.T_cn_cnm1.reset();
-  camera.cam_overlaps.clear();
+  const io::KalibrCamera camera = io::calibratedImucamCamera(*camera_, estimate.T_bc, estimate.tau_bc_s, image_topic_);
   io::writeKalibrCamchainImucam(parameters_.camchain_out, {camera});
   ROS_INFO("obscal_ros_node: camchain-imucam written to %s", parameters_.camchain_out.c_str());
 }

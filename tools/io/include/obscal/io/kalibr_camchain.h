@@ -69,6 +69,14 @@ std::vector<KalibrCamera> readKalibrCamchain(const std::string& path);
 std::vector<KalibrCamera> parseKalibrCamchain(const std::string& text, const std::string& source);
 
 // The file's text for `cameras`, and the atomic writer of it.
+// The entry of a camera <-> IMU calibration's result, which OpenVINS and VINS-Fusion read: `input`
+// with its intrinsics, distortion and resolution unchanged, named cam0 (the file holds this one
+// camera; Kalibr's writer requires cam0 first), T_cam_imu = T_imu_cam^-1, timeshift_cam_imu as given
+// (t_imu = t_cam + shift), the images' topic; T_cn_cnm1 and cam_overlaps, which relate it to
+// cameras not in the file, dropped.
+KalibrCamera calibratedImucamCamera(const KalibrCamera& input, const SE3& T_imu_cam, double timeshift_cam_imu_s,
+                                    const std::string& rostopic);
+
 std::string kalibrCamchainImucamText(const std::vector<KalibrCamera>& cameras);
 void writeKalibrCamchainImucam(const std::string& path, const std::vector<KalibrCamera>& cameras);
 
