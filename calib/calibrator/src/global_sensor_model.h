@@ -1,5 +1,6 @@
-// The global sensor's part of the calibrator (a strategy: pose sensor, position sensor; next the
-// IMU and cameras): everything that differs between the kinds of global measurement.
+// The global sensor's part of the calibrator (a strategy: pose sensor, with a camera seeing a
+// target as its kTargetCorners form, and position sensor): everything that differs between the
+// kinds of global measurement.
 //
 // Contract
 //   A model owns the calibration's parameter storage and states its layout: calibrationBlocks()
