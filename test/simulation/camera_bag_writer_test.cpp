@@ -8,6 +8,7 @@
 
 #include "obscal/io/bag_image_source.h"
 #include "obscal/io/bag_reader.h"
+#include "expect_recorded_frames.h"
 #include "test_directory.h"
 
 namespace obscal {
@@ -28,14 +29,7 @@ TEST(CameraBagWriterTest, ReadsBackWithTheSameStampsPixelsAndImu) {
   EXPECT_EQ(frames_written, recording.frameCount());
 
   io::BagImageSource source(bag, "/cam0/image_raw");
-  ASSERT_EQ(source.frameCount(), recording.frameCount());
-  for (std::size_t i = 0; i < recording.frameCount(); ++i) {
-    const std::optional<io::ImageFrame> frame = source.next();
-    ASSERT_TRUE(frame.has_value());
-    EXPECT_EQ(frame->t_ns, recording.frameTimes()[i]);
-    EXPECT_EQ(cv::norm(frame->image, recording.frame(i).rendered.image, cv::NORM_INF), 0.0) << "frame " << i;
-  }
-  EXPECT_FALSE(source.next().has_value());
+  expectRecordedFrames(source, recording);
 
   const std::vector<io::ImuReading> imu = io::readBagImu(bag, "/imu0");
   ASSERT_EQ(imu.size(), recording.imu().size());

@@ -15,6 +15,7 @@
 #include "obscal/io/kalibr_camchain.h"
 #include "obscal/io/kalibr_imu_config.h"
 #include "obscal/io/kalibr_target_config.h"
+#include "expect_recorded_frames.h"
 #include "test_directory.h"
 
 namespace obscal {
@@ -44,14 +45,7 @@ TEST(CameraImuFolderTest, ReadsBackWithTheSameStampsPixelsImuAndNumbers) {
   EXPECT_EQ(last_progress, recording.frameCount());
 
   io::ImageFolderSource source(folder);
-  ASSERT_EQ(source.frameCount(), recording.frameCount());
-  for (std::size_t i = 0; i < recording.frameCount(); ++i) {
-    const std::optional<io::ImageFrame> frame = source.next();
-    ASSERT_TRUE(frame.has_value());
-    EXPECT_EQ(frame->t_ns, recording.frameTimes()[i]);
-    EXPECT_EQ(cv::norm(frame->image, recording.frame(i).rendered.image, cv::NORM_INF), 0.0) << "frame " << i;
-  }
-  EXPECT_FALSE(source.next().has_value());
+  expectRecordedFrames(source, recording);
 
   ASSERT_TRUE(source.imuFile().has_value());
   const std::vector<io::ImuReading> imu = io::readImuFile(*source.imuFile());
