@@ -16,6 +16,7 @@ obscal_engine_library(calib
   src/cost_functions.cpp
   src/imu_cost_functions.cpp
   src/target_corners_cost.cpp
+  src/target_image_measurement.cpp
   src/reprojection_statistics.cpp
   src/factor.cpp
   src/consistency_check.cpp

@@ -17,11 +17,11 @@
 #include "local_stream.h"
 #include "options_validation.h"
 #include "sliding_window.h"
+#include "target_image_measurement.h"
 #include "obscal/calib/consistency_check.h"
 #include "obscal/calib/measurement_log.h"
 #include "obscal/calib/cost_functions.h"
 #include "obscal/core/errors.h"
-#include "obscal/initialization/target_pose.h"
 
 namespace obscal {
 
@@ -407,23 +407,13 @@ MeasurementStatus Calibrator::addTargetCorners(Timestamp t_c_ns, const std::vect
   if (s.options.pose_residuals != PoseResiduals::kTargetCorners) {
     throw InvalidArgument("Calibrator: not configured for a camera against a target (pose_residuals kTargetCorners)");
   }
-  const TargetCamera& setup = *s.options.target_camera;
-  TargetPoseOptions pose_options;
-  pose_options.pixel_sigma_px = setup.pixel_sigma_px;
-  TargetPose pose;
-  try {
-    pose = estimateTargetPose(corners, setup.target, setup.camera, pose_options);
-  } catch (const Error& e) {  // an unknown or repeated corner id, a non-finite pixel
+  std::string refusal;
+  std::optional<GlobalMeasurement> m = detail::targetImageMeasurement(t_c_ns, corners, *s.options.target_camera, &refusal);
+  if (!m) {
     ++s.counts.rejected_bad_target_view;
-    return {false, std::string("target image: ") + e.what()};
+    return {false, refusal};
   }
-  if (!pose.ok) {
-    ++s.counts.rejected_bad_target_view;
-    return {false, "target image: no camera pose from its " + std::to_string(corners.size()) + " corners (" +
-                       pose.reason + ")"};
-  }
-  GlobalMeasurement m{t_c_ns, pose.T_tc, Eigen::Vector3d::Zero(), Eigen::MatrixXd(), corners};
-  return s.addGlobal(std::move(m));
+  return s.addGlobal(std::move(*m));
 }
 
 CalibrationEstimate Calibrator::estimate(ConsistencyRefresh refresh) { return impl_->estimate(refresh); }
