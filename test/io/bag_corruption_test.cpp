@@ -171,6 +171,29 @@ TEST_F(BagCorruptionTest, IndexPosAndCountsThatDoNotMatchAreRefused) {
   expectRefused(b, "connection record");
 }
 
+// A bag recorded with another definition of nav_msgs/Odometry (another md5sum in its connection
+// records): rosbag gives no message for it, and each message is refused, naming it and why (the fuzz
+// finding: librosbag's null message was dereferenced).
+TEST_F(BagCorruptionTest, MessagesOfAnotherDefinitionOfTheirTypeAreRefused) {
+  const std::string md5 = ros::message_traits::md5sum<nav_msgs::Odometry>();
+  std::string b = bytes_;
+  int replaced = 0;
+  for (std::size_t p = b.find(md5); p != std::string::npos; p = b.find(md5, p + 1)) {
+    b[p] = b[p] == '0' ? '1' : '0';
+    ++replaced;
+  }
+  ASSERT_GE(replaced, 2) << "the connection record is in a chunk and in the index";
+  expectRefused(b, "message 1: recorded with another definition of nav_msgs/Odometry");
+  BagReadOptions skipping;
+  skipping.read.skip_invalid_lines = true;
+  try {
+    readBagPoses(path_, kTopic, skipping);
+    ADD_FAILURE() << "a topic without one readable message was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path_), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(BagCorruptionTest, SingleByteMutationsNeverCrashAndGiveTheSameVerdictTwice) {
   std::mt19937 rng(11);
   std::uniform_int_distribution<std::size_t> position(0, bytes_.size() - 1);

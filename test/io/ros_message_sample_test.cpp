@@ -128,6 +128,29 @@ TEST(RosMessageSampleTest, PointStampedMustBeFinite) {
   EXPECT_EQ(bad.why, "point is not finite");
 }
 
+// rosbag::MessageInstance gives null for a message of another definition of its type (md5sum).
+struct OtherDefinitionMessage {
+  std::string type;
+  std::string getDataType() const { return type; }
+  template <typename M>
+  boost::shared_ptr<M> instantiate() const {
+    return nullptr;
+  }
+};
+
+TEST(RosMessageSampleTest, AnotherDefinitionOfTheTypeIsInvalidWithTheReason) {
+  for (const std::string& type : {std::string("nav_msgs/Odometry"), std::string("geometry_msgs/PoseStamped"),
+                                  std::string("geometry_msgs/PoseWithCovarianceStamped"),
+                                  std::string("geometry_msgs/TransformStamped"), std::string("sensor_msgs/NavSatFix"),
+                                  std::string("geometry_msgs/PointStamped")}) {
+    NavSatFixToEnu enu;
+    const RosSample r = sampleOf(OtherDefinitionMessage{type}, enu);
+    EXPECT_EQ(r.kind, RosSample::Kind::kInvalid) << type;
+    EXPECT_EQ(r.why, otherDefinition(type)) << type;
+    EXPECT_NE(r.why.find("md5sum"), std::string::npos) << r.why;
+  }
+}
+
 TEST(RosMessageSampleTest, TypeListsAndAnUnsupportedType) {
   EXPECT_TRUE(isPositionMessageType("sensor_msgs/NavSatFix"));
   EXPECT_FALSE(isPositionMessageType(kTfMessageType));

@@ -7,6 +7,7 @@
 
 #include "obscal/io/image_decoding.h"
 #include "obscal/io/input_error.h"
+#include "obscal/io/ros_message_as.h"
 #include "bag_topics.h"
 
 namespace obscal::io {
@@ -43,12 +44,12 @@ struct BagImageSource::Reader {
 
   ImageFrame decode(const rosbag::MessageInstance& m, const std::string& source) const {
     if (compressed) {
-      const auto msg = m.instantiate<sensor_msgs::CompressedImage>();
-      if (!msg) throw InputError(source, 0, "is not a sensor_msgs/CompressedImage");
+      const auto msg = messageAs<sensor_msgs::CompressedImage>(m);
+      if (!msg) throw InputError(source, 0, otherDefinition("sensor_msgs/CompressedImage"));
       return {stampOf(msg->header.stamp, m), grayFromEncodedImage(msg->data.data(), msg->data.size(), source), source};
     }
-    const auto msg = m.instantiate<sensor_msgs::Image>();
-    if (!msg) throw InputError(source, 0, "is not a sensor_msgs/Image");
+    const auto msg = messageAs<sensor_msgs::Image>(m);
+    if (!msg) throw InputError(source, 0, otherDefinition("sensor_msgs/Image"));
     const RawImageView raw{msg->encoding, msg->width, msg->height, msg->step, msg->is_bigendian != 0,
                            msg->data.data(), msg->data.size()};
     return {stampOf(msg->header.stamp, m), grayFromRawImage(raw, source), source};

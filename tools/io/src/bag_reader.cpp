@@ -79,8 +79,8 @@ std::vector<BagPose> readTfPoses(const std::string& path, rosbag::Bag& bag, cons
   const ros::Duration span = all.getEndTime() - all.getBeginTime();
   TfChainSampler chain(options.parent_frame, options.child_frame, std::max(10.0, span.toSec() + 1.0));
   forEachMessage(path, bag, wanted, [&](const rosbag::MessageInstance& m) {
-    const auto msg = m.instantiate<tf2_msgs::TFMessage>();
-    if (!msg) return;
+    const auto msg = messageAs<tf2_msgs::TFMessage>(m);
+    if (!msg) throw InputError(path + " [" + m.getTopic() + "]", 0, otherDefinition(kTfMessageType));
     if (m.getTopic() == "/tf_static") {
       chain.addStatic(*msg);
     } else {
@@ -191,9 +191,14 @@ std::vector<ImuReading> readBagImu(const std::string& bag_path, const std::strin
   std::vector<ImuReading> readings;
   std::size_t index = 0;
   forEachMessage(bag_path, *bag, {topic}, [&](const rosbag::MessageInstance& m) {
-    const auto imu = m.instantiate<sensor_msgs::Imu>();
+    const auto imu = messageAs<sensor_msgs::Imu>(m);
     ++index;
     ++report.data_lines;
+    if (!imu) {
+      detail::rejectLine(source, 0, "message " + std::to_string(index) + ": " + otherDefinition(m.getDataType()),
+                         options.read, report);
+      return;
+    }
     const ImuReading r = imuReadingOf(*imu, stampOf(imu->header.stamp, m, options.use_record_time));
     if (!r.gyro.allFinite() || !r.accel.allFinite()) {
       detail::rejectLine(source, 0, "message " + std::to_string(index) + ": rate or acceleration not finite",

@@ -73,11 +73,13 @@ io::KalibrCamera camchainEntry(const std::string& path, const std::string& name)
   throw io::InputError(path, 0, "no entry " + name + " (~camera); the file has " + present);
 }
 
-// How to decode one image message to grey, run later on the detection worker. Empty for another type.
+// How to decode one image message to grey, run later on the detection worker. Empty for another type;
+// InputError for another definition of the type (messageAs).
 std::function<cv::Mat()> imageDecoder(const topic_tools::ShapeShifter& message, const std::string& source,
                                       Timestamp& header_stamp_ns) {
   if (message.getDataType() == "sensor_msgs/Image") {
-    const sensor_msgs::Image::ConstPtr image = message.instantiate<sensor_msgs::Image>();
+    const sensor_msgs::Image::ConstPtr image = io::messageAs<sensor_msgs::Image>(message);
+    if (!image) throw io::InputError(source, 0, io::otherDefinition(message.getDataType()));
     header_stamp_ns = static_cast<Timestamp>(image->header.stamp.toNSec());
     return [image, source] {
       return io::grayFromRawImage({image->encoding, image->width, image->height, image->step,
@@ -86,7 +88,8 @@ std::function<cv::Mat()> imageDecoder(const topic_tools::ShapeShifter& message, 
     };
   }
   if (message.getDataType() == "sensor_msgs/CompressedImage") {
-    const sensor_msgs::CompressedImage::ConstPtr image = message.instantiate<sensor_msgs::CompressedImage>();
+    const sensor_msgs::CompressedImage::ConstPtr image = io::messageAs<sensor_msgs::CompressedImage>(message);
+    if (!image) throw io::InputError(source, 0, io::otherDefinition(message.getDataType()));
     header_stamp_ns = static_cast<Timestamp>(image->header.stamp.toNSec());
     return [image, source] { return io::grayFromEncodedImage(image->data.data(), image->data.size(), source); };
   }
@@ -209,8 +212,13 @@ void CalibrationNode::onImage(const topic_tools::ShapeShifter::ConstPtr& message
     return;
   }
   Timestamp header_ns = 0;
-  std::function<cv::Mat()> decode =
-      imageDecoder(*message, image_topic_ + " message " + std::to_string(detection_->received() + 1), header_ns);
+  std::function<cv::Mat()> decode;
+  try {
+    decode = imageDecoder(*message, image_topic_ + " message " + std::to_string(detection_->received() + 1), header_ns);
+  } catch (const io::InputError& e) {  // another definition of the image type: so will the next messages be
+    failConfiguration(e.what());
+    return;
+  }
   if (!decode) {
     failConfiguration("topic " + image_topic_ + " (~image_topic) has type " + type +
                       "; supported: sensor_msgs/Image, sensor_msgs/CompressedImage");

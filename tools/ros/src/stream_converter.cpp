@@ -78,7 +78,12 @@ std::vector<Sample> StreamConverter::convert(const topic_tools::ShapeShifter& me
     return static_cast<Timestamp>((use_receipt_time_ ? receipt : header).toNSec());
   };
   if (usesTf()) {
-    std::vector<Sample> samples = convertTf(*message.instantiate<tf2_msgs::TFMessage>());
+    const auto tf = io::messageAs<tf2_msgs::TFMessage>(message);
+    if (!tf) {
+      ++counts_.invalid;
+      return {};
+    }
+    std::vector<Sample> samples = convertTf(*tf);
     if (use_receipt_time_) {
       // Every pose of one message then shares the receipt stamp; the calibrator keeps the first.
       for (Sample& s : samples) s.t_ns = static_cast<Timestamp>(receipt.toNSec());

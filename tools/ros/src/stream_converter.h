@@ -45,7 +45,7 @@ struct Sample {
 struct StreamCounts {
   std::size_t messages = 0;
   std::size_t samples = 0;
-  std::size_t invalid = 0;  // non-finite values, non-unit quaternions, invalid fixes
+  std::size_t invalid = 0;  // non-finite values, non-unit quaternions, invalid fixes, another definition of the type
   std::size_t no_fix = 0;   // NavSatFix with status < STATUS_FIX
   std::size_t tf_unresolved = 0;
 };

@@ -33,6 +33,7 @@
 #include "obscal/core/errors.h"
 #include "obscal/core/se3.h"
 #include "obscal/io/imu_files.h"
+#include "obscal/io/ros_message_as.h"
 #include "obscal/io/ros_message_conversion.h"
 
 namespace obscal::io {
@@ -87,17 +88,25 @@ inline RosSample poseSample(const ros::Time& stamp, const std::optional<SE3>& T,
   return s;
 }
 
+inline RosSample invalidSample(const std::string& why) {
+  RosSample s;
+  s.why = why;
+  return s;
+}
+
 }  // namespace detail
 
 // `message`: anything with getDataType() and instantiate<M>() (rosbag::MessageInstance,
 // topic_tools::ShapeShifter) of a type above other than TFMessage (InvalidArgument otherwise:
-// callers check a topic's type first). `enu` converts the NavSatFix fixes of one stream.
+// callers check a topic's type first); a message of another definition of its type is kInvalid
+// (messageAs). `enu` converts the NavSatFix fixes of one stream.
 template <typename Message>
 RosSample sampleOf(const Message& message, NavSatFixToEnu& enu) {
   const std::string type = message.getDataType();
   std::string why;
   if (type == "nav_msgs/Odometry") {
-    const auto m = message.template instantiate<nav_msgs::Odometry>();
+    const auto m = messageAs<nav_msgs::Odometry>(message);
+    if (!m) return detail::invalidSample(otherDefinition(type));
     RosSample s = detail::poseSample(m->header.stamp, poseFromRos(m->pose.pose, why), why);
     s.pose_covariance = poseCovarianceFromRos(m->pose.covariance);
     const auto& tw = m->twist.twist;
@@ -108,22 +117,26 @@ RosSample sampleOf(const Message& message, NavSatFixToEnu& enu) {
     return s;
   }
   if (type == "geometry_msgs/PoseStamped") {
-    const auto m = message.template instantiate<geometry_msgs::PoseStamped>();
+    const auto m = messageAs<geometry_msgs::PoseStamped>(message);
+    if (!m) return detail::invalidSample(otherDefinition(type));
     return detail::poseSample(m->header.stamp, poseFromRos(m->pose, why), why);
   }
   if (type == "geometry_msgs/PoseWithCovarianceStamped") {
-    const auto m = message.template instantiate<geometry_msgs::PoseWithCovarianceStamped>();
+    const auto m = messageAs<geometry_msgs::PoseWithCovarianceStamped>(message);
+    if (!m) return detail::invalidSample(otherDefinition(type));
     RosSample s = detail::poseSample(m->header.stamp, poseFromRos(m->pose.pose, why), why);
     s.pose_covariance = poseCovarianceFromRos(m->pose.covariance);
     return s;
   }
   if (type == "geometry_msgs/TransformStamped") {
-    const auto m = message.template instantiate<geometry_msgs::TransformStamped>();
+    const auto m = messageAs<geometry_msgs::TransformStamped>(message);
+    if (!m) return detail::invalidSample(otherDefinition(type));
     return detail::poseSample(m->header.stamp, poseFromRos(m->transform, why), why);
   }
   RosSample s;
   if (type == "sensor_msgs/NavSatFix") {
-    const auto m = message.template instantiate<sensor_msgs::NavSatFix>();
+    const auto m = messageAs<sensor_msgs::NavSatFix>(message);
+    if (!m) return detail::invalidSample(otherDefinition(type));
     s.header_stamp = m->header.stamp;
     switch (enu.convert(*m, s.r, s.position_covariance)) {
       case NavSatFixToEnu::Outcome::kConverted:
@@ -139,7 +152,8 @@ RosSample sampleOf(const Message& message, NavSatFixToEnu& enu) {
     return s;
   }
   if (type == "geometry_msgs/PointStamped") {
-    const auto m = message.template instantiate<geometry_msgs::PointStamped>();
+    const auto m = messageAs<geometry_msgs::PointStamped>(message);
+    if (!m) return detail::invalidSample(otherDefinition(type));
     s.header_stamp = m->header.stamp;
     s.r = Eigen::Vector3d(m->point.x, m->point.y, m->point.z);
     if (s.r.allFinite()) {
