@@ -1,5 +1,5 @@
 obscal_add_test(calib_test
-  SOURCES calibrator_test.cpp cost_functions_test.cpp imu_cost_functions_test.cpp target_corners_cost_test.cpp reprojection_statistics_test.cpp noise_levels_test.cpp calibration_gate_test.cpp planar_drift_gate_test.cpp
+  SOURCES calibrator_test.cpp cost_functions_test.cpp imu_cost_functions_test.cpp target_corners_cost_test.cpp reprojection_statistics_test.cpp noise_levels_test.cpp calibration_gate_test.cpp planar_drift_gate_test.cpp world_origin_test.cpp
   LIBS obscal_test_support obscal::output)
 
 # The IMU as the body sensor (issue 12).

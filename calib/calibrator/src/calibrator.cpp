@@ -299,12 +299,29 @@ struct Calibrator::Impl {
       }
     }
     last_global_ns = m.t_c_ns;
+    toLocalOrigin(m);
     if (options.consistency_check) log.global.push_back(m);
     pending.push_back(std::move(m));
     ++counts.global_accepted;
     if (!initialised) tryInitialise(false);
     if (initialised) processPending(false);
     return {true, {}};
+  }
+
+  // The global sensor's world, moved to the first measurement's position. The estimate does not
+  // depend on the origin, but the numerics do: far from it (UTM coordinates) every keyframe's
+  // rotation moves its position by |r| per radian, the window's information grows with |r|^2, and
+  // its relative Schur ridge (kSchurRidge times the largest diagonal) becomes a false attitude prior.
+  // A target camera's world is the target's frame, which its corners fix.
+  void toLocalOrigin(GlobalMeasurement& m) {
+    if (options.pose_residuals == PoseResiduals::kTargetCorners) return;
+    const bool pose = model->kind() == GlobalSensorKind::kPose;
+    if (!world_origin) world_origin = pose ? m.T_ac.translation() : m.r_ca_a;
+    if (pose) {
+      m.T_ac = SE3(m.T_ac.rotation(), m.T_ac.translation() - *world_origin);
+    } else {
+      m.r_ca_a -= *world_origin;
+    }
   }
 
   CalibratorOptions options;
@@ -326,6 +343,7 @@ struct Calibrator::Impl {
   std::string own_noise_note;  // what estimateOwnNoise found, for the status
   bool translation_frame_free = false;
   Timestamp last_global_ns = std::numeric_limits<Timestamp>::min();
+  std::optional<Eigen::Vector3d> world_origin;  // in the global sensor's world, toLocalOrigin
   MeasurementLog log;  // every accepted measurement, for the consistency check
   std::optional<CalibrationEstimate> last_check;
   std::size_t last_check_size = 0;
