@@ -29,8 +29,8 @@ MarginalInformation schurComplement(const Eigen::MatrixXd& H, const Eigen::Vecto
   const Eigen::Index n_e = eliminated;
   const Eigen::Index n_k = H.rows() - n_e;
   const Eigen::MatrixXd H_ee = H.topLeftCorner(n_e, n_e);
-  const double ridge = kSchurRidge * std::max(1.0, H_ee.diagonal().cwiseAbs().maxCoeff());
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(H_ee + ridge * Eigen::MatrixXd::Identity(n_e, n_e));
+  const Eigen::VectorXd ridge = kSchurRidge * H_ee.diagonal().cwiseAbs().cwiseMax(1.0);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(H_ee + Eigen::MatrixXd(ridge.asDiagonal()));
   const Eigen::MatrixXd H_ke = H.bottomLeftCorner(n_k, n_e);
   MarginalInformation out;
   out.information = H.bottomRightCorner(n_k, n_k) - H_ke * ldlt.solve(H_ke.transpose());
@@ -46,11 +46,10 @@ Eigen::MatrixXd schurComplement(const Eigen::SparseMatrix<double>& H, int elimin
   Eigen::SparseMatrix<double> H_ee = H.topLeftCorner(n_e, n_e);
   const Eigen::MatrixXd H_ek = Eigen::MatrixXd(H.topRightCorner(n_e, n_k));
   const Eigen::MatrixXd H_kk = Eigen::MatrixXd(H.bottomRightCorner(n_k, n_k));
-  double max_diag = 1.0;
-  for (Eigen::Index k = 0; k < n_e; ++k) max_diag = std::max(max_diag, std::abs(H_ee.coeff(k, k)));
   Eigen::SparseMatrix<double> ridge(n_e, n_e);
   ridge.setIdentity();
-  H_ee += kSchurRidge * max_diag * ridge;
+  for (Eigen::Index k = 0; k < n_e; ++k) ridge.coeffRef(k, k) = kSchurRidge * std::max(1.0, std::abs(H_ee.coeff(k, k)));
+  H_ee += ridge;
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(H_ee);
   return H_kk - H_ek.transpose() * ldlt.solve(H_ek);
 }

@@ -26,12 +26,9 @@ const Timestamp kStart = 1'700'000'000LL * kNanosecondsPerSecond;
 // A closed-form drive: planar path at 8-11 m/s (about 600 m in 60 s, the world origin near its
 // middle) with the heading along the velocity (no side slip), roll and pitch sinusoids of
 // `tilt_rad`. With `general`, large attitude and height changes instead.
-//
-// Why the origin is in the middle: the calibrator's posterior depends on where the world origin is
-// (its Schur complement of the body poses adds a relative ridge of 1e-12 max diag H to the split
-// pose perturbation, core/schur_complement.h, which far from the origin acts as an attitude prior of
-// about 1/|r| per keyframe: 3 km away its roll-axis rotation sigma shrinks 10x). The degeneracy check
-// does not (positions from the window start); near the origin the two are comparable.
+// Where the origin is does not matter any more: the calibrator's Schur ridge was relative to the
+// largest diagonal entry and acted as an attitude prior of about 1/|r| per keyframe (3 km away its
+// roll sigma shrank 10x); it is now relative to each entry (core/schur_complement.h).
 struct Drive {
   double tilt_rad = 0.3 * kDegree;
   bool general = false;
@@ -213,8 +210,8 @@ TEST_P(CarDriveTest, StandardDeviationsMatchTheCalibratorsPosterior) {
     ASSERT_EQ(p->stddev.size(), sd.size());
     ASSERT_TRUE(p->stddev.allFinite()) << p->stddev.transpose();
     for (Eigen::Index i = 0; i < sd.size(); ++i) {
-      EXPECT_LT(sd(i), 2.0 * p->stddev(i)) << "axis " << i;
-      EXPECT_GT(sd(i), 0.5 * p->stddev(i)) << "axis " << i;
+      EXPECT_LT(sd(i), 1.25 * p->stddev(i)) << "axis " << i;
+      EXPECT_GT(sd(i), 0.8 * p->stddev(i)) << "axis " << i;
     }
   }
 }

@@ -6,12 +6,15 @@
 //     H* = H_kk - H_ke H_ee^-1 H_ek,   g* = g_k - H_ke H_ee^-1 g_e.
 //   The eliminated parameters are the leading `eliminated` indices of H (reorder before calling).
 //
-//   Regularisation of the information forms (dense and sparse): H_ee + eps I with
-//   eps = kSchurRidge * max(1, max diag H_ee). An eliminated direction that no measurement
-//   constrains (H_ee v = 0) has H_ke v = 0 as well (H is semi-definite), so it couples to nothing
-//   kept: the ridge only keeps the factorisation defined and changes H* by O(eps / lambda) relative,
-//   where lambda is the smallest non-zero eigenvalue of H_ee; i.e. the result is the pseudo-inverse
-//   formula H_kk - H_ke H_ee^+ H_ek to that precision.
+//   Regularisation of the information forms (dense and sparse): H_ee + E with the diagonal
+//   E_ii = kSchurRidge * max(1, |H_ee,ii|), relative to each entry (a Jacobi-scaled ridge): H mixes
+//   units, and a ridge relative to the largest entry (a pose's rotation far from the world origin,
+//   which grows with |r|^2) would be a real prior on the small ones (its translation). An
+//   eliminated direction that no measurement constrains (H_ee v = 0) has H_ke v = 0 as well (H is
+//   semi-definite), so it couples to nothing kept: the ridge only keeps the factorisation defined
+//   and changes H* by O(kSchurRidge / lambda) relative, where lambda is the smallest non-zero
+//   eigenvalue of the Jacobi-scaled H_ee; i.e. the result is the pseudo-inverse formula
+//   H_kk - H_ke H_ee^+ H_ek to that precision.
 //
 //   Square-root form (schurComplementSqrt): from the whitened Jacobian A = [A_e A_k] (H = A^T A),
 //   without forming H, R = the component of A_k orthogonal to range(A_e), in an orthonormal basis
@@ -28,8 +31,8 @@
 
 namespace obscal {
 
-// Relative ridge of the information forms (see above): 1e-12, well above double rounding of the
-// largest diagonal, far below any information a measurement carries.
+// Relative ridge of the information forms (see above): 1e-12, well above double rounding of each
+// diagonal entry, far below any information a measurement carries.
 constexpr double kSchurRidge = 1e-12;
 
 struct MarginalInformation {
