@@ -111,11 +111,18 @@ class PoseSensorModel final : public GlobalSensorModel {
     } else if (alignment.ok && rotation_from_hand_eye &&
                options_.odometry_translation_frame == CalibratorOptions::TranslationFrame::kAuto) {
       const SE3 T_bc_init(C_bc, alignment.T_bc.translation());
-      if (const auto angle = translationFrameDisagreement(local, globals, T_bc_init, tau_bc_s);
-          angle && *angle > 0.5 * options_.tolerances.rotation_rad) {
-        out.translation_frame_free = true;
-        notes << "; the odometry's translation directions disagree with its rotations by " << *angle * 180.0 / M_PI
-              << " deg: its translation frame is estimated, the extrinsic rotation rests on the rotations";
+      const auto d = translationFrameDisagreement(translationIncrements(local, globals, T_bc_init, tau_bc_s));
+      if (d && d->angle_rad > 0.5 * options_.tolerances.rotation_rad) {
+        constexpr double kDegPerRad = 180.0 / M_PI;
+        notes << "; the odometry's translation directions disagree with its rotations by " << d->angle_rad * kDegPerRad
+              << " deg";
+        if (d->significant()) {
+          out.translation_frame_free = true;
+          notes << ": its translation frame is estimated, the extrinsic rotation rests on the rotations";
+        } else {
+          notes << ", within the noise (sd " << d->angle_sd_rad * kDegPerRad
+                << " deg): the translation frame is the attitude's";
+        }
       }
     }
     if (out.ok) {
@@ -176,14 +183,13 @@ class PoseSensorModel final : public GlobalSensorModel {
     return SO3::fromMatrix(R);
   }
 
-  // The angle between the odometry's translation frame and its attitude (translation_frame.h), on
-  // body-frame increments over ~0.5 s steps of the buffered data. V1_02's VIO shows 1.5 deg here
-  // against 0.2 deg from its rotations.
-  static std::optional<double> translationFrameDisagreement(const Trajectory& local, const GlobalMeasurements& globals,
-                                                            const SE3& T_bc_init, double tau_bc_s) {
+  // The pairs of body-frame translation increments (translation_frame.h) over ~0.5 s steps of the
+  // buffered data. V1_02's VIO shows 5.3 deg between them on its first 10 s (sd 0.44 deg).
+  static TranslationIncrements translationIncrements(const Trajectory& local, const GlobalMeasurements& globals,
+                                                     const SE3& T_bc_init, double tau_bc_s) {
     const Timestamp step = fromSeconds(0.5);
     const SE3 T_cb = T_bc_init.inverse();
-    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> increments;  // (odometry, global)
+    TranslationIncrements increments;
     std::optional<std::pair<SE3, SE3>> previous;  // (T_ob, T_ab) at the previous step
     Timestamp previous_t = 0;
     for (const GlobalMeasurement& m : globals) {
@@ -199,7 +205,7 @@ class PoseSensorModel final : public GlobalSensorModel {
       previous = std::make_pair(T_ob, T_ab);
       previous_t = m.t_c_ns;
     }
-    return translationFrameAngle(increments);
+    return increments;
   }
 
   bool increments() const { return options_.pose_residuals == PoseResiduals::kIncrements; }

@@ -1,14 +1,16 @@
 #include "translation_frame.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <Eigen/SVD>
 
+#include "obscal/core/skew.h"
 #include "obscal/core/so3.h"
 
 namespace obscal::detail {
 
-std::optional<double> translationFrameAngle(const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& increments) {
+std::optional<TranslationFrameFit> translationFrameRotation(const TranslationIncrements& increments) {
   if (increments.size() < 3) return std::nullopt;
   std::vector<bool> used(increments.size(), true);
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
@@ -29,7 +31,33 @@ std::optional<double> translationFrameAngle(const std::vector<std::pair<Eigen::V
     const double median = sorted[sorted.size() / 2];
     for (std::size_t k = 0; k < increments.size(); ++k) used[k] = residuals[k] <= 3.0 * median;
   }
-  return SO3::fromMatrix(R).Log().norm();
+  // The covariance from the residual scatter of the pairs kept: d_odometry - Exp(dphi) R d_global
+  // ~ r + [R d_global]x dphi, so the information is sum [R b]x^T [R b]x / sigma^2.
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  double sum_squares = 0.0;
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < increments.size(); ++k) {
+    if (!used[k]) continue;
+    const Eigen::Vector3d b = R * increments[k].second;
+    sum_squares += (increments[k].first - b).squaredNorm();
+    information += skew(b).transpose() * skew(b);
+    ++kept;
+  }
+  if (kept < 3) return std::nullopt;
+  TranslationFrameFit fit;
+  fit.rotation = SO3::fromMatrix(R).Log();
+  fit.covariance = sum_squares / static_cast<double>(3 * kept - 3) * information.inverse();
+  return fit;
+}
+
+std::optional<TranslationFrameDisagreement> translationFrameDisagreement(const TranslationIncrements& increments) {
+  const std::optional<TranslationFrameFit> all = translationFrameRotation(increments);
+  if (!all) return std::nullopt;
+  TranslationFrameDisagreement out;
+  out.angle_rad = all->rotation.norm();
+  const Eigen::Vector3d axis = out.angle_rad > 0.0 ? Eigen::Vector3d(all->rotation / out.angle_rad) : Eigen::Vector3d::UnitX();
+  out.angle_sd_rad = std::sqrt(axis.dot(all->covariance * axis));
+  return out;
 }
 
 }  // namespace obscal::detail
