@@ -5,6 +5,7 @@ obscal_engine_library(calib
   src/gated_solver.cpp
   src/global_sensor_model.cpp
   src/initialiser.cpp
+  src/noise_refinement.cpp
   src/imu_initialisation.cpp
   src/imu_stream.cpp
   src/local_stream.cpp

@@ -81,6 +81,35 @@ TEST(CalibratorTest, CovarianceIsHonestOverMonteCarloRuns) {
   EXPECT_LT(mean_nees, 8.47);
 }
 
+// The levels estimated from the data (the defaults a user gets) on white pose noise of both streams:
+// the initialisation's 10 s read a walk into them that is not there, and the covariance came out
+// too large (mean NEES 2.7 over 20 runs of the drift bench). The final estimate then uses the levels
+// of the whole recording, under which the halves agree, and the covariance is honest: mean NEES of
+// 7 dof over 8 runs in its two-sided 95 % band, chi-square(56) / 8 = [4.65, 9.83].
+TEST(CalibratorTest, NoiseLevelsOfTheWholeRecordingMakeTheCovarianceHonest) {
+  constexpr int kRuns = 8;
+  double nees_sum = 0.0;
+  int adopted = 0;
+  for (int k = 0; k < kRuns; ++k) {
+    CalibrationCase c;
+    c.seed = static_cast<std::uint32_t>(1 + k);
+    const CalibrationEstimate e = run(c, CalibratorOptions{});
+    ASSERT_TRUE(e.valid) << e.status;
+    if (e.status.find("noise levels of all") != std::string::npos &&
+        e.status.find("not used") == std::string::npos) {
+      ++adopted;
+    }
+    Eigen::VectorXd error(7);
+    error << rotationError(e, c), translationError(e, c), e.tau_bc_s - c.tau_bc_s;
+    nees_sum += error.dot(e.covariance.ldlt().solve(error));
+  }
+  const double mean_nees = nees_sum / kRuns;
+  RecordProperty("mean_nees", std::to_string(mean_nees));
+  EXPECT_GE(adopted, kRuns / 2);
+  EXPECT_GT(mean_nees, 4.65);
+  EXPECT_LT(mean_nees, 9.83);
+}
+
 // One verdict whichever front end feeds the engine: asked for estimates every second as the data
 // arrive (as obscal_lcm_live and obscal_ros_node do) and then for the final one, the calibrator
 // gives the offline tool's single estimate: the same trust per block (here the split-half check

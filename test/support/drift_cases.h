@@ -69,10 +69,8 @@ inline simulation::SimulatedData simulateDriftRun(const DriftCase& d, std::uint3
           {}};
 }
 
-inline CalibratorOptions driftRunOptions() {
-  CalibratorOptions o;  // defaults: noise from the data, translation frame kAuto
-  o.consistency_check = false;
-  return o;
-}
+// The defaults a user gets: noise from the data, translation frame kAuto, and the split-half
+// check, which decides whether the levels of the whole recording replace the initialisation's.
+inline CalibratorOptions driftRunOptions() { return CalibratorOptions{}; }
 
 }  // namespace obscal::test

@@ -15,6 +15,7 @@
 #include "imu_stream.h"
 #include "initialiser.h"
 #include "local_stream.h"
+#include "noise_refinement.h"
 #include "options_validation.h"
 #include "sliding_window.h"
 #include "target_image_measurement.h"
@@ -224,8 +225,7 @@ struct Calibrator::Impl {
     const bool stale = !last_check || log.global.size() >= last_check_size + last_check_size / 4;
     if (refresh == ConsistencyRefresh::kFresh || stale) {
       CalibratorOptions used = options;
-      used.odometry_translation_frame = translation_frame_free ? CalibratorOptions::TranslationFrame::kEstimated
-                                                               : CalibratorOptions::TranslationFrame::kSameAsAttitude;
+      used.odometry_translation_frame = translationFrameDecision();
       checkSplitHalfConsistency(log, used, out);
       last_check = out;
       last_check_size = log.global.size();
@@ -280,8 +280,44 @@ struct Calibrator::Impl {
         p.solver_issue = gated.lastSolve().reason;
       }
     }
+    if (refresh == ConsistencyRefresh::kFresh && adoptNoiseOfAllData(out)) return out;
     applyConsistencyCheck(out, refresh);
     return out;
+  }
+
+  // A final estimate whose levels came from the initialisation buffer is calibrated again with the
+  // levels of the whole recording when these differ materially (noise_refinement.h). The new
+  // estimate replaces it (true) only when the halves of the recording agree under those levels on
+  // every block: the split-half check is the engine's test of whether a noise model describes the
+  // data. The variogram fits a walk plus white noise; V1_02's and fr1/xyz's discrepancies are
+  // neither, their whole recordings give smaller levels than their first 10 s, and their halves
+  // disagree under them. Without the check nothing would arbitrate, and the first estimate stands.
+  // An adopted estimate carries its own check, so the first one's is not run.
+  bool adoptNoiseOfAllData(CalibrationEstimate& out) {
+    if (!noise_estimated || imuBody() || !options.consistency_check || !out.valid) return false;
+    CalibratorOptions used = options;
+    used.odometry_translation_frame = translationFrameDecision();
+    std::string levels;
+    std::optional<CalibrationEstimate> again =
+        detail::recalibrateWithNoiseOfAllData(log, used, out, T_ao, keyframe_spacing, levels);
+    if (!again) return false;
+    checkSplitHalfConsistency(log, used, *again);
+    for (const ParameterReport& p : again->parameters) {
+      if (p.halves_disagreement) {
+        out.status += "; not used, as the halves disagree under them: " + levels;
+        return false;
+      }
+    }
+    again->status = out.status + "; " + levels;
+    out = std::move(*again);
+    last_check = out;
+    last_check_size = log.global.size();
+    return true;
+  }
+
+  CalibratorOptions::TranslationFrame translationFrameDecision() const {
+    return translation_frame_free ? CalibratorOptions::TranslationFrame::kEstimated
+                                  : CalibratorOptions::TranslationFrame::kSameAsAttitude;
   }
 
   // The checks common to global measurements (order, covariance), then buffering and logging.

@@ -4,6 +4,8 @@
 #include <limits>
 #include <sstream>
 
+#include "noise_refinement.h"
+
 namespace obscal::detail {
 namespace {
 
@@ -139,13 +141,7 @@ double Initialiser::initialOffset(const TimeOffsetEstimate& t, double overlap_s,
 // keyframes the buffer will give, at the initial extrinsic and time offset. Returns a note.
 std::string Initialiser::estimateNoise(const LocalStream& local, const GlobalMeasurements& globals,
                                        InitialState& state) const {
-  std::vector<NoiseSample> samples;
-  for (const GlobalMeasurement& m : globals) {
-    const Timestamp t_b = m.t_c_ns + fromSeconds(state.tau_bc_s);
-    if (!local.covers(t_b) || local.inGap(t_b)) continue;
-    if (!samples.empty() && m.t_c_ns - samples.back().t_ns < state.keyframe_spacing) continue;
-    samples.push_back({m.t_c_ns, local.poseAt(t_b), m.T_ac, m.r_ca_a});
-  }
+  const std::vector<NoiseSample> samples = keyframeNoiseSamples(local, globals, state.tau_bc_s, state.keyframe_spacing);
   if (samples.size() < kMinimumNoiseSamples) {
     return "noise levels: as configured (" + std::to_string(samples.size()) + " samples are too few to estimate them)";
   }

@@ -1,0 +1,57 @@
+#include "noise_refinement.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "obscal/calib/calibrator.h"
+
+namespace obscal::detail {
+namespace {
+
+bool materiallyDifferent(double a, double b) { return std::max(a, b) > kMaterialNoiseChange * std::min(a, b); }
+
+bool materiallyDifferent(const NoiseLevels& a, const NoiseLevels& b, GlobalSensorKind kind) {
+  const bool translation = materiallyDifferent(a.local_translation_m_per_sqrt_s, b.local_translation_m_per_sqrt_s) ||
+                           materiallyDifferent(a.global_translation_m, b.global_translation_m);
+  if (kind == GlobalSensorKind::kPosition) return translation;  // its rotation levels are not estimated
+  return translation || materiallyDifferent(a.local_rotation_rad_per_sqrt_s, b.local_rotation_rad_per_sqrt_s) ||
+         materiallyDifferent(a.global_rotation_rad, b.global_rotation_rad);
+}
+
+}  // namespace
+
+std::optional<CalibrationEstimate> recalibrateWithNoiseOfAllData(const MeasurementLog& log,
+                                                                 const CalibratorOptions& options,
+                                                                 const CalibrationEstimate& estimate, const SE3& T_ao,
+                                                                 Timestamp keyframe_spacing, std::string& note) {
+  if (log.body != BodySensorKind::kOdometry || log.local.size() < 2) return std::nullopt;
+  LocalStream local(options.max_local_gap_s);
+  for (const StampedPose& p : log.local) local.push(p);
+  const std::vector<NoiseSample> samples = keyframeNoiseSamples(local, log.global, estimate.tau_bc_s, keyframe_spacing);
+  if (samples.size() < kMinimumNoiseSamples) return std::nullopt;
+  const std::unique_ptr<GlobalSensorModel> model = GlobalSensorModel::make(options);
+  model->setExtrinsic(estimate.T_bc);
+  const NoiseLevels all = model->estimateNoise(samples, T_ao, estimate.noise);
+  if (!materiallyDifferent(all, estimate.noise, log.sensor)) return std::nullopt;
+
+  CalibratorOptions fixed = options;
+  fixed.estimate_noise_from_data = false;
+  fixed.consistency_check = false;
+  fixed.local_rotation_noise_rad_per_sqrt_s = all.local_rotation_rad_per_sqrt_s;
+  fixed.local_translation_noise_m_per_sqrt_s = all.local_translation_m_per_sqrt_s;
+  fixed.global_rotation_noise_rad = all.global_rotation_rad;
+  fixed.global_translation_noise_m = all.global_translation_m;
+  Calibrator again(fixed);
+  replay(log, again);
+  CalibrationEstimate out = again.estimate(ConsistencyRefresh::kFresh);
+  if (!out.valid) return std::nullopt;
+  out.noise_estimated = true;
+  std::ostringstream text;
+  text << "noise levels of all " << samples.size() << " keyframes: local " << all.local_rotation_rad_per_sqrt_s
+       << " rad/sqrt(s), " << all.local_translation_m_per_sqrt_s << " m/sqrt(s); global " << all.global_rotation_rad
+       << " rad, " << all.global_translation_m << " m";
+  note = text.str();
+  return out;
+}
+
+}  // namespace obscal::detail
