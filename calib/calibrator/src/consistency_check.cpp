@@ -6,6 +6,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "fixed_noise_options.h"
 #include "obscal/calib/calibrator.h"
 #include "obscal/core/errors.h"
 
@@ -44,18 +45,7 @@ void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOption
     result.note = "not checked: no estimate";
     return;
   }
-  CalibratorOptions half_options = options;
-  half_options.consistency_check = false;
-  half_options.estimate_noise_from_data = false;
-  half_options.local_rotation_noise_rad_per_sqrt_s = estimate.noise.local_rotation_rad_per_sqrt_s;
-  half_options.local_translation_noise_m_per_sqrt_s = estimate.noise.local_translation_m_per_sqrt_s;
-  half_options.global_rotation_noise_rad = estimate.noise.global_rotation_rad;
-  half_options.global_translation_noise_m = estimate.noise.global_translation_m;
-  if (options.target_camera) {
-    auto camera = std::make_shared<TargetCamera>(*options.target_camera);
-    camera->pixel_sigma_px = estimate.noise.pixel_sigma_px;
-    half_options.target_camera = camera;
-  }
+  const CalibratorOptions half_options = detail::withFixedNoise(options, estimate.noise);
 
   const Timestamp begin = log.global.front().t_c_ns;
   const Timestamp end = log.global.back().t_c_ns + 1;

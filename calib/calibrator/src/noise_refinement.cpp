@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "fixed_noise_options.h"
 #include "obscal/calib/calibrator.h"
 
 namespace obscal::detail {
@@ -34,14 +35,7 @@ std::optional<CalibrationEstimate> recalibrateWithNoiseOfAllData(const Measureme
   const NoiseLevels all = model->estimateNoise(samples, T_ao, estimate.noise);
   if (!materiallyDifferent(all, estimate.noise, log.sensor)) return std::nullopt;
 
-  CalibratorOptions fixed = options;
-  fixed.estimate_noise_from_data = false;
-  fixed.consistency_check = false;
-  fixed.local_rotation_noise_rad_per_sqrt_s = all.local_rotation_rad_per_sqrt_s;
-  fixed.local_translation_noise_m_per_sqrt_s = all.local_translation_m_per_sqrt_s;
-  fixed.global_rotation_noise_rad = all.global_rotation_rad;
-  fixed.global_translation_noise_m = all.global_translation_m;
-  Calibrator again(fixed);
+  Calibrator again(withFixedNoise(options, all));
   replay(log, again);
   CalibrationEstimate out = again.estimate(ConsistencyRefresh::kFresh);
   if (!out.valid) return std::nullopt;
