@@ -345,10 +345,10 @@ struct Calibrator::Impl {
   }
 
   // The global sensor's world, moved to the first measurement's position. The estimate does not
-  // depend on the origin, but the numerics do: far from it (UTM coordinates) every keyframe's
-  // rotation moves its position by |r| per radian, the window's information grows with |r|^2, and
-  // its relative Schur ridge (kSchurRidge times the largest diagonal) becomes a false attitude prior.
-  // A target camera's world is the target's frame, which its corners fix.
+  // depend on the origin, but the arithmetic does: far from it (UTM coordinates) every keyframe's
+  // rotation moves its position by |r| per radian and the window's information grows with |r|^2
+  // (a Schur ridge relative to its largest entry was once a false attitude prior there,
+  // core/schur_complement.h). A target camera's world is the target's frame, which its corners fix.
   void toLocalOrigin(GlobalMeasurement& m) {
     if (options.pose_residuals == PoseResiduals::kTargetCorners) return;
     const bool pose = model->kind() == GlobalSensorKind::kPose;
