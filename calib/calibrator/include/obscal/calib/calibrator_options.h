@@ -66,13 +66,16 @@ struct CalibratorOptions {
   double global_rotation_noise_rad = 2e-3;
   double global_translation_noise_m = 5e-3;
   // When true, the four levels above are only starting values: at initialisation they are
-  // replaced by the levels estimated from the buffered data (noise_levels.h). Tools set it false
-  // when the user gives any noise level.
+  // replaced by the levels estimated from the buffered data (noise_levels.h), and for a final
+  // estimate of an odometry body by those of the whole recording when the split-half check agrees
+  // with them (consistency_check; docs/calibrator.md). Tools set it false when the user gives any
+  // noise level.
   bool estimate_noise_from_data = true;
 
   // The odometry's translation frame against its attitude: kAuto estimates it (a constant
   // rotation, RelativePoseInFrameCost) when the initial data show that the odometry's translation
-  // directions disagree with its rotations by more than half the rotation tolerance, judged only
+  // directions disagree with its rotations by more than half the rotation tolerance and by 3 of
+  // the disagreement's standard deviations (docs/derivations.md (D45)), judged only
   // when hand-eye found the initial rotation (rotation about two axes); then the extrinsic
   // rotation rests on the rotations alone.
   enum class TranslationFrame { kAuto, kSameAsAttitude, kEstimated };
