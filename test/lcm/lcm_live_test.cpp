@@ -58,9 +58,16 @@ std::string joined(const std::vector<std::string>& args) {
   return out;
 }
 
-std::string liveCommand(const std::string& url, const std::string& output, const std::string& extra) {
-  return std::string(OBSCAL_LCM_LIVE_EXE) + " --lcm-url '" + url + "' --json -q -o '" + output + "'" +
-         joined(calibrationArguments(LcmCase())) + " " + extra;
+std::string liveCommand(const std::string& url, const std::string& output, const std::string& extra,
+                        bool quiet = true) {
+  return std::string(OBSCAL_LCM_LIVE_EXE) + " --lcm-url '" + url + "' --json" + (quiet ? " -q" : "") + " -o '" +
+         output + "'" + joined(calibrationArguments(LcmCase())) + " " + extra;
+}
+
+// A shell loop that waits (up to 10 s) until `condition` holds: a receiver must be subscribed before
+// the publisher starts, and a fixed sleep is too short on a loaded machine.
+std::string waitUntil(const std::string& condition) {
+  return "for i in $(seq 200); do " + condition + " && break; sleep 0.05; done\n";
 }
 
 Json readJson(const std::string& path) {
@@ -253,7 +260,8 @@ TEST(LcmMulticastTest, ConvergesLiveOverUdpMulticastInAPrivateNetworkNamespace) 
          << (dir / "status.jsonl") << "' --max-seconds 35 & PROBE=$!\n"
          << "timeout -k 2 40 " << liveCommand(kBufferedMulticastUrl, dir / "result.json", "--status-rate 4 --estimate-rate 4")
          << " & LIVE=$!\n"
-         << "sleep 0.5\n"
+         // The first liveness status reaching the probe: both are subscribed.
+         << waitUntil("[ -s '" + (dir / "status.jsonl") + "' ]")
          << "timeout -k 2 30 " << OBSCAL_LCM_PUBLISHER_EXE << " --lcm-url '" << kMulticastUrl << "' --speed 3 >/dev/null"
          << " || echo publisher failed >&2\n"
          << "sleep 1\n"
@@ -296,8 +304,10 @@ TEST(LcmMulticastTest, SurvivesAnUnpacedBurstWithGarbage) {
   TempDir dir;
   const std::string receiver_url = std::string(kMulticastUrl) + "&recv_buf_size=4194304";
   std::ostringstream script;
-  script << "timeout -k 2 40 " << liveCommand(receiver_url, dir / "result.json", "") << " & LIVE=$!\n"
-         << "sleep 0.5\n"
+  const std::string live_log = dir / "live.err";
+  script << "timeout -k 2 40 " << liveCommand(receiver_url, dir / "result.json", "", false) << " 2>'" << live_log
+         << "' & LIVE=$!\n"
+         << waitUntil("grep -q listening '" + live_log + "'")
          << "timeout -k 2 20 " << OBSCAL_LCM_PUBLISHER_EXE << " --lcm-url '" << kMulticastUrl
          << "' --speed 0 --garbage-local 300 --garbage-global 60 >/dev/null || echo publisher failed >&2\n"
          << "sleep 1\n"
