@@ -7,6 +7,7 @@ obscal_engine_library(calib
   src/initialiser.cpp
   src/noise_refinement.cpp
   src/imu_initialisation.cpp
+  src/imu_keyframe_start.cpp
   src/imu_stream.cpp
   src/local_stream.cpp
   src/pose_sensor_model.cpp

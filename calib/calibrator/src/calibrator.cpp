@@ -12,6 +12,7 @@
 
 #include "gated_solver.h"
 #include "global_sensor_model.h"
+#include "imu_keyframe_start.h"
 #include "imu_stream.h"
 #include "initialiser.h"
 #include "local_stream.h"
@@ -146,57 +147,14 @@ struct Calibrator::Impl {
     return true;
   }
 
-  // The IMU keyframe's state starts where the global measurement puts it (its pose, or its
-  // position at the propagated attitude), with the velocity of the path between the keyframes
-  // corrected by half the propagated velocity change (exact for constant acceleration), and the
-  // previous biases; against an odometry sensor (increments only) at the IMU's prediction. After a
-  // gap in the IMU data the keyframe starts a new segment: no increment ties it to the previous one.
+  // The keyframe's starting state is imu_keyframe_start.h's.
   bool addImuKeyframe(const GlobalMeasurement& m, Timestamp t_k) {
     if (imu.gapBetween(t_k, t_k)) {
       ++counts.rejected_in_local_gap;
       return false;
     }
-    ImuState x;
-    std::shared_ptr<ImuPreintegration> increment;
-    std::optional<ImuState> previous;
-    if (window.empty()) {
-      x.X_ab = SE23(C_ao * imu.attitudeTrajectory(Eigen::Vector3d::Zero()).poseAt(t_k).rotation(),
-                    Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-    } else {
-      previous = window.newestImuState();
-      increment = imu.preintegrate(window.newestTime(), t_k, previous->b_gyro, previous->b_accel, options.imu_noise);
-      x = increment->predict(*previous, window.gravity());
-      if (imu.gapBetween(window.newestTime(), t_k)) increment.reset();
-    }
-    const bool increments = options.pose_residuals == PoseResiduals::kIncrements;
-    if (increments && previous && increment && window.solved()) {
-      // An odometry sensor gives no pose in the window's world: once the window has been solved
-      // (biases and velocities estimated) the keyframe starts where the IMU carries the previous one.
-      window.addImuKeyframe(m, t_k, imu.at(t_k).gyro, x, increment, noise);
-      return true;
-    }
-    const SE3 T_bc = model->extrinsic();
-    SO3 C_ab = x.C_ab();
-    Eigen::Vector3d r_ba_a;
-    if (increments && previous) {
-      // Before the first solve, or across a gap of the IMU data: the previous keyframe's state
-      // moved by the sensor's increment.
-      const SE3 T_ab = SE3(previous->C_ab(), previous->r_ba_a()) * T_bc *
-                       (window.newestMeasurement().T_ac.inverse() * m.T_ac) * T_bc.inverse();
-      C_ab = T_ab.rotation();
-      r_ba_a = T_ab.translation();
-    } else {
-      if (model->kind() == GlobalSensorKind::kPose) C_ab = m.T_ac.rotation() * T_bc.rotation().inverse();
-      const Eigen::Vector3d r_ca_a = model->kind() == GlobalSensorKind::kPose ? m.T_ac.translation() : m.r_ca_a;
-      r_ba_a = r_ca_a - C_ab.act(T_bc.translation());
-    }
-    Eigen::Vector3d v_ba_a = x.v_ba_a();
-    if (previous && increment) {
-      const double dt = toSeconds(t_k - window.newestTime());
-      v_ba_a = (r_ba_a - previous->r_ba_a()) / dt + 0.5 * (x.v_ba_a() - previous->v_ba_a());
-    }
-    x.X_ab = SE23(C_ab, v_ba_a, r_ba_a);
-    window.addImuKeyframe(m, t_k, imu.at(t_k).gyro, x, increment, noise);
+    const detail::ImuKeyframeStart start = detail::imuKeyframeStart(imu, window, *model, options, C_ao, m, t_k);
+    window.addImuKeyframe(m, t_k, imu.at(t_k).gyro, start.x, start.increment, noise);
     return true;
   }
 
@@ -224,9 +182,7 @@ struct Calibrator::Impl {
     }
     const bool stale = !last_check || log.global.size() >= last_check_size + last_check_size / 4;
     if (refresh == ConsistencyRefresh::kFresh || stale) {
-      CalibratorOptions used = options;
-      used.odometry_translation_frame = translationFrameDecision();
-      checkSplitHalfConsistency(log, used, out);
+      checkSplitHalfConsistency(log, decidedOptions(), out);
       last_check = out;
       last_check_size = log.global.size();
       return;
@@ -285,39 +241,23 @@ struct Calibrator::Impl {
     return out;
   }
 
-  // A final estimate whose levels came from the initialisation buffer is calibrated again with the
-  // levels of the whole recording when these differ materially (noise_refinement.h). The new
-  // estimate replaces it (true) only when the halves of the recording agree under those levels on
-  // every block: the split-half check is the engine's test of whether a noise model describes the
-  // data. The variogram fits a walk plus white noise; V1_02's and fr1/xyz's discrepancies are
-  // neither, their whole recordings give smaller levels than their first 10 s, and their halves
-  // disagree under them. Without the check nothing would arbitrate, and the first estimate stands.
-  // An adopted estimate carries its own check, so the first one's is not run.
+  // A final estimate with its levels from the data: those of the whole recording where the halves
+  // agree under them (noise_refinement.h). An adopted estimate carries its own check.
   bool adoptNoiseOfAllData(CalibrationEstimate& out) {
     if (!noise_estimated || imuBody() || !options.consistency_check || !out.valid) return false;
-    CalibratorOptions used = options;
-    used.odometry_translation_frame = translationFrameDecision();
-    std::string levels;
-    std::optional<CalibrationEstimate> again =
-        detail::recalibrateWithNoiseOfAllData(log, used, out, T_ao, keyframe_spacing, levels);
-    if (!again) return false;
-    checkSplitHalfConsistency(log, used, *again);
-    for (const ParameterReport& p : again->parameters) {
-      if (p.halves_disagreement) {
-        out.status += "; not used, as the halves disagree under them: " + levels;
-        return false;
-      }
-    }
-    again->status = out.status + "; " + levels;
-    out = std::move(*again);
+    if (!detail::adoptNoiseOfAllData(log, decidedOptions(), T_ao, keyframe_spacing, out)) return false;
     last_check = out;
     last_check_size = log.global.size();
     return true;
   }
 
-  CalibratorOptions::TranslationFrame translationFrameDecision() const {
-    return translation_frame_free ? CalibratorOptions::TranslationFrame::kEstimated
-                                  : CalibratorOptions::TranslationFrame::kSameAsAttitude;
+  // The options with the initialisation's translation-frame decision, for the calibrations the
+  // engine runs on its own log.
+  CalibratorOptions decidedOptions() const {
+    CalibratorOptions o = options;
+    o.odometry_translation_frame = translation_frame_free ? CalibratorOptions::TranslationFrame::kEstimated
+                                                          : CalibratorOptions::TranslationFrame::kSameAsAttitude;
+    return o;
   }
 
   // The checks common to global measurements (order, covariance), then buffering and logging.

@@ -5,6 +5,7 @@
 
 #include "fixed_noise_options.h"
 #include "obscal/calib/calibrator.h"
+#include "obscal/calib/consistency_check.h"
 
 namespace obscal::detail {
 namespace {
@@ -19,8 +20,8 @@ bool materiallyDifferent(const NoiseLevels& a, const NoiseLevels& b, GlobalSenso
          materiallyDifferent(a.global_rotation_rad, b.global_rotation_rad);
 }
 
-}  // namespace
-
+// The estimate of the log under the levels of its whole recording, when they differ materially from
+// `estimate`'s; `note` names them.
 std::optional<CalibrationEstimate> recalibrateWithNoiseOfAllData(const MeasurementLog& log,
                                                                  const CalibratorOptions& options,
                                                                  const CalibrationEstimate& estimate, const SE3& T_ao,
@@ -46,6 +47,26 @@ std::optional<CalibrationEstimate> recalibrateWithNoiseOfAllData(const Measureme
        << " rad, " << all.global_translation_m << " m";
   note = text.str();
   return out;
+}
+
+}  // namespace
+
+bool adoptNoiseOfAllData(const MeasurementLog& log, const CalibratorOptions& options, const SE3& T_ao,
+                         Timestamp keyframe_spacing, CalibrationEstimate& estimate) {
+  std::string levels;
+  std::optional<CalibrationEstimate> again =
+      recalibrateWithNoiseOfAllData(log, options, estimate, T_ao, keyframe_spacing, levels);
+  if (!again) return false;
+  checkSplitHalfConsistency(log, options, *again);
+  for (const ParameterReport& p : again->parameters) {
+    if (p.halves_disagreement) {
+      estimate.status += "; not used, as the halves disagree under them: " + levels;
+      return false;
+    }
+  }
+  again->status = estimate.status + "; " + levels;
+  estimate = std::move(*again);
+  return true;
 }
 
 }  // namespace obscal::detail

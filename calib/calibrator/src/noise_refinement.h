@@ -11,12 +11,17 @@
 // Contract
 //   keyframeNoiseSamples: one NoiseSample per keyframe spacing, at the body time t_c + tau of each
 //   global measurement that the local stream covers outside its gaps (the initialisation's rule).
-//   recalibrateWithNoiseOfAllData: the levels of the whole log at the estimate's extrinsic and time
-//   offset; when one of them differs from the estimate's by more than the factor
-//   kMaterialNoiseChange, the log is calibrated again with the new levels fixed, and that estimate
-//   returned without its split-half check (the caller decides with it whether the levels describe
-//   the data). Nothing when the log gives too few samples, when the levels hold, or when the second
-//   calibration fails. Only for an odometry body: an IMU's levels are its data sheet's.
+//   adoptNoiseOfAllData: the levels of the whole log at the estimate's extrinsic and time offset;
+//   when one of them differs from the estimate's by more than the factor kMaterialNoiseChange, the
+//   log is calibrated again with the new levels fixed and split-half checked under them. That
+//   estimate, with its check, replaces `estimate` (true) only when the halves agree on every block:
+//   the check is the engine's test of whether a noise model describes the data. The variogram fits
+//   a walk plus white noise; V1_02's and fr1/xyz's discrepancies are neither, their whole
+//   recordings give smaller levels than their first 10 s, and their halves disagree under them:
+//   `estimate` then stands, its status naming the refused levels (false). Also false, `estimate`
+//   unchanged, when the log gives too few samples, the levels hold, or the second calibration
+//   fails. Only for an odometry body: an IMU's levels are its data sheet's. `estimate` has not been
+//   checked yet; when false the caller checks it.
 #pragma once
 
 #include <optional>
@@ -48,10 +53,8 @@ std::vector<NoiseSample> keyframeNoiseSamples(const LocalStream& local, const Gl
 }
 
 // `options`: the run's, with its translation-frame decision; `T_ao`, `keyframe_spacing`: the
-// initialisation's. `note` receives the levels (for the status) when an estimate is returned.
-std::optional<CalibrationEstimate> recalibrateWithNoiseOfAllData(const MeasurementLog& log,
-                                                                 const CalibratorOptions& options,
-                                                                 const CalibrationEstimate& estimate, const SE3& T_ao,
-                                                                 Timestamp keyframe_spacing, std::string& note);
+// initialisation's.
+bool adoptNoiseOfAllData(const MeasurementLog& log, const CalibratorOptions& options, const SE3& T_ao,
+                         Timestamp keyframe_spacing, CalibrationEstimate& estimate);
 
 }  // namespace obscal::detail
