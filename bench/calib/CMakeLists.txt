@@ -13,11 +13,10 @@ add_executable(calib_bench
   imu_bench.cpp
   noise_runs.cpp
   opencv_hand_eye.cpp
-  relative_motion_fit.cpp
   speed_bench.cpp)
 target_include_directories(calib_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-# calibration_data.h, drift_cases.h, drift_bound.h: the simulated cases the calibrator tests use and
-# the drift cases' Cramer-Rao bound (test/support).
+# calibration_data.h, drift_cases.h, drift_bound.h, relative_motion_fit.h: the simulated cases the
+# calibrator tests use, the drift cases' Cramer-Rao bound and the relative-motion fit (test/support).
 target_link_libraries(calib_bench PRIVATE obscal_test_support obscal::io ${OpenCV_LIBS} CLI11::CLI11)
 get_filename_component(OBSCAL_BENCH_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
 target_compile_definitions(calib_bench PRIVATE OBSCAL_BENCH_SHARED_DATA_DIR="${OBSCAL_BENCH_SHARED_DATA_DIR}")

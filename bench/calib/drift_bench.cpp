@@ -58,7 +58,7 @@ SE3 extrinsicFromPoses(const std::vector<StampedPose>& local_T_ab, const SE3& T_
   std::vector<StampedPose> local, world;
   for (const StampedPose& p : local_T_ab) local.push_back({p.t_ns, T_oa * p.T_ab});
   for (const simulation::GlobalPoseSample& g : global) world.push_back({g.t_c_ns, g.T_ac});
-  return relativeMotionFit(Trajectory(std::move(local)), Trajectory(std::move(world)), tau_s);
+  return test::relativeMotionFit(Trajectory(std::move(local)), Trajectory(std::move(world)), tau_s);
 }
 
 CaseResult runCase(const test::DriftCase& d, int runs, int pairs) {
@@ -222,7 +222,7 @@ void compareOnRecording(const char* title, const std::string& local_file, const 
   const Trajectory local_trajectory(local), global_trajectory(global);
   double best_baseline = std::numeric_limits<double>::infinity();
   for (const std::vector<double>& horizons : std::vector<std::vector<double>>{{0.5, 1.0, 2.0}, {0.5}, {1.0}, {2.0}}) {
-    const SE3 fit = relativeMotionFit(local_trajectory, global_trajectory, 0.0, horizons);
+    const SE3 fit = test::relativeMotionFit(local_trajectory, global_trajectory, 0.0, horizons);
     const double deg = fit.rotation().Log().norm() * 180.0 / M_PI;
     best_baseline = std::min(best_baseline, deg);
     std::printf("  relative-motion fit, increments of");

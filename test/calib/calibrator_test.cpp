@@ -251,6 +251,37 @@ TEST(CalibratorTest, RefusesToInitialiseAWideSearchOnPeriodicMotionAndSaysWhy) {
   EXPECT_NE(e.status.find("peak ambiguous"), std::string::npos) << e.status;
 }
 
+// A wheel odometry whose radius is 3 % off: every translation increment 3 % long. Estimated as a
+// nuisance (the default, docs/derivations.md (D33)), the scale does not bias the lever arm and comes
+// out at 1 / 1.03 (the factor that makes the increments metric); taken as metric, the lever arm
+// absorbs it (the control: the test can fail).
+TEST(CalibratorTest, AWrongOdometryScaleDoesNotBiasTheLeverArm) {
+  const CalibrationCase c;
+  MeasurementLog log = test::measurementLog(c, test::simulateCase(c));
+  const Eigen::Vector3d start = log.local.front().T_ab.translation();
+  for (StampedPose& p : log.local) p.T_ab = SE3(p.T_ab.rotation(), start + 1.03 * (p.T_ab.translation() - start));
+
+  Calibrator estimated(test::optionsFor(c));
+  replay(log, estimated);
+  const CalibrationEstimate e = estimated.estimate();
+  expectRecoveredWithinReportedUncertainty(e, c, 4.0);
+  ASSERT_TRUE(e.odometry_scale.has_value());
+  EXPECT_NEAR(e.odometry_scale->at(e.odometry_scale->origin_ns), 1.0 / 1.03, 1e-3);
+  EXPECT_NEAR(e.odometry_scale->drift_per_min, 0.0, 1e-3);
+
+  CalibratorOptions metric = test::optionsFor(c);
+  metric.odometry_scale = CalibratorOptions::OdometryScale::kKnown;
+  Calibrator known(metric);
+  replay(log, known);
+  const CalibrationEstimate k = known.estimate();
+  ASSERT_TRUE(k.valid) << k.status;
+  EXPECT_FALSE(k.odometry_scale.has_value());
+  const ParameterReport* lever = k.find(kTrans);
+  ASSERT_NE(lever, nullptr);
+  const Eigen::Vector3d error = translationError(k, c);
+  EXPECT_GT((error.array().abs() / lever->stddev.array()).maxCoeff(), 4.0) << error.transpose();
+}
+
 TEST(CalibratorTest, RecoversLeverArmAndOffsetFromGlobalPositions) {
   CalibrationCase c;
   c.position_sensor = true;

@@ -68,37 +68,76 @@ TEST(CostFunctionsTest, RelativePoseCostJacobiansMatchCentralDifferences) {
   }
 }
 
-TEST(CostFunctionsTest, RelativePoseInFrameCostJacobiansMatchCentralDifferences) {
+// Every combination of the nuisances, at frames and scales from zero to large.
+TEST(CostFunctionsTest, RelativePoseNuisanceCostJacobiansMatchCentralDifferences) {
   const std::vector<Eigen::Vector3d> frames = {Eigen::Vector3d::Zero(), Eigen::Vector3d(0.02, -0.01, 0.03),
                                                Eigen::Vector3d(0.4, 0.9, -0.3)};
+  const std::vector<Eigen::Vector2d> scales = {Eigen::Vector2d::Zero(), Eigen::Vector2d(0.03, -0.01),
+                                               Eigen::Vector2d(-0.3, 0.2)};
   for (const Poses& p : cases()) {
-    for (const Eigen::Vector3d& eps : frames) {
-      const SE3 measured = (p.T_i.inverse() * p.T_j).plus(Vector6d::Constant(0.01));
-      const RelativePoseInFrameCost cost(measured, someCovariance());
-      const auto x_i = parametersOf(p.T_i), x_j = parametersOf(p.T_j);
-      const std::vector<const double*> blocks = {x_i.data(), x_j.data(), eps.data()};
-      EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 0, true), numericPoseJacobian(cost, blocks, 0), 1e-6);
-      EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 1, true), numericPoseJacobian(cost, blocks, 1), 1e-6);
-      EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 2, false), numericLeverJacobian(cost, blocks, 2), 1e-6);
+    const SE3 measured = (p.T_i.inverse() * p.T_j).plus(Vector6d::Constant(0.01));
+    const auto x_i = parametersOf(p.T_i), x_j = parametersOf(p.T_j);
+    for (const bool frame : {false, true}) {
+      for (const bool scale : {false, true}) {
+        if (!frame && !scale) continue;
+        for (std::size_t v = 0; v < frames.size(); ++v) {
+          const RelativePoseNuisanceCost cost(measured, someCovariance(), {frame, scale, 1.7});
+          std::vector<const double*> blocks = {x_i.data(), x_j.data()};
+          if (frame) blocks.push_back(frames[v].data());
+          if (scale) blocks.push_back(scales[v].data());
+          EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 0, true), numericPoseJacobian(cost, blocks, 0), 1e-6);
+          EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 1, true), numericPoseJacobian(cost, blocks, 1), 1e-6);
+          if (frame) {
+            EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, 2, false), numericLeverJacobian(cost, blocks, 2), 1e-6);
+          }
+          if (scale) {
+            const std::size_t k = frame ? 3 : 2;
+            EXPECT_JACOBIAN_NEAR(ceresTangentJacobian(cost, blocks, k, false),
+                                 (test::numericEuclideanJacobian<2>(cost, blocks, k)), 1e-6);
+          }
+        }
+      }
     }
   }
 }
 
-// With eps = 0 the in-frame increment is the plain one.
-TEST(CostFunctionsTest, RelativePoseInFrameCostAtZeroFrameIsRelativePoseCost) {
+// At zero frame and scale the increment is the plain one.
+TEST(CostFunctionsTest, RelativePoseNuisanceCostAtZeroNuisancesIsRelativePoseCost) {
   for (const Poses& p : cases()) {
     const SE3 measured = (p.T_i.inverse() * p.T_j).plus(Vector6d::Constant(0.01));
     const RelativePoseCost plain(measured, someCovariance());
-    const RelativePoseInFrameCost in_frame(measured, someCovariance());
+    const RelativePoseNuisanceCost with_nuisances(measured, someCovariance(), {true, true, 2.5});
     const auto x_i = parametersOf(p.T_i), x_j = parametersOf(p.T_j);
     const Eigen::Vector3d eps = Eigen::Vector3d::Zero();
+    const Eigen::Vector2d scale = Eigen::Vector2d::Zero();
     const std::vector<const double*> blocks2 = {x_i.data(), x_j.data()};
-    const std::vector<const double*> blocks3 = {x_i.data(), x_j.data(), eps.data()};
-    Vector6d r2, r3;
+    const std::vector<const double*> blocks4 = {x_i.data(), x_j.data(), eps.data(), scale.data()};
+    Vector6d r2, r4;
     plain.Evaluate(blocks2.data(), r2.data(), nullptr);
-    in_frame.Evaluate(blocks3.data(), r3.data(), nullptr);
-    EXPECT_LT((r2 - r3).norm(), 1e-12);
+    with_nuisances.Evaluate(blocks4.data(), r4.data(), nullptr);
+    EXPECT_LT((r2 - r4).norm(), 1e-12);
   }
+}
+
+// The scale multiplies the measured translation by 1 + a + b tau: the increment of poses whose
+// displacement is that much longer fits exactly.
+TEST(CostFunctionsTest, RelativePoseNuisanceCostScaleLengthensTheMeasuredTranslation) {
+  const SE3 T_i = SE3::Exp((Vector6d() << 0.1, -0.2, 0.3, 1.0, 2.0, -0.5).finished());
+  const SE3 measured = SE3::Exp((Vector6d() << 0.05, 0.02, -0.1, 0.4, -0.3, 0.2).finished());
+  const double tau_min = 1.5;
+  const Eigen::Vector2d scale(0.02, 0.01);
+  const double s = 1.0 + scale[0] + scale[1] * tau_min;
+  const SE3 T_j = T_i * SE3(measured.rotation(), s * measured.translation());
+  const RelativePoseNuisanceCost cost(measured, someCovariance(), {false, true, tau_min});
+  const auto x_i = parametersOf(T_i), x_j = parametersOf(T_j);
+  const std::vector<const double*> blocks = {x_i.data(), x_j.data(), scale.data()};
+  Vector6d r;
+  cost.Evaluate(blocks.data(), r.data(), nullptr);
+  EXPECT_LT(r.norm(), 1e-9);
+  const Eigen::Vector2d no_scale = Eigen::Vector2d::Zero();
+  const std::vector<const double*> unscaled = {x_i.data(), x_j.data(), no_scale.data()};
+  cost.Evaluate(unscaled.data(), r.data(), nullptr);
+  EXPECT_GT(r.norm(), 0.1);
 }
 
 TEST(CostFunctionsTest, GlobalPoseCostJacobiansMatchCentralDifferences) {

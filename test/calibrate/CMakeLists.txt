@@ -8,7 +8,7 @@ if(OBSCAL_WITH_ROS)
     SOURCES process_directory.cpp file_writers.cpp extra_topics_bag.cpp simulated_data_set.cpp
             simulated_inputs_test.cpp degenerate_motion_test.cpp bad_input_test.cpp config_and_determinism_test.cpp
             real_data_test.cpp hardening_test.cpp imu_body_test.cpp
-    LIBS obscal::simulation_ros obscal::io_ros ${rosbag_LIBRARIES} ${tf2_msgs_LIBRARIES} nlohmann_json::nlohmann_json yaml-cpp)
+    LIBS obscal::simulation_ros obscal::io_ros obscal_test_support ${rosbag_LIBRARIES} ${tf2_msgs_LIBRARIES} nlohmann_json::nlohmann_json yaml-cpp)
   target_include_directories(calibrate_cli_test SYSTEM PRIVATE
     ${rosbag_INCLUDE_DIRS} ${geometry_msgs_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS} ${tf2_msgs_INCLUDE_DIRS})
   add_dependencies(calibrate_cli_test obscal_calibrate obscal_simulate obscal_degeneracy)

@@ -10,7 +10,9 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "obscal/io/pose_files.h"
 #include "process_directory.h"
+#include "relative_motion_fit.h"
 #include "result_file.h"
 #include "shared_data.h"
 #include "tool_run.h"
@@ -51,11 +53,24 @@ TEST(RealDataTest, EurocV102EstimateAgainstGroundTruthIsNearIdentity) {
   const Eigen::Vector3d dphi = T_bc.rotation().Log();
   EXPECT_LT(dphi.norm() * 180.0 / M_PI, 0.3);
   EXPECT_LT(T_bc.translation().norm(), 0.05);
-  // Trusted only with a sigma that covers the error: within 3 reported sigma per axis.
+  // Trusted only with a sigma that covers the error. Identity is known only to "well under 1 deg"
+  // (the ground truth's IMU frame comes from EuRoC's own Vicon-to-IMU calibration, the VIO's from
+  // its camera-IMU calibration), and the data put the rotation about y near +0.1 deg: both halves
+  // of the recording agree on it, and the relative-motion fit of 0.5 s increments (the issue's
+  // baseline, relative_motion_fit.h: no noise model, no code shared with the calibrator) gives
+  // (-0.14, 0.07, 0.06) deg, where the calibrator gives (-0.08, 0.11, 0.03) deg at sigma
+  // (0.04, 0.025, 0.027) deg. The estimate must lie within 3 reported sigma per axis of that
+  // independent estimate.
   const nlohmann::json& rotation = r.at("parameters").at("extrinsic_rotation");
   if (rotation.at("trusted").get<bool>()) {
+    io::ReadOptions read;
+    read.skip_invalid_lines = true;
+    const Trajectory local(io::readPoseFile(kEvo + "V102.txt", io::PoseFileFormat::kAuto, read));
+    const Trajectory global(io::readPoseFile(kEvo + "V102_groundtruth.csv", io::PoseFileFormat::kAuto, read));
+    const Eigen::Vector3d reference = relativeMotionFit(local, global, 0.0, {0.5}).rotation().Log();
     for (int axis = 0; axis < 3; ++axis) {
-      EXPECT_LT(std::abs(dphi(axis)), 3.0 * rotation.at("stddev")[axis].get<double>()) << "axis " << axis;
+      EXPECT_LT(std::abs(dphi(axis) - reference(axis)), 3.0 * rotation.at("stddev")[axis].get<double>())
+          << "axis " << axis << ": estimate " << dphi.transpose() << ", relative-motion fit " << reference.transpose();
     }
   }
   EXPECT_EQ(r.at("noise_levels").at("source"), "estimated from the data");

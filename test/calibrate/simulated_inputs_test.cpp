@@ -49,9 +49,9 @@ std::vector<InputCase> inputCases() {
                 " --local-child-frame " + kTopics.tf_child;
        }},
       {"OdometryAndNavSatFix", [](const SimulatedDataSet& d) { return bagArguments(d, "/odom", "/gps/fix"); }, true},
-      // PointStamped and position files carry no covariance: the user states the GPS noise (2 cm). With
-      // the default 5 mm the split-half check rightly refuses to trust the lever arm
-      // (SplitHalfCheckTest.FlagsAnUnderstatedNoise).
+      // PointStamped and position files carry no covariance: the user states the GPS noise (2 cm), as
+      // any level given fixes all four (the default 5 mm would understate it; understated levels are
+      // what SplitHalfCheckTest.FlagsAnUnderstatedNoise checks).
       {"OdometryAndPointStamped",
        [](const SimulatedDataSet& d) {
          return bagArguments(d, "/odom", kTopics.point_stamped) + " --global-translation-noise 0.02";
@@ -114,12 +114,16 @@ INSTANTIATE_TEST_SUITE_P(EveryInputType, SimulatedInputTest, ::testing::ValuesIn
                          [](const ::testing::TestParamInfo<InputCase>& instance) { return instance.param.name; });
 
 TEST(SplitHalfCheckTest, FlagsAnUnderstatedNoise) {
-  // GPS positions of 2 cm noise calibrated with a noise fixed at 2 mm: each half looks ten times
-  // more precise than it is, the halves disagree by many of those sigmas, and the lever arm is not trusted.
+  // GPS positions of 2 cm noise calibrated with every level understated: the GPS at 1 mm, the
+  // odometry's walk at 0.1 mrad and 0.2 mm per sqrt(s). Each half looks many times more precise than
+  // it is, the halves disagree by many of those sigmas, and the lever arm is not trusted. (The GPS
+  // level alone understated is not enough: the odometry's walk at its default then dominates the
+  // lever arm's uncertainty, and with the odometry's scale estimated the estimate stays within it.)
   const SimulatedDataSet& d = generalMotionDataSet();
   const std::string output = processDirectory() + "understated_noise.json";
   const ToolRun run = runCalibrate("--local " + d.local_tum + " --global-position " + d.positions +
-                                   " --global-translation-noise 0.002 --json -q -o " + output);
+                                   " --global-translation-noise 0.001 --local-translation-noise 0.0002"
+                                   " --local-rotation-noise 0.0001 --json -q -o " + output);
   ASSERT_EQ(run.exit_code, 3) << run.out;
   const nlohmann::json result = readJson(output);
   const nlohmann::json& translation = result.at("parameters").at("extrinsic_translation");

@@ -88,7 +88,8 @@ DegeneracyOptions degeneracyOptions(bool position_sensor, bool model_odometry, c
   o.T_bc = kTbc;
   o.pose_noise = {noise.global_rotation, noise.global_translation};
   o.position_sigma_m = noise.global_translation;
-  if (model_odometry) o.odometry_noise = {noise.local_rotation, noise.local_translation};
+  // The calibrator's model: a random walk, and the odometry's scale unknown (its default).
+  if (model_odometry) o.odometry_noise = {noise.local_rotation, noise.local_translation, true};
   return o;
 }
 

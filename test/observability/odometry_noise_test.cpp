@@ -118,13 +118,17 @@ TEST(OdometryNoiseTest, VanishingNoiseGivesTheExactSystemAndNoiseOnlyRemovesInfo
 
 // The same information built the calibrator's way, without the reduction: one split-perturbed pose
 // per sample (SE3::plus), RelativePoseCost's rows (predictRelativePose, relativePoseError, D26) and the
-// global rows, dense; then the Schur complement of every pose but the first. The reduced system must
-// have this Gram matrix.
+// global rows, dense; with odometry.scale_estimated also the scale (a, b) of the measured translation
+// (D33), its rows by central differences of relativePoseError in a and b, under the calibrator's
+// prior (0.2, 0.2 per minute); then the Schur complement of every pose but the first and of the
+// scale. The reduced system must have this Gram matrix.
 Eigen::MatrixXd fullChainInformation(const std::vector<MotionSample>& window, const SE3& T_bc,
                                      const GlobalPoseNoise& noise, const OdometryNoise& odometry) {
   const Eigen::Index n = static_cast<Eigen::Index>(window.size());
-  const Eigen::Index cols = 6 * n + 7;
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6 * n + 6 * (n - 1), cols);
+  const Eigen::Index ns = odometry.scale_estimated ? 2 : 0;
+  const Eigen::Index cols = 6 * n + 7 + ns;
+  const Eigen::Index scale_col = 6 * n + 7;
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6 * n + 6 * (n - 1) + ns, cols);
   const Eigen::Vector3d origin = window.front().T_ab.translation();
   const auto pose = [&](Eigen::Index k) {
     return SE3(window[static_cast<std::size_t>(k)].T_ab.rotation(), window[static_cast<std::size_t>(k)].T_ab.translation() - origin);
@@ -150,25 +154,61 @@ Eigen::MatrixXd fullChainInformation(const std::vector<MotionSample>& window, co
     const Eigen::Index row = 6 * n + 6 * k;
     J.block<6, 6>(row, 6 * k) = w.asDiagonal() * J_e_pred * R.J_y_T_i;
     J.block<6, 6>(row, 6 * (k + 1)) = w.asDiagonal() * J_e_pred * R.J_y_T_j;
+    if (ns > 0) {
+      const double tau_min = toSeconds((window[static_cast<std::size_t>(k)].t_ns + window[static_cast<std::size_t>(k + 1)].t_ns) / 2 -
+                                       window.front().t_ns) / 60.0;
+      const auto error = [&](double a, double b) {
+        const SE3 measured(predicted.rotation(), (1.0 + a + b * tau_min) * predicted.translation());
+        return relativePoseError(measured, predicted);
+      };
+      const double h = 1e-6;
+      J.block<6, 1>(row, scale_col) = w.asDiagonal() * (error(h, 0.0) - error(-h, 0.0)) / (2.0 * h);
+      J.block<6, 1>(row, scale_col + 1) = w.asDiagonal() * (error(0.0, h) - error(0.0, -h)) / (2.0 * h);
+    }
+  }
+  if (ns > 0) {
+    J(J.rows() - 2, scale_col) = 1.0 / 0.2;
+    J(J.rows() - 1, scale_col + 1) = 1.0 / 0.2;
   }
   // Keep the first pose and the calibration: move them to the end, eliminate the rest.
   Eigen::MatrixXd ordered(J.rows(), cols);
-  ordered << J.middleCols(6, 6 * (n - 1)), J.leftCols(6), J.rightCols(7);
+  ordered << J.middleCols(6, 6 * (n - 1)), J.rightCols(ns), J.leftCols(6), J.middleCols(6 * n, 7);
   const Eigen::MatrixXd H = ordered.transpose() * ordered;
-  return schurComplement(H, Eigen::VectorXd::Zero(cols), static_cast<int>(6 * (n - 1))).information;
+  return schurComplement(H, Eigen::VectorXd::Zero(cols), static_cast<int>(6 * (n - 1) + ns)).information;
 }
 
 TEST(OdometryNoiseTest, ReducedSystemHasTheFullChainsMarginalInformation) {
   const Table1Nominal nominal;
   for (const Table1Case& c : table1Cases(nominal)) {
     if (c.name != "General" && c.name != "OneAxisRotation") continue;
-    SCOPED_TRACE(c.name);
+    for (const bool scale : {false, true}) {
+      SCOPED_TRACE(c.name + (scale ? ", scale estimated" : ", scale known"));
+      OdometryNoise odometry = kCalibratorDefaultOdometry;
+      odometry.scale_estimated = scale;
+      const auto window = c.motion.sample(kDuration, 41);
+      const ObservabilitySystem reduced = buildGlobalPoseSystem(window, nominal.T_bc, 0.0, GlobalPoseNoise(), odometry);
+      const Eigen::MatrixXd F_reduced = reduced.matrix.transpose() * reduced.matrix;
+      const Eigen::MatrixXd F_full = fullChainInformation(window, nominal.T_bc, GlobalPoseNoise(), odometry);
+      EXPECT_LT((F_reduced - F_full).norm(), 1e-8 * F_full.norm()) << "reduced\n" << F_reduced << "\nfull\n" << F_full;
+    }
+  }
+}
+
+// An unknown scale only removes information: the marginal information with it is below the one
+// without it (their difference positive semi-definite, and not zero).
+TEST(OdometryNoiseTest, AnUnknownScaleOnlyRemovesInformation) {
+  const Table1Nominal nominal;
+  for (const Table1Case& c : table1Cases(nominal)) {
+    if (c.name != "General") continue;
     const auto window = c.motion.sample(kDuration, 41);
-    const ObservabilitySystem reduced =
-        buildGlobalPoseSystem(window, nominal.T_bc, 0.0, GlobalPoseNoise(), kCalibratorDefaultOdometry);
-    const Eigen::MatrixXd F_reduced = reduced.matrix.transpose() * reduced.matrix;
-    const Eigen::MatrixXd F_full = fullChainInformation(window, nominal.T_bc, GlobalPoseNoise(), kCalibratorDefaultOdometry);
-    EXPECT_LT((F_reduced - F_full).norm(), 1e-8 * F_full.norm()) << "reduced\n" << F_reduced << "\nfull\n" << F_full;
+    OdometryNoise scaled = kCalibratorDefaultOdometry;
+    scaled.scale_estimated = true;
+    const Eigen::MatrixXd A = buildGlobalPoseSystem(window, nominal.T_bc, 0.0, GlobalPoseNoise(), kCalibratorDefaultOdometry).matrix;
+    const Eigen::MatrixXd B = buildGlobalPoseSystem(window, nominal.T_bc, 0.0, GlobalPoseNoise(), scaled).matrix;
+    const Eigen::MatrixXd difference = A.transpose() * A - B.transpose() * B;
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(difference);
+    EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-9 * eig.eigenvalues().cwiseAbs().maxCoeff());
+    EXPECT_GT(eig.eigenvalues().maxCoeff(), 1e-6 * (A.transpose() * A).norm());
   }
 }
 

@@ -5,8 +5,9 @@
 # run_command.h) come with the include directory.
 
 # obscal_test_support: the calibrator's simulated cases (calibration_data.h) and the drift cases
-# with their Cramer-Rao bound (drift_cases.h, drift_bound.h).
-add_library(obscal_test_support STATIC calibration_data.cpp drift_bound.cpp)
+# with their Cramer-Rao bound (drift_cases.h, drift_bound.h), and the relative-motion hand-eye fit
+# (relative_motion_fit.h), the baseline of the drift bench and the reference of the real-data tests.
+add_library(obscal_test_support STATIC calibration_data.cpp drift_bound.cpp relative_motion_fit.cpp)
 target_include_directories(obscal_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(obscal_test_support PUBLIC obscal::calib obscal::simulation)
 obscal_set_warnings(obscal_test_support)

@@ -230,6 +230,7 @@ struct Calibrator::Impl {
     out.covariance = result.covariance;
     out.parameters = result.parameters;
     out.reprojection = window.reprojection();
+    out.odometry_scale = window.odometryScale();
     if (!gated.lastSolve().converged) {
       for (ParameterReport& p : out.parameters) {
         p.trusted = false;

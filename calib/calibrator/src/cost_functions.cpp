@@ -48,18 +48,39 @@ bool RelativePoseCost::Evaluate(const double* const* parameters, double* residua
   return true;
 }
 
-RelativePoseInFrameCost::RelativePoseInFrameCost(const SE3& T_ij_measured, const Matrix6d& covariance)
-    : measured_(T_ij_measured), sqrt_information_(sqrtInformation(covariance, "odometry increment")) {}
+RelativePoseNuisanceCost::RelativePoseNuisanceCost(const SE3& T_ij_measured, const Matrix6d& covariance,
+                                                   const Nuisances& nuisances)
+    : measured_(T_ij_measured), sqrt_information_(sqrtInformation(covariance, "odometry increment")), nuisances_(nuisances) {
+  set_num_residuals(6);
+  *mutable_parameter_block_sizes() = {7, 7};
+  if (nuisances_.frame) mutable_parameter_block_sizes()->push_back(3);
+  if (nuisances_.scale) mutable_parameter_block_sizes()->push_back(2);
+}
 
-bool RelativePoseInFrameCost::Evaluate(const double* const* parameters, double* residuals, double** jacobians) const {
-  const Eigen::Map<const Eigen::Vector3d> eps(parameters[2]);
-  const SE3 measured(measured_.rotation(), SO3::Exp(eps).act(measured_.translation()));
+bool RelativePoseNuisanceCost::Evaluate(const double* const* parameters, double* residuals, double** jacobians) const {
+  const int frame_block = nuisances_.frame ? 2 : -1;
+  const int scale_block = nuisances_.scale ? (nuisances_.frame ? 3 : 2) : -1;
+  const Eigen::Vector3d eps = nuisances_.frame ? Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(parameters[frame_block]))
+                                               : Eigen::Vector3d::Zero();
+  const double scale = nuisances_.scale
+                           ? 1.0 + parameters[scale_block][0] + parameters[scale_block][1] * nuisances_.scale_tau_min
+                           : 1.0;
+  const Eigen::Vector3d r_framed = SO3::Exp(eps).act(measured_.translation());  // Exp(eps) r_m
+  const SE3 measured(measured_.rotation(), scale * r_framed);
   evaluateIncrement(measured, sqrt_information_, parameters, residuals, jacobians);
-  if (jacobians && jacobians[2]) {
-    // e_r = Exp(eps) r_m - C_m C_p^T r_p; Exp(eps + d) = Exp(J_l(eps) d) Exp(eps) to first order.
+  if (!jacobians) return true;
+  // Only the translation rows depend on the nuisances, each through r' = s Exp(eps) r_m (de_r/dr' = I).
+  if (frame_block >= 0 && jacobians[frame_block]) {
+    // Exp(eps + d) = Exp(J_l(eps) d) Exp(eps) to first order.
     Eigen::Matrix<double, 6, 3> J_e_eps = Eigen::Matrix<double, 6, 3>::Zero();
-    J_e_eps.bottomRows<3>() = -SO3::hat(measured.translation()) * SO3::leftJacobian(eps);
-    Eigen::Map<Eigen::Matrix<double, 6, 3, Eigen::RowMajor>>{jacobians[2]} = sqrt_information_ * J_e_eps;
+    J_e_eps.bottomRows<3>() = -scale * SO3::hat(r_framed) * SO3::leftJacobian(eps);
+    Eigen::Map<Eigen::Matrix<double, 6, 3, Eigen::RowMajor>>{jacobians[frame_block]} = sqrt_information_ * J_e_eps;
+  }
+  if (scale_block >= 0 && jacobians[scale_block]) {
+    Eigen::Matrix<double, 6, 2> J_e_scale = Eigen::Matrix<double, 6, 2>::Zero();
+    J_e_scale.block<3, 1>(3, 0) = r_framed;
+    J_e_scale.block<3, 1>(3, 1) = nuisances_.scale_tau_min * r_framed;
+    Eigen::Map<Eigen::Matrix<double, 6, 2, Eigen::RowMajor>>{jacobians[scale_block]} = sqrt_information_ * J_e_scale;
   }
   return true;
 }

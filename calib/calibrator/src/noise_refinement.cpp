@@ -20,6 +20,20 @@ bool materiallyDifferent(const NoiseLevels& a, const NoiseLevels& b, GlobalSenso
          materiallyDifferent(a.global_rotation_rad, b.global_rotation_rad);
 }
 
+// The odometry with the estimate's scale applied to its translation increments (D33): the
+// variogram would read a scale error as a translation walk (it grows with the distance travelled).
+std::vector<StampedPose> withScale(const std::vector<StampedPose>& poses,
+                                   const std::optional<OdometryScaleEstimate>& scale) {
+  if (!scale || poses.empty()) return poses;
+  std::vector<StampedPose> out = poses;
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    const double s = scale->at((poses[i - 1].t_ns + poses[i].t_ns) / 2);
+    const Eigen::Vector3d step = poses[i].T_ab.translation() - poses[i - 1].T_ab.translation();
+    out[i].T_ab = SE3(poses[i].T_ab.rotation(), out[i - 1].T_ab.translation() + s * step);
+  }
+  return out;
+}
+
 // The estimate of the log under the levels of its whole recording, when they differ materially from
 // `estimate`'s; `note` names them.
 std::optional<CalibrationEstimate> recalibrateWithNoiseOfAllData(const MeasurementLog& log,
@@ -28,7 +42,7 @@ std::optional<CalibrationEstimate> recalibrateWithNoiseOfAllData(const Measureme
                                                                  Timestamp keyframe_spacing, std::string& note) {
   if (log.body != BodySensorKind::kOdometry || log.local.size() < 2) return std::nullopt;
   LocalStream local(options.max_local_gap_s);
-  for (const StampedPose& p : log.local) local.push(p);
+  for (const StampedPose& p : withScale(log.local, estimate.odometry_scale)) local.push(p);
   const std::vector<NoiseSample> samples = keyframeNoiseSamples(local, log.global, estimate.tau_bc_s, keyframe_spacing);
   if (samples.size() < kMinimumNoiseSamples) return std::nullopt;
   const std::unique_ptr<GlobalSensorModel> model = GlobalSensorModel::make(options);

@@ -36,25 +36,42 @@ constexpr double kAccelBiasPriorSigma = 1.0;   // m/s^2
 // the order of the states' scales keeps the normal equations well conditioned.
 constexpr double kGaugeSigma = 1e-5;
 
-// r = b / sigma on the 6 biases (b_gyro, b_accel). Written here rather than ceres::NormalPrior, whose
-// Eigen members are allocated inside libceres and freed in this library: with Debian's libceres
-// the two disagree on Eigen's aligned allocation under the sanitizers (AddressSanitizer reports a
-// heap-buffer-overflow in the destructor).
-class BiasPriorCost final : public ceres::SizedCostFunction<6, 6> {
+// r_i = x_i / sigma_i: a zero-mean prior on an N-vector block. Written here rather than
+// ceres::NormalPrior, whose Eigen members are allocated inside libceres and freed in this library:
+// with Debian's libceres the two disagree on Eigen's aligned allocation under the sanitizers
+// (AddressSanitizer reports a heap-buffer-overflow in the destructor).
+template <int N>
+class ZeroPriorCost final : public ceres::SizedCostFunction<N, N> {
  public:
+  explicit ZeroPriorCost(const std::array<double, N>& sigmas) : sigmas_(sigmas) {}
   bool Evaluate(const double* const* parameters, double* residuals, double** jacobians) const override {
-    for (int i = 0; i < 6; ++i) residuals[i] = parameters[0][i] / sigma(i);
+    for (int i = 0; i < N; ++i) residuals[i] = parameters[0][i] / sigmas_[i];
     if (jacobians && jacobians[0]) {
-      Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>> J(jacobians[0]);
+      Eigen::Map<Eigen::Matrix<double, N, N, Eigen::RowMajor>> J(jacobians[0]);
       J.setZero();
-      for (int i = 0; i < 6; ++i) J(i, i) = 1.0 / sigma(i);
+      for (int i = 0; i < N; ++i) J(i, i) = 1.0 / sigmas_[i];
     }
     return true;
   }
 
  private:
-  static double sigma(int i) { return i < 3 ? kGyroBiasPriorSigma : kAccelBiasPriorSigma; }
+  std::array<double, N> sigmas_;
 };
+
+// On the biases (b_gyro, b_accel).
+std::shared_ptr<ceres::CostFunction> biasPrior() {
+  return std::make_shared<ZeroPriorCost<6>>(std::array<double, 6>{kGyroBiasPriorSigma, kGyroBiasPriorSigma,
+                                                                  kGyroBiasPriorSigma, kAccelBiasPriorSigma,
+                                                                  kAccelBiasPriorSigma, kAccelBiasPriorSigma});
+}
+
+// A weak prior on the odometry's scale error (a, b) of s = 1 + a + b tau (D33): an odometry's
+// scale is within 20 % and drifts by less than 20 % a minute, so the prior adds nothing the data
+// would contradict, but it keeps the scale regular when the body does not translate (then the
+// increments carry no scale information and it is held here, touching nothing else).
+constexpr double kScalePriorSigma = 0.2;          // a
+constexpr double kScaleRatePriorSigma = 0.2;      // b, per minute
+constexpr double kSecondsPerMinute = 60.0;
 
 // The covariance of an odometry increment over dt seconds, a random walk of q per sqrt(s) per axis
 // (D32), with a floor that keeps it positive definite for coincident stamps.
@@ -101,12 +118,22 @@ void SlidingWindow::add(const GlobalMeasurement& m, Timestamp t_k, const SE3& T_
     const Matrix6d covariance =
         randomWalkCovariance(noise.local_rotation_rad_per_sqrt_s, noise.local_translation_m_per_sqrt_s, dt);
     kf->odometry.blocks = {poseBlock(prev.pose), poseBlock(kf->pose)};
-    if (translation_frame_free_) {
-      kf->odometry.cost = std::make_shared<RelativePoseInFrameCost>(increment, covariance);
-      kf->odometry.blocks.push_back({translation_frame_, 3, 3, nullptr});
+    if (translation_frame_free_ || scaleFree()) {
+      RelativePoseNuisanceCost::Nuisances nuisances;
+      nuisances.frame = translation_frame_free_;
+      nuisances.scale = scaleFree();
+      nuisances.scale_tau_min = toSeconds((prev.t_k_ns + t_k) / 2 - scale_origin_ns_) / kSecondsPerMinute;
+      kf->odometry.cost = std::make_shared<RelativePoseNuisanceCost>(increment, covariance, nuisances);
+      if (nuisances.frame) kf->odometry.blocks.push_back(vectorBlock(translation_frame_, 3));
+      if (nuisances.scale) kf->odometry.blocks.push_back(vectorBlock(odometry_scale_, 2));
     } else {
       kf->odometry.cost = std::make_shared<RelativePoseCost>(increment, covariance);
     }
+  }
+  if (scaleFree() && !scale_prior_.cost) {
+    scale_origin_ns_ = t_k;
+    scale_prior_.cost = std::make_shared<ZeroPriorCost<2>>(std::array<double, 2>{kScalePriorSigma, kScaleRatePriorSigma});
+    scale_prior_.blocks = {vectorBlock(odometry_scale_, 2)};
   }
   const Eigen::MatrixXd covariance = m.covariance.size() > 0 ? m.covariance : model_.defaultCovariance(noise);
   kf->global.cost = model_.measurementCost(m, covariance, twist, t_k);
@@ -135,7 +162,7 @@ void SlidingWindow::addImuKeyframe(const GlobalMeasurement& m, Timestamp t_k, co
   Eigen::Map<Eigen::Vector3d>(kf->bias.data()) = initial.b_gyro;
   Eigen::Map<Eigen::Vector3d>(kf->bias.data() + 3) = initial.b_accel;
   if (!from_previous) {
-    kf->odometry.cost = std::make_shared<BiasPriorCost>();
+    kf->odometry.cost = biasPrior();
     kf->odometry.blocks = {vectorBlock(kf->bias.data(), 6)};
   } else {
     Keyframe& prev = *keyframes_.back();
@@ -272,6 +299,7 @@ std::vector<Factor> SlidingWindow::factors() const {
     if (kf->odometry.cost) out.push_back(kf->odometry);
   }
   if (prior_) out.push_back(*prior_);
+  if (scale_prior_.cost) out.push_back(scale_prior_);
   return out;
 }
 
@@ -308,6 +336,7 @@ std::vector<std::pair<double*, int>> SlidingWindow::valueBlocks() const {
   }
   blocks.emplace_back(const_cast<double*>(gravity_tilt_), 2);
   blocks.emplace_back(const_cast<double*>(translation_frame_), 3);
+  blocks.emplace_back(const_cast<double*>(odometry_scale_), 2);
   for (const Block& b : model_.calibrationBlocks()) blocks.emplace_back(b.data, b.ambient_size);
   return blocks;
 }
@@ -360,6 +389,7 @@ Eigen::MatrixXd SlidingWindow::calibrationInformation() {
     for (double* block : stateBlocks(*kf)) evaluate.parameter_blocks.push_back(block);
   }
   if (translation_frame_free_) evaluate.parameter_blocks.push_back(translation_frame_);  // a nuisance, eliminated
+  if (scale_prior_.cost) evaluate.parameter_blocks.push_back(odometry_scale_);            // a nuisance, eliminated
   if (imu_ && keyframes_.size() > 1) evaluate.parameter_blocks.push_back(gravity_tilt_);  // a nuisance, eliminated
   for (const Block& b : model_.calibrationBlocks()) evaluate.parameter_blocks.push_back(b.data);
   ceres::CRSMatrix crs;
@@ -375,7 +405,7 @@ Eigen::MatrixXd SlidingWindow::calibrationInformation() {
   Eigen::SparseMatrix<double> J(crs.num_rows, crs.num_cols);
   J.setFromTriplets(triplets.begin(), triplets.end());
   const Eigen::SparseMatrix<double> H = J.transpose() * J;
-  // Eliminates the leading columns (body states, translation frame, gravity): core/schur_complement.h.
+  // Eliminates the leading columns (body states, translation frame, scale, gravity): core/schur_complement.h.
   return schurComplement(H, crs.num_cols - model_.calibrationTangentSize());
 }
 

@@ -6,7 +6,7 @@
 //   Keyframe k has the body pose T_ab at its body time t_k (7 parameters, Se3Manifold layout), the
 //   factor of its global measurement (robust, on (pose_k, calibration blocks of the sensor model))
 //   and, from the second on, the odometry factor to the previous keyframe (RelativePoseCost, or
-//   RelativePoseInFrameCost on a free translation frame): the increment T_ob(k-1)^-1 T_ob(k) with
+//   RelativePoseNuisanceCost on a free translation frame or scale): the increment T_ob(k-1)^-1 T_ob(k) with
 //   the random-walk variance q^2 dt per axis (docs/derivations.md (D32)). When the window exceeds
 //   window_keyframes by half of it, the caller solves and marginalises that oldest half
 //   (marginalization.h).
@@ -40,6 +40,7 @@
 #include "obscal/stm/imu_preintegration.h"
 #include "obscal/stm/imu_state.h"
 #include "global_sensor_model.h"
+#include "obscal/calib/calibration_result.h"
 #include "obscal/calib/calibrator_options.h"
 #include "obscal/calib/noise_levels.h"
 #include "obscal/calib/reprojection_statistics.h"
@@ -59,6 +60,11 @@ class SlidingWindow {
 
   // Estimates the odometry's translation frame as a constant rotation (a nuisance block).
   void freeTranslationFrame() { translation_frame_free_ = true; }
+  // The odometry's estimated scale (D33); std::nullopt unless it is estimated and a keyframe set its origin.
+  std::optional<OdometryScaleEstimate> odometryScale() const {
+    if (!scale_prior_.cost) return std::nullopt;
+    return OdometryScaleEstimate{odometry_scale_[0], odometry_scale_[1], scale_origin_ns_};
+  }
 
   // Adds the keyframe of measurement `m` at body time t_k, where the odometry has pose T_ob and
   // twist `twist`; the first keyframe's pose starts at T_ao T_ob, later ones follow the odometry.
@@ -125,6 +131,7 @@ class SlidingWindow {
     Eigen::MatrixXd covariance;
   };
   bool increments() const { return options_.pose_residuals == PoseResiduals::kIncrements; }
+  bool scaleFree() const { return options_.odometry_scale == CalibratorOptions::OdometryScale::kEstimated; }
   BodyTwist imuTwist(const Keyframe& kf) const;
   // The IMU keyframe's factor of its own global measurement, and (pose_residuals kIncrements) the
   // factor of the sensor's increment from keyframe `from` to `to`, both at the keyframes' twists.
@@ -151,6 +158,10 @@ class SlidingWindow {
   bool solved_ = false;
   bool translation_frame_free_ = false;
   double translation_frame_[3] = {0.0, 0.0, 0.0};
+  // The scale nuisance, its origin of time (the first keyframe) and its weak prior (D33).
+  double odometry_scale_[2] = {0.0, 0.0};
+  Timestamp scale_origin_ns_ = 0;
+  Factor scale_prior_;
   bool imu_ = false;
   Eigen::Vector3d g_ref_a_ = -Eigen::Vector3d::UnitZ();
   double gravity_tilt_[2] = {0.0, 0.0};

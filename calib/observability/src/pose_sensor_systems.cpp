@@ -48,16 +48,26 @@ Eigen::MatrixXd compress(const Eigen::MatrixXd& M) {
   return qr.matrixQR().topRows(M.cols()).triangularView<Eigen::Upper>();
 }
 
+// The calibrator's weak prior on the odometry's scale error and its drift per minute
+// (calib/calibrator/src/sliding_window.cpp, docs/derivations.md (D33)).
+constexpr double kScalePriorSigma = 0.2;
+constexpr double kScaleRatePriorSigma = 0.2;
+constexpr double kSecondsPerMinute = 60.0;
+
 // The marginal square-root information of (eps_0, calibration) of the chain of samples (header,
 // D76): global rows per sample, odometry increment rows between neighbours, the errors eps_1..eps_n-1
-// eliminated one by one. R's columns while running: (eps_0 | eps_k | calibration).
+// eliminated one by one. R's columns while running: (eps_0 | eps_k | calibration | scale), the
+// scale's two columns (a, b) only when odometry.scale_estimated: the increment's translation rows
+// on them are r_m and tau r_m (D33), r_m = C_k^T (r_k+1 - r_k), tau its mid time in minutes since
+// the first sample; they are eliminated at the end, with the calibrator's prior on them.
 // rowsAt(k) gives sample k's rows, built as the elimination reaches them: memory O(1) in the window.
 Eigen::MatrixXd eliminateBodyChain(const std::vector<MotionSample>& window,
                                    const std::function<SampleRows(std::size_t)>& rowsAt, const OdometryNoise& odometry,
                                    const Eigen::Vector3d& origin_a) {
   SampleRows next = rowsAt(0);
   const Eigen::Index nc = next.calibration.cols();
-  const Eigen::Index cols = 12 + nc;
+  const Eigen::Index ns = odometry.scale_estimated ? 2 : 0;
+  const Eigen::Index cols = 12 + nc + ns;
   Eigen::MatrixXd R(0, cols);
   for (std::size_t k = 0; k + 1 < window.size(); ++k) {
     const SampleRows here = std::move(next);
@@ -66,9 +76,10 @@ Eigen::MatrixXd eliminateBodyChain(const std::vector<MotionSample>& window,
     Vector6d w;
     w << Eigen::Vector3d::Constant(1.0 / (odometry.rotation_rad_per_sqrt_s * std::sqrt(dt))),
         Eigen::Vector3d::Constant(1.0 / (odometry.translation_m_per_sqrt_s * std::sqrt(dt)));
-    const IncrementJacobians J = odometryIncrementJacobians(relativeToWindowOrigin(window[k], origin_a),
-                                                           relativeToWindowOrigin(window[k + 1], origin_a));
-    // Columns of this step: (eps_k | eps_0, eps_k+1, calibration); at k = 0, eps_k is eps_0 itself.
+    const SE3 T_k = relativeToWindowOrigin(window[k], origin_a);
+    const SE3 T_k1 = relativeToWindowOrigin(window[k + 1], origin_a);
+    const IncrementJacobians J = odometryIncrementJacobians(T_k, T_k1);
+    // Columns of this step: (eps_k | eps_0, eps_k+1, calibration, scale); at k = 0, eps_k is eps_0 itself.
     const Eigen::Index mg = here.body.rows();
     const Eigen::Index prior_rows = k == 0 ? mg : R.rows();
     Eigen::MatrixXd stack = Eigen::MatrixXd::Zero(prior_rows + 6 + next.body.rows(), 6 + cols);
@@ -78,10 +89,17 @@ Eigen::MatrixXd eliminateBodyChain(const std::vector<MotionSample>& window,
     } else {
       stack.block(0, 0, prior_rows, 6) = R.middleCols(6, 6);
       stack.block(0, 6, prior_rows, 6) = R.leftCols(6);
-      stack.block(0, 18, prior_rows, nc) = R.rightCols(nc);
+      stack.block(0, 18, prior_rows, nc + ns) = R.rightCols(nc + ns);
     }
     stack.block<6, 6>(prior_rows, 0) = w.asDiagonal() * J.J_e_eps_k;
     stack.block<6, 6>(prior_rows, 12) = w.asDiagonal() * J.J_e_eps_k1;
+    if (ns > 0) {
+      const Eigen::Vector3d r_m = T_k.rotation().matrix().transpose() * (T_k1.translation() - T_k.translation());
+      const double tau_min =
+          toSeconds((window[k].t_ns + window[k + 1].t_ns) / 2 - window.front().t_ns) / kSecondsPerMinute;
+      stack.block<3, 1>(prior_rows + 3, 18 + nc) = w.tail<3>().asDiagonal() * r_m;
+      stack.block<3, 1>(prior_rows + 3, 19 + nc) = tau_min * (w.tail<3>().asDiagonal() * r_m);
+    }
     stack.block(prior_rows + 6, 12, next.body.rows(), 6) = next.body;
     stack.block(prior_rows + 6, 18, next.body.rows(), nc) = next.calibration;
     if (k == 0) {
@@ -94,10 +112,17 @@ Eigen::MatrixXd eliminateBodyChain(const std::vector<MotionSample>& window,
       R = compress(schurComplementSqrt(stack.leftCols(6), stack.rightCols(cols), 0.0));
     }
   }
-  // Eliminate the last sample's error: the columns (eps_n-1 | eps_0, calibration).
-  Eigen::MatrixXd kept(R.rows(), 6 + nc);
-  kept << R.leftCols(6), R.rightCols(nc);
-  return compress(schurComplementSqrt(R.middleCols(6, 6), kept, 0.0));
+  // Eliminate the last sample's error: the columns (eps_n-1 | eps_0, calibration, scale).
+  Eigen::MatrixXd kept(R.rows(), 6 + nc + ns);
+  kept << R.leftCols(6), R.rightCols(nc + ns);
+  Eigen::MatrixXd reduced = compress(schurComplementSqrt(R.middleCols(6, 6), kept, 0.0));
+  if (ns == 0) return reduced;
+  // Then the scale, under its prior (which keeps its block regular without translation).
+  Eigen::MatrixXd with_prior = Eigen::MatrixXd::Zero(reduced.rows() + 2, reduced.cols());
+  with_prior.topRows(reduced.rows()) = reduced;
+  with_prior(reduced.rows(), 6 + nc) = 1.0 / kScalePriorSigma;
+  with_prior(reduced.rows() + 1, 7 + nc) = 1.0 / kScaleRatePriorSigma;
+  return compress(schurComplementSqrt(with_prior.rightCols(2), with_prior.leftCols(6 + nc), 0.0));
 }
 
 std::vector<ParameterBlock> bodyPoseBlocks() {

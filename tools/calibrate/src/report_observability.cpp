@@ -51,7 +51,8 @@ std::optional<report::ObservabilitySection> observabilityOverTime(const LoadedIn
   base.motion.translation_m = options.tolerances.translation_m;
   // The noise levels the calibrator used (estimated from the data, or as configured), for the
   // odometry too: the analysis then weighs the data as the estimate did.
-  base.odometry_noise = {estimate.noise.local_rotation_rad_per_sqrt_s, estimate.noise.local_translation_m_per_sqrt_s};
+  base.odometry_noise = {estimate.noise.local_rotation_rad_per_sqrt_s, estimate.noise.local_translation_m_per_sqrt_s,
+                         estimate.odometry_scale.has_value()};
 
   report::ObservabilitySection section;
   for (const ParameterReport& p : estimate.parameters) {

@@ -33,6 +33,9 @@ void addCalibrationOptions(CLI::App& app, CalibrationSettings& c) {
   addToleranceOptions(app, c.tolerances, group);
   app.add_option("--window", c.window, "sliding-window length in keyframes")
       ->check(CLI::Range(kMinWindowKeyframes, 100000))->capture_default_str()->group(group);
+  app.add_flag("--metric-odometry", c.metric_odometry,
+               "take the odometry's translation as metric: do not estimate its scale and scale drift")
+      ->group(group);
 }
 
 void validate(const CalibrationSettings& c) {
@@ -87,6 +90,7 @@ CalibratorOptions toCalibratorOptions(const CalibrationSettings& c, GlobalSensor
   o.global_translation_noise_m = c.global_translation_noise;
   o.tolerances = c.tolerances;
   o.window_keyframes = static_cast<std::size_t>(c.window);
+  if (c.metric_odometry) o.odometry_scale = CalibratorOptions::OdometryScale::kKnown;
   return o;
 }
 

@@ -68,8 +68,10 @@ static int runTool(int argc, char** argv) {
   // default is exact odometry, which --exact-odometry restores).
   const obscal::CalibratorOptions calibrator_defaults;
   options.odometry_noise = {calibrator_defaults.local_rotation_noise_rad_per_sqrt_s,
-                            calibrator_defaults.local_translation_noise_m_per_sqrt_s};
+                            calibrator_defaults.local_translation_noise_m_per_sqrt_s,
+                            calibrator_defaults.odometry_scale == obscal::CalibratorOptions::OdometryScale::kEstimated};
   bool exact_odometry = false;
+  bool metric_odometry = false;
   std::string sensors = obscal::sensorConfigurationName(options.configuration);
   std::vector<double> initial_extrinsic;
   std::optional<double> initial_time_offset_s;
@@ -98,6 +100,10 @@ static int runTool(int argc, char** argv) {
   auto* exact = app.add_flag("--exact-odometry", exact_odometry,
                              "A, B: take the odometry as exact (no random walk: as if the relative motion were known perfectly)")
                     ->group(group);
+  app.add_flag("--metric-odometry", metric_odometry,
+               "A, B: take the odometry's translation as metric (the calibrator's --metric-odometry: its scale and "
+               "scale drift are not estimated)")
+      ->group(group);
   app.add_option("--pixel-noise", options.camera.pixel_sigma, "C: image noise, px")->capture_default_str();
   app.add_option("--focal-px", options.camera.focal_px, "C: focal length, px")->capture_default_str();
   app.add_option("--landmarks", options.scene.landmark_count, "C: number of synthetic landmarks")->capture_default_str();
@@ -151,6 +157,7 @@ static int runTool(int argc, char** argv) {
     const obscal::degeneracy::LoadedPoses loaded = obscal::degeneracy::loadPoses(input);
     obscal::degeneracy::RunDescription run{loaded.source, loaded.format, loaded.samples.size(), window_s, {}};
     run.assumptions.push_back("the global sensor measures at every pose used");
+    if (metric_odometry) options.odometry_noise.scale_estimated = false;
     if (exact_odometry) options.odometry_noise = {};
     if (obscal::odometryIsProcessModel(options.configuration)) {
       run.assumptions.push_back(
@@ -159,7 +166,9 @@ static int runTool(int argc, char** argv) {
                                obscal::cli::formatNumber(options.odometry_noise.rotation_rad_per_sqrt_s) +
                                " rad/sqrt(s) and " +
                                obscal::cli::formatNumber(options.odometry_noise.translation_m_per_sqrt_s) +
-                               " m/sqrt(s) between the poses used (the calibrator's model)");
+                               " m/sqrt(s) between the poses used" +
+                               (options.odometry_noise.scale_estimated ? ", its scale and scale drift unknown" : "") +
+                               " (the calibrator's model)");
     }
     if (options.configuration == obscal::SensorConfiguration::kImuCamera) {
       run.assumptions.push_back("C: the IMU trajectory is the given poses (zero biases, inputs reproducing them)");

@@ -148,6 +148,13 @@ Document calibrationDocument(const CalibrationEstimate& e, const CalibratorOptio
     doc["noise_levels"]["note"] = "local_*: the random walk of the sensor odometry's increments (the IMU's noise is "
                                   "its densities)";
   }
+  if (e.odometry_scale) {
+    doc["odometry_scale"] = {{"at_start", e.odometry_scale->at(e.odometry_scale->origin_ns)},
+                             {"drift_per_min", e.odometry_scale->drift_per_min},
+                             {"note", "the factor that makes the odometry's translation metric, estimated with the "
+                                      "calibration (at_start + drift_per_min * minutes since the first keyframe); "
+                                      "--metric-odometry takes it as 1"}};
+  }
   doc["consistency_check"] = e.consistency.note;
   const MeasurementCounts& c = e.counts;
   doc["calibrator_counts"] = {{"local_accepted", c.local_accepted},

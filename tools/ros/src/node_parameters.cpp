@@ -109,6 +109,7 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
   readPositive(nh, "translation_tolerance_m", c.calibration.tolerances.translation_m, known);
   readPositive(nh, "time_offset_tolerance_s", c.calibration.tolerances.time_s, known);
   read(nh, "window", c.calibration.window, known);
+  read(nh, "metric_odometry", c.calibration.metric_odometry, known);
 
   read(nh, "json", c.json, known);
   read(nh, "body_frame", c.body_frame, known);

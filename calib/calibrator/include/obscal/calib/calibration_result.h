@@ -88,6 +88,13 @@ struct ConsistencyResult {
   std::vector<std::pair<CalibrationBlock, double>> distances_sigma;
 };
 
+struct OdometryScaleEstimate {
+  double error = 0.0;          // a: the scale at the origin is 1 + a
+  double drift_per_min = 0.0;  // b: its change per minute
+  Timestamp origin_ns = 0;     // body time of the first keyframe
+  double at(Timestamp t_ns) const { return 1.0 + error + drift_per_min * toSeconds(t_ns - origin_ns) / 60.0; }
+};
+
 struct CalibrationEstimate {
   bool valid = false;   // false until the calibrator has been initialised; see `status`
   std::string status;   // e.g. "initialised", "waiting for data: ...", "initialisation refused: ..."
@@ -107,6 +114,10 @@ struct CalibrationEstimate {
   std::optional<TimeOffsetEstimate> time_offset_search;
   // A camera against a target: the corners' reprojection errors at the estimate, over every image.
   std::optional<ReprojectionStatistics> reprojection;
+  // The odometry's estimated scale s(t) = 1 + error + drift_per_min (t - origin) / 60 s, the factor
+  // that makes its translation increments metric (0.98 for an odometry 2 % long; a nuisance,
+  // CalibratorOptions::odometry_scale; docs/derivations.md (D33)), when it was estimated.
+  std::optional<OdometryScaleEstimate> odometry_scale;
   bool allTrusted() const;
   // The block's report, or nullptr when the estimate has none (a position sensor's rotation).
   const ParameterReport* find(CalibrationBlock block) const;

@@ -81,6 +81,14 @@ struct CalibratorOptions {
   enum class TranslationFrame { kAuto, kSameAsAttitude, kEstimated };
   TranslationFrame odometry_translation_frame = TranslationFrame::kAuto;
 
+  // The odometry's translation scale (an odometry body): kEstimated estimates s = 1 + a + b tau,
+  // a scale error a and its drift b per minute since the first keyframe, as a nuisance of the
+  // calibration (RelativePoseNuisanceCost; docs/derivations.md (D33)): a wheel radius off by a
+  // percent, or the scale drift of monocular VO, would otherwise be absorbed by the lever arm.
+  // kKnown takes the odometry's translation as metric.
+  enum class OdometryScale { kKnown, kEstimated };
+  OdometryScale odometry_scale = OdometryScale::kEstimated;
+
   // Run the split-half consistency check (consistency_check.h) in estimate().
   bool consistency_check = true;
 

@@ -11,6 +11,7 @@
 // Residuals are whitened: r = L^T e with L L^T = R^-1 (R the measurement covariance).
 #pragma once
 
+#include <ceres/cost_function.h>
 #include <ceres/sized_cost_function.h>
 
 #include <Eigen/Core>
@@ -38,19 +39,32 @@ class RelativePoseCost final : public ceres::SizedCostFunction<6, 7, 7> {
   Matrix6d sqrt_information_;
 };
 
-// Odometry increment whose translation is resolved in a frame turned by a constant, unknown
-// rotation eps against the odometry's attitude (a VIO whose positions and attitude disagree, a
-// wheel-odometry frame not aligned with the body): y' = (C_m, Exp(eps) r_m), e = y' [-] (T_i^-1 T_j).
-// The rotation part is that of RelativePoseCost; de_r/deps = -(Exp(eps) r_m)^x J_l(eps).
-// Blocks: T_ab_i (7), T_ab_j (7), eps (3, Euclidean, rad).
-class RelativePoseInFrameCost final : public ceres::SizedCostFunction<6, 7, 7, 3> {
+// Odometry increment with nuisances of the odometry itself, each optional:
+//   - a translation frame turned by a constant, unknown rotation eps against the odometry's
+//     attitude (a VIO whose positions and attitude disagree, a wheel-odometry frame not aligned
+//     with the body);
+//   - a scale s = 1 + a + b tau of its translation (a wheel radius off by a percent, the scale
+//     drift of monocular VO or SLAM), tau the increment's mid time in minutes since the scale's
+//     origin (docs/derivations.md (D33)).
+// y' = (C_m, s Exp(eps) r_m), e = y' [-] (T_i^-1 T_j). The rotation part is that of
+// RelativePoseCost; with e_r = r' - C_m C_p^T r_p (D26):
+//   de_r/deps = -s (Exp(eps) r_m)^x J_l(eps),  de_r/da = Exp(eps) r_m,  de_r/db = tau Exp(eps) r_m.
+// Blocks: T_ab_i (7), T_ab_j (7), then eps (3, Euclidean, rad) if the frame is free, then (a, b)
+// (2, Euclidean; b per minute) if the scale is.
+class RelativePoseNuisanceCost final : public ceres::CostFunction {
  public:
-  RelativePoseInFrameCost(const SE3& T_ij_measured, const Matrix6d& covariance);
+  struct Nuisances {
+    bool frame = false;
+    bool scale = false;
+    double scale_tau_min = 0.0;  // tau of this increment
+  };
+  RelativePoseNuisanceCost(const SE3& T_ij_measured, const Matrix6d& covariance, const Nuisances& nuisances);
   bool Evaluate(const double* const* parameters, double* residuals, double** jacobians) const override;
 
  private:
   SE3 measured_;
   Matrix6d sqrt_information_;
+  Nuisances nuisances_;
 };
 
 // Global pose at stamp t_c against keyframe k (body time t_k): e = globalPoseError(y_meas,

@@ -62,6 +62,11 @@ struct GlobalPoseNoise {
 struct OdometryNoise {
   double rotation_rad_per_sqrt_s = 0.0;
   double translation_m_per_sqrt_s = 0.0;
+  // With modelled noise: the odometry's scale and its drift are unknown, as the calibrator
+  // estimates them by default (CalibratorOptions::odometry_scale; docs/derivations.md (D33)), two
+  // nuisance columns eliminated with the calibrator's weak prior on them. Exact odometry (both
+  // levels zero) is exact in scale too.
+  bool scale_estimated = false;
 
   bool modelled() const { return rotation_rad_per_sqrt_s > 0.0 || translation_m_per_sqrt_s > 0.0; }
   // InvalidArgument unless both are zero or both finite and > 0.

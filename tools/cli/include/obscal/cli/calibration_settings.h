@@ -37,6 +37,7 @@ struct CalibrationSettings {
   bool noise_given = false;
   ParameterTolerances tolerances = CalibratorOptions().tolerances;
   int window = static_cast<int>(CalibratorOptions().window_keyframes);
+  bool metric_odometry = false;  // the odometry's scale is known (CalibratorOptions::OdometryScale::kKnown)
 };
 
 void addCalibrationOptions(CLI::App& app, CalibrationSettings& settings);

@@ -19,9 +19,9 @@
 #include "obscal/core/se3.h"
 #include "obscal/core/trajectory.h"
 
-namespace obscal::bench {
+namespace obscal::test {
 
 SE3 relativeMotionFit(const Trajectory& local_T_ob, const Trajectory& global_T_ac, double tau_bc_s,
                       const std::vector<double>& horizons_s = {0.5, 1.0, 2.0});
 
-}  // namespace obscal::bench
+}  // namespace obscal::test

@@ -7,7 +7,7 @@
 
 #include "obscal/core/errors.h"
 
-namespace obscal::bench {
+namespace obscal::test {
 namespace {
 
 struct Increment {
@@ -88,4 +88,4 @@ SE3 relativeMotionFit(const Trajectory& local_T_ob, const Trajectory& global_T_a
   return SE3(C, N.ldlt().solve(b));
 }
 
-}  // namespace obscal::bench
+}  // namespace obscal::test
