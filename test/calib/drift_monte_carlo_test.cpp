@@ -8,11 +8,12 @@
 // aim (1.2 x the bound) is asserted with that factor on top. The mean NEES over N runs is
 // chi2_{7N} / N for an honest covariance: asserted inside its two-sided 99 % band.
 //
-// The aim is missed today in every case, for reasons in the estimator's noise model
-// (docs/calibrator.md, "Drift robustness"): the tests are disabled, with the numbers of
-// calib_bench's 100 runs (RMSE / CRB of the groups rotation / translation / time offset, mean NEES
-// for 7 dof against the 95 % band of the mean, [6.29, 7.75]). Run them with
-// --gtest_also_run_disabled_tests once the estimator models the drift.
+// The scale and white cases meet the aim since the odometry's scale is estimated (session 8,
+// docs/calibrator.md "Drift robustness"; calib_bench's 20 runs: 0.79 / 1.26 / 0.98 and 0.79 / 1.28
+// / 0.97 of the bound for rotation / translation / time offset, mean NEES 5.67 and 5.71 for 7 dof,
+// band of the mean [5.46, 8.73]). The world case still misses it, for a reason in the estimator's
+// noise model: its test is disabled, with the numbers; run it with --gtest_also_run_disabled_tests
+// once the estimator models the world's drift.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -91,25 +92,21 @@ void expectTheFullAim(const DriftCase& d) {
   expectHonestCovariance(d, mc);
 }
 
-// 1.82 / 1.22 / 1.21, NEES 6.30 (inside its band since D101; 1.84 / 1.22 / 1.28, NEES 5.14 before): the world's rotation drift turns the global positions, kAuto frees
-// the odometry translation frame and the rotation rests on rotations alone (forced
-// kSameAsAttitude, 20 runs: 1.05 / 1.37 / 1.18, NEES 4.86); the drift's translation in the body
-// frame is correlated with its rotation and grows with the distance from the world origin, which
-// the isotropic, independent odometry walk cannot represent.
+// 1.80 / 1.41 / 1.23, NEES 7.85 (20 runs, session 8): the world's rotation drift turns the global
+// positions, in 1 run of 20 kAuto still frees the odometry translation frame (D45) and the rotation
+// rests on rotations alone; the drift's translation in the body frame is correlated with its
+// rotation and grows with the distance from the world origin, which the isotropic, independent
+// odometry walk cannot represent. Needed: the world alignment as a random-walk state.
 TEST(DriftMonteCarloTest, DISABLED_WorldAlignmentRandomWalkAtTheBound) { expectTheFullAim(driftCases(kDurationS)[0]); }
 
-// 1.40 / 3.13 / 1.59, NEES 7.32 (1.38 / 3.36 / 1.67, NEES 4.29 before D101): no scale state; the odometry's increments are 0.5 % long on
-// average and the lever arm absorbs it (|bias| 1.89 mm of the 2.15 mm RMSE, 9.7x the bound on x).
-TEST(DriftMonteCarloTest, DISABLED_OdometryScaleDriftAtTheBound) { expectTheFullAim(driftCases(kDurationS)[1]); }
+// Metric odometry whose scale drifts by 1 %/min: the scale and its drift are estimated (D33).
+// Before, without a scale state, 1.20 / 2.99 / 1.60, NEES 4.92 (20 runs): the lever arm absorbed the
+// increments' 0.5 % average excess length.
+TEST(DriftMonteCarloTest, OdometryScaleDriftAtTheBound) { expectTheFullAim(driftCases(kDurationS)[1]); }
 
-// 1.23 / 1.40 / 1.18, NEES 3.55 (1.31 / 1.57 / 1.35, NEES 2.29 before D101): no walk at all, but
-// the variogram of the 10 s initialisation buffer still fits 0.30 mrad/sqrt(s) and 1.35 mm/sqrt(s)
-// by its scatter (2.6 mm/sqrt(s) before D101), the window's odometry may wander by that over the
-// minute, and its long-horizon information is discarded: the covariance is 1.5-1.9x too large.
-// With the walk at zero the window is at the bound (20 runs: 0.71 / 1.06 / 0.97, NEES 6.43).
-TEST(DriftMonteCarloTest, DISABLED_WhitePoseNoiseOnBothStreamsAtTheBound) {
-  expectTheFullAim(driftCases(kDurationS)[2]);
-}
+// No walk at all in the data: the whole-recording variogram resolves it (session 7; before, the
+// 10 s initialisation buffer's scatter gave a walk the data do not have: 1.23 / 1.40 / 1.18, NEES 3.55).
+TEST(DriftMonteCarloTest, WhitePoseNoiseOnBothStreamsAtTheBound) { expectTheFullAim(driftCases(kDurationS)[2]); }
 
 }  // namespace
 }  // namespace obscal::test
