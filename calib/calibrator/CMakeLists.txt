@@ -1,4 +1,5 @@
 # obscal::calib -- the sliding-window calibrator with its observability gate.
+find_package(Threads REQUIRED)  # the split-half check calibrates its two halves concurrently
 obscal_engine_library(calib
   SOURCES
   src/calibrator.cpp
@@ -27,4 +28,5 @@ obscal_engine_library(calib
   src/noise_levels.cpp
   src/options_validation.cpp
   src/translation_frame.cpp
-  PUBLIC obscal::models obscal::stm obscal::initialization obscal::observability Ceres::ceres)
+  PUBLIC obscal::models obscal::stm obscal::initialization obscal::observability Ceres::ceres
+  PRIVATE Threads::Threads)

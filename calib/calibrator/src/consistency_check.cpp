@@ -1,6 +1,7 @@
 #include "obscal/calib/consistency_check.h"
 
 #include <cmath>
+#include <future>
 #include <sstream>
 #include <string>
 
@@ -54,8 +55,13 @@ void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOption
                                                 std::abs(options.time_offset_search_max_s)) + 1.0);
   CalibrationEstimate halves[2];
   try {
-    halves[0] = calibrateHalf(slice(log, begin, middle, margin), half_options);
+    // The halves share nothing: the first is calibrated on a second thread (the result does not
+    // depend on it; a check costs about the wall time of one half, not of two).
+    std::future<CalibrationEstimate> first = std::async(std::launch::async, [&] {
+      return calibrateHalf(slice(log, begin, middle, margin), half_options);
+    });
     halves[1] = calibrateHalf(slice(log, middle, end, margin), half_options);
+    halves[0] = first.get();
   } catch (const Error& e) {  // a half too degenerate or too short for the calibrator
     result.note = std::string("not checked: a half could not be calibrated (") + e.what() + ")";
     return;

@@ -152,8 +152,9 @@ Document calibrationDocument(const CalibrationEstimate& e, const CalibratorOptio
     doc["odometry_scale"] = {{"at_start", e.odometry_scale->at(e.odometry_scale->origin_ns)},
                              {"drift_per_min", e.odometry_scale->drift_per_min},
                              {"note", "the factor that makes the odometry's translation metric, estimated with the "
-                                      "calibration (at_start + drift_per_min * minutes since the first keyframe); "
-                                      "--metric-odometry takes it as 1"}};
+                                      "calibration (at_start + drift_per_min * minutes since the first keyframe), as "
+                                      "far to be believed as extrinsic_translation is trusted (the two trade where the "
+                                      "motion rotates little); --metric-odometry takes it as 1"}};
   }
   doc["consistency_check"] = e.consistency.note;
   const MeasurementCounts& c = e.counts;
