@@ -11,6 +11,8 @@
 // the difference and the distance as its cause (ParameterReport::halves_disagreement). A block the
 // halves cannot determine is not judged.
 // It runs inside the engine (Calibrator::estimate), so every front end reaches the same verdict.
+// The two halves are calibrated concurrently, the first on a thread of its own (std::async); the
+// outcome does not depend on it.
 #pragma once
 
 #include <string>
