@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/QR>
+
 #include "obscal/observability/imu_null_directions.h"
 #include "obscal/observability/motion_classes.h"
 
@@ -71,6 +73,18 @@ GateResult GatedSolver::gate(const NoiseLevels& noise) {
                                                                 : kOdometrySystemCalibrationColumn;
   return applyObservabilityGate(window_.calibrationInformation(), analyticNullDirections(noise), model_.kind(),
                                 options_.tolerances, column);
+}
+
+std::optional<Eigen::Matrix2d> GatedSolver::odometryScaleCovariance() {
+  const int n = model_.calibrationTangentSize();
+  Eigen::MatrixXd free = Eigen::MatrixXd::Identity(n, n);
+  if (!held_.empty()) {
+    Eigen::MatrixXd held(n, static_cast<Eigen::Index>(held_.size()));
+    for (std::size_t i = 0; i < held_.size(); ++i) held.col(static_cast<Eigen::Index>(i)) = held_[i];
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(held);
+    free = (qr.householderQ() * Eigen::MatrixXd::Identity(n, n)).rightCols(n - held.cols());
+  }
+  return window_.odometryScaleCovariance(free);
 }
 
 GateResult GatedSolver::solve(const NoiseLevels& noise) {

@@ -35,6 +35,9 @@ class GatedSolver {
   GateResult solve(const NoiseLevels& noise);
   // The outcome of the last Ceres solve.
   const SolveOutcome& lastSolve() const { return last_solve_; }
+  // The covariance of the odometry's scale at the last solve, the held directions fixed
+  // (SlidingWindow::odometryScaleCovariance).
+  std::optional<Eigen::Matrix2d> odometryScaleCovariance();
 
  private:
   std::vector<NullDirection> analyticNullDirections(const NoiseLevels& noise);

@@ -149,12 +149,17 @@ Document calibrationDocument(const CalibrationEstimate& e, const CalibratorOptio
                                   "its densities)";
   }
   if (e.odometry_scale) {
-    doc["odometry_scale"] = {{"at_start", e.odometry_scale->at(e.odometry_scale->origin_ns)},
+    // The scale and the lever arm trade where the motion rotates little: it is trusted with it.
+    const ParameterReport* lever_arm = e.find(CalibrationBlock::kExtrinsicTranslation);
+    doc["odometry_scale"] = {{"trusted", lever_arm && lever_arm->trusted},
+                             {"at_start", e.odometry_scale->at(e.odometry_scale->origin_ns)},
+                             {"at_start_stddev", e.odometry_scale->error_stddev},
                              {"drift_per_min", e.odometry_scale->drift_per_min},
+                             {"drift_per_min_stddev", e.odometry_scale->drift_per_min_stddev},
                              {"note", "the factor that makes the odometry's translation metric, estimated with the "
-                                      "calibration (at_start + drift_per_min * minutes since the first keyframe), as "
-                                      "far to be believed as extrinsic_translation is trusted (the two trade where the "
-                                      "motion rotates little); --metric-odometry takes it as 1"}};
+                                      "calibration (at_start + drift_per_min * minutes since the first keyframe); "
+                                      "trusted when extrinsic_translation is (the two trade where the motion rotates "
+                                      "little); --metric-odometry takes it as 1"}};
   }
   doc["consistency_check"] = e.consistency.note;
   const MeasurementCounts& c = e.counts;

@@ -92,6 +92,9 @@ struct OdometryScaleEstimate {
   double error = 0.0;          // a: the scale at the origin is 1 + a
   double drift_per_min = 0.0;  // b: its change per minute
   Timestamp origin_ns = 0;     // body time of the first keyframe
+  // Standard deviations of a and b (the calibration's held directions fixed at the prior).
+  double error_stddev = 0.0;
+  double drift_per_min_stddev = 0.0;
   double at(Timestamp t_ns) const { return 1.0 + error + drift_per_min * toSeconds(t_ns - origin_ns) / 60.0; }
 };
 
