@@ -120,7 +120,7 @@ TEST(OdometryNoiseTest, VanishingNoiseGivesTheExactSystemAndNoiseOnlyRemovesInfo
 // per sample (SE3::plus), RelativePoseCost's rows (predictRelativePose, relativePoseError, D26) and the
 // global rows, dense; with odometry.scale_estimated also the scale (a, b) of the measured translation
 // (D33), its rows by central differences of relativePoseError in a and b, under the calibrator's
-// prior (0.2, 0.2 per minute); then the Schur complement of every pose but the first and of the
+// prior (OdometryScalePrior); then the Schur complement of every pose but the first and of the
 // scale. The reduced system must have this Gram matrix.
 Eigen::MatrixXd fullChainInformation(const std::vector<MotionSample>& window, const SE3& T_bc,
                                      const GlobalPoseNoise& noise, const OdometryNoise& odometry) {
@@ -167,8 +167,8 @@ Eigen::MatrixXd fullChainInformation(const std::vector<MotionSample>& window, co
     }
   }
   if (ns > 0) {
-    J(J.rows() - 2, scale_col) = 1.0 / 0.2;
-    J(J.rows() - 1, scale_col + 1) = 1.0 / 0.2;
+    J(J.rows() - 2, scale_col) = 1.0 / OdometryScalePrior::kErrorSigma;
+    J(J.rows() - 1, scale_col + 1) = 1.0 / OdometryScalePrior::kDriftSigmaPerMin;
   }
   // Keep the first pose and the calibration: move them to the end, eliminate the rest.
   Eigen::MatrixXd ordered(J.rows(), cols);

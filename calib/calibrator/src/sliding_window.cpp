@@ -14,6 +14,7 @@
 #include "obscal/core/ceres_manifolds.h"
 #include "obscal/core/errors.h"
 #include "obscal/core/schur_complement.h"
+#include "obscal/observability/pose_sensor_systems.h"  // OdometryScalePrior
 
 namespace obscal::detail {
 namespace {
@@ -65,12 +66,11 @@ std::shared_ptr<ceres::CostFunction> biasPrior() {
                                                                   kAccelBiasPriorSigma, kAccelBiasPriorSigma});
 }
 
-// A weak prior on the odometry's scale error (a, b) of s = 1 + a + b tau (D33): an odometry's
-// scale is within 20 % and drifts by less than 20 % a minute, so the prior adds nothing the data
-// would contradict, but it keeps the scale regular when the body does not translate (then the
-// increments carry no scale information and it is held here, touching nothing else).
-constexpr double kScalePriorSigma = 0.2;          // a
-constexpr double kScaleRatePriorSigma = 0.2;      // b, per minute
+// A weak prior on the odometry's scale error (a, b) of s = 1 + a + b tau (D33; OdometryScalePrior,
+// shared with the degeneracy checker): an odometry's scale is within 20 % and drifts by less than
+// 20 % a minute, so the prior adds nothing the data would contradict, but it keeps the scale
+// regular when the body does not translate (then the increments carry no scale information and it
+// is held here, touching nothing else).
 constexpr double kSecondsPerMinute = 60.0;
 
 // The covariance of an odometry increment over dt seconds, a random walk of q per sqrt(s) per axis
@@ -132,7 +132,7 @@ void SlidingWindow::add(const GlobalMeasurement& m, Timestamp t_k, const SE3& T_
   }
   if (scaleFree() && !scale_prior_.cost) {
     scale_origin_ns_ = t_k;
-    scale_prior_.cost = std::make_shared<ZeroPriorCost<2>>(std::array<double, 2>{kScalePriorSigma, kScaleRatePriorSigma});
+    scale_prior_.cost = std::make_shared<ZeroPriorCost<2>>(std::array<double, 2>{OdometryScalePrior::kErrorSigma, OdometryScalePrior::kDriftSigmaPerMin});
     scale_prior_.blocks = {vectorBlock(odometry_scale_, 2)};
   }
   const Eigen::MatrixXd covariance = m.covariance.size() > 0 ? m.covariance : model_.defaultCovariance(noise);

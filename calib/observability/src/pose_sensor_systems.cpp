@@ -48,10 +48,6 @@ Eigen::MatrixXd compress(const Eigen::MatrixXd& M) {
   return qr.matrixQR().topRows(M.cols()).triangularView<Eigen::Upper>();
 }
 
-// The calibrator's weak prior on the odometry's scale error and its drift per minute
-// (calib/calibrator/src/sliding_window.cpp, docs/derivations.md (D33)).
-constexpr double kScalePriorSigma = 0.2;
-constexpr double kScaleRatePriorSigma = 0.2;
 constexpr double kSecondsPerMinute = 60.0;
 
 // The marginal square-root information of (eps_0, calibration) of the chain of samples (header,
@@ -120,8 +116,8 @@ Eigen::MatrixXd eliminateBodyChain(const std::vector<MotionSample>& window,
   // Then the scale, under its prior (which keeps its block regular without translation).
   Eigen::MatrixXd with_prior = Eigen::MatrixXd::Zero(reduced.rows() + 2, reduced.cols());
   with_prior.topRows(reduced.rows()) = reduced;
-  with_prior(reduced.rows(), 6 + nc) = 1.0 / kScalePriorSigma;
-  with_prior(reduced.rows() + 1, 7 + nc) = 1.0 / kScaleRatePriorSigma;
+  with_prior(reduced.rows(), 6 + nc) = 1.0 / OdometryScalePrior::kErrorSigma;
+  with_prior(reduced.rows() + 1, 7 + nc) = 1.0 / OdometryScalePrior::kDriftSigmaPerMin;
   return compress(schurComplementSqrt(with_prior.rightCols(2), with_prior.leftCols(6 + nc), 0.0));
 }
 

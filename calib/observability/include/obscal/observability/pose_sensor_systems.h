@@ -57,6 +57,14 @@ struct GlobalPoseNoise {
   double position_m = 0.01;
 };
 
+// The weak prior on the odometry's scale error a and its drift b per minute (docs/derivations.md
+// (D33)): the calibrator's (calib/calibrator/src/sliding_window.cpp), and the degeneracy checker's
+// when the scale is unknown (OdometryNoise::scale_estimated), which must weigh the data alike.
+struct OdometryScalePrior {
+  static constexpr double kErrorSigma = 0.2;
+  static constexpr double kDriftSigmaPerMin = 0.2;
+};
+
 // The odometry's random walk, in the units of CalibratorOptions::local_*_noise_*_per_sqrt_s. Both zero
 // (the default): exact odometry.
 struct OdometryNoise {
