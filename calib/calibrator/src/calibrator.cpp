@@ -207,10 +207,8 @@ struct Calibrator::Impl {
       return out;
     }
     GateResult result;
-    std::optional<Eigen::Matrix2d> scale_covariance;
     try {
       result = gated.solve(noise);
-      scale_covariance = gated.odometryScaleCovariance();
     } catch (const NumericalFailure& e) {
       out.status = e.what();
       out.counts = counts;
@@ -232,11 +230,7 @@ struct Calibrator::Impl {
     out.covariance = result.covariance;
     out.parameters = result.parameters;
     out.reprojection = window.reprojection();
-    out.odometry_scale = window.odometryScale();
-    if (out.odometry_scale && scale_covariance) {
-      out.odometry_scale->error_stddev = std::sqrt(scale_covariance->coeff(0, 0));
-      out.odometry_scale->drift_per_min_stddev = std::sqrt(scale_covariance->coeff(1, 1));
-    }
+    out.odometry_scale = gated.odometryScale();
     if (!gated.lastSolve().converged) {
       for (ParameterReport& p : out.parameters) {
         p.trusted = false;

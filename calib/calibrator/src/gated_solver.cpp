@@ -5,6 +5,7 @@
 
 #include <Eigen/QR>
 
+#include "obscal/core/schur_complement.h"
 #include "obscal/observability/imu_null_directions.h"
 #include "obscal/observability/motion_classes.h"
 
@@ -71,11 +72,25 @@ std::vector<NullDirection> GatedSolver::imuNullDirections(std::vector<MotionSamp
 GateResult GatedSolver::gate(const NoiseLevels& noise) {
   const int column = options_.body_kind == BodySensorKind::kImu ? model_.imuCalibrationColumn()
                                                                 : kOdometrySystemCalibrationColumn;
-  return applyObservabilityGate(window_.calibrationInformation(), analyticNullDirections(noise), model_.kind(),
+  information_ = window_.marginalInformation();
+  return applyObservabilityGate(calibrationInformation(), analyticNullDirections(noise), model_.kind(),
                                 options_.tolerances, column);
 }
 
-std::optional<Eigen::Matrix2d> GatedSolver::odometryScaleCovariance() {
+int GatedSolver::scaleColumns() const {
+  return static_cast<int>(information_.rows()) - model_.calibrationTangentSize();
+}
+
+Eigen::MatrixXd GatedSolver::calibrationInformation() const {
+  if (scaleColumns() == 0) return information_;
+  return schurComplement(information_, Eigen::VectorXd::Zero(information_.rows()), scaleColumns()).information;
+}
+
+std::optional<OdometryScaleEstimate> GatedSolver::odometryScale() const {
+  std::optional<OdometryScaleEstimate> scale = window_.odometryScale();
+  if (!scale || scaleColumns() != 2) return scale;
+  // The calibration restricted to the directions the gate does not hold (those are fixed at the
+  // prior), then eliminated: the 2x2 block of the inverse.
   const int n = model_.calibrationTangentSize();
   Eigen::MatrixXd free = Eigen::MatrixXd::Identity(n, n);
   if (!held_.empty()) {
@@ -84,7 +99,14 @@ std::optional<Eigen::Matrix2d> GatedSolver::odometryScaleCovariance() {
     const Eigen::HouseholderQR<Eigen::MatrixXd> qr(held);
     free = (qr.householderQ() * Eigen::MatrixXd::Identity(n, n)).rightCols(n - held.cols());
   }
-  return window_.odometryScaleCovariance(free);
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(2 + n, 2 + free.cols());
+  T.topLeftCorner<2, 2>().setIdentity();
+  T.bottomRightCorner(n, free.cols()) = free;
+  const Eigen::MatrixXd M = T.transpose() * information_ * T;
+  const Eigen::MatrixXd covariance = M.ldlt().solve(Eigen::MatrixXd::Identity(M.rows(), M.cols()));
+  scale->error_stddev = std::sqrt(covariance(0, 0));
+  scale->drift_per_min_stddev = std::sqrt(covariance(1, 1));
+  return scale;
 }
 
 GateResult GatedSolver::solve(const NoiseLevels& noise) {

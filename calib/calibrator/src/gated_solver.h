@@ -4,8 +4,8 @@
 // drift with the solver.
 //
 // Contract
-//   solve() may run Ceres twice and evaluates the information once or twice; it throws
-//   NumericalFailure when the information cannot be evaluated. The motion is classified on the
+//   solve() may run Ceres twice and evaluates the information once or twice (the last is kept for
+//   odometryScale()); it throws NumericalFailure when the information cannot be evaluated. The motion is classified on the
 //   estimated body poses (fused with the global sensor) within the sensor model's motion
 //   tolerances, for an IMU body with the IMU configurations' classes and null directions (D, E:
 //   imu_null_directions.h); once general on a converged solve it stays general (more data can only
@@ -35,14 +35,20 @@ class GatedSolver {
   GateResult solve(const NoiseLevels& noise);
   // The outcome of the last Ceres solve.
   const SolveOutcome& lastSolve() const { return last_solve_; }
-  // The covariance of the odometry's scale at the last solve, the held directions fixed
-  // (SlidingWindow::odometryScaleCovariance).
-  std::optional<Eigen::Matrix2d> odometryScaleCovariance();
+  // The odometry's scale at the last solve with its standard deviations (the body states and
+  // nuisances eliminated, the calibration too along the directions the gate does not hold, the held
+  // ones fixed at the prior), from the information the gate read; std::nullopt when it is not
+  // estimated.
+  std::optional<OdometryScaleEstimate> odometryScale() const;
 
  private:
   std::vector<NullDirection> analyticNullDirections(const NoiseLevels& noise);
   std::vector<NullDirection> imuNullDirections(std::vector<MotionSample> motion, const MotionTolerances& tolerances);
   GateResult gate(const NoiseLevels& noise);
+  // The columns of information_ before the calibration's: 2 when the scale is estimated, else 0.
+  int scaleColumns() const;
+  // information_ with the scale eliminated.
+  Eigen::MatrixXd calibrationInformation() const;
   bool latchGeneral(const MotionClassification& classes) const;
 
   static constexpr int kFirstSolveIterationFactor = 5;
@@ -53,6 +59,7 @@ class GatedSolver {
   bool motion_is_general_ = false;
   bool solved_once_ = false;
   std::vector<Eigen::VectorXd> held_;  // the directions the pin holds at the prior
+  Eigen::MatrixXd information_;        // of the last gate: SlidingWindow::marginalInformation
   std::shared_ptr<CalibrationPinCost> pin_;
   SolveOutcome last_solve_;
 };

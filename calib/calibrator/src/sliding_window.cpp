@@ -381,7 +381,7 @@ SolveOutcome SlidingWindow::solve(int iterations, ceres::CostFunction* pin, bool
   return outcome;
 }
 
-Eigen::MatrixXd SlidingWindow::marginalInformation(bool keep_scale) {
+Eigen::MatrixXd SlidingWindow::marginalInformation() {
   ceres::Problem problem(unownedProblem());
   ceres::Problem::EvaluateOptions evaluate;
   evaluate.residual_blocks = buildProblem(problem, nullptr);
@@ -391,7 +391,7 @@ Eigen::MatrixXd SlidingWindow::marginalInformation(bool keep_scale) {
   if (translation_frame_free_) evaluate.parameter_blocks.push_back(translation_frame_);  // a nuisance, eliminated
   if (imu_ && keyframes_.size() > 1) evaluate.parameter_blocks.push_back(gravity_tilt_);  // a nuisance, eliminated
   const bool scale = scale_prior_.cost != nullptr;
-  if (scale) evaluate.parameter_blocks.push_back(odometry_scale_);  // a nuisance, eliminated unless kept
+  if (scale) evaluate.parameter_blocks.push_back(odometry_scale_);  // kept, before the calibration
   for (const Block& b : model_.calibrationBlocks()) evaluate.parameter_blocks.push_back(b.data);
   ceres::CRSMatrix crs;
   double cost = 0.0;
@@ -406,24 +406,9 @@ Eigen::MatrixXd SlidingWindow::marginalInformation(bool keep_scale) {
   Eigen::SparseMatrix<double> J(crs.num_rows, crs.num_cols);
   J.setFromTriplets(triplets.begin(), triplets.end());
   const Eigen::SparseMatrix<double> H = J.transpose() * J;
-  // Eliminates the leading columns (body states, translation frame, gravity, the scale unless kept):
-  // core/schur_complement.h.
-  const int kept = model_.calibrationTangentSize() + (keep_scale && scale ? 2 : 0);
+  // Eliminates the leading columns (body states, translation frame, gravity): core/schur_complement.h.
+  const int kept = model_.calibrationTangentSize() + (scale ? 2 : 0);
   return schurComplement(H, crs.num_cols - kept);
-}
-
-Eigen::MatrixXd SlidingWindow::calibrationInformation() { return marginalInformation(false); }
-
-std::optional<Eigen::Matrix2d> SlidingWindow::odometryScaleCovariance(const Eigen::MatrixXd& free_calibration) {
-  if (!scale_prior_.cost) return std::nullopt;
-  const Eigen::MatrixXd M = marginalInformation(true);  // (a, b | calibration)
-  // Restricted to the calibration directions the gate does not hold (those are fixed at the prior).
-  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(M.rows(), 2 + free_calibration.cols());
-  T.topLeftCorner<2, 2>().setIdentity();
-  T.bottomRightCorner(free_calibration.rows(), free_calibration.cols()) = free_calibration;
-  const Eigen::MatrixXd M_free = T.transpose() * M * T;
-  const Eigen::MatrixXd covariance = M_free.ldlt().solve(Eigen::MatrixXd::Identity(M_free.rows(), M_free.cols()));
-  return Eigen::Matrix2d(covariance.topLeftCorner<2, 2>());
 }
 
 std::vector<MotionSample> SlidingWindow::motionSamples() const {

@@ -103,15 +103,10 @@ class SlidingWindow {
   // `robust` false the global factors go without their Huber loss (a start far from the optimum,
   // where the loss would down-weight nearly every residual and the solver crawl).
   SolveOutcome solve(int iterations, ceres::CostFunction* pin, bool robust = true);
-  // Marginal information of the calibration (docs/derivations.md (D39): the Schur complement of
-  // the body poses and the translation frame), in the tangent order of the sensor model's blocks,
-  // without pins.
-  Eigen::MatrixXd calibrationInformation();
-  // The covariance of the odometry's scale (a, b) (D33): the body states and other nuisances
-  // eliminated, the calibration too along the columns of `free_calibration` (its tangent
-  // directions the gate does not hold; the held ones are fixed at the prior). std::nullopt when
-  // the scale is not estimated.
-  std::optional<Eigen::Matrix2d> odometryScaleCovariance(const Eigen::MatrixXd& free_calibration);
+  // Marginal information (docs/derivations.md (D39): the Schur complement of the body states, the
+  // translation frame and gravity) of the odometry's scale (a, b) when it is estimated, then of the
+  // calibration in the tangent order of the sensor model's blocks; without pins.
+  Eigen::MatrixXd marginalInformation();
   // The estimated pose and twist of every keyframe so far, marginalised ones included.
   std::vector<MotionSample> motionSamples() const;
   // A camera against a target: the pixel errors of every image so far at its current estimate
@@ -149,8 +144,6 @@ class SlidingWindow {
   std::vector<Factor> factors() const;
   // The blocks values() and restore() cover, with their sizes.
   std::vector<std::pair<double*, int>> valueBlocks() const;
-  // The marginal information of the calibration, and with keep_scale of (scale, calibration).
-  Eigen::MatrixXd marginalInformation(bool keep_scale);
   std::vector<ceres::ResidualBlockId> buildProblem(ceres::Problem& problem, ceres::CostFunction* pin, bool robust = true);
 
   const CalibratorOptions& options_;
