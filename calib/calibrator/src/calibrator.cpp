@@ -20,6 +20,7 @@
 #include "options_validation.h"
 #include "sliding_window.h"
 #include "target_image_measurement.h"
+#include "world_origin.h"
 #include "obscal/calib/consistency_check.h"
 #include "obscal/calib/measurement_log.h"
 #include "obscal/calib/cost_functions.h"
@@ -276,29 +277,14 @@ struct Calibrator::Impl {
       }
     }
     last_global_ns = m.t_c_ns;
-    toLocalOrigin(m);
+    // A target camera's world is the target's frame, which its corners fix (world_origin.h).
+    if (options.pose_residuals != PoseResiduals::kTargetCorners) detail::moveToWorldOrigin(m, model->kind(), world_origin);
     if (options.consistency_check) log.global.push_back(m);
     pending.push_back(std::move(m));
     ++counts.global_accepted;
     if (!initialised) tryInitialise(false);
     if (initialised) processPending(false);
     return {true, {}};
-  }
-
-  // The global sensor's world, moved to the first measurement's position. The estimate does not
-  // depend on the origin, but the arithmetic does: far from it (UTM coordinates) every keyframe's
-  // rotation moves its position by |r| per radian and the window's information grows with |r|^2
-  // (a Schur ridge relative to its largest entry was once a false attitude prior there,
-  // core/schur_complement.h). A target camera's world is the target's frame, which its corners fix.
-  void toLocalOrigin(GlobalMeasurement& m) {
-    if (options.pose_residuals == PoseResiduals::kTargetCorners) return;
-    const bool pose = model->kind() == GlobalSensorKind::kPose;
-    if (!world_origin) world_origin = pose ? m.T_ac.translation() : m.r_ca_a;
-    if (pose) {
-      m.T_ac = SE3(m.T_ac.rotation(), m.T_ac.translation() - *world_origin);
-    } else {
-      m.r_ca_a -= *world_origin;
-    }
   }
 
   CalibratorOptions options;
@@ -320,7 +306,7 @@ struct Calibrator::Impl {
   std::string own_noise_note;  // what estimateOwnNoise found, for the status
   bool translation_frame_free = false;
   Timestamp last_global_ns = std::numeric_limits<Timestamp>::min();
-  std::optional<Eigen::Vector3d> world_origin;  // in the global sensor's world, toLocalOrigin
+  std::optional<Eigen::Vector3d> world_origin;  // in the global sensor's world (world_origin.h)
   MeasurementLog log;  // every accepted measurement, for the consistency check
   std::optional<CalibrationEstimate> last_check;
   std::size_t last_check_size = 0;

@@ -8,13 +8,13 @@
 #include <Eigen/SparseCore>
 
 #include "marginalization.h"
+#include "window_priors.h"
 #include "obscal/calib/cost_functions.h"
 #include "obscal/calib/target_corners_cost.h"
 #include "obscal/calib/imu_cost_functions.h"
 #include "obscal/core/ceres_manifolds.h"
 #include "obscal/core/errors.h"
 #include "obscal/core/schur_complement.h"
-#include "obscal/observability/pose_sensor_systems.h"  // OdometryScalePrior
 
 namespace obscal::detail {
 namespace {
@@ -24,53 +24,11 @@ const Se3Manifold kSe3Manifold;
 Block poseBlock(std::array<double, 7>& pose) { return {pose.data(), 7, 6, &kSe3Manifold}; }
 Block vectorBlock(double* data, int size) { return {data, size, size, nullptr}; }
 
-// A weak prior on the first IMU keyframe's biases, at zero with the standard deviations below: a
-// MEMS IMU's biases are well inside them, so the prior adds no information the data would
-// contradict, but it fixes the biases' scale when the motion leaves them unobservable (at rest, an
-// accelerometer bias and a gravity tilt are one direction), which keeps the normal equations
-// regular without touching the calibration. Each segment of IMU data (the first, and every one
-// after a gap) starts with it.
-constexpr double kGyroBiasPriorSigma = 0.1;    // rad/s
-constexpr double kAccelBiasPriorSigma = 1.0;   // m/s^2
-
 // The gauge anchor of a window of increments (rad and m): any value fixes the gauge alike; one of
 // the order of the states' scales keeps the normal equations well conditioned.
 constexpr double kGaugeSigma = 1e-5;
 
-// r_i = x_i / sigma_i: a zero-mean prior on an N-vector block. Written here rather than
-// ceres::NormalPrior, whose Eigen members are allocated inside libceres and freed in this library:
-// with Debian's libceres the two disagree on Eigen's aligned allocation under the sanitizers
-// (AddressSanitizer reports a heap-buffer-overflow in the destructor).
-template <int N>
-class ZeroPriorCost final : public ceres::SizedCostFunction<N, N> {
- public:
-  explicit ZeroPriorCost(const std::array<double, N>& sigmas) : sigmas_(sigmas) {}
-  bool Evaluate(const double* const* parameters, double* residuals, double** jacobians) const override {
-    for (int i = 0; i < N; ++i) residuals[i] = parameters[0][i] / sigmas_[i];
-    if (jacobians && jacobians[0]) {
-      Eigen::Map<Eigen::Matrix<double, N, N, Eigen::RowMajor>> J(jacobians[0]);
-      J.setZero();
-      for (int i = 0; i < N; ++i) J(i, i) = 1.0 / sigmas_[i];
-    }
-    return true;
-  }
-
- private:
-  std::array<double, N> sigmas_;
-};
-
-// On the biases (b_gyro, b_accel).
-std::shared_ptr<ceres::CostFunction> biasPrior() {
-  return std::make_shared<ZeroPriorCost<6>>(std::array<double, 6>{kGyroBiasPriorSigma, kGyroBiasPriorSigma,
-                                                                  kGyroBiasPriorSigma, kAccelBiasPriorSigma,
-                                                                  kAccelBiasPriorSigma, kAccelBiasPriorSigma});
-}
-
-// A weak prior on the odometry's scale error (a, b) of s = 1 + a + b tau (D33; OdometryScalePrior,
-// shared with the degeneracy checker): an odometry's scale is within 20 % and drifts by less than
-// 20 % a minute, so the prior adds nothing the data would contradict, but it keeps the scale
-// regular when the body does not translate (then the increments carry no scale information and it
-// is held here, touching nothing else).
+// The scale's time tau (D33) is in minutes.
 constexpr double kSecondsPerMinute = 60.0;
 
 // The covariance of an odometry increment over dt seconds, a random walk of q per sqrt(s) per axis
@@ -132,7 +90,7 @@ void SlidingWindow::add(const GlobalMeasurement& m, Timestamp t_k, const SE3& T_
   }
   if (scaleFree() && !scale_prior_.cost) {
     scale_origin_ns_ = t_k;
-    scale_prior_.cost = std::make_shared<ZeroPriorCost<2>>(std::array<double, 2>{OdometryScalePrior::kErrorSigma, OdometryScalePrior::kDriftSigmaPerMin});
+    scale_prior_.cost = odometryScalePrior();
     scale_prior_.blocks = {vectorBlock(odometry_scale_, 2)};
   }
   const Eigen::MatrixXd covariance = m.covariance.size() > 0 ? m.covariance : model_.defaultCovariance(noise);
