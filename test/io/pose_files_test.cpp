@@ -213,5 +213,24 @@ TEST(ImuFilesTest, ReadsENotationStampsAndReportsJunkLines) {
   EXPECT_NEAR((imu.back().t_ns - imu.front().t_ns) * 1e-9, 184.0, 1.0);
 }
 
+// Found by fuzz_imu: a stamp of 9e18 ns (beyond 4.3e9 s, where stamp differences could overflow)
+// was read; it is refused like the pose readers refuse it, naming its line.
+TEST(ImuFilesTest, RefusesAnImplausibleStampNamingItsLine) {
+  const TempFile far("1000,0,0,0,0,0,9.8\n9000000000000000000,0,0,0,0,0,9.8\n");
+  try {
+    readImuFile(far.path());
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2u);
+    EXPECT_NE(std::string(e.what()).find("plausible range"), std::string::npos) << e.what();
+  }
+  ReadOptions lenient;
+  lenient.skip_invalid_lines = true;
+  lenient.max_invalid_fraction = 0.5;
+  const auto imu = readImuFile(far.path(), lenient);
+  ASSERT_EQ(imu.size(), 1u);
+  EXPECT_EQ(imu.front().t_ns, 1000);
+}
+
 }  // namespace
 }  // namespace obscal::io

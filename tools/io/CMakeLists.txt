@@ -11,6 +11,7 @@ add_library(obscal_io
   src/text_table.cpp
   src/pose_files.cpp
   src/imu_files.cpp
+  src/stamp_field.cpp
   src/yaml_input.cpp
   src/kalibr_imu_config.cpp
   src/kalibr_target_config.cpp

@@ -3,6 +3,7 @@
 #include "obscal/io/decimal.h"
 #include "obscal/io/text_table.h"
 #include "sample_sequence.h"
+#include "stamp_field.h"
 
 namespace obscal::io {
 
@@ -22,9 +23,10 @@ std::vector<ImuReading> readImuFile(const std::string& path, const ReadOptions& 
                          options, report);
       continue;
     }
-    const auto t = parseNanoseconds(line.fields[0]);
+    std::string why;
+    const auto t = detail::parseStamp(line.fields[0], /*in_ns=*/true, why);
     if (!t) {
-      detail::rejectLine(path, line.number, "timestamp '" + line.fields[0] + "' is not a number", options, report);
+      detail::rejectLine(path, line.number, why, options, report);
       continue;
     }
     ImuReading reading;

@@ -7,6 +7,7 @@
 #include "obscal/io/printable_text.h"
 #include "obscal/io/text_table.h"
 #include "sample_sequence.h"
+#include "stamp_field.h"
 
 namespace obscal::io {
 namespace {
@@ -48,24 +49,6 @@ PoseFileFormat detect(const std::string& path, const TextTable& table) {
                        " comma-separated fields (EuRoC: t[ns],px,py,pz,qw,qx,qy,qz,...; hand-eye: t,x,y,z,qx,qy,qz,qw)");
 }
 
-// A stamp in seconds (or integer nanoseconds) within the plausible range (core/time.h), or the reason
-// it is not one.
-std::optional<Timestamp> parseStamp(const std::string& field, bool in_ns, std::string& why) {
-  const auto t = in_ns ? parseNanoseconds(field) : parseSecondsAsNanoseconds(field);
-  if (t && isPlausibleStamp(*t)) return t;
-  const auto as_double = parseFiniteDouble(field);
-  if (!as_double) {
-    why = "timestamp " + quotedField(field) + " is not a number (expected " +
-          (in_ns ? "integer nanoseconds" : "seconds, e.g. 1403636579.763555") + ")";
-  } else if (!in_ns && std::abs(*as_double) > 1e11) {
-    why = "timestamp " + quotedField(field) + " is too large for seconds: this format's stamps are in seconds, " +
-          "and this looks like nanoseconds (divide by 1e9, or use the EuRoC CSV format)";
-  } else {
-    why = "timestamp " + quotedField(field) + " is outside the plausible range of +-4.3e9 s";
-  }
-  return std::nullopt;
-}
-
 struct FieldLayout {
   std::size_t min_fields;
   bool stamp_in_ns;
@@ -86,7 +69,7 @@ std::optional<StampedPose> parsePose(const TextLine& line, const FieldLayout& la
     why = "expected at least " + std::to_string(layout.min_fields) + " fields, found " + std::to_string(line.fields.size());
     return std::nullopt;
   }
-  const auto t = parseStamp(line.fields[0], layout.stamp_in_ns, why);
+  const auto t = detail::parseStamp(line.fields[0], layout.stamp_in_ns, why);
   if (!t) return std::nullopt;
   double v[8];
   const char* names[8] = {"", "x", "y", "z", "", "", "", ""};
@@ -181,7 +164,7 @@ std::vector<StampedPosition> readPositionFile(const std::string& path, PositionF
       continue;
     }
     std::string why;
-    const auto t = parseStamp(line.fields[0], stamp_in_ns, why);
+    const auto t = detail::parseStamp(line.fields[0], stamp_in_ns, why);
     if (!t) {
       detail::rejectLine(path, line.number, why, options, report);
       continue;
