@@ -86,10 +86,17 @@ TEST(DegeneracyCliTest, OdometryNoiseIsModelledByDefault) {
   EXPECT_GT(noisy["overall"]["calibration"]["extrinsic_translation"]["standard_deviation"][2].get<double>(), 0.02);
   EXPECT_EQ(noisy["odometry_noise"]["rotation_rad_per_sqrt_s"], 0.001);  // the calibrator's defaults
   EXPECT_EQ(noisy["odometry_noise"]["translation_m_per_sqrt_s"], 0.002);
+  EXPECT_EQ(noisy["odometry_noise"]["scale_estimated"], true);  // as the calibrator's default
   EXPECT_NE(noisy["assumptions"].dump().find("random walk"), std::string::npos) << noisy["assumptions"].dump();
   const nlohmann::json exact = runJson(args + " --exact-odometry", 0);
   EXPECT_EQ(exact["overall"]["calibration"]["extrinsic_translation"]["verdict"], "observable");
   EXPECT_EQ(exact["odometry_noise"]["rotation_rad_per_sqrt_s"], 0.0);
+  EXPECT_EQ(exact["odometry_noise"]["scale_estimated"], false);
+  // A known scale only adds information.
+  const nlohmann::json metric = runJson(args + " --metric-odometry", 3);
+  EXPECT_EQ(metric["odometry_noise"]["scale_estimated"], false);
+  EXPECT_LE(metric["overall"]["calibration"]["extrinsic_translation"]["standard_deviation"][2].get<double>(),
+            noisy["overall"]["calibration"]["extrinsic_translation"]["standard_deviation"][2].get<double>());
   // A larger random walk only weakens it further.
   const nlohmann::json worse = runJson(args + " --local-translation-noise 0.02 --local-rotation-noise 0.01", 3);
   EXPECT_GT(worse["overall"]["calibration"]["extrinsic_translation"]["standard_deviation"][2].get<double>(),

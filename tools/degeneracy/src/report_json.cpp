@@ -98,9 +98,11 @@ nlohmann::json runJson(const RunDescription& run, const DegeneracyOptions& optio
   out["window_s"] = run.window_s;
   out["assumptions"] = run.assumptions;
   if (odometryIsProcessModel(options.configuration)) {
-    // Zero: the odometry was taken as exact (--exact-odometry).
+    // Zero: the odometry was taken as exact (--exact-odometry). scale_estimated: its scale and scale
+    // drift taken as unknown (false with --metric-odometry or exact odometry).
     out["odometry_noise"] = {{"rotation_rad_per_sqrt_s", options.odometry_noise.rotation_rad_per_sqrt_s},
-                             {"translation_m_per_sqrt_s", options.odometry_noise.translation_m_per_sqrt_s}};
+                             {"translation_m_per_sqrt_s", options.odometry_noise.translation_m_per_sqrt_s},
+                             {"scale_estimated", options.odometry_noise.scale_estimated}};
   }
   out["tolerances"] = {{"rotation_rad", options.tolerances.rotation_rad},
                        {"translation_m", options.tolerances.translation_m},
