@@ -47,7 +47,9 @@ std::optional<CalibrationEstimate> recalibrateWithNoiseOfAllData(const Measureme
   if (samples.size() < kMinimumNoiseSamples) return std::nullopt;
   const std::unique_ptr<GlobalSensorModel> model = GlobalSensorModel::make(options);
   model->setExtrinsic(estimate.T_bc);
-  const NoiseLevels all = model->estimateNoise(samples, T_ao, estimate.noise);
+  NoiseFitOptions fit;
+  fit.min_walk_significance = kWalkSignificanceOfAllData;
+  const NoiseLevels all = model->estimateNoise(samples, T_ao, estimate.noise, fit);
   if (!materiallyDifferent(all, estimate.noise, log.sensor)) return std::nullopt;
 
   Calibrator again(withFixedNoise(options, all));
