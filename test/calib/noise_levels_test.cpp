@@ -104,54 +104,6 @@ TEST(NoiseLevelsTest, WhiteNoiseAloneGivesNoWalk) {
   EXPECT_NEAR(levels.global_translation_m, truth.white_translation, 0.1 * truth.white_translation);
 }
 
-// The walk's significance test (NoiseFitOptions::min_walk_significance, docs/derivations.md (D102)):
-// a slope that the scatter of the variances explains is dropped, one that stands above it is kept.
-TEST(NoiseLevelsTest, StructureLineDropsASlopeWithinItsScatter) {
-  const std::vector<double> h = {0.1, 0.2, 0.4, 0.8, 1.6, 3.2};
-  const std::vector<double> scattered = {4.0e-6, 4.12e-6, 3.94e-6, 4.1e-6, 3.98e-6, 4.16e-6};
-  EXPECT_GT(fitStructureLine(h, scattered).y(), 0.0);
-  const Eigen::Vector2d white = fitStructureLine(h, scattered, 3.0);
-  EXPECT_EQ(white.y(), 0.0);
-  EXPECT_NEAR(white.x(), 4.05e-6, 0.05e-6);
-  // The same scatter on a line that rises by 50 % over the horizons: kept.
-  std::vector<double> rising;
-  for (std::size_t k = 0; k < h.size(); ++k) rising.push_back(scattered[k] + 6e-7 * h[k]);
-  EXPECT_NEAR(fitStructureLine(h, rising, 3.0).y(), 6e-7, 2e-7);
-}
-
-// White data (no walk), seeds 1-20: the plain fit keeps the variogram's scatter as a walk in 19 of
-// the 40 levels, the tested one in 1. A real walk of the simulated world drift's size (0.5
-// deg/sqrt(min) = 1.1 mrad/sqrt(s), 4 mm/sqrt(s)) stands far above its scatter and is kept exactly.
-// What the test costs: a walk near the resolution of 120 s at 2 mrad of white noise (0.3
-// mrad/sqrt(s), 1 mm/sqrt(s)) is dropped in 6 of 10 seeds; the split-half check, which must pass
-// under the levels before the calibrator adopts them, is what guards that case (noise_refinement.h).
-TEST(NoiseLevelsTest, WalkSignificanceDropsTheScatterAndKeepsARealWalk) {
-  const SE3 T_bc(SO3::Exp(Eigen::Vector3d(0.1, -0.2, 0.3)), Eigen::Vector3d(0.05, -0.02, 0.1));
-  NoiseFitOptions tested;
-  tested.min_walk_significance = 3.0;
-  int kept_plain = 0, kept_tested = 0;
-  for (std::uint32_t seed = 1; seed <= 20; ++seed) {
-    const std::vector<NoiseSample> white = simulate({0.0, 0.0, 0.002, 0.005}, T_bc, seed);
-    const NoiseLevels plain = estimatePoseNoiseLevels(white, T_bc);
-    const NoiseLevels levels = estimatePoseNoiseLevels(white, T_bc, tested);
-    kept_plain += (plain.local_rotation_rad_per_sqrt_s > 1e-6) + (plain.local_translation_m_per_sqrt_s > 1e-6);
-    kept_tested += (levels.local_rotation_rad_per_sqrt_s > 1e-6) + (levels.local_translation_m_per_sqrt_s > 1e-6);
-    EXPECT_NEAR(levels.global_rotation_rad, 0.002, 0.0002) << "seed " << seed;
-    EXPECT_NEAR(levels.global_translation_m, 0.005, 0.0005) << "seed " << seed;
-  }
-  EXPECT_GE(kept_plain, 10);
-  EXPECT_LE(kept_tested, 2);
-  const TrueLevels truth{1.1e-3, 4e-3, 0.002, 0.005};
-  for (std::uint32_t seed = 1; seed <= 10; ++seed) {
-    const std::vector<NoiseSample> drifting = simulate(truth, T_bc, seed);
-    const NoiseLevels plain = estimatePoseNoiseLevels(drifting, T_bc);
-    const NoiseLevels levels = estimatePoseNoiseLevels(drifting, T_bc, tested);
-    EXPECT_EQ(levels.local_rotation_rad_per_sqrt_s, plain.local_rotation_rad_per_sqrt_s) << "seed " << seed;
-    EXPECT_EQ(levels.local_translation_m_per_sqrt_s, plain.local_translation_m_per_sqrt_s) << "seed " << seed;
-    EXPECT_NEAR(levels.local_rotation_rad_per_sqrt_s, truth.walk_rotation, 0.25 * truth.walk_rotation) << "seed " << seed;
-  }
-}
-
 TEST(NoiseLevelsTest, OutliersDoNotInflateTheLevels) {
   const TrueLevels truth{0.01, 0.02, 0.002, 0.005};
   std::vector<NoiseSample> samples = simulate(truth, SE3(), 7);

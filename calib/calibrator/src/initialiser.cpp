@@ -145,7 +145,7 @@ std::string Initialiser::estimateNoise(const LocalStream& local, const GlobalMea
   if (samples.size() < kMinimumNoiseSamples) {
     return "noise levels: as configured (" + std::to_string(samples.size()) + " samples are too few to estimate them)";
   }
-  state.noise = model_.estimateNoise(samples, state.T_ao, state.noise, NoiseFitOptions{});
+  state.noise = model_.estimateNoise(samples, state.T_ao, state.noise);
   state.noise_estimated = true;
   std::ostringstream note;
   note << "noise levels from the data: local " << state.noise.local_rotation_rad_per_sqrt_s << " rad/sqrt(s), "

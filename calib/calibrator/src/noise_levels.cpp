@@ -96,14 +96,13 @@ double whiteLevel(double intercept, double walk_per_sqrt_s, double spacing_s, do
 
 }  // namespace
 
-Eigen::Vector2d fitStructureLine(const std::vector<double>& horizons_s, const std::vector<double>& variances,
-                                 double min_slope_significance) {
+Eigen::Vector2d fitStructureLine(const std::vector<double>& horizons_s, const std::vector<double>& variances) {
   if (horizons_s.size() != variances.size() || horizons_s.empty()) {
     throw InvalidArgument("fitStructureLine: need as many variances as horizons, at least one");
   }
   // Weighted least squares on rows (1, h) / S = 1: every horizon counts in relative error, the
   // precision of a variance estimate being proportional to the variance itself.
-  auto normalEquations = [&](bool intercept, bool slope) {
+  auto fit = [&](bool intercept, bool slope) {
     Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
     Eigen::Vector2d y = Eigen::Vector2d::Zero();
     for (std::size_t k = 0; k < horizons_s.size(); ++k) {
@@ -114,34 +113,20 @@ Eigen::Vector2d fitStructureLine(const std::vector<double>& horizons_s, const st
     }
     if (!intercept) A(0, 0) = 1.0;
     if (!slope) A(1, 1) = 1.0;
-    return std::make_pair(A, y);
-  };
-  auto fit = [&](bool intercept, bool slope) {
-    const auto [A, y] = normalEquations(intercept, slope);
     return Eigen::Vector2d(A.ldlt().solve(y));
-  };
-  // sum_k ((a + b h_k) / S_k - 1)^2: the weighted squared residuals.
-  auto misfit = [&](const Eigen::Vector2d& c) {
-    double sum = 0.0;
-    for (std::size_t k = 0; k < horizons_s.size(); ++k) {
-      if (variances[k] > 0.0) sum += std::pow((c.x() + c.y() * horizons_s[k]) / variances[k] - 1.0, 2);
-    }
-    return sum;
   };
   Eigen::Vector2d ab = horizons_s.size() >= 2 ? fit(true, true) : Eigen::Vector2d(-1.0, -1.0);
   if (ab.x() < 0.0 || ab.y() < 0.0) {
     const Eigen::Vector2d white = fit(true, false);
     const Eigen::Vector2d walk = fit(false, true);
+    auto misfit = [&](const Eigen::Vector2d& c) {
+      double sum = 0.0;
+      for (std::size_t k = 0; k < horizons_s.size(); ++k) {
+        if (variances[k] > 0.0) sum += std::pow((c.x() + c.y() * horizons_s[k]) / variances[k] - 1.0, 2);
+      }
+      return sum;
+    };
     ab = misfit(white) <= misfit(walk) ? white : walk;
-  }
-  // The slope's standard error: the residual variance misfit / (K - 2) times (A^-1)_bb (D102).
-  const std::size_t used = static_cast<std::size_t>(
-      std::count_if(variances.begin(), variances.end(), [](double v) { return v > 0.0; }));
-  if (min_slope_significance > 0.0 && used >= 3 && ab.x() > 0.0 && ab.y() > 0.0) {
-    const Eigen::Matrix2d A = normalEquations(true, true).first;
-    const double residual_variance = misfit(ab) / static_cast<double>(used - 2);
-    const double slope_se = std::sqrt(residual_variance * A.inverse()(1, 1));
-    if (ab.y() < min_slope_significance * slope_se) ab = fit(true, false);
   }
   return ab.cwiseMax(0.0);
 }
@@ -161,7 +146,7 @@ NoiseLevels estimatePoseNoiseLevels(const std::vector<NoiseSample>& samples, con
       variogram(samples, options.max_horizon_s, [&](std::size_t i, std::size_t j) -> Increment {
         return {discrepancy(i, j).head<3>(), 0.0};
       });
-  const Eigen::Vector2d r = fitStructureLine(rotation.horizons_s, rotation.variances, options.min_walk_significance);
+  const Eigen::Vector2d r = fitStructureLine(rotation.horizons_s, rotation.variances);
   // The translation part r_o - Exp(phi) r_g of the split difference is turned by the white rotation
   // error at j (both streams', per-axis variance r.x() / 2 together) about the displacement r of the
   // increment: a per-axis variance r.x() |r|^2 / 3 beside the line (D101). The calibrator's global
@@ -173,7 +158,7 @@ NoiseLevels estimatePoseNoiseLevels(const std::vector<NoiseSample>& samples, con
                 r.x() * odometry.translation().squaredNorm() / 3.0};
       });
   const double spacing_s = rotation.horizons_s.front();
-  const Eigen::Vector2d t = fitStructureLine(translation.horizons_s, translation.variances, options.min_walk_significance);
+  const Eigen::Vector2d t = fitStructureLine(translation.horizons_s, translation.variances);
   NoiseLevels levels;
   levels.local_rotation_rad_per_sqrt_s = std::max(options.min_rotation_rad, std::sqrt(r.y()));
   levels.local_translation_m_per_sqrt_s = std::max(options.min_translation_m, std::sqrt(t.y()));
@@ -192,7 +177,7 @@ NoiseLevels estimatePositionNoiseLevels(const std::vector<NoiseSample>& samples,
   for (const NoiseSample& s : samples) d.push_back(s.r_ca_a - T_ao.act(s.T_ob.act(r_cb_b)));
   const Variogram translation = variogram(
       samples, options.max_horizon_s, [&](std::size_t i, std::size_t j) -> Increment { return {d[j] - d[i], 0.0}; });
-  const Eigen::Vector2d t = fitStructureLine(translation.horizons_s, translation.variances, options.min_walk_significance);
+  const Eigen::Vector2d t = fitStructureLine(translation.horizons_s, translation.variances);
   NoiseLevels levels = given;
   levels.local_translation_m_per_sqrt_s = std::max(options.min_translation_m, std::sqrt(t.y()));
   levels.global_translation_m = whiteLevel(t.x(), levels.local_translation_m_per_sqrt_s, translation.horizons_s.front(),

@@ -47,9 +47,7 @@ std::optional<CalibrationEstimate> recalibrateWithNoiseOfAllData(const Measureme
   if (samples.size() < kMinimumNoiseSamples) return std::nullopt;
   const std::unique_ptr<GlobalSensorModel> model = GlobalSensorModel::make(options);
   model->setExtrinsic(estimate.T_bc);
-  NoiseFitOptions fit;
-  fit.min_walk_significance = kWalkSignificanceOfAllData;
-  const NoiseLevels all = model->estimateNoise(samples, T_ao, estimate.noise, fit);
+  const NoiseLevels all = model->estimateNoise(samples, T_ao, estimate.noise);
   if (!materiallyDifferent(all, estimate.noise, log.sensor)) return std::nullopt;
 
   Calibrator again(withFixedNoise(options, all));

@@ -11,8 +11,7 @@
 // Contract
 //   keyframeNoiseSamples: one NoiseSample per keyframe spacing, at the body time t_c + tau of each
 //   global measurement that the local stream covers outside its gaps (the initialisation's rule).
-//   adoptNoiseOfAllData: the levels of the whole log at the estimate's extrinsic and time offset,
-//   a walk kept only where it stands out of the variogram's scatter (kWalkSignificanceOfAllData);
+//   adoptNoiseOfAllData: the levels of the whole log at the estimate's extrinsic and time offset;
 //   when one of them differs from the estimate's by more than the factor kMaterialNoiseChange, the
 //   log is calibrated again with the new levels fixed and split-half checked under them. That
 //   estimate, with its check, replaces `estimate` (true) only when the halves agree on every block:
@@ -39,19 +38,6 @@
 namespace obscal::detail {
 
 constexpr double kMaterialNoiseChange = 1.25;
-
-// The whole recording resolves a walk where the initialisation buffer cannot: a slope below three
-// of its standard errors is taken as none (NoiseFitOptions::min_walk_significance, D102). Kept, such
-// a walk lets the odometry wander by what the data cannot show and discards the information of the
-// long horizons (simulated white noise: the lever arm's weak axis at 1.25x its bound, at 1.07x with
-// the true levels).
-constexpr double kWalkSignificanceOfAllData = 3.0;
-
-// The whole recording resolves a walk where the initialisation buffer cannot: a slope below three
-// of its standard errors is taken as none (NoiseFitOptions::min_walk_significance, D102). Kept, such
-// a walk lets the odometry wander by what the data cannot show and discards the information of the
-// long horizons (simulated white noise: the lever arm's weak axis at 1.25x its bound, at 1.07x with
-// the true levels).
 
 template <typename Globals>
 std::vector<NoiseSample> keyframeNoiseSamples(const LocalStream& local, const Globals& globals, double tau_bc_s,

@@ -133,9 +133,8 @@ class PoseSensorModel final : public GlobalSensorModel {
     return out;
   }
 
-  NoiseLevels estimateNoise(const std::vector<NoiseSample>& samples, const SE3&, const NoiseLevels&,
-                            const NoiseFitOptions& fit) const override {
-    return estimatePoseNoiseLevels(samples, extrinsic(), fit);
+  NoiseLevels estimateNoise(const std::vector<NoiseSample>& samples, const SE3&, const NoiseLevels&) const override {
+    return estimatePoseNoiseLevels(samples, extrinsic());
   }
 
   // The pixel noise of target images from their own camera poses (the least-squares fit of 6

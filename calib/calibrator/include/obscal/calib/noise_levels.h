@@ -15,9 +15,7 @@
 //   a straight line in h. S is measured at horizons of 1, 2, 4, ... keyframe spacings (up to
 //   max_horizon_s and a quarter of the data), each robustly (median of |d|^2 over the chi-square
 //   median, so that gross outliers do not inflate it), and the line fitted with non-negative
-//   intercept and slope by least squares in relative error. With min_walk_significance > 0 the
-//   slope is kept only where it stands that many standard errors above zero (D102); otherwise the
-//   discrepancy is taken as white. A drift that is bounded at long
+//   intercept and slope by least squares in relative error. A drift that is bounded at long
 //   horizons (S grows less than linearly) is then over-predicted there: the model errs on the
 //   cautious side.
 //   For a pose sensor d is the split difference of the two increments in the body frame
@@ -58,11 +56,6 @@ struct NoiseSample {
 
 struct NoiseFitOptions {
   double max_horizon_s = 10.0;
-  // The walk (the line's slope) is set to zero unless it stands this many standard errors above
-  // zero (fitStructureLine); 0 keeps every positive slope. Only for data long enough to resolve a
-  // walk (the whole recording, noise_refinement.h): on a short buffer, where a walk shows at
-  // horizons it lacks, a slope of little significance is kept, which is the cautious error.
-  double min_walk_significance = 0.0;
   // Lower bounds of the returned levels: the calibrator's factors need positive variances.
   double min_rotation_rad = 1e-6;
   double min_translation_m = 1e-6;
@@ -70,12 +63,8 @@ struct NoiseFitOptions {
 
 constexpr std::size_t kMinimumNoiseSamples = 16;
 
-// Intercept a >= 0 and slope b >= 0 of S(h) = a + b h, least squares in relative error. With
-// min_slope_significance > 0 and at least 3 horizons, a slope below that many of its standard
-// errors (from the scatter of the variances about the line, D102) is dropped and the intercept
-// fitted alone.
-Eigen::Vector2d fitStructureLine(const std::vector<double>& horizons_s, const std::vector<double>& variances,
-                                 double min_slope_significance = 0.0);
+// Intercept a >= 0 and slope b >= 0 of S(h) = a + b h, least squares in relative error.
+Eigen::Vector2d fitStructureLine(const std::vector<double>& horizons_s, const std::vector<double>& variances);
 
 NoiseLevels estimatePoseNoiseLevels(const std::vector<NoiseSample>& samples, const SE3& T_bc,
                                     const NoiseFitOptions& options = {});
