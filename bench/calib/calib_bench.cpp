@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--drift-duration", drift_duration_s, "seconds of data per drift run")->check(CLI::Range(20.0, 1e4));
   app.add_option("--drift-case", drift_case, "only this drift case")
-      ->check(CLI::IsMember({"all", "world", "scale", "white"}));
+      ->check(CLI::IsMember({"all", "world", "scale", "white", "slow"}));
   app.add_option("--imu-runs", imu_runs, "Monte Carlo runs of the imu section")->check(CLI::PositiveNumber);
   app.add_option("--imu-speed-duration", imu_speed_duration_s, "seconds of data of the imu section's speed run")
       ->check(CLI::Range(30.0, 1e5));

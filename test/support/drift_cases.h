@@ -6,7 +6,9 @@
 //   scale    the local odometry's scale drifting by 1 %/min (applyOdometryScaleDrift); the odometry,
 //            because scale drift is what monocular VO and SLAM do, while the global sensor is the
 //            metric reference (motion capture, GPS) a calibration is run against;
-//   white    nothing more: white pose noise on both streams.
+//   white    nothing more: white pose noise on both streams;
+//   slow     world's drift at 0.15 deg and 0.6 cm per sqrt(min), near what 60 s of these streams
+//            resolve (D102): a walk the whole-recording variogram may take for scatter.
 // The calibrator runs with the options a user gets (noise levels estimated from the data, the
 // odometry translation frame decided from the data), without the split-half check, which only
 // changes trust, not the estimate or its covariance.
@@ -40,7 +42,10 @@ inline std::vector<DriftCase> driftCases(double duration_s) {
   world.world.position_m_per_sqrt_s = 0.02 / kSqrtMinute;
   const DriftCase scale{"scale drift of the local odometry (1 %/min)", base, {}, 0.01 / 60.0};
   const DriftCase white{"white pose noise on both streams", base, {}, 0.0};
-  return {world, scale, white};
+  DriftCase slow{"slow world-alignment random walk (0.15 deg, 0.6 cm per sqrt(min))", base, {}, 0.0};
+  slow.world.rotation_rad_per_sqrt_s = 0.15 * kDegree / kSqrtMinute;
+  slow.world.position_m_per_sqrt_s = 0.006 / kSqrtMinute;
+  return {world, scale, white, slow};
 }
 
 // The case's motion (from base.seed, fixed) with noise and drift drawn from noise_seed.
