@@ -38,41 +38,53 @@ CalibrationEstimate calibrateHalf(const MeasurementLog& part, const CalibratorOp
 
 double splitHalfQuantile(int dimension) { return dimension == 3 ? 16.27 : 10.83; }
 
-void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOptions& options,
-                               CalibrationEstimate& estimate) {
-  ConsistencyResult& result = estimate.consistency;
-  result = ConsistencyResult{};
-  if (!estimate.valid || log.global.size() < 2) {
-    result.note = "not checked: no estimate";
-    return;
+SplitHalves calibrateSplitHalves(const MeasurementLog& log, const CalibratorOptions& options, const NoiseLevels& noise) {
+  SplitHalves split;
+  if (log.global.size() < 2) {
+    split.note = "not checked: no estimate";
+    return split;
   }
-  const CalibratorOptions half_options = detail::withFixedNoise(options, estimate.noise);
-
-  const Timestamp begin = log.global.front().t_c_ns;
-  const Timestamp end = log.global.back().t_c_ns + 1;
-  const Timestamp middle = begin + (end - begin) / 2;
+  const CalibratorOptions half_options = detail::withFixedNoise(options, noise);
+  split.begin_ns = log.global.front().t_c_ns;
+  split.end_ns = log.global.back().t_c_ns + 1;
+  split.middle_ns = split.begin_ns + (split.end_ns - split.begin_ns) / 2;
   const Timestamp margin = fromSeconds(std::max(std::abs(options.time_offset_search_min_s),
                                                 std::abs(options.time_offset_search_max_s)) + 1.0);
-  CalibrationEstimate halves[2];
   try {
     // The halves share nothing: the first is calibrated on a second thread (the result does not
     // depend on it; a check costs about the wall time of one half, not of two).
     std::future<CalibrationEstimate> first = std::async(std::launch::async, [&] {
-      return calibrateHalf(slice(log, begin, middle, margin), half_options);
+      return calibrateHalf(slice(log, split.begin_ns, split.middle_ns, margin), half_options);
     });
-    halves[1] = calibrateHalf(slice(log, middle, end, margin), half_options);
-    halves[0] = first.get();
+    split.halves[1] = calibrateHalf(slice(log, split.middle_ns, split.end_ns, margin), half_options);
+    split.halves[0] = first.get();
   } catch (const Error& e) {  // a half too degenerate or too short for the calibrator
-    result.note = std::string("not checked: a half could not be calibrated (") + e.what() + ")";
+    split.note = std::string("not checked: a half could not be calibrated (") + e.what() + ")";
+    return split;
+  }
+  if (!split.halves[0].valid || !split.halves[1].valid) {
+    split.note = "not checked: a half is too short to calibrate on its own";
+    return split;
+  }
+  split.calibrated = true;
+  return split;
+}
+
+void judgeSplitHalves(const SplitHalves& split, CalibrationEstimate& estimate) {
+  ConsistencyResult& result = estimate.consistency;
+  result = ConsistencyResult{};
+  if (!estimate.valid) {
+    result.note = "not checked: no estimate";
     return;
   }
-  if (!halves[0].valid || !halves[1].valid) {
-    result.note = "not checked: a half is too short to calibrate on its own";
+  if (!split.calibrated) {
+    result.note = split.note;
     return;
   }
+  const CalibrationEstimate* halves = split.halves;
   result.checked = true;
   result.halves = {halves[0], halves[1]};
-  result.begin_ns = begin, result.middle_ns = middle, result.end_ns = end;
+  result.begin_ns = split.begin_ns, result.middle_ns = split.middle_ns, result.end_ns = split.end_ns;
   std::ostringstream summary;
   for (ParameterReport& p : estimate.parameters) {
     const ParameterReport* a = halves[0].find(p.block);
@@ -92,6 +104,15 @@ void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOption
     }
   }
   result.note = "split-half distances: " + summary.str();
+}
+
+void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOptions& options,
+                               CalibrationEstimate& estimate) {
+  if (!estimate.valid) {
+    judgeSplitHalves(SplitHalves{}, estimate);
+    return;
+  }
+  judgeSplitHalves(calibrateSplitHalves(log, options, estimate.noise), estimate);
 }
 
 void carryOverConsistency(const CalibrationEstimate& checked, CalibrationEstimate& estimate) {

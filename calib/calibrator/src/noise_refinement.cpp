@@ -1,6 +1,7 @@
 #include "noise_refinement.h"
 
 #include <algorithm>
+#include <future>
 #include <sstream>
 
 #include "fixed_noise_options.h"
@@ -35,7 +36,8 @@ std::vector<StampedPose> withScale(const std::vector<StampedPose>& poses,
 }
 
 // The estimate of the log under the levels of its whole recording, when they differ materially from
-// `estimate`'s; `note` names them.
+// `estimate`'s, split-half checked under them; `note` names them. The halves need only the levels,
+// so they are calibrated while the whole log is (the result does not depend on it).
 std::optional<CalibrationEstimate> recalibrateWithNoiseOfAllData(const MeasurementLog& log,
                                                                  const CalibratorOptions& options,
                                                                  const CalibrationEstimate& estimate, const SE3& T_ao,
@@ -50,10 +52,15 @@ std::optional<CalibrationEstimate> recalibrateWithNoiseOfAllData(const Measureme
   const NoiseLevels all = model->estimateNoise(samples, T_ao, estimate.noise);
   if (!materiallyDifferent(all, estimate.noise, log.sensor)) return std::nullopt;
 
-  Calibrator again(withFixedNoise(options, all));
-  replay(log, again);
-  CalibrationEstimate out = again.estimate(ConsistencyRefresh::kFresh);
+  std::future<CalibrationEstimate> whole = std::async(std::launch::async, [&] {
+    Calibrator again(withFixedNoise(options, all));
+    replay(log, again);
+    return again.estimate(ConsistencyRefresh::kFresh);
+  });
+  const SplitHalves split = calibrateSplitHalves(log, options, all);
+  CalibrationEstimate out = whole.get();
   if (!out.valid) return std::nullopt;
+  judgeSplitHalves(split, out);
   out.noise_estimated = true;
   std::ostringstream text;
   text << "noise levels of all " << samples.size() << " keyframes: local " << all.local_rotation_rad_per_sqrt_s
@@ -71,7 +78,6 @@ bool adoptNoiseOfAllData(const MeasurementLog& log, const CalibratorOptions& opt
   std::optional<CalibrationEstimate> again =
       recalibrateWithNoiseOfAllData(log, options, estimate, T_ao, keyframe_spacing, levels);
   if (!again) return false;
-  checkSplitHalfConsistency(log, options, *again);
   for (const ParameterReport& p : again->parameters) {
     if (p.halves_disagreement) {
       estimate.status += "; not used, as the halves disagree under them: " + levels;

@@ -20,14 +20,31 @@
 #include "obscal/calib/calibration_result.h"
 #include "obscal/calib/calibrator_options.h"
 #include "obscal/calib/measurement_log.h"
+#include "obscal/calib/noise_levels.h"
+#include "obscal/core/time.h"
 
 namespace obscal {
 
 // Runs the check on `log` and marks the inconsistent blocks of `estimate` untrusted (their
 // halves_disagreement set); `estimate.consistency` receives the outcome. `options` are the full
-// run's, with the noise levels it used.
+// run's, with the noise levels it used. The same as judgeSplitHalves(calibrateSplitHalves(log,
+// options, estimate.noise), estimate) for a valid estimate.
 void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOptions& options,
                                CalibrationEstimate& estimate);
+
+// The check in its two steps, for a caller that knows the levels before the estimate (the
+// whole-recording levels, noise_refinement.h: the halves are calibrated while the whole log is).
+// calibrateSplitHalves calibrates both halves of `log` with `options` and the levels `noise` fixed;
+// `note` says why they are missing when `calibrated` is false.
+struct SplitHalves {
+  bool calibrated = false;
+  std::string note;
+  CalibrationEstimate halves[2];
+  Timestamp begin_ns = 0, middle_ns = 0, end_ns = 0;
+};
+SplitHalves calibrateSplitHalves(const MeasurementLog& log, const CalibratorOptions& options, const NoiseLevels& noise);
+// Compares the halves under `estimate` (calibrated with the same levels) as checkSplitHalfConsistency does.
+void judgeSplitHalves(const SplitHalves& split, CalibrationEstimate& estimate);
 
 // Applies an earlier check's outcome to a newer estimate without running it again: the outcome is
 // copied, and every block the earlier check found inconsistent is untrusted again (live tools reuse
