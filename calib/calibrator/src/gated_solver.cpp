@@ -117,8 +117,10 @@ GateResult GatedSolver::solve(const NoiseLevels& noise) {
   solved_once_ = true;
   const std::vector<double> start = window_.values();
   auto solveWindow = [&] {
-    if (first) window_.solve(kFirstSolveIterationFactor * options_.max_iterations, pin_.get(), false);
-    return window_.solve(first ? kFirstSolveIterationFactor * options_.max_iterations : options_.max_iterations, pin_.get());
+    if (!first) return window_.solve(options_.max_iterations, pin_.get(), SlidingWindow::SolveStart::kNear);
+    const int iterations = kFirstSolveIterationFactor * options_.max_iterations;
+    window_.solve(iterations, pin_.get(), SlidingWindow::SolveStart::kFar, false);
+    return window_.solve(iterations, pin_.get(), SlidingWindow::SolveStart::kFar);
   };
   last_solve_ = solveWindow();
   GateResult result = gate(noise);

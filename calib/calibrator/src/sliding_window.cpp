@@ -313,7 +313,7 @@ void SlidingWindow::restore(const std::vector<double>& values) {
   }
 }
 
-SolveOutcome SlidingWindow::solve(int iterations, ceres::CostFunction* pin, bool robust) {
+SolveOutcome SlidingWindow::solve(int iterations, ceres::CostFunction* pin, SolveStart start, bool robust) {
   solved_ = true;
   refreshImuTwists();
   ceres::Problem problem(unownedProblem());
@@ -324,6 +324,7 @@ SolveOutcome SlidingWindow::solve(int iterations, ceres::CostFunction* pin, bool
   solver_options.num_threads = 1;
   solver_options.logging_type = ceres::SILENT;
   solver_options.function_tolerance = 1e-10;
+  if (start == SolveStart::kNear) solver_options.initial_trust_region_radius = kNearStartTrustRegionRadius;
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options, &problem, &summary);
   for (auto& kf : keyframes_) Eigen::Map<Eigen::Vector4d>(kf->pose.data()).normalize();

@@ -99,10 +99,20 @@ class SlidingWindow {
   std::vector<double> values() const;
   void restore(const std::vector<double>& values);
 
+  // Where a solve starts. kFar: the initialisation's values; the trust region starts at Ceres'
+  // default and grows from cautious steps. kNear: the last solution, only the new keyframes placed
+  // by the odometry, where Gauss-Newton steps are good from the first: the trust region starts at
+  // kNearStartTrustRegionRadius. From Ceres' default, the window's weakly anchored low-frequency
+  // modes took damped steps that grew threefold per iteration (11-12 iterations per solve); on
+  // 600 s of simulated motion the solves take 1128 iterations instead of 2804, for the same
+  // solution within 1e-9 of its values.
+  enum class SolveStart { kFar, kNear };
+  static constexpr double kNearStartTrustRegionRadius = 1e8;
+
   // Solves the window (and prior) with the optional `pin` on the calibration blocks; with
   // `robust` false the global factors go without their Huber loss (a start far from the optimum,
   // where the loss would down-weight nearly every residual and the solver crawl).
-  SolveOutcome solve(int iterations, ceres::CostFunction* pin, bool robust = true);
+  SolveOutcome solve(int iterations, ceres::CostFunction* pin, SolveStart start, bool robust = true);
   // Marginal information (docs/derivations.md (D39): the Schur complement of the body states, the
   // translation frame and gravity) of the odometry's scale (a, b) when it is estimated, then of the
   // calibration in the tangent order of the sensor model's blocks; without pins.
