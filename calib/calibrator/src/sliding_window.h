@@ -101,7 +101,7 @@ class SlidingWindow {
 
   // Where a solve starts. kFar: the initialisation's values; the trust region starts at Ceres'
   // default and grows from cautious steps. kNear: the last solution, only the new keyframes placed
-  // by the odometry, where Gauss-Newton steps are good from the first: the trust region starts at
+  // by the odometry (or the IMU), where Gauss-Newton steps are good from the first: the trust region starts at
   // kNearStartTrustRegionRadius. From Ceres' default, the window's weakly anchored low-frequency
   // modes took damped steps that grew threefold per iteration (11-12 iterations per solve); on
   // 600 s of simulated motion the solves take 1128 iterations instead of 2804, for the same
