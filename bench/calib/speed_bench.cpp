@@ -175,6 +175,15 @@ void throughputTable(double duration_s) {
   std::printf("  aim 100x real time on one core: %s\n", duration_s / t.wall >= 100.0 ? "met" : "MISSED");
   std::printf("  result valid %s, %zu keyframes, %zu marginalised\n", t.result.valid ? "yes" : "no",
               t.result.counts.keyframes, t.result.counts.marginalized);
+  // What a user's run costs: the same data with the defaults, so also the split-half check and,
+  // when the whole recording's noise levels differ from the first 10 s's, a second calibration.
+  const FeedTiming defaults = timedFeed(CalibratorOptions{}, log);
+  const bool adopted = defaults.result.status.find("noise levels of all") != std::string::npos &&
+                       defaults.result.status.find("not used") == std::string::npos;
+  std::printf("  the same with the defaults (noise levels from the data, the split-half check): wall %.2f s, CPU\n"
+              "  %.2f s -> %.0fx real time (wall), %.0fx (CPU); whole-recording levels %s\n",
+              defaults.wall, defaults.cpu, duration_s / defaults.wall, duration_s / defaults.cpu,
+              adopted ? "adopted (calibrated again and checked under them)" : "not adopted");
   std::printf("\nPeak memory: VmHWM %.1f MB (%s), %.1f MB resident before the feed with the simulated data\n"
               "  loaded; process lifetime peak (ru_maxrss) %.1f MB. Heap in use by the calibrator (mallinfo2, sampled\n"
               "  every %zu calls and after every call over 1 ms): peak %.2f MB above the %.1f MB before the feed.\n",
