@@ -108,7 +108,7 @@ TEST(DriftMonteCarloTest, OdometryScaleDriftAtTheBound) { expectTheFullAim(drift
 // 10 s initialisation buffer's scatter gave a walk the data do not have: 1.23 / 1.40 / 1.18, NEES 3.55).
 TEST(DriftMonteCarloTest, WhitePoseNoiseOnBothStreamsAtTheBound) { expectTheFullAim(driftCases(kDurationS)[2]); }
 
-// A world drift near what 60 s resolve (0.15 deg and 0.6 cm per sqrt(min), D102): the variogram
+// A world drift near what 60 s resolve (0.15 deg and 0.6 cm per sqrt(min), D100): the variogram
 // may take its walk for scatter, and a walk dropped there makes the covariance optimistic. 20 runs
 // (session 9): 0.87 / 1.39 / 1.13, NEES 7.37 in its band; the translation misses its aim as in the
 // world case. A test that dropped walks within 3 standard errors of zero gave NEES 20.9 here (and

@@ -108,11 +108,7 @@ void judgeSplitHalves(const SplitHalves& split, CalibrationEstimate& estimate) {
 
 void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOptions& options,
                                CalibrationEstimate& estimate) {
-  if (!estimate.valid) {
-    judgeSplitHalves(SplitHalves{}, estimate);
-    return;
-  }
-  judgeSplitHalves(calibrateSplitHalves(log, options, estimate.noise), estimate);
+  judgeSplitHalves(estimate.valid ? calibrateSplitHalves(log, options, estimate.noise) : SplitHalves{}, estimate);
 }
 
 void carryOverConsistency(const CalibrationEstimate& checked, CalibrationEstimate& estimate) {
