@@ -6,7 +6,7 @@ obscal_engine_library(calib
   src/gated_solver.cpp
   src/global_sensor_model.cpp
   src/initialiser.cpp
-  src/noise_refinement.cpp
+  src/whole_recording_model.cpp
   src/imu_initialisation.cpp
   src/imu_keyframe_start.cpp
   src/imu_stream.cpp

@@ -27,7 +27,7 @@ obscal_add_test(translation_frame_test
 target_include_directories(translation_frame_test PRIVATE ${PROJECT_SOURCE_DIR}/calib/calibrator/src)
 
 # The drift cases of issue 10 against their Cramer-Rao bound (a few Monte Carlo runs; calib_bench
-# runs 100).
+# runs 100), and the translation frame's decision on them.
 obscal_add_test(calib_drift_test
-  SOURCES drift_monte_carlo_test.cpp
+  SOURCES drift_monte_carlo_test.cpp translation_frame_decision_test.cpp
   LIBS obscal_test_support)

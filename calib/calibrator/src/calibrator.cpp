@@ -16,7 +16,7 @@
 #include "imu_stream.h"
 #include "initialiser.h"
 #include "local_stream.h"
-#include "noise_refinement.h"
+#include "whole_recording_model.h"
 #include "options_validation.h"
 #include "sliding_window.h"
 #include "target_image_measurement.h"
@@ -219,6 +219,7 @@ struct Calibrator::Impl {
     out.time_offset_search = initialiser.timeOffsetSearch();
     out.noise = noise;
     out.noise_estimated = noise_estimated;
+    out.translation_frame_estimated = translation_frame_free;
     if (gated.lastSolve().failed) {
       out.status = gated.lastSolve().reason;
       return out;
@@ -238,16 +239,21 @@ struct Calibrator::Impl {
         p.solver_issue = gated.lastSolve().reason;
       }
     }
-    if (refresh == ConsistencyRefresh::kFresh && adoptNoiseOfAllData(out)) return out;
+    if (refresh == ConsistencyRefresh::kFresh && adoptModelOfAllData(out)) return out;
     applyConsistencyCheck(out, refresh);
     return out;
   }
 
-  // A final estimate with its levels from the data: those of the whole recording where the halves
-  // agree under them (noise_refinement.h). An adopted estimate carries its own check.
-  bool adoptNoiseOfAllData(CalibrationEstimate& out) {
-    if (!noise_estimated || imuBody() || !options.consistency_check || !out.valid) return false;
-    if (!detail::adoptNoiseOfAllData(log, decidedOptions(), T_ao, keyframe_spacing, out)) return false;
+  // A final estimate under the model of its whole recording where the initialisation decided it
+  // from its buffer (levels from the data, a translation frame freed by kAuto) and the halves agree
+  // under it (whole_recording_model.h). An adopted estimate carries its own check.
+  bool adoptModelOfAllData(CalibrationEstimate& out) {
+    const detail::DataDecisions decisions{
+        noise_estimated,
+        translation_frame_free && options.odometry_translation_frame == CalibratorOptions::TranslationFrame::kAuto};
+    if (!(decisions.noise_from_data || decisions.translation_frame_freed)) return false;
+    if (imuBody() || !options.consistency_check || !out.valid) return false;
+    if (!detail::adoptModelOfAllData(log, decidedOptions(), decisions, T_ao, keyframe_spacing, out)) return false;
     last_check = out;
     last_check_size = log.global.size();
     return true;

@@ -4,7 +4,7 @@
 #include <limits>
 #include <sstream>
 
-#include "noise_refinement.h"
+#include "whole_recording_model.h"
 
 namespace obscal::detail {
 namespace {

@@ -183,31 +183,6 @@ class PoseSensorModel final : public GlobalSensorModel {
     return SO3::fromMatrix(R);
   }
 
-  // The pairs of body-frame translation increments (translation_frame.h) over ~0.5 s steps of the
-  // buffered data. V1_02's VIO shows 5.3 deg between them on its first 10 s (sd 0.44 deg).
-  static TranslationIncrements translationIncrements(const Trajectory& local, const GlobalMeasurements& globals,
-                                                     const SE3& T_bc_init, double tau_bc_s) {
-    const Timestamp step = fromSeconds(0.5);
-    const SE3 T_cb = T_bc_init.inverse();
-    TranslationIncrements increments;
-    std::optional<std::pair<SE3, SE3>> previous;  // (T_ob, T_ab) at the previous step
-    Timestamp previous_t = 0;
-    for (const GlobalMeasurement& m : globals) {
-      if (previous && m.t_c_ns - previous_t < step) continue;
-      const Timestamp t_b = m.t_c_ns + fromSeconds(tau_bc_s);
-      if (!local.contains(t_b)) continue;
-      const SE3 T_ob = local.poseAt(t_b);
-      const SE3 T_ab = m.T_ac * T_cb;
-      if (previous) {
-        increments.emplace_back((previous->first.inverse() * T_ob).translation(),
-                                (previous->second.inverse() * T_ab).translation());
-      }
-      previous = std::make_pair(T_ob, T_ab);
-      previous_t = m.t_c_ns;
-    }
-    return increments;
-  }
-
   bool increments() const { return options_.pose_residuals == PoseResiduals::kIncrements; }
   bool targetCorners() const { return options_.pose_residuals == PoseResiduals::kTargetCorners; }
   // A floor for noise-free (simulated) corners: the factors need a positive variance.

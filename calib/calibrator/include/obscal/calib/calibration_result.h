@@ -112,6 +112,9 @@ struct CalibrationEstimate {
   // The noise levels the factors used (estimated from the data, or as configured) and how.
   NoiseLevels noise;
   bool noise_estimated = false;
+  // The odometry's translation frame was estimated (its translation directions disagree with its
+  // attitude, docs/derivations.md (D45)): the extrinsic rotation then rests on the rotations.
+  bool translation_frame_estimated = false;
   ConsistencyResult consistency;
   // The initialisation's time-offset search (correlation curve, peak, runner-up), when it ran.
   std::optional<TimeOffsetEstimate> time_offset_search;

@@ -33,7 +33,7 @@ void checkSplitHalfConsistency(const MeasurementLog& log, const CalibratorOption
                                CalibrationEstimate& estimate);
 
 // The check in its two steps, for a caller that knows the levels before the estimate (the
-// whole-recording levels, noise_refinement.h: the halves are calibrated while the whole log is).
+// whole-recording levels, whole_recording_model.h: the halves are calibrated while the whole log is).
 // calibrateSplitHalves calibrates both halves of `log` with `options` and the levels `noise` fixed;
 // `note` says why they are missing when `calibrated` is false.
 struct SplitHalves {
