@@ -58,9 +58,9 @@ std::vector<StampedPose> withTranslationFrame(const std::vector<StampedPose>& po
   return out;
 }
 
-// A real frame error of 2 deg is kept by the whole recording's revision, and the extrinsic rotation,
-// resting on the rotations, is not pulled towards the translations' frame (it would be by about
-// the frame error if the frame were tied).
+// A real frame error of 2 deg is confirmed by the whole recording and stays estimated. (Tied, the
+// same data put the lever arm 5.8 mm off instead of 0.7 mm, within its sigma of 19 mm either way:
+// the levels read the frame error as translation walk; the rotation rests on the rotations in both.)
 TEST(TranslationFrameDecisionTest, ARealFrameErrorStaysEstimated) {
   const DriftCase white = driftCases(60.0)[2];
   simulation::SimulatedData data = simulateDriftRun(white, 1);
