@@ -9,11 +9,10 @@
 // chi2_{7N} / N for an honest covariance: asserted inside its two-sided 99 % band.
 //
 // The scale and white cases meet the aim since the odometry's scale is estimated (session 8,
-// docs/calibrator.md "Drift robustness"; calib_bench's 20 runs: 0.79 / 1.26 / 0.98 and 0.79 / 1.28
-// / 0.97 of the bound for rotation / translation / time offset, mean NEES 5.67 and 5.71 for 7 dof,
-// band of the mean [5.46, 8.73]). The world case still misses it, for a reason in the estimator's
-// noise model: its test is disabled, with the numbers; run it with --gtest_also_run_disabled_tests
-// once the estimator models the world's drift.
+// docs/calibrator.md "Drift robustness"; calib_bench's 100 runs: 1.01 / 1.23 / 1.12 and 1.01 / 1.24
+// / 1.10 of the bound for rotation / translation / time offset, mean NEES 6.48 and 6.46 for 7 dof,
+// band of the mean [6.29, 7.75]). The world case's test was disabled until session 10, when its
+// rotation came to the bound (below). The 8 runs' scatter allows up to 1.38x the aim for 3 axes.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -92,12 +91,13 @@ void expectTheFullAim(const DriftCase& d) {
   expectHonestCovariance(d, mc);
 }
 
-// 1.80 / 1.41 / 1.23, NEES 7.85 (20 runs, session 8): the world's rotation drift turns the global
-// positions, in 1 run of 20 kAuto still frees the odometry translation frame (D45) and the rotation
-// rests on rotations alone; the drift's translation in the body frame is correlated with its
-// rotation and grows with the distance from the world origin, which the isotropic, independent
-// odometry walk cannot represent. Needed: the world alignment as a random-walk state.
-TEST(DriftMonteCarloTest, DISABLED_WorldAlignmentRandomWalkAtTheBound) { expectTheFullAim(driftCases(kDurationS)[0]); }
+// 100 runs of calib_bench (session 10): 1.05 / 1.23 / 1.08, NEES 7.41 in its band [6.29, 7.75]
+// (1.80 / 1.41 / 1.23 in 20 runs before): a translation frame that kAuto frees on the first seconds
+// (D45; 2 of 40 runs, neither among these 8 seeds, TranslationFrameDecisionTest) is tied again when
+// the whole recording does not confirm it. The translation's 1.23x is what remains: the drift's
+// translation in the body frame is correlated with its rotation and grows with the distance from
+// the world origin, which the isotropic, independent odometry walk cannot represent.
+TEST(DriftMonteCarloTest, WorldAlignmentRandomWalkAtTheBound) { expectTheFullAim(driftCases(kDurationS)[0]); }
 
 // Metric odometry whose scale drifts by 1 %/min: the scale and its drift are estimated (D33).
 // Before, without a scale state, 1.20 / 2.99 / 1.60, NEES 4.92 (20 runs): the lever arm absorbed the
@@ -109,11 +109,12 @@ TEST(DriftMonteCarloTest, OdometryScaleDriftAtTheBound) { expectTheFullAim(drift
 TEST(DriftMonteCarloTest, WhitePoseNoiseOnBothStreamsAtTheBound) { expectTheFullAim(driftCases(kDurationS)[2]); }
 
 // A world drift near what 60 s resolve (0.15 deg and 0.6 cm per sqrt(min), D100): the variogram
-// may take its walk for scatter, and a walk dropped there makes the covariance optimistic. 20 runs
-// (session 9): 0.87 / 1.39 / 1.13, NEES 7.37 in its band; the translation misses its aim as in the
-// world case. A test that dropped walks within 3 standard errors of zero gave NEES 20.9 here (and
-// was reverted), while it brought the white case to the bound. Checked: the covariance, rotation
-// and time offset.
+// may take its walk for scatter, and a walk dropped there makes the covariance optimistic. 100 runs
+// (session 10): 0.99 / 1.24 / 1.10, NEES 8.45, above its band [6.29, 7.75] (the translation's
+// reported sd 1.17 mm against an RMSE of 1.39 mm): already slightly optimistic, with or without the
+// translation frame's revision. A test that dropped walks within 3 standard errors of zero gave NEES
+// 20.9 in 20 runs (and was reverted), while it brought the white case to the bound. Checked: the
+// covariance (in the 8 runs' 99 % band), rotation and time offset.
 TEST(DriftMonteCarloTest, SlowWorldDriftKeepsAnHonestCovariance) {
   const DriftCase d = driftCases(kDurationS)[3];
   const MonteCarlo mc = runMonteCarlo(d);
