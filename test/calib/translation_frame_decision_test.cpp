@@ -40,7 +40,7 @@ TEST(TranslationFrameDecisionTest, AFrameFreedOnTheFirstSecondsIsTiedWhenTheWhol
     ASSERT_TRUE(e.valid) << "seed " << seed << ": " << e.status;
     EXPECT_NE(e.status.find("its translation frame is estimated"), std::string::npos)
         << "seed " << seed << " no longer frees the frame at initialisation: " << e.status;
-    EXPECT_FALSE(e.translation_frame_estimated) << "seed " << seed << ": " << e.status;
+    EXPECT_FALSE(e.odometry_translation_frame) << "seed " << seed << ": " << e.status;
     EXPECT_NE(e.status.find("the odometry's translation frame is its attitude's"), std::string::npos) << e.status;
     EXPECT_LT(rotationNees(e, world.base.T_bc), kChiSquare3Quantile999) << "seed " << seed;
   }
@@ -58,9 +58,9 @@ std::vector<StampedPose> withTranslationFrame(const std::vector<StampedPose>& po
   return out;
 }
 
-// A real frame error of 2 deg is confirmed by the whole recording and stays estimated. (Tied, the
-// same data put the lever arm 5.8 mm off instead of 0.7 mm, within its sigma of 19 mm either way:
-// the levels read the frame error as translation walk; the rotation rests on the rotations in both.)
+// A real frame error of 2 deg is confirmed by the whole recording and stays estimated, with its
+// value. (Tied, the same data put the lever arm 5.8 mm off, within its sigma of 19 mm: the levels
+// read the frame error as translation walk; the rotation rests on the rotations either way.)
 TEST(TranslationFrameDecisionTest, ARealFrameErrorStaysEstimated) {
   const DriftCase white = driftCases(60.0)[2];
   simulation::SimulatedData data = simulateDriftRun(white, 1);
@@ -68,10 +68,22 @@ TEST(TranslationFrameDecisionTest, ARealFrameErrorStaysEstimated) {
   data.local_poses = withTranslationFrame(data.local_poses, frame);
   const CalibrationEstimate e = calibrate(white, data);
   ASSERT_TRUE(e.valid) << e.status;
-  EXPECT_TRUE(e.translation_frame_estimated) << e.status;
+  ASSERT_TRUE(e.odometry_translation_frame) << e.status;
+  // The frame that turns the odometry's increments back: Exp(eps) = R^-1.
+  EXPECT_LT((SO3::Exp(*e.odometry_translation_frame) * frame).Log().norm(), 0.2 * kDegree)
+      << e.odometry_translation_frame->transpose() / kDegree << " deg";
   EXPECT_LT(rotationNees(e, white.base.T_bc), kChiSquare3Quantile999) << e.status;
   const double error_rad = (e.T_bc.rotation() * white.base.T_bc.rotation().inverse()).Log().norm();
   EXPECT_LT(error_rad, 0.1 * kDegree);
+  // The whole recording's levels are measured on the odometry with the frame applied: its
+  // translation walk is then not the frame error (19 mm/sqrt(s) when it was, the lever arm's sigma
+  // 19 mm; now 0.45 mm/sqrt(s) and 0.85 mm), and the lever arm is trusted.
+  const ParameterReport* lever_arm = e.find(CalibrationBlock::kExtrinsicTranslation);
+  ASSERT_NE(lever_arm, nullptr);
+  EXPECT_TRUE(lever_arm->trusted) << e.status;
+  EXPECT_LT(e.noise.local_translation_m_per_sqrt_s, 0.002) << e.status;
+  const Eigen::Vector3d lever_error = e.T_bc.translation() - white.base.T_bc.translation();
+  EXPECT_LT(lever_error.dot(e.covariance.block<3, 3>(3, 3).ldlt().solve(lever_error)), kChiSquare3Quantile999);
 }
 
 }  // namespace

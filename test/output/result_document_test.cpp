@@ -53,11 +53,25 @@ TEST(ResultDocumentTest, AbsolutePosesKeepTheGlobalSensorDocument) {
   EXPECT_FALSE(doc.contains("sensor_poses"));
   EXPECT_FALSE(doc.contains("world"));
   EXPECT_FALSE(doc["noise_levels"].contains("note"));
+  EXPECT_FALSE(doc.contains("odometry_translation_frame"));
 
   CalibrationEstimate position = e;
   position.sensor = GlobalSensorKind::kPosition;
   position.covariance = Eigen::MatrixXd::Identity(4, 4) * 1e-6;
   EXPECT_EQ(output::calibrationDocument(position, CalibratorOptions())["sensor"], "global_position");
+}
+
+// An estimated odometry translation frame is reported in degrees, in the body frame (D45).
+TEST(ResultDocumentTest, AnEstimatedTranslationFrameIsReportedInDegrees) {
+  CalibrationEstimate e = poseEstimate();
+  e.odometry_translation_frame = Eigen::Vector3d(M_PI / 180.0, 0.0, -M_PI / 90.0);
+  const output::Document doc = output::calibrationDocument(e, CalibratorOptions());
+  ASSERT_TRUE(doc.contains("odometry_translation_frame"));
+  const auto& deg = doc["odometry_translation_frame"]["rotation_vector_deg"];
+  ASSERT_EQ(deg.size(), 3u);
+  EXPECT_NEAR(deg[0].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(deg[1].get<double>(), 0.0, 1e-12);
+  EXPECT_NEAR(deg[2].get<double>(), -2.0, 1e-12);
 }
 
 }  // namespace

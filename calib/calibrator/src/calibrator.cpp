@@ -219,7 +219,6 @@ struct Calibrator::Impl {
     out.time_offset_search = initialiser.timeOffsetSearch();
     out.noise = noise;
     out.noise_estimated = noise_estimated;
-    out.translation_frame_estimated = translation_frame_free;
     if (gated.lastSolve().failed) {
       out.status = gated.lastSolve().reason;
       return out;
@@ -233,6 +232,7 @@ struct Calibrator::Impl {
     out.parameters = result.parameters;
     out.reprojection = window.reprojection();
     out.odometry_scale = gated.odometryScale();
+    out.odometry_translation_frame = window.translationFrame();
     if (!gated.lastSolve().converged) {
       for (ParameterReport& p : out.parameters) {
         p.trusted = false;

@@ -60,6 +60,11 @@ class SlidingWindow {
 
   // Estimates the odometry's translation frame as a constant rotation (a nuisance block).
   void freeTranslationFrame() { translation_frame_free_ = true; }
+  // The odometry's estimated translation frame eps (D33, rad); std::nullopt unless it is free.
+  std::optional<Eigen::Vector3d> translationFrame() const {
+    if (!translation_frame_free_) return std::nullopt;
+    return Eigen::Vector3d(translation_frame_[0], translation_frame_[1], translation_frame_[2]);
+  }
   // The odometry's estimated scale (D33); std::nullopt unless it is estimated and a keyframe set its origin.
   std::optional<OdometryScaleEstimate> odometryScale() const {
     if (!scale_prior_.cost) return std::nullopt;

@@ -23,16 +23,20 @@ bool materiallyDifferent(const NoiseLevels& a, const NoiseLevels& b, GlobalSenso
          materiallyDifferent(a.global_rotation_rad, b.global_rotation_rad);
 }
 
-// The odometry with the estimate's scale applied to its translation increments (D33): the
-// variogram would read a scale error as a translation walk (it grows with the distance travelled).
-std::vector<StampedPose> withScale(const std::vector<StampedPose>& poses,
-                                   const std::optional<OdometryScaleEstimate>& scale) {
-  if (!scale || poses.empty()) return poses;
+// The odometry with the estimate's nuisances applied to its translation increments, each turned by
+// its translation frame and scaled, s Exp(eps) r_m in the body frame (D33): the variogram would read
+// a scale error (it grows with the distance travelled) or a frame error (with the distance too,
+// perpendicular to the path) as a translation walk.
+std::vector<StampedPose> withOdometryNuisances(const std::vector<StampedPose>& poses,
+                                               const CalibrationEstimate& estimate) {
+  if ((!estimate.odometry_scale && !estimate.odometry_translation_frame) || poses.empty()) return poses;
+  const SO3 frame = estimate.odometry_translation_frame ? SO3::Exp(*estimate.odometry_translation_frame) : SO3();
   std::vector<StampedPose> out = poses;
   for (std::size_t i = 1; i < poses.size(); ++i) {
-    const double s = scale->at((poses[i - 1].t_ns + poses[i].t_ns) / 2);
-    const Eigen::Vector3d step = poses[i].T_ab.translation() - poses[i - 1].T_ab.translation();
-    out[i].T_ab = SE3(poses[i].T_ab.rotation(), out[i - 1].T_ab.translation() + s * step);
+    const double s = estimate.odometry_scale ? estimate.odometry_scale->at((poses[i - 1].t_ns + poses[i].t_ns) / 2) : 1.0;
+    const SO3& C = poses[i - 1].T_ab.rotation();
+    const Eigen::Vector3d r_m = C.inverse().act(poses[i].T_ab.translation() - poses[i - 1].T_ab.translation());
+    out[i].T_ab = SE3(poses[i].T_ab.rotation(), out[i - 1].T_ab.translation() + C.act(s * frame.act(r_m)));
   }
   return out;
 }
@@ -72,13 +76,13 @@ std::optional<CalibrationEstimate> recalibrateWithModelOfAllData(const Measureme
                                                                  const CalibrationEstimate& estimate, const SE3& T_ao,
                                                                  Timestamp keyframe_spacing, std::string& note) {
   if (log.body != BodySensorKind::kOdometry || log.local.size() < 2) return std::nullopt;
-  const std::vector<StampedPose> scaled = withScale(log.local, estimate.odometry_scale);
+  const std::vector<StampedPose> corrected = withOdometryNuisances(log.local, estimate);
   std::vector<std::string> notes;
   NoiseLevels all = estimate.noise;
   bool changed = false;
   if (decisions.noise_from_data) {
     LocalStream local(options.max_local_gap_s);
-    for (const StampedPose& p : scaled) local.push(p);
+    for (const StampedPose& p : corrected) local.push(p);
     const std::vector<NoiseSample> samples =
         keyframeNoiseSamples(local, log.global, estimate.tau_bc_s, keyframe_spacing);
     if (samples.size() >= kMinimumNoiseSamples) {
@@ -99,7 +103,7 @@ std::optional<CalibrationEstimate> recalibrateWithModelOfAllData(const Measureme
   CalibratorOptions again_options = options;
   if (decisions.translation_frame_freed) {
     std::string frame_note;
-    if (!frameErrorConfirmed(Trajectory(scaled), log, options, estimate, frame_note)) {
+    if (!frameErrorConfirmed(Trajectory(log.local), log, options, estimate, frame_note)) {
       again_options.odometry_translation_frame = CalibratorOptions::TranslationFrame::kSameAsAttitude;
       changed = true;
       notes.push_back(frame_note);

@@ -161,6 +161,15 @@ Document calibrationDocument(const CalibrationEstimate& e, const CalibratorOptio
                                       "trusted when extrinsic_translation is (the two trade where the motion rotates "
                                       "little); --metric-odometry takes it as 1"}};
   }
+  if (e.odometry_translation_frame) {
+    constexpr double kDegPerRad = 180.0 / M_PI;
+    const Eigen::Vector3d deg = *e.odometry_translation_frame * kDegPerRad;
+    doc["odometry_translation_frame"] = {
+        {"rotation_vector_deg", {deg.x(), deg.y(), deg.z()}},
+        {"note", "the odometry's translation directions disagree with its attitude: its translation increments "
+                 "were turned by this rotation (body frame), a nuisance estimated with the calibration, so the "
+                 "extrinsic rotation rests on the rotations"}};
+  }
   doc["consistency_check"] = e.consistency.note;
   const MeasurementCounts& c = e.counts;
   doc["calibrator_counts"] = {{"local_accepted", c.local_accepted},

@@ -112,9 +112,10 @@ struct CalibrationEstimate {
   // The noise levels the factors used (estimated from the data, or as configured) and how.
   NoiseLevels noise;
   bool noise_estimated = false;
-  // The odometry's translation frame was estimated (its translation directions disagree with its
-  // attitude, docs/derivations.md (D45)): the extrinsic rotation then rests on the rotations.
-  bool translation_frame_estimated = false;
+  // The odometry's translation frame eps (rad), when it was estimated: its translation increments
+  // are turned by Exp(eps) against its attitude (docs/derivations.md (D33), (D45)); the extrinsic
+  // rotation then rests on the rotations. A nuisance, reported without its uncertainty.
+  std::optional<Eigen::Vector3d> odometry_translation_frame;
   ConsistencyResult consistency;
   // The initialisation's time-offset search (correlation curve, peak, runner-up), when it ran.
   std::optional<TimeOffsetEstimate> time_offset_search;
