@@ -28,12 +28,13 @@ bool materiallyDifferent(const NoiseLevels& a, const NoiseLevels& b, GlobalSenso
 // a scale error (it grows with the distance travelled) or a frame error (with the distance too,
 // perpendicular to the path) as a translation walk.
 std::vector<StampedPose> withOdometryNuisances(const std::vector<StampedPose>& poses,
-                                               const CalibrationEstimate& estimate) {
-  if ((!estimate.odometry_scale && !estimate.odometry_translation_frame) || poses.empty()) return poses;
-  const SO3 frame = estimate.odometry_translation_frame ? SO3::Exp(*estimate.odometry_translation_frame) : SO3();
+                                               const std::optional<OdometryScaleEstimate>& scale,
+                                               const std::optional<Eigen::Vector3d>& frame_rad) {
+  if ((!scale && !frame_rad) || poses.empty()) return poses;
+  const SO3 frame = frame_rad ? SO3::Exp(*frame_rad) : SO3();
   std::vector<StampedPose> out = poses;
   for (std::size_t i = 1; i < poses.size(); ++i) {
-    const double s = estimate.odometry_scale ? estimate.odometry_scale->at((poses[i - 1].t_ns + poses[i].t_ns) / 2) : 1.0;
+    const double s = scale ? scale->at((poses[i - 1].t_ns + poses[i].t_ns) / 2) : 1.0;
     const SO3& C = poses[i - 1].T_ab.rotation();
     const Eigen::Vector3d r_m = C.inverse().act(poses[i].T_ab.translation() - poses[i - 1].T_ab.translation());
     out[i].T_ab = SE3(poses[i].T_ab.rotation(), out[i - 1].T_ab.translation() + C.act(s * frame.act(r_m)));
@@ -76,13 +77,24 @@ std::optional<CalibrationEstimate> recalibrateWithModelOfAllData(const Measureme
                                                                  const CalibrationEstimate& estimate, const SE3& T_ao,
                                                                  Timestamp keyframe_spacing, std::string& note) {
   if (log.body != BodySensorKind::kOdometry || log.local.size() < 2) return std::nullopt;
-  const std::vector<StampedPose> corrected = withOdometryNuisances(log.local, estimate);
   std::vector<std::string> notes;
-  NoiseLevels all = estimate.noise;
   bool changed = false;
+  // The frame first: the levels are measured with it applied only where it stays free.
+  CalibratorOptions again_options = options;
+  std::optional<Eigen::Vector3d> frame = estimate.odometry_translation_frame;
+  if (decisions.translation_frame_freed) {
+    std::string frame_note;
+    if (!frameErrorConfirmed(Trajectory(log.local), log, options, estimate, frame_note)) {
+      again_options.odometry_translation_frame = CalibratorOptions::TranslationFrame::kSameAsAttitude;
+      frame.reset();
+      changed = true;
+      notes.push_back(frame_note);
+    }
+  }
+  NoiseLevels all = estimate.noise;
   if (decisions.noise_from_data) {
     LocalStream local(options.max_local_gap_s);
-    for (const StampedPose& p : corrected) local.push(p);
+    for (const StampedPose& p : withOdometryNuisances(log.local, estimate.odometry_scale, frame)) local.push(p);
     const std::vector<NoiseSample> samples =
         keyframeNoiseSamples(local, log.global, estimate.tau_bc_s, keyframe_spacing);
     if (samples.size() >= kMinimumNoiseSamples) {
@@ -98,15 +110,6 @@ std::optional<CalibrationEstimate> recalibrateWithModelOfAllData(const Measureme
              << all.global_rotation_rad << " rad, " << all.global_translation_m << " m";
         notes.push_back(text.str());
       }
-    }
-  }
-  CalibratorOptions again_options = options;
-  if (decisions.translation_frame_freed) {
-    std::string frame_note;
-    if (!frameErrorConfirmed(Trajectory(log.local), log, options, estimate, frame_note)) {
-      again_options.odometry_translation_frame = CalibratorOptions::TranslationFrame::kSameAsAttitude;
-      changed = true;
-      notes.push_back(frame_note);
     }
   }
   if (!changed) return std::nullopt;
