@@ -16,10 +16,11 @@
 // Contract
 //   keyframeNoiseSamples: one NoiseSample per keyframe spacing, at the body time t_c + tau of each
 //   global measurement that the local stream covers outside its gaps (the initialisation's rule).
-//   adoptModelOfAllData: at the estimate's extrinsic and time offset, the levels of the whole log
-//   (when `decisions` says they came from the data) and, when the initialisation freed the
-//   translation frame, its disagreement on the whole log (the initialisation's rule,
-//   TranslationFrameDisagreement::freesTheFrame). When a level differs from the estimate's by more
+//   adoptModelOfAllData: at the estimate's extrinsic and time offset, when the initialisation freed
+//   the translation frame, its disagreement on the whole log (the initialisation's rule,
+//   TranslationFrameDisagreement::freesTheFrame), then the levels of the whole log (when
+//   `decisions` says they came from the data), measured on the odometry with the estimate's scale
+//   and, where it stays free, its frame applied. When a level differs from the estimate's by more
 //   than the factor kMaterialNoiseChange, or the frame's disagreement is not confirmed, the log is
 //   calibrated again with the new levels fixed and the frame tied, and split-half checked under
 //   that model. That estimate, with its check, replaces `estimate` (true) only when the halves
