@@ -1,10 +1,11 @@
 // Whether the odometry's translation frame is estimated (docs/derivations.md (D45)) is decided on
 // the initialisation's first seconds against the hand-eye rotation, and revised on the whole
 // recording against the estimate (whole_recording_model.h). A frame freed on the noise of those
-// seconds is tied again; a real frame error stays estimated and leaves the extrinsic rotation
-// unbiased.
+// seconds is tied again; a real frame error stays estimated, and the whole recording's noise
+// levels are measured with it applied.
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
