@@ -3,6 +3,8 @@ find_package(Threads REQUIRED)  # the split-half check calibrates its two halves
 obscal_engine_library(calib
   SOURCES
   src/calibrator.cpp
+  src/calibrator_estimate.cpp
+  src/calibrator_stream.cpp
   src/gated_solver.cpp
   src/global_sensor_model.cpp
   src/initialiser.cpp
