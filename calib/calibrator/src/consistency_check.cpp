@@ -38,7 +38,8 @@ CalibrationEstimate calibrateHalf(const MeasurementLog& part, const CalibratorOp
 
 double splitHalfQuantile(int dimension) { return dimension == 3 ? 16.27 : 10.83; }
 
-SplitHalves calibrateSplitHalves(const MeasurementLog& log, const CalibratorOptions& options, const NoiseLevels& noise) {
+SplitHalves calibrateSplitHalves(const MeasurementLog& log, const CalibratorOptions& options, const NoiseLevels& noise,
+                                 HalvesSchedule schedule) {
   SplitHalves split;
   if (log.global.size() < 2) {
     split.note = "not checked: no estimate";
@@ -51,9 +52,10 @@ SplitHalves calibrateSplitHalves(const MeasurementLog& log, const CalibratorOpti
   const Timestamp margin = fromSeconds(std::max(std::abs(options.time_offset_search_min_s),
                                                 std::abs(options.time_offset_search_max_s)) + 1.0);
   try {
-    // The halves share nothing: the first is calibrated on a second thread (the result does not
-    // depend on it; a check costs about the wall time of one half, not of two).
-    std::future<CalibrationEstimate> first = std::async(std::launch::async, [&] {
+    // The halves share nothing: concurrently, the first is calibrated on a second thread (the
+    // result does not depend on it; a check costs about the wall time of one half, not of two).
+    const auto policy = schedule == HalvesSchedule::kConcurrent ? std::launch::async : std::launch::deferred;
+    std::future<CalibrationEstimate> first = std::async(policy, [&] {
       return calibrateHalf(slice(log, split.begin_ns, split.middle_ns, margin), half_options);
     });
     split.halves[1] = calibrateHalf(slice(log, split.middle_ns, split.end_ns, margin), half_options);

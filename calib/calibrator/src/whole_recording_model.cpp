@@ -4,6 +4,7 @@
 #include <cmath>
 #include <future>
 #include <sstream>
+#include <thread>
 
 #include "fixed_noise_options.h"
 #include "obscal/calib/calibrator.h"
@@ -119,7 +120,9 @@ std::optional<CalibrationEstimate> recalibrateWithModelOfAllData(const Measureme
     replay(log, again);
     return again.estimate(ConsistencyRefresh::kFresh);
   });
-  const SplitHalves split = calibrateSplitHalves(log, again_options, all);
+  const HalvesSchedule schedule =
+      std::thread::hardware_concurrency() >= 3 ? HalvesSchedule::kConcurrent : HalvesSchedule::kOneAfterOther;
+  const SplitHalves split = calibrateSplitHalves(log, again_options, all, schedule);
   CalibrationEstimate out = whole.get();
   if (!out.valid) return std::nullopt;
   judgeSplitHalves(split, out);

@@ -11,8 +11,9 @@
 // the difference and the distance as its cause (ParameterReport::halves_disagreement). A block the
 // halves cannot determine is not judged.
 // It runs inside the engine (Calibrator::estimate), so every front end reaches the same verdict.
-// The two halves are calibrated concurrently, the first on a thread of its own (std::async); the
-// outcome does not depend on it.
+// The two halves are calibrated concurrently, the first on a thread of its own (std::async), or
+// one after the other where the caller runs more beside them (HalvesSchedule); the outcome does
+// not depend on it.
 #pragma once
 
 #include <string>
@@ -42,7 +43,12 @@ struct SplitHalves {
   CalibrationEstimate halves[2];
   Timestamp begin_ns = 0, middle_ns = 0, end_ns = 0;
 };
-SplitHalves calibrateSplitHalves(const MeasurementLog& log, const CalibratorOptions& options, const NoiseLevels& noise);
+// kOneAfterOther is for a caller that calibrates something else meanwhile on a machine of two
+// cores: three threads on two cores would slow the longest (the whole log, twice a half) by a
+// third, where the halves one after the other take as long as it does beside it.
+enum class HalvesSchedule { kConcurrent, kOneAfterOther };
+SplitHalves calibrateSplitHalves(const MeasurementLog& log, const CalibratorOptions& options, const NoiseLevels& noise,
+                                 HalvesSchedule schedule = HalvesSchedule::kConcurrent);
 // Compares the halves under `estimate` (calibrated with the same levels) as checkSplitHalfConsistency does.
 void judgeSplitHalves(const SplitHalves& split, CalibrationEstimate& estimate);
 
