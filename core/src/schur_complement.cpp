@@ -38,9 +38,10 @@ MarginalInformation schurComplement(const Eigen::MatrixXd& H, const Eigen::Vecto
   return out;
 }
 
-Eigen::MatrixXd schurComplement(const Eigen::SparseMatrix<double>& H, int eliminated) {
+MarginalInformation schurComplement(const Eigen::SparseMatrix<double>& H, const Eigen::VectorXd& g, int eliminated) {
   checkSquare(H.rows(), H.cols(), eliminated, "schurComplement");
-  if (eliminated == 0) return Eigen::MatrixXd(H);
+  if (g.size() != H.rows()) throw InvalidArgument("schurComplement: gradient size differs from the information's");
+  if (eliminated == 0) return {Eigen::MatrixXd(H), g};
   const Eigen::Index n_e = eliminated;
   const Eigen::Index n_k = H.rows() - n_e;
   Eigen::SparseMatrix<double> H_ee = H.topLeftCorner(n_e, n_e);
@@ -50,8 +51,15 @@ Eigen::MatrixXd schurComplement(const Eigen::SparseMatrix<double>& H, int elimin
   ridge.setIdentity();
   for (Eigen::Index k = 0; k < n_e; ++k) ridge.coeffRef(k, k) = kSchurRidge * std::max(1.0, std::abs(H_ee.coeff(k, k)));
   H_ee += ridge;
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(H_ee);
-  return H_kk - H_ek.transpose() * ldlt.solve(H_ek);
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt(H_ee);
+  MarginalInformation out;
+  out.information = H_kk - H_ek.transpose() * ldlt.solve(H_ek);
+  out.gradient = g.tail(n_k) - H_ek.transpose() * ldlt.solve(g.head(n_e));
+  return out;
+}
+
+Eigen::MatrixXd schurComplement(const Eigen::SparseMatrix<double>& H, int eliminated) {
+  return schurComplement(H, Eigen::VectorXd::Zero(H.rows()), eliminated).information;
 }
 
 Eigen::MatrixXd schurComplementSqrt(const Eigen::MatrixXd& A_eliminated, const Eigen::MatrixXd& A_kept,

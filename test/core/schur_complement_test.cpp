@@ -49,8 +49,11 @@ TEST_P(SchurComplementTest, MatchesThePseudoInverseFormula) {
   EXPECT_LT((dense.information - expected).norm(), 1e-9 * scale);
   EXPECT_LT((dense.gradient - expected_g).norm(), 1e-9 * scale * (1.0 + r.norm()));
 
-  const Eigen::MatrixXd sparse = schurComplement(Eigen::SparseMatrix<double>(H.sparseView()), c.eliminated);
-  EXPECT_LT((sparse - expected).norm(), 1e-9 * scale);
+  const Eigen::SparseMatrix<double> H_sparse(H.sparseView());
+  const MarginalInformation sparse = schurComplement(H_sparse, g, c.eliminated);
+  EXPECT_LT((sparse.information - expected).norm(), 1e-9 * scale);
+  EXPECT_LT((sparse.gradient - expected_g).norm(), 1e-9 * scale * (1.0 + r.norm()));
+  EXPECT_LT((schurComplement(H_sparse, c.eliminated) - expected).norm(), 1e-9 * scale);
 
   const Eigen::MatrixXd R =
       schurComplementSqrt(A.leftCols(c.eliminated), A.rightCols(c.kept), 1e-10 * A.norm());
@@ -72,6 +75,8 @@ TEST(SchurComplementEdgeTest, NothingEliminatedKeepsEverything) {
   const Eigen::MatrixXd H = A.transpose() * A;
   EXPECT_LT((schurComplement(H, Eigen::VectorXd::Ones(3), 0).information - H).norm(), 1e-12 * H.norm());
   EXPECT_LT((schurComplement(Eigen::SparseMatrix<double>(H.sparseView()), 0) - H).norm(), 1e-12 * H.norm());
+  EXPECT_EQ(schurComplement(Eigen::SparseMatrix<double>(H.sparseView()), Eigen::VectorXd::Ones(3), 0).gradient,
+            Eigen::VectorXd::Ones(3));
   EXPECT_EQ(schurComplementSqrt(Eigen::MatrixXd(8, 0), A, 1e-12), A);
 }
 
@@ -79,6 +84,8 @@ TEST(SchurComplementEdgeTest, RejectsSizesThatDoNotFit) {
   const Eigen::MatrixXd H = Eigen::MatrixXd::Identity(3, 3);
   EXPECT_THROW(schurComplement(H, Eigen::VectorXd::Ones(3), 4), InvalidArgument);
   EXPECT_THROW(schurComplement(H, Eigen::VectorXd::Ones(2), 1), InvalidArgument);
+  EXPECT_THROW(schurComplement(Eigen::SparseMatrix<double>(H.sparseView()), Eigen::VectorXd::Ones(2), 1),
+               InvalidArgument);
   EXPECT_THROW(schurComplementSqrt(Eigen::MatrixXd::Ones(3, 1), Eigen::MatrixXd::Ones(4, 1), 1e-12), InvalidArgument);
 }
 

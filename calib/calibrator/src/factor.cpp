@@ -14,6 +14,10 @@ Linearization linearize(const Factor& factor, double huber_scale) {
   std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> ambient;
   std::vector<double*> jacobian_ptrs;
   std::vector<const double*> params;
+  ambient.reserve(factor.blocks.size());
+  jacobian_ptrs.reserve(factor.blocks.size());
+  params.reserve(factor.blocks.size());
+  out.jacobians.reserve(factor.blocks.size());
   for (const Block& b : factor.blocks) {
     ambient.emplace_back(rows, b.ambient_size);
     params.push_back(b.data);
@@ -41,6 +45,42 @@ Linearization linearize(const Factor& factor, double huber_scale) {
       for (auto& J : out.jacobians) J *= weight;
     }
   }
+  return out;
+}
+
+LinearSystem linearSystem(const std::vector<Factor>& factors, const std::map<const double*, int>& offset, int n,
+                          double huber_scale) {
+  // H accumulated per block pair, keyed (column offset, row offset): in that order the pairs fill
+  // the column-major sparse matrix column by column, each column's rows ascending.
+  std::map<std::pair<int, int>, Eigen::MatrixXd> blocks;
+  LinearSystem out;
+  out.g = Eigen::VectorXd::Zero(n);
+  for (const Factor& f : factors) {
+    const Linearization lin = linearize(f, huber_scale);
+    bool finite = lin.residual.allFinite();
+    for (const Eigen::MatrixXd& J : lin.jacobians) finite = finite && J.allFinite();
+    if (!finite) throw NumericalFailure("calibrator: a factor's residual or Jacobian is not finite");
+    for (std::size_t i = 0; i < f.blocks.size(); ++i) {
+      const int oi = offset.at(f.blocks[i].data);
+      out.g.segment(oi, f.blocks[i].tangent_size).noalias() += lin.jacobians[i].transpose() * lin.residual;
+      for (std::size_t j = 0; j < f.blocks.size(); ++j) {
+        const int oj = offset.at(f.blocks[j].data);
+        auto [it, fresh] = blocks.try_emplace({oj, oi});
+        if (fresh) it->second.setZero(f.blocks[i].tangent_size, f.blocks[j].tangent_size);
+        it->second.noalias() += lin.jacobians[i].transpose().lazyProduct(lin.jacobians[j]);  // small: no GEMM
+      }
+    }
+  }
+  Eigen::VectorXi column_entries = Eigen::VectorXi::Zero(n);
+  for (const auto& [at, H_ij] : blocks) column_entries.segment(at.first, H_ij.cols()).array() += H_ij.rows();
+  out.H.resize(n, n);
+  out.H.reserve(column_entries);
+  for (const auto& [at, H_ij] : blocks) {
+    for (int c = 0; c < H_ij.cols(); ++c) {
+      for (int r = 0; r < H_ij.rows(); ++r) out.H.insert(at.second + r, at.first + c) = H_ij(r, c);
+    }
+  }
+  out.H.makeCompressed();
   return out;
 }
 

@@ -3,6 +3,7 @@
 // (docs/derivations.md (D37)).
 #pragma once
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include <ceres/manifold.h>
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 namespace obscal::detail {
 
@@ -36,6 +38,18 @@ struct Linearization {
 };
 
 Linearization linearize(const Factor& factor, double huber_scale);
+
+// The Gauss-Newton system of `factors` at the current values, H = sum J^T J (sparse) and
+// g = sum J^T r, over n tangent columns: block b's columns start at offset.at(b.data) (every block
+// of every factor must have one). Sparse because a window's poses form a chain: its H is
+// block-tridiagonal with a dense border (the calibration), and is eliminated in O(n).
+// Throws NumericalFailure when a residual or Jacobian is not finite.
+struct LinearSystem {
+  Eigen::SparseMatrix<double> H;
+  Eigen::VectorXd g;
+};
+LinearSystem linearSystem(const std::vector<Factor>& factors, const std::map<const double*, int>& offset, int n,
+                          double huber_scale);
 
 // The Huber threshold of a robust factor, in whitened units: huber_scale for a factor of up to 6
 // residuals (a pose), growing as sqrt(residuals / 6) beyond (a target image's 2 per corner): the

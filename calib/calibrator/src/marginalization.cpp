@@ -59,24 +59,11 @@ Factor marginalize(const std::vector<Factor>& factors, const std::set<const doub
   n_m = n;
   for (const Block& b : k_blocks) offset[b.data] = n, n += b.tangent_size;
 
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
-  for (const Factor& f : factors) {
-    const Linearization lin = linearize(f, huber_scale);
-    for (std::size_t i = 0; i < f.blocks.size(); ++i) {
-      const int oi = offset[f.blocks[i].data];
-      g.segment(oi, f.blocks[i].tangent_size) += lin.jacobians[i].transpose() * lin.residual;
-      for (std::size_t j = 0; j < f.blocks.size(); ++j) {
-        const int oj = offset[f.blocks[j].data];
-        H.block(oi, oj, f.blocks[i].tangent_size, f.blocks[j].tangent_size) +=
-            lin.jacobians[i].transpose() * lin.jacobians[j];
-      }
-    }
-  }
+  const LinearSystem system = linearSystem(factors, offset, n, huber_scale);
 
   // H* and b* (header); the helper's ridge keeps the elimination defined when a removed block is only
   // weakly constrained (schur_complement.h).
-  const MarginalInformation marginal = schurComplement(H, g, n_m);
+  const MarginalInformation marginal = schurComplement(system.H, system.g, n_m);
   const Eigen::MatrixXd& H_schur = marginal.information;
   const Eigen::VectorXd& g_schur = marginal.gradient;
 

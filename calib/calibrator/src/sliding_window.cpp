@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include <ceres/ceres.h>
-#include <Eigen/SparseCore>
 
 #include "marginalization.h"
 #include "window_priors.h"
@@ -323,7 +323,13 @@ SolveOutcome SlidingWindow::solve(int iterations, ceres::CostFunction* pin, Solv
   solver_options.max_num_iterations = iterations;
   solver_options.num_threads = 1;
   solver_options.logging_type = ceres::SILENT;
-  solver_options.function_tolerance = 1e-10;
+  // Ceres' default tolerance: the last iteration it saves (2 per solve instead of 3) moved the
+  // 600 s simulation's extrinsic by 1e-8 rad, 0.1 % of its sigma.
+  solver_options.function_tolerance = 1e-6;
+  // The time offset's bounds make the problem bounds-constrained, and Ceres then follows every
+  // successful step by a projected line search, one more Jacobian evaluation (12 % of a
+  // calibration's time). Plus() projects onto the bounds without it; the solution was the same.
+  solver_options.max_num_line_search_step_size_iterations = 0;
   if (start == SolveStart::kNear) solver_options.initial_trust_region_radius = kNearStartTrustRegionRadius;
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options, &problem, &summary);
@@ -341,33 +347,33 @@ SolveOutcome SlidingWindow::solve(int iterations, ceres::CostFunction* pin, Solv
 }
 
 Eigen::MatrixXd SlidingWindow::marginalInformation() {
-  ceres::Problem problem(unownedProblem());
-  ceres::Problem::EvaluateOptions evaluate;
-  evaluate.residual_blocks = buildProblem(problem, nullptr);
+  // Columns: the body states, the translation frame and gravity (nuisances, eliminated), the scale
+  // (kept, before the calibration), the calibration.
+  std::vector<const double*> order;
   for (const auto& kf : keyframes_) {
-    for (double* block : stateBlocks(*kf)) evaluate.parameter_blocks.push_back(block);
+    for (double* block : stateBlocks(*kf)) order.push_back(block);
   }
-  if (translation_frame_free_) evaluate.parameter_blocks.push_back(translation_frame_);  // a nuisance, eliminated
-  if (imu_ && keyframes_.size() > 1) evaluate.parameter_blocks.push_back(gravity_tilt_);  // a nuisance, eliminated
+  if (translation_frame_free_) order.push_back(translation_frame_);
+  if (imu_ && keyframes_.size() > 1) order.push_back(gravity_tilt_);
   const bool scale = scale_prior_.cost != nullptr;
-  if (scale) evaluate.parameter_blocks.push_back(odometry_scale_);  // kept, before the calibration
-  for (const Block& b : model_.calibrationBlocks()) evaluate.parameter_blocks.push_back(b.data);
-  ceres::CRSMatrix crs;
-  double cost = 0.0;
-  if (!problem.Evaluate(evaluate, &cost, nullptr, nullptr, &crs) || !std::isfinite(cost)) {
-    throw NumericalFailure("the calibration's information could not be evaluated (non-finite residuals)");
-  }
+  if (scale) order.push_back(odometry_scale_);
+  for (const Block& b : model_.calibrationBlocks()) order.push_back(b.data);
 
-  std::vector<Eigen::Triplet<double>> triplets;
-  for (int row = 0; row < crs.num_rows; ++row) {
-    for (int k = crs.rows[row]; k < crs.rows[row + 1]; ++k) triplets.emplace_back(row, crs.cols[k], crs.values[k]);
+  const std::vector<Factor> all = factors();
+  std::map<const double*, int> tangent_size;
+  for (const Factor& f : all) {
+    for (const Block& b : f.blocks) tangent_size[b.data] = b.tangent_size;
   }
-  Eigen::SparseMatrix<double> J(crs.num_rows, crs.num_cols);
-  J.setFromTriplets(triplets.begin(), triplets.end());
-  const Eigen::SparseMatrix<double> H = J.transpose() * J;
+  std::map<const double*, int> offset;
+  int n = 0;
+  for (const double* block : order) {
+    offset[block] = n;
+    n += tangent_size.at(block);
+  }
+  const LinearSystem system = linearSystem(all, offset, n, options_.robust_loss_scale);
   // Eliminates the leading columns (body states, translation frame, gravity): core/schur_complement.h.
   const int kept = model_.calibrationTangentSize() + (scale ? 2 : 0);
-  return schurComplement(H, crs.num_cols - kept);
+  return schurComplement(system.H, n - kept);
 }
 
 std::vector<MotionSample> SlidingWindow::motionSamples() const {

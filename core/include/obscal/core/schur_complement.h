@@ -43,7 +43,12 @@ struct MarginalInformation {
 // Dense: H (n x n) and g (n), eliminating the leading `eliminated` indices.
 MarginalInformation schurComplement(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, int eliminated);
 
-// Sparse (the eliminated block large and sparse, the kept block small): H* only, dense.
+// Sparse (the eliminated block large and sparse, the kept block small): H* and g*, dense. H_ee is
+// factorised in the order given, without a fill-reducing permutation: a chain of poses in time
+// order (a block-tridiagonal H_ee, what the calibrator eliminates) has no fill and costs O(n),
+// where the dense form costs O(n^3).
+MarginalInformation schurComplement(const Eigen::SparseMatrix<double>& H, const Eigen::VectorXd& g, int eliminated);
+// The same without a gradient: H* only.
 Eigen::MatrixXd schurComplement(const Eigen::SparseMatrix<double>& H, int eliminated);
 
 // Square-root form: A_eliminated and A_kept have the same rows; returns R ((rows - rank(A_e)) x
