@@ -47,14 +47,19 @@ MarginalInformation schurComplement(const Eigen::SparseMatrix<double>& H, const 
   Eigen::SparseMatrix<double> H_ee = H.topLeftCorner(n_e, n_e);
   const Eigen::MatrixXd H_ek = Eigen::MatrixXd(H.topRightCorner(n_e, n_k));
   const Eigen::MatrixXd H_kk = Eigen::MatrixXd(H.bottomRightCorner(n_k, n_k));
-  Eigen::SparseMatrix<double> ridge(n_e, n_e);
-  ridge.setIdentity();
-  for (Eigen::Index k = 0; k < n_e; ++k) ridge.coeffRef(k, k) = kSchurRidge * std::max(1.0, std::abs(H_ee.coeff(k, k)));
-  H_ee += ridge;
+  for (Eigen::Index k = 0; k < n_e; ++k) {
+    double& diagonal = H_ee.coeffRef(k, k);
+    diagonal += kSchurRidge * std::max(1.0, std::abs(diagonal));
+  }
+  // H_ee = L D L^T in the natural order (no permutation), so H_ke H_ee^-1 H_ek = Y^T D^-1 Y with
+  // Y = L^-1 H_ek: one triangular solve instead of two, and H* exactly symmetric.
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt(H_ee);
+  const Eigen::VectorXd D_inverse = ldlt.vectorD().cwiseInverse();
+  const Eigen::MatrixXd Y = ldlt.matrixL().solve(H_ek);
+  const Eigen::VectorXd y = ldlt.matrixL().solve(g.head(n_e));
   MarginalInformation out;
-  out.information = H_kk - H_ek.transpose() * ldlt.solve(H_ek);
-  out.gradient = g.tail(n_k) - H_ek.transpose() * ldlt.solve(g.head(n_e));
+  out.information = H_kk - Y.transpose() * D_inverse.asDiagonal() * Y;
+  out.gradient = g.tail(n_k) - Y.transpose() * D_inverse.asDiagonal() * y;
   return out;
 }
 

@@ -50,37 +50,69 @@ Linearization linearize(const Factor& factor, double huber_scale) {
 
 LinearSystem linearSystem(const std::vector<Factor>& factors, const std::map<const double*, int>& offset, int n,
                           double huber_scale) {
-  // H accumulated per block pair, keyed (column offset, row offset): in that order the pairs fill
-  // the column-major sparse matrix column by column, each column's rows ascending.
-  std::map<std::pair<int, int>, Eigen::MatrixXd> blocks;
+  // The blocks in column order, and H accumulated per block pair: pairs[slot[i * count + j]] holds
+  // H_ij (rows of block i, columns of block j) once a factor couples them.
+  std::vector<int> starts;
+  for (const auto& [data, at] : offset) starts.push_back(at);
+  std::sort(starts.begin(), starts.end());
+  std::vector<int> index_at(static_cast<std::size_t>(n), -1);
+  for (std::size_t b = 0; b < starts.size(); ++b) index_at[static_cast<std::size_t>(starts[b])] = static_cast<int>(b);
+  const std::size_t count = starts.size();
+  std::vector<int> slot(count * count, -1);
+  std::vector<Eigen::MatrixXd> pairs;
   LinearSystem out;
   out.g = Eigen::VectorXd::Zero(n);
+  std::vector<std::size_t> ids;
   for (const Factor& f : factors) {
     const Linearization lin = linearize(f, huber_scale);
     bool finite = lin.residual.allFinite();
     for (const Eigen::MatrixXd& J : lin.jacobians) finite = finite && J.allFinite();
     if (!finite) throw NumericalFailure("calibrator: a factor's residual or Jacobian is not finite");
+    ids.clear();
+    for (const Block& b : f.blocks) ids.push_back(static_cast<std::size_t>(index_at[static_cast<std::size_t>(offset.at(b.data))]));
     for (std::size_t i = 0; i < f.blocks.size(); ++i) {
-      const int oi = offset.at(f.blocks[i].data);
-      out.g.segment(oi, f.blocks[i].tangent_size).noalias() += lin.jacobians[i].transpose() * lin.residual;
+      out.g.segment(starts[ids[i]], f.blocks[i].tangent_size).noalias() += lin.jacobians[i].transpose() * lin.residual;
       for (std::size_t j = 0; j < f.blocks.size(); ++j) {
-        const int oj = offset.at(f.blocks[j].data);
-        auto [it, fresh] = blocks.try_emplace({oj, oi});
-        if (fresh) it->second.setZero(f.blocks[i].tangent_size, f.blocks[j].tangent_size);
-        it->second.noalias() += lin.jacobians[i].transpose().lazyProduct(lin.jacobians[j]);  // small: no GEMM
+        int& k = slot[ids[i] * count + ids[j]];
+        if (k < 0) {
+          k = static_cast<int>(pairs.size());
+          pairs.push_back(Eigen::MatrixXd::Zero(f.blocks[i].tangent_size, f.blocks[j].tangent_size));
+        }
+        pairs[static_cast<std::size_t>(k)].noalias() += lin.jacobians[i].transpose().lazyProduct(lin.jacobians[j]);  // small: no GEMM
       }
     }
   }
-  Eigen::VectorXi column_entries = Eigen::VectorXi::Zero(n);
-  for (const auto& [at, H_ij] : blocks) column_entries.segment(at.first, H_ij.cols()).array() += H_ij.rows();
-  out.H.resize(n, n);
-  out.H.reserve(column_entries);
-  for (const auto& [at, H_ij] : blocks) {
-    for (int c = 0; c < H_ij.cols(); ++c) {
-      for (int r = 0; r < H_ij.rows(); ++r) out.H.insert(at.second + r, at.first + c) = H_ij(r, c);
+  // Compressed column storage written directly, column block by column block, rows ascending.
+  std::vector<int> column_start(static_cast<std::size_t>(n) + 1, 0);
+  for (std::size_t j = 0; j < count; ++j) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const int k = slot[i * count + j];
+      if (k < 0) continue;
+      const Eigen::MatrixXd& H_ij = pairs[static_cast<std::size_t>(k)];
+      for (int c = 0; c < H_ij.cols(); ++c) column_start[static_cast<std::size_t>(starts[j] + c) + 1] += static_cast<int>(H_ij.rows());
     }
   }
-  out.H.makeCompressed();
+  for (int c = 0; c < n; ++c) column_start[static_cast<std::size_t>(c) + 1] += column_start[static_cast<std::size_t>(c)];
+  out.H.resize(n, n);
+  out.H.resizeNonZeros(column_start.back());
+  std::copy(column_start.begin(), column_start.end(), out.H.outerIndexPtr());
+  int* rows = out.H.innerIndexPtr();
+  double* values = out.H.valuePtr();
+  for (std::size_t j = 0; j < count; ++j) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const int k = slot[i * count + j];
+      if (k < 0) continue;
+      const Eigen::MatrixXd& H_ij = pairs[static_cast<std::size_t>(k)];
+      for (int c = 0; c < H_ij.cols(); ++c) {
+        // Column starts[j] + c: the row blocks come in ascending order, so its entries are appended.
+        int& next = column_start[static_cast<std::size_t>(starts[j] + c)];
+        for (int r = 0; r < H_ij.rows(); ++r, ++next) {
+          rows[next] = starts[i] + r;
+          values[next] = H_ij(r, c);
+        }
+      }
+    }
+  }
   return out;
 }
 
