@@ -1,11 +1,13 @@
 // Marginalisation into a linear prior (calib/calibrator/src/marginalization.h) on small
 // linear-Gaussian problems, against the dense closed form: the marginal of the kept blocks has the
-// information ((H^-1)_KK)^-1 and the mean (-H^-1 g)_K.
+// information ((H^-1)_KK)^-1 and the mean (-H^-1 g)_K; and the sparse system H, g it is built from
+// (linearSystem, factor.h).
 #include "marginalization.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <random>
 #include <string>
@@ -17,6 +19,7 @@
 #include <Eigen/LU>
 
 #include "obscal/core/ceres_manifolds.h"
+#include "obscal/core/errors.h"
 #include "obscal/core/se3.h"
 
 namespace obscal::detail {
@@ -186,6 +189,68 @@ TEST(MarginalizationPriorTest, IsLinearInTheKeptTangent) {
   Eigen::Map<Eigen::Vector3d>(kept_block.data()) += d;
   const Linearization moved = linearize(prior, 1.0);
   EXPECT_LT((moved.residual - at_lin.residual - at_lin.jacobians[0] * d).norm(), 1e-12);
+}
+
+// The sparse Gauss-Newton system (factor.h) against the stacked dense Jacobian: blocks whose
+// columns are not in the order the factors name them, a block pair that several factors share,
+// and a manifold block.
+TEST(LinearSystemTest, MatchesTheStackedJacobian) {
+  std::mt19937 rng(13);
+  std::vector<double> a = {0.4, -0.1, 0.7}, c = {1.2, 0.3};
+  std::vector<double> pose(7);
+  SE3::Tangent xi;
+  xi << 0.3, -0.2, 0.1, 2.0, -1.0, 0.5;
+  toParameters(SE3().plus(xi), pose.data());
+  const Block A{a.data(), 3, 3, nullptr}, P{pose.data(), 7, 6, &kSe3}, C{c.data(), 2, 2, nullptr};
+  // Columns: C first, then A, then the pose.
+  const std::map<const double*, int> offset = {{c.data(), 0}, {a.data(), 2}, {pose.data(), 5}};
+  constexpr int kColumns = 11;
+  const std::vector<std::vector<Block>> touches = {{A, P}, {P, C}, {C, A, P}, {A}};
+  std::vector<Factor> factors;
+  for (const std::vector<Block>& blocks : touches) {
+    std::vector<std::vector<double>> x0;
+    std::vector<Eigen::MatrixXd> J;
+    for (const Block& b : blocks) {
+      x0.emplace_back(b.data, b.data + b.ambient_size);
+      J.push_back(test::randomGaussianMatrix(rng, 7, b.tangent_size));
+    }
+    Factor f;
+    f.blocks = blocks;
+    f.cost = std::make_shared<LinearTangentCost>(blocks, x0, J, test::randomGaussianMatrix(rng, 7, 1));
+    factors.push_back(f);
+  }
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(kColumns, kColumns);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(kColumns);
+  for (const Factor& f : factors) {
+    const Linearization lin = linearize(f, 1.0);
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(lin.residual.size(), kColumns);
+    for (std::size_t k = 0; k < f.blocks.size(); ++k) {
+      J.middleCols(offset.at(f.blocks[k].data), f.blocks[k].tangent_size) = lin.jacobians[k];
+    }
+    H += J.transpose() * J;
+    g += J.transpose() * lin.residual;
+  }
+  const LinearSystem system = linearSystem(factors, offset, kColumns, 1.0);
+  ASSERT_TRUE(system.H.isCompressed());
+  EXPECT_LT((Eigen::MatrixXd(system.H) - H).norm(), 1e-12 * H.norm()) << Eigen::MatrixXd(system.H) << "\n\n" << H;
+  EXPECT_LT((system.g - g).norm(), 1e-12 * g.norm());
+  // Every column's rows ascend (compressed column storage as Eigen's algorithms expect it).
+  for (int col = 0; col < kColumns; ++col) {
+    for (int k = system.H.outerIndexPtr()[col] + 1; k < system.H.outerIndexPtr()[col + 1]; ++k) {
+      EXPECT_LT(system.H.innerIndexPtr()[k - 1], system.H.innerIndexPtr()[k]) << "column " << col;
+    }
+  }
+}
+
+TEST(LinearSystemTest, RefusesANonFiniteResidual) {
+  std::vector<double> a = {std::nan(""), 0.0};
+  const Block A{a.data(), 2, 2, nullptr};
+  Factor f;
+  f.blocks = {A};
+  f.cost = std::make_shared<LinearTangentCost>(f.blocks, std::vector<std::vector<double>>{{0.0, 0.0}},
+                                               std::vector<Eigen::MatrixXd>{Eigen::MatrixXd::Identity(2, 2)},
+                                               Eigen::VectorXd::Zero(2));
+  EXPECT_THROW(linearSystem({f}, {{a.data(), 0}}, 2, 1.0), NumericalFailure);
 }
 
 }  // namespace

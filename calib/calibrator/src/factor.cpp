@@ -24,7 +24,7 @@ Linearization linearize(const Factor& factor, double huber_scale) {
   }
   for (auto& a : ambient) jacobian_ptrs.push_back(a.data());
   if (!factor.cost->Evaluate(params.data(), out.residual.data(), jacobian_ptrs.data())) {
-    throw Error("calibrator: a cost function failed to evaluate during linearisation");
+    throw NumericalFailure("calibrator: a cost function failed to evaluate during linearisation");
   }
   for (std::size_t k = 0; k < factor.blocks.size(); ++k) {
     const Block& b = factor.blocks[k];
@@ -67,7 +67,7 @@ LinearSystem linearSystem(const std::vector<Factor>& factors, const std::map<con
     const Linearization lin = linearize(f, huber_scale);
     bool finite = lin.residual.allFinite();
     for (const Eigen::MatrixXd& J : lin.jacobians) finite = finite && J.allFinite();
-    if (!finite) throw NumericalFailure("calibrator: a factor's residual or Jacobian is not finite");
+    if (!finite) throw NumericalFailure("calibrator: a factor's residual or Jacobian is not finite at the current estimate");
     ids.clear();
     for (const Block& b : f.blocks) ids.push_back(static_cast<std::size_t>(index_at[static_cast<std::size_t>(offset.at(b.data))]));
     for (std::size_t i = 0; i < f.blocks.size(); ++i) {

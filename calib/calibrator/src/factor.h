@@ -37,13 +37,14 @@ struct Linearization {
   std::vector<Eigen::MatrixXd> jacobians;  // one per block, residual rows x tangent columns
 };
 
+// Throws NumericalFailure when the cost function fails to evaluate.
 Linearization linearize(const Factor& factor, double huber_scale);
 
 // The Gauss-Newton system of `factors` at the current values, H = sum J^T J (sparse) and
 // g = sum J^T r, over n tangent columns: block b's columns start at offset.at(b.data) (every block
 // of every factor must have one). Sparse because a window's poses form a chain: its H is
 // block-tridiagonal with a dense border (the calibration), and is eliminated in O(n).
-// Throws NumericalFailure when a residual or Jacobian is not finite.
+// Throws NumericalFailure when a residual or Jacobian is not finite (or fails to evaluate).
 struct LinearSystem {
   Eigen::SparseMatrix<double> H;
   Eigen::VectorXd g;
