@@ -78,6 +78,8 @@ LoadedInput loadInput(const CalibrateConfig& c, bool progress) {
     r->read.skip_invalid_lines = c.skip_invalid;
     r->use_record_time = c.use_record_time;
   }
+  // One stream after the other, never on two threads: two rosbag::Bag objects opened at once
+  // break rosbag's encryptor plugin loader (class_loader is not thread-safe; tried in session 11).
   LoadedInput in;
   if (imuBody(c)) {
     in.body = BodySensorKind::kImu;
