@@ -67,6 +67,110 @@ TEST(NoiseLevelsTest, StructureLineNeverGoesNegative) {
   EXPECT_EQ(ab.y(), 0.0);
 }
 
+// A local-level series (docs/derivations.md (D116)): a random walk of q per sqrt(s) per axis seen
+// through white noise of sigma, at irregular stamps (10 Hz with a gap and jitter).
+struct LocalLevelSeries {
+  std::vector<double> t_s;
+  std::vector<Eigen::Vector3d> e;
+};
+
+LocalLevelSeries localLevelSeries(double q, double sigma, std::size_t n, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+  LocalLevelSeries s;
+  Eigen::Vector3d level(0.3, -0.1, 0.2);
+  double t = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dt = (k == n / 2 ? 2.0 : 0.1) + jitter(rng);
+    if (k > 0) level += gaussian(rng, q * std::sqrt(dt));
+    t += dt;
+    s.t_s.push_back(t);
+    s.e.push_back(level + gaussian(rng, sigma));
+  }
+  return s;
+}
+
+TEST(LocalLevelTest, RecoversWalkAndWhiteVariances) {
+  // 2000 samples, 3 axes: the walk's variance to about 10 %, the white's to about 3 % (1 sd).
+  for (std::uint32_t seed : {1u, 2u, 3u}) {
+    const LocalLevelSeries s = localLevelSeries(0.01, 0.004, 2000, seed);
+    const LocalLevelFit fit = fitLocalLevel(s.t_s, s.e);
+    EXPECT_NEAR(std::sqrt(fit.walk_variance_per_s), 0.01, 0.15 * 0.01) << "seed " << seed;
+    EXPECT_NEAR(std::sqrt(fit.white_variance), 0.004, 0.05 * 0.004) << "seed " << seed;
+    EXPECT_LE(fit.outliers, 8u) << "seed " << seed;  // 0.1 % of 2000 clean samples are beyond chi-square's 99.9 %
+  }
+}
+
+// White noise alone: the maximum of the likelihood is at q = 0 in about half of all series (the
+// local-level model's pile-up at the boundary) and tiny otherwise; a variogram's slope is never 0
+// (it scatters by about 0.3 mrad/sqrt(s) on 200 samples, D100).
+TEST(LocalLevelTest, WhiteNoiseAloneGivesNoWalkOftenAndATinyOneOtherwise) {
+  int zero = 0;
+  for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+    const LocalLevelSeries s = localLevelSeries(0.0, 0.002, 200, seed);
+    const LocalLevelFit fit = fitLocalLevel(s.t_s, s.e);
+    if (fit.walk_variance_per_s == 0.0) ++zero;
+    EXPECT_LT(std::sqrt(fit.walk_variance_per_s), 1e-4) << "seed " << seed;
+    EXPECT_NEAR(std::sqrt(fit.white_variance), 0.002, 0.15 * 0.002) << "seed " << seed;
+  }
+  EXPECT_GE(zero, 5);
+}
+
+// The filter's likelihood against the Gaussian density written out (docs/derivations.md (D116)):
+// per axis e ~ N(m 1, sigma^2 C), C_ij = 1 + lambda (t_min(i,j) - t_0) + delta_ij, m the filter's
+// start (the per-axis median of the first five samples). The fit's lambda must maximise the dense
+// profile likelihood, and its sigma^2 be the dense profile's at that lambda.
+double denseProfileLogLikelihood(const LocalLevelSeries& s, double lambda, double* white_variance) {
+  const std::size_t n = s.e.size();
+  Eigen::MatrixXd C(n, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) C(i, j) = 1.0 + lambda * (s.t_s[std::min(i, j)] - s.t_s[0]) + (i == j ? 1.0 : 0.0);
+  }
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(C);
+  double quadratic = 0.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<double> first;
+    for (std::size_t k = 0; k < 5; ++k) first.push_back(s.e[k][axis]);
+    std::nth_element(first.begin(), first.begin() + 2, first.end());
+    Eigen::VectorXd r(n);
+    for (std::size_t k = 0; k < n; ++k) r[static_cast<Eigen::Index>(k)] = s.e[k][axis] - first[2];
+    quadratic += r.dot(ldlt.solve(r));
+  }
+  const double total = 3.0 * static_cast<double>(n);
+  *white_variance = quadratic / total;
+  return -0.5 * total * std::log(*white_variance) - 1.5 * ldlt.vectorD().array().log().sum();
+}
+
+TEST(LocalLevelTest, FilterLikelihoodIsTheGaussianDensity) {
+  const LocalLevelSeries s = localLevelSeries(0.01, 0.004, 150, 11);
+  const LocalLevelFit fit = fitLocalLevel(s.t_s, s.e);
+  ASSERT_EQ(fit.outliers, 0u);
+  ASSERT_GT(fit.walk_variance_per_s, 0.0);
+  const double lambda = fit.walk_variance_per_s / fit.white_variance;
+  double dense_white = 0.0;
+  const double at_fit = denseProfileLogLikelihood(s, lambda, &dense_white);
+  EXPECT_NEAR(dense_white, fit.white_variance, 1e-9 * fit.white_variance);
+  for (double factor : {0.8, 0.95, 1.05, 1.25}) {
+    double unused = 0.0;
+    EXPECT_LT(denseProfileLogLikelihood(s, factor * lambda, &unused), at_fit) << "lambda x " << factor;
+  }
+}
+
+TEST(LocalLevelTest, OutliersAreLeftOut) {
+  LocalLevelSeries s = localLevelSeries(0.01, 0.004, 1000, 5);
+  for (std::size_t k = 0; k < s.e.size(); k += 25) s.e[k].x() += 0.5;  // 4 %, 125 sigma
+  const LocalLevelFit fit = fitLocalLevel(s.t_s, s.e);
+  EXPECT_GE(fit.outliers, 40u);
+  EXPECT_LE(fit.outliers, 44u);  // and the clean samples' 0.1 % tail
+  EXPECT_NEAR(std::sqrt(fit.walk_variance_per_s), 0.01, 0.2 * 0.01);
+  EXPECT_NEAR(std::sqrt(fit.white_variance), 0.004, 0.1 * 0.004);
+}
+
+TEST(LocalLevelTest, MismatchedInputIsRefused) {
+  EXPECT_THROW(fitLocalLevel({0.0, 0.1}, {Eigen::Vector3d::Zero()}), InvalidArgument);
+  EXPECT_THROW(fitLocalLevel({0.0}, {Eigen::Vector3d::Zero()}), InvalidArgument);
+}
+
 class NoiseLevelsRecoveryTest : public ::testing::TestWithParam<TrueLevels> {};
 
 TEST_P(NoiseLevelsRecoveryTest, RecoversTheSimulatedLevels) {

@@ -86,15 +86,128 @@ Variogram variogram(const std::vector<NoiseSample>& samples, double max_horizon_
   return v;
 }
 
-// sigma of the white part from the intercept a = 2 sigma^2, at least kMinWhiteShare of the
+// Seconds since the first sample, of samples[from] onwards.
+std::vector<double> secondsSinceFirst(const std::vector<NoiseSample>& samples, std::size_t from) {
+  std::vector<double> t_s;
+  for (std::size_t k = from; k < samples.size(); ++k) t_s.push_back(toSeconds(samples[k].t_ns - samples[0].t_ns));
+  return t_s;
+}
+
+// sigma of the white part from its per-axis variance, at least kMinWhiteShare of the
 // random walk over one keyframe spacing: a global sensor modelled as nearly exact would turn the
 // window into a stiff, badly conditioned problem, and no real sensor is exact.
 constexpr double kMinWhiteShare = 0.3;
-double whiteLevel(double intercept, double walk_per_sqrt_s, double spacing_s, double floor) {
-  return std::max({floor, std::sqrt(intercept / 2.0), kMinWhiteShare * walk_per_sqrt_s * std::sqrt(spacing_s)});
+double whiteLevel(double white_variance, double walk_per_sqrt_s, double spacing_s, double floor) {
+  return std::max({floor, std::sqrt(white_variance), kMinWhiteShare * walk_per_sqrt_s * std::sqrt(spacing_s)});
+}
+
+// The local-level model's Kalman filter at a walk-to-white ratio lambda = q^2 / sigma^2 (per
+// second), in units of sigma^2 = 1 (docs/derivations.md (D116)). The level starts at the per-axis
+// median of the first few kept samples with the variance of one sample: a robust stand-in for the
+// diffuse start that an outlier in the first sample cannot capture. Flagged samples only move the
+// prediction on. Returns the profiled log-likelihood; innovations' |v|^2 / F go to `standardised`.
+struct LocalLevelPass {
+  double log_likelihood = 0.0;
+  double white_variance = 0.0;  // sigma^2 at its maximum for this lambda
+};
+
+LocalLevelPass localLevelPass(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& e,
+                              const std::vector<bool>& flagged, double lambda,
+                              std::vector<double>* standardised = nullptr) {
+  std::vector<Eigen::Vector3d> first;
+  for (std::size_t k = 0; k < e.size() && first.size() < 5; ++k) {
+    if (!flagged[k]) first.push_back(e[k]);
+  }
+  Eigen::Vector3d level;
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<double> values;
+    for (const Eigen::Vector3d& x : first) values.push_back(x[axis]);
+    level[axis] = medianOf(std::move(values));
+  }
+  double P = 1.0, sum_q = 0.0, sum_log_F = 0.0;
+  std::size_t n = 0;
+  if (standardised) standardised->assign(e.size(), 0.0);
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    const double P_predicted = P + (k > 0 ? lambda * (t_s[k] - t_s[k - 1]) : 0.0);
+    const Eigen::Vector3d v = e[k] - level;
+    const double F = P_predicted + 1.0;
+    if (standardised) (*standardised)[k] = v.squaredNorm() / F;
+    if (flagged[k]) {
+      P = P_predicted;
+      continue;
+    }
+    sum_q += v.squaredNorm() / F;
+    sum_log_F += 3.0 * std::log(F);
+    n += 3;
+    level += (P_predicted / F) * v;
+    P = P_predicted / F;
+  }
+  LocalLevelPass out;
+  out.white_variance = sum_q / static_cast<double>(n);
+  out.log_likelihood = -0.5 * static_cast<double>(n) * std::log(std::max(out.white_variance, 1e-300)) - 0.5 * sum_log_F;
+  return out;
+}
+
+// The lambda >= 0 of largest likelihood: lambda = 0 and a log grid of per-step ratios 1e-6 ... 1e3,
+// the best interior point refined by golden section in log lambda.
+double bestWalkRatio(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& e,
+                     const std::vector<bool>& flagged) {
+  const double step_s = (t_s.back() - t_s.front()) / static_cast<double>(t_s.size() - 1);
+  auto log_likelihood = [&](double lambda) { return localLevelPass(t_s, e, flagged, lambda).log_likelihood; };
+  std::vector<double> grid;
+  for (int i = 0; i <= 36; ++i) grid.push_back(std::pow(10.0, -6.0 + 0.25 * i) / step_s);
+  std::size_t best = 0;
+  std::vector<double> values;
+  for (double lambda : grid) values.push_back(log_likelihood(lambda));
+  for (std::size_t i = 1; i < grid.size(); ++i) {
+    if (values[i] > values[best]) best = i;
+  }
+  double lambda = grid[best], value = values[best];
+  if (best > 0 && best + 1 < grid.size()) {
+    constexpr double kGolden = 0.6180339887498949;
+    double lo = std::log(grid[best - 1]), hi = std::log(grid[best + 1]);
+    double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
+    double f1 = log_likelihood(std::exp(x1)), f2 = log_likelihood(std::exp(x2));
+    for (int i = 0; i < 30; ++i) {
+      if (f1 > f2) {
+        hi = x2, x2 = x1, f2 = f1;
+        x1 = hi - kGolden * (hi - lo), f1 = log_likelihood(std::exp(x1));
+      } else {
+        lo = x1, x1 = x2, f1 = f2;
+        x2 = lo + kGolden * (hi - lo), f2 = log_likelihood(std::exp(x2));
+      }
+    }
+    if (std::max(f1, f2) > value) lambda = std::exp(f1 > f2 ? x1 : x2), value = std::max(f1, f2);
+  }
+  return log_likelihood(0.0) >= value ? 0.0 : lambda;
 }
 
 }  // namespace
+
+LocalLevelFit fitLocalLevel(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& series) {
+  if (t_s.size() != series.size() || t_s.size() < 2) {
+    throw InvalidArgument("fitLocalLevel: need as many stamps as samples, at least two");
+  }
+  // chi-square(3) 99.9 % quantile: an innovation beyond it is an outlier under the fitted levels.
+  constexpr double kOutlierChiSquare3 = 16.266;
+  std::vector<bool> flagged(series.size(), false);
+  LocalLevelFit fit;
+  for (int pass = 0; pass < 5; ++pass) {
+    const double lambda = bestWalkRatio(t_s, series, flagged);
+    std::vector<double> standardised;
+    const LocalLevelPass at_best = localLevelPass(t_s, series, flagged, lambda, &standardised);
+    fit.white_variance = at_best.white_variance;
+    fit.walk_variance_per_s = lambda * at_best.white_variance;
+    std::vector<bool> outliers(series.size(), false);
+    for (std::size_t k = 0; k < series.size(); ++k) {
+      outliers[k] = standardised[k] > kOutlierChiSquare3 * at_best.white_variance;
+    }
+    fit.outliers = static_cast<std::size_t>(std::count(flagged.begin(), flagged.end(), true));
+    if (outliers == flagged || std::count(outliers.begin(), outliers.end(), false) < 2) break;
+    flagged = outliers;
+  }
+  return fit;
+}
 
 Eigen::Vector2d fitStructureLine(const std::vector<double>& horizons_s, const std::vector<double>& variances) {
   if (horizons_s.size() != variances.size() || horizons_s.empty()) {
@@ -135,36 +248,43 @@ NoiseLevels estimatePoseNoiseLevels(const std::vector<NoiseSample>& samples, con
                                     const NoiseFitOptions& options) {
   checkSamples(samples);
   const SE3 T_cb = T_bc.inverse();
+  // The rotation: the discrepancy of the increments from the first keyframe, Log(A_0k B_0k^T) in
+  // the body frame at keyframe 0 (A the odometry's, B the global sensor's body rotations): the walk
+  // since then, the white errors at k and a constant (those at 0), the local-level model (D116).
+  // Keyframe 0 itself (identically 0) is not a sample.
   std::vector<SE3> T_ab;
   T_ab.reserve(samples.size());
   for (const NoiseSample& s : samples) T_ab.push_back(s.T_ac * T_cb);
-  auto odometry_increment = [&](std::size_t i, std::size_t j) { return samples[i].T_ob.inverse() * samples[j].T_ob; };
-  auto discrepancy = [&](std::size_t i, std::size_t j) {
-    return odometry_increment(i, j).minus(T_ab[i].inverse() * T_ab[j]);
-  };
-  const Variogram rotation =
+  const SO3 C_ob_0 = samples.front().T_ob.rotation();
+  std::vector<Eigen::Vector3d> rotation_series;
+  for (std::size_t k = 1; k < samples.size(); ++k) {
+    const SO3 A = C_ob_0.inverse() * samples[k].T_ob.rotation();
+    const SO3 B = T_ab.front().rotation().inverse() * T_ab[k].rotation();
+    rotation_series.push_back((A * B.inverse()).Log());
+  }
+  const LocalLevelFit rotation = fitLocalLevel(secondsSinceFirst(samples, 1), rotation_series);
+  // The translation part r_o - Exp(phi) r_g of the split difference of the increments (body frame,
+  // no world alignment) is turned by the white rotation error at j (both streams', per-axis
+  // variance sigma_r^2 together) about the increment's displacement r: a per-axis variance
+  // sigma_r^2 |r|^2 / 3 beside the variogram's line (D101). The calibrator's global residual has no
+  // such term (its rotation and position errors are separate): no part of either level. The
+  // variogram stays here: a world-frame series would read the rotation walk about the world's
+  // origin as translation walk, which the window's body-frame walk does not have (D116).
+  const Variogram translation_variogram =
       variogram(samples, options.max_horizon_s, [&](std::size_t i, std::size_t j) -> Increment {
-        return {discrepancy(i, j).head<3>(), 0.0};
-      });
-  const Eigen::Vector2d r = fitStructureLine(rotation.horizons_s, rotation.variances);
-  // The translation part r_o - Exp(phi) r_g of the split difference is turned by the white rotation
-  // error at j (both streams', per-axis variance r.x() / 2 together) about the displacement r of the
-  // increment: a per-axis variance r.x() |r|^2 / 3 beside the line (D101). The calibrator's global
-  // residual has no such term (its rotation and position errors are separate): no part of either level.
-  const Variogram translation =
-      variogram(samples, options.max_horizon_s, [&](std::size_t i, std::size_t j) -> Increment {
-        const SE3 odometry = odometry_increment(i, j);
+        const SE3 odometry = samples[i].T_ob.inverse() * samples[j].T_ob;
         return {odometry.minus(T_ab[i].inverse() * T_ab[j]).tail<3>(),
-                r.x() * odometry.translation().squaredNorm() / 3.0};
+                2.0 * rotation.white_variance * odometry.translation().squaredNorm() / 3.0};
       });
-  const double spacing_s = rotation.horizons_s.front();
-  const Eigen::Vector2d t = fitStructureLine(translation.horizons_s, translation.variances);
+  const Eigen::Vector2d t = fitStructureLine(translation_variogram.horizons_s, translation_variogram.variances);
+  const double spacing_s = toSeconds(samples.back().t_ns - samples.front().t_ns) / static_cast<double>(samples.size() - 1);
   NoiseLevels levels;
-  levels.local_rotation_rad_per_sqrt_s = std::max(options.min_rotation_rad, std::sqrt(r.y()));
+  levels.local_rotation_rad_per_sqrt_s = std::max(options.min_rotation_rad, std::sqrt(rotation.walk_variance_per_s));
   levels.local_translation_m_per_sqrt_s = std::max(options.min_translation_m, std::sqrt(t.y()));
-  levels.global_rotation_rad = whiteLevel(r.x(), levels.local_rotation_rad_per_sqrt_s, spacing_s, options.min_rotation_rad);
+  levels.global_rotation_rad =
+      whiteLevel(rotation.white_variance, levels.local_rotation_rad_per_sqrt_s, spacing_s, options.min_rotation_rad);
   levels.global_translation_m =
-      whiteLevel(t.x(), levels.local_translation_m_per_sqrt_s, spacing_s, options.min_translation_m);
+      whiteLevel(t.x() / 2.0, levels.local_translation_m_per_sqrt_s, spacing_s, options.min_translation_m);
   return levels;
 }
 
@@ -172,16 +292,17 @@ NoiseLevels estimatePositionNoiseLevels(const std::vector<NoiseSample>& samples,
                                         const Eigen::Vector3d& r_cb_b, const NoiseLevels& given,
                                         const NoiseFitOptions& options) {
   checkSamples(samples);
+  const std::vector<double> t_s = secondsSinceFirst(samples, 0);
+  // The sensor's measured position in the world against the odometry's prediction of it: the walk
+  // of the two worlds and every white position error, the local-level model (D116).
   std::vector<Eigen::Vector3d> d;
   d.reserve(samples.size());
   for (const NoiseSample& s : samples) d.push_back(s.r_ca_a - T_ao.act(s.T_ob.act(r_cb_b)));
-  const Variogram translation = variogram(
-      samples, options.max_horizon_s, [&](std::size_t i, std::size_t j) -> Increment { return {d[j] - d[i], 0.0}; });
-  const Eigen::Vector2d t = fitStructureLine(translation.horizons_s, translation.variances);
+  const LocalLevelFit translation = fitLocalLevel(t_s, d);
   NoiseLevels levels = given;
-  levels.local_translation_m_per_sqrt_s = std::max(options.min_translation_m, std::sqrt(t.y()));
-  levels.global_translation_m = whiteLevel(t.x(), levels.local_translation_m_per_sqrt_s, translation.horizons_s.front(),
-                                           options.min_translation_m);
+  levels.local_translation_m_per_sqrt_s = std::max(options.min_translation_m, std::sqrt(translation.walk_variance_per_s));
+  levels.global_translation_m = whiteLevel(translation.white_variance, levels.local_translation_m_per_sqrt_s,
+                                           t_s.back() / static_cast<double>(t_s.size() - 1), options.min_translation_m);
   return levels;
 }
 

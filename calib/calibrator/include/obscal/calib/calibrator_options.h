@@ -108,7 +108,9 @@ struct CalibratorOptions {
 
   // Sliding window length in keyframes (one keyframe per global measurement).
   std::size_t window_keyframes = 100;
-  int max_iterations = 20;
+  // Per window solve (Ceres' default). Most solves take 2-4; a window whose residuals lie partly in
+  // the robust loss's linear part converges linearly and can need 20-30 (EuRoC V1_02's last window).
+  int max_iterations = 50;
 
   // Trust tolerances of the gate; they also set the motion-classification tolerances.
   ParameterTolerances tolerances;

@@ -8,22 +8,24 @@
 //   (sigma_r, sigma_t). Every white error of either stream lands in sigma: the odometry's white
 //   pose error is an error of each keyframe, independent between keyframes, so it belongs beside
 //   the global sensor's in the global residual, not in the increments (D100).
-// Estimator (a variogram, the structure function of the discrepancy between the streams):
-//   with the current extrinsic and time offset, each keyframe k gives a discrepancy d_k between the
-//   odometry and the global sensor; its increments over a horizon h have per-axis variance
-//       S(h) = E|d_{k+n} - d_k|^2 / dim = 2 sigma^2 + q^2 h,
-//   a straight line in h. S is measured at horizons of 1, 2, 4, ... keyframe spacings (up to
-//   max_horizon_s and a quarter of the data), each robustly (median of |d|^2 over the chi-square
-//   median, so that gross outliers do not inflate it), and the line fitted with non-negative
-//   intercept and slope by least squares in relative error. A drift that is bounded at long
-//   horizons (S grows less than linearly) is then over-predicted there: the model errs on the
-//   cautious side.
-//   For a pose sensor d is the split difference of the two increments in the body frame
-//   (T_ob,i^-1 T_ob,j) [-] (T_ab,i^-1 T_ab,j), T_ab = T_ac T_bc^-1, which needs no world
-//   alignment; its translation part is turned by the white rotation noise about the increment's
-//   displacement, a known variance beside the line (D101); for a position sensor
-//   d_k = r_ca_k - T_ao (T_ob_k r_cb_b), in the world frame, and only the translation levels are
-//   estimated (rotation levels are returned as given).
+// Estimator: with the current extrinsic and time offset, each keyframe k gives a discrepancy
+//   between the streams.
+//   - Rotation of a pose sensor: e_k = Log(A_0k B_0k^T), the odometry's rotation increment from the
+//     first keyframe against the global sensor's (body frame at keyframe 0, no world alignment):
+//     the walk accumulated so far plus keyframe k's white errors, the local-level model, fitted by
+//     maximum likelihood (fitLocalLevel, docs/derivations.md (D116)).
+//   - Translation of a position sensor: e_k = r_ca_k - T_ao (T_ob_k r_cb_b), in the world frame,
+//     likewise by fitLocalLevel; only the translation levels are estimated (rotation levels are
+//     returned as given).
+//   - Translation of a pose sensor: a variogram, the structure function of the body-frame split
+//     difference of the increments (T_ob,i^-1 T_ob,j) [-] (T_ab,i^-1 T_ab,j), T_ab = T_ac T_bc^-1,
+//     S(h) = E|d_ij|^2 / 3 = 2 sigma^2 + q^2 h over horizons h of 1, 2, 4, ... keyframe spacings
+//     (up to max_horizon_s and a quarter of the data), each robustly (median of |d|^2 over the
+//     chi-square median), the line fitted with non-negative intercept and slope in relative
+//     error. The white rotation error turns d about the increment's displacement, a known
+//     variance beside the line (D101). A world-frame series would read the rotation walk about
+//     the world origin as translation walk, which the window's body-frame walk does not have (D116).
+//   Before session 12 the rotation came from a variogram too; its slope could not say "no walk" (D100).
 // Errors: throws InvalidArgument when fewer than kMinimumSamples samples are given or the
 //   stamps do not increase.
 #pragma once
@@ -55,13 +57,27 @@ struct NoiseSample {
 };
 
 struct NoiseFitOptions {
-  double max_horizon_s = 10.0;
+  double max_horizon_s = 10.0;  // the pose sensor's translation variogram
   // Lower bounds of the returned levels: the calibrator's factors need positive variances.
   double min_rotation_rad = 1e-6;
   double min_translation_m = 1e-6;
 };
 
 constexpr std::size_t kMinimumNoiseSamples = 16;
+
+// A random walk seen through white noise (the local-level model, docs/derivations.md (D116)):
+//   e_k = mu_k + n_k,   mu_k = mu_{k-1} + w_k,   w_k ~ N(0, q^2 dt_k I_3),   n_k ~ N(0, sigma^2 I_3),
+// the initial level unknown (diffuse). The maximum-likelihood (q^2, sigma^2), sigma^2 profiled out
+// and q^2 / sigma^2 searched on a log grid then refined; q^2 = 0 whenever the likelihood is largest
+// there, which white noise alone gives in about half of all records: unlike a variogram's slope,
+// the estimate can say "no walk". Samples whose innovation is a chi-square(3) 99.9 % outlier under
+// the fitted levels are left out of the filter and the fit repeated (at most 5 times).
+struct LocalLevelFit {
+  double walk_variance_per_s = 0.0;  // q^2, per axis
+  double white_variance = 0.0;       // sigma^2, per axis
+  std::size_t outliers = 0;
+};
+LocalLevelFit fitLocalLevel(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& series);
 
 // Intercept a >= 0 and slope b >= 0 of S(h) = a + b h, least squares in relative error.
 Eigen::Vector2d fitStructureLine(const std::vector<double>& horizons_s, const std::vector<double>& variances);
