@@ -145,6 +145,28 @@ TEST(RealDataTest, Freiburg1XyzTranslationIsNotOverclaimed) {
   EXPECT_LT(extrinsicOf(r).rotation().Log().norm() * 180.0 / M_PI, 2.0);
 }
 
+// TUM fr1/xyz with the defaults (noise levels from the data): the same camera, so identity is the
+// truth to about a degree. Issue 10: the rotation within its reported 3 sigma of identity on every
+// axis, and trusted only if that sigma is inside the tolerance. Sessions 10-11 put x 4.3 sigma off.
+TEST(RealDataTest, Freiburg1XyzRotationIsWithinThreeSigmaOfIdentity) {
+  OBSCAL_REQUIRE_SHARED_FILE(kEvo + "freiburg1_xyz-rgbdslam.txt");
+  OBSCAL_REQUIRE_SHARED_FILE(kEvo + "freiburg1_xyz-groundtruth.txt");
+  int exit_code = -1;
+  const nlohmann::json r = calibrate("--local " + kEvo + "freiburg1_xyz-rgbdslam.txt --global " + kEvo +
+                                         "freiburg1_xyz-groundtruth.txt",
+                                     "fr1_xyz_defaults", &exit_code);
+  ASSERT_FALSE(r.is_null());
+  ASSERT_TRUE(r.at("valid").get<bool>());
+  const Eigen::Vector3d phi = extrinsicOf(r).rotation().Log();
+  const nlohmann::json& rotation = r["parameters"]["extrinsic_rotation"];
+  const double tolerance = rotation["tolerance"].get<double>();
+  for (int axis = 0; axis < 3; ++axis) {
+    const double sigma = rotation.at("stddev")[axis].get<double>();
+    EXPECT_LT(std::abs(phi(axis)), 3.0 * sigma) << "axis " << axis;
+    if (rotation["trusted"].get<bool>()) EXPECT_LT(sigma, tolerance) << "axis " << axis;
+  }
+}
+
 // evo's tf_example.bag: /tf odom -> base_footprint and /tf_static base_footprint -> base_link
 // (identity). The same tf stream as local (odom -> base_footprint) and as global (odom -> base_link,
 // joined through the static transform) differ exactly by that identity, so the extrinsic must come
