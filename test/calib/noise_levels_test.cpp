@@ -166,9 +166,11 @@ TEST(LocalLevelTest, OutliersAreLeftOut) {
   EXPECT_NEAR(std::sqrt(fit.white_variance), 0.004, 0.1 * 0.004);
 }
 
-TEST(LocalLevelTest, MismatchedInputIsRefused) {
+TEST(LocalLevelTest, InvalidInputIsRefused) {
   EXPECT_THROW(fitLocalLevel({0.0, 0.1}, {Eigen::Vector3d::Zero()}), InvalidArgument);
   EXPECT_THROW(fitLocalLevel({0.0}, {Eigen::Vector3d::Zero()}), InvalidArgument);
+  EXPECT_THROW(fitLocalLevel({0.0, 0.0}, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}), InvalidArgument);
+  EXPECT_THROW(fitLocalLevel({0.0, 0.1}, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(NAN)}), InvalidArgument);
 }
 
 class NoiseLevelsRecoveryTest : public ::testing::TestWithParam<TrueLevels> {};

@@ -188,6 +188,11 @@ LocalLevelFit fitLocalLevel(const std::vector<double>& t_s, const std::vector<Ei
   if (t_s.size() != series.size() || t_s.size() < 2) {
     throw InvalidArgument("fitLocalLevel: need as many stamps as samples, at least two");
   }
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    if (!std::isfinite(t_s[k]) || !series[k].allFinite() || (k > 0 && !(t_s[k] > t_s[k - 1]))) {
+      throw InvalidArgument("fitLocalLevel: sample " + std::to_string(k) + " is not finite or its stamp does not increase");
+    }
+  }
   // chi-square(3) 99.9 % quantile: an innovation beyond it is an outlier under the fitted levels.
   constexpr double kOutlierChiSquare3 = 16.266;
   std::vector<bool> flagged(series.size(), false);

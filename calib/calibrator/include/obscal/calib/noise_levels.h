@@ -72,6 +72,8 @@ constexpr std::size_t kMinimumNoiseSamples = 16;
 // there, which white noise alone gives in about half of all records: unlike a variogram's slope,
 // the estimate can say "no walk". Samples whose innovation is a chi-square(3) 99.9 % outlier under
 // the fitted levels are left out of the filter and the fit repeated (at most 5 times).
+// Errors: InvalidArgument for mismatched sizes, fewer than two samples, a non-finite value or
+// stamps that do not increase.
 struct LocalLevelFit {
   double walk_variance_per_s = 0.0;  // q^2, per axis
   double white_variance = 0.0;       // sigma^2, per axis
