@@ -222,6 +222,25 @@ TEST(NoiseLevelsTest, OutliersDoNotInflateTheLevels) {
   EXPECT_LT(levels.local_rotation_rad_per_sqrt_s, 1.5 * truth.walk_rotation);
 }
 
+// A position sensor (GPS): the world-frame discrepancy of the measured positions (D116). The
+// odometry's translation walk and the position noise come back; the rotation levels pass through.
+TEST(NoiseLevelsTest, PositionSensorLevelsAreRecovered) {
+  const SE3 T_bc(SO3::Identity(), Eigen::Vector3d(0.05, -0.02, 0.3));
+  const NoiseLevels given{0.001, 0.002, 0.002, 0.005, 0.0};
+  for (const TrueLevels& truth : {TrueLevels{0.0, 0.02, 0.0, 0.01}, TrueLevels{0.0, 0.0, 0.0, 0.01}}) {
+    const NoiseLevels levels = estimatePositionNoiseLevels(simulate(truth, T_bc, 3), SE3(), T_bc.translation(), given);
+    EXPECT_EQ(levels.local_rotation_rad_per_sqrt_s, given.local_rotation_rad_per_sqrt_s);
+    EXPECT_EQ(levels.global_rotation_rad, given.global_rotation_rad);
+    EXPECT_NEAR(levels.global_translation_m, truth.white_translation, 0.1 * truth.white_translation);
+    if (truth.walk_translation > 0.0) {
+      EXPECT_NEAR(levels.local_translation_m_per_sqrt_s, truth.walk_translation, 0.2 * truth.walk_translation);
+    } else {
+      // 10 mm of white noise at 10 Hz: the likelihood says "no walk" (the variogram read 0.23 mm/sqrt(s)).
+      EXPECT_LT(levels.local_translation_m_per_sqrt_s, 1e-4);
+    }
+  }
+}
+
 TEST(NoiseLevelsTest, TooFewSamplesAreRefused) {
   std::vector<NoiseSample> samples(kMinimumNoiseSamples - 1);
   for (std::size_t k = 0; k < samples.size(); ++k) samples[k].t_ns = static_cast<Timestamp>(k);
