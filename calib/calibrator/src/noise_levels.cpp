@@ -271,7 +271,7 @@ NoiseLevels estimatePoseNoiseLevels(const std::vector<NoiseSample>& samples, con
   // The translation part r_o - Exp(phi) r_g of the split difference of the increments (body frame,
   // no world alignment) is turned by the white rotation error at j (both streams', per-axis
   // variance sigma_r^2 together) about the increment's displacement r: a per-axis variance
-  // sigma_r^2 |r|^2 / 3 beside the variogram's line (D101). The calibrator's global residual has no
+  // 2 sigma_r^2 |r|^2 / 3 beside the variogram's line (D101). The calibrator's global residual has no
   // such term (its rotation and position errors are separate): no part of either level. The
   // variogram stays here: a world-frame series would read the rotation walk about the world's
   // origin as translation walk, which the window's body-frame walk does not have (D116).
