@@ -67,9 +67,10 @@ constexpr std::size_t kMinimumNoiseSamples = 16;
 
 // A random walk seen through white noise (the local-level model, docs/derivations.md (D116)):
 //   e_k = mu_k + n_k,   mu_k = mu_{k-1} + w_k,   w_k ~ N(0, q^2 dt_k I_3),   n_k ~ N(0, sigma^2 I_3),
-// the initial level unknown (a robust stand-in for a diffuse start, D116). The maximum-likelihood (q^2, sigma^2), sigma^2 profiled out
-// and q^2 / sigma^2 searched on a log grid then refined; q^2 = 0 whenever the likelihood is largest
-// there, which white noise alone gives in about half of all records: unlike a variogram's slope,
+// the initial level unknown (started at the median of the first samples, D116). The maximum-
+// likelihood (q^2, sigma^2), sigma^2 profiled out and q^2 / sigma^2 searched on a log grid then
+// refined; q^2 = 0 whenever the likelihood is largest there, which white noise alone gives in a
+// large share of records (LocalLevelTest: at least 5 of 20): unlike a variogram's slope,
 // the estimate can say "no walk". Samples whose innovation is a chi-square(3) 99.9 % outlier under
 // the fitted levels are left out of the filter and the fit repeated (at most 5 times).
 // Errors: InvalidArgument for mismatched sizes, fewer than two samples, a non-finite value or
