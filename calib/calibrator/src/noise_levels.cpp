@@ -93,6 +93,11 @@ std::vector<double> secondsSinceFirst(const std::vector<NoiseSample>& samples, s
   return t_s;
 }
 
+// The mean spacing of the samples (keyframes), s.
+double meanSpacing(const std::vector<NoiseSample>& samples) {
+  return toSeconds(samples.back().t_ns - samples.front().t_ns) / static_cast<double>(samples.size() - 1);
+}
+
 // sigma of the white part from its per-axis variance, at least kMinWhiteShare of the
 // random walk over one keyframe spacing: a global sensor modelled as nearly exact would turn the
 // window into a stiff, badly conditioned problem, and no real sensor is exact.
@@ -282,7 +287,7 @@ NoiseLevels estimatePoseNoiseLevels(const std::vector<NoiseSample>& samples, con
                 2.0 * rotation.white_variance * odometry.translation().squaredNorm() / 3.0};
       });
   const Eigen::Vector2d t = fitStructureLine(translation_variogram.horizons_s, translation_variogram.variances);
-  const double spacing_s = toSeconds(samples.back().t_ns - samples.front().t_ns) / static_cast<double>(samples.size() - 1);
+  const double spacing_s = meanSpacing(samples);
   NoiseLevels levels;
   levels.local_rotation_rad_per_sqrt_s = std::max(options.min_rotation_rad, std::sqrt(rotation.walk_variance_per_s));
   levels.local_translation_m_per_sqrt_s = std::max(options.min_translation_m, std::sqrt(t.y()));
@@ -297,17 +302,16 @@ NoiseLevels estimatePositionNoiseLevels(const std::vector<NoiseSample>& samples,
                                         const Eigen::Vector3d& r_cb_b, const NoiseLevels& given,
                                         const NoiseFitOptions& options) {
   checkSamples(samples);
-  const std::vector<double> t_s = secondsSinceFirst(samples, 0);
   // The sensor's measured position in the world against the odometry's prediction of it: the walk
   // of the two worlds and every white position error, the local-level model (D116).
   std::vector<Eigen::Vector3d> d;
   d.reserve(samples.size());
   for (const NoiseSample& s : samples) d.push_back(s.r_ca_a - T_ao.act(s.T_ob.act(r_cb_b)));
-  const LocalLevelFit translation = fitLocalLevel(t_s, d);
+  const LocalLevelFit translation = fitLocalLevel(secondsSinceFirst(samples, 0), d);
   NoiseLevels levels = given;
   levels.local_translation_m_per_sqrt_s = std::max(options.min_translation_m, std::sqrt(translation.walk_variance_per_s));
   levels.global_translation_m = whiteLevel(translation.white_variance, levels.local_translation_m_per_sqrt_s,
-                                           t_s.back() / static_cast<double>(t_s.size() - 1), options.min_translation_m);
+                                           meanSpacing(samples), options.min_translation_m);
   return levels;
 }
 
