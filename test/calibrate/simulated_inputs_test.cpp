@@ -159,5 +159,23 @@ TEST(SplitHalfCheckTest, CanBeSwitchedOff) {
   EXPECT_EQ(readJson(output).at("consistency_check"), "not checked: --no-consistency-check");
 }
 
+// A solve stopped by --max-iterations while still descending trusts nothing and says why and what
+// to do; with the default limit the same data are trusted (RecoversTheTruthAndTrustsIt, TumFiles).
+TEST(SolverLimitTest, TooFewIterationsTrustNothingAndSayWhy) {
+  const SimulatedDataSet& d = generalMotionDataSet();
+  const std::string output = processDirectory() + "max_iterations.json";
+  const ToolRun run = runCalibrate("--local " + d.local_tum + " --global " + d.global_tum +
+                                   " --max-iterations 1 --json -q -o " + output);
+  ASSERT_EQ(run.exit_code, 3) << run.out;
+  const nlohmann::json result = readJson(output);
+  EXPECT_FALSE(result.at("all_trusted").get<bool>());
+  for (const auto& [name, parameter] : result.at("parameters").items()) {
+    EXPECT_FALSE(parameter.at("trusted").get<bool>()) << name;
+    EXPECT_NE(parameter.at("reason").get<std::string>().find("did not converge in 1 iterations"), std::string::npos)
+        << name << ": " << parameter.at("reason");
+    EXPECT_NE(parameter.at("advice").get<std::string>().find("--max-iterations"), std::string::npos) << name;
+  }
+}
+
 }  // namespace
 }  // namespace obscal::test

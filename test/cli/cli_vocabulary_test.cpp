@@ -153,6 +153,7 @@ TEST_F(CliVocabularyTest, CalibratingToolsShowTheCalibratorsDefaults) {
     expectDefault(tool, "--time-offset-tolerance-s", {engine.tolerances.time_s});
     expectDefault(tool, "--time-offset-search", {engine.time_offset_search_min_s, engine.time_offset_search_max_s});
     expectDefault(tool, "--window", {static_cast<double>(engine.window_keyframes)});
+    expectDefault(tool, "--max-iterations", {static_cast<double>(engine.max_iterations)});
     expectEstimatedNoise(tool, "--local-rotation-noise", engine.local_rotation_noise_rad_per_sqrt_s);
     expectEstimatedNoise(tool, "--local-translation-noise", engine.local_translation_noise_m_per_sqrt_s);
     expectEstimatedNoise(tool, "--global-rotation-noise", engine.global_rotation_noise_rad);

@@ -112,7 +112,9 @@ INSTANTIATE_TEST_SUITE_P(
                  "their reported uncertainty: the noise model does not describe the data",
                  "check the data for drift, jumps or a changing time offset; record longer or repeat the recording"},
         TextCase{"SolverStoppedEarly", unconverged(),
-                 "the solver did not converge in 50 iterations; determined by the motion to within tolerance", ""}),
+                 "the solver did not converge in 50 iterations; determined by the motion to within tolerance",
+                 "allow the solver more iterations (--max-iterations), or check the data for jumps and gross "
+                 "outliers"}),
     [](const ::testing::TestParamInfo<TextCase>& param_info) { return std::string(param_info.param.name); });
 
 }  // namespace

@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kMaxTimeOffsetS = 86400.0;
 constexpr int kMinWindowKeyframes = 4;
+constexpr int kMaxSolverIterations = 100000;
 
 std::pair<double, double> searchRange(const CalibrationSettings& c) {
   if (c.wide_time_offset_search) return {-kWideTimeOffsetSearchS, kWideTimeOffsetSearchS};
@@ -33,6 +34,10 @@ void addCalibrationOptions(CLI::App& app, CalibrationSettings& c) {
   addToleranceOptions(app, c.tolerances, group);
   app.add_option("--window", c.window, "sliding-window length in keyframes")
       ->check(CLI::Range(kMinWindowKeyframes, 100000))->capture_default_str()->group(group);
+  app.add_option("--max-iterations", c.max_iterations,
+                 "iterations of each window solve; a solve that reaches them still descending is reported as not "
+                 "converged and trusts nothing")
+      ->check(CLI::Range(1, kMaxSolverIterations))->capture_default_str()->group(group);
   app.add_flag("--metric-odometry", c.metric_odometry,
                "take the odometry's translation as metric: do not estimate its scale and scale drift")
       ->group(group);
@@ -65,6 +70,9 @@ void validate(const CalibrationSettings& c) {
   if (c.window < kMinWindowKeyframes) {
     throw InvalidArgument("--window must be at least " + std::to_string(kMinWindowKeyframes) + " keyframes");
   }
+  if (c.max_iterations < 1 || c.max_iterations > kMaxSolverIterations) {
+    throw InvalidArgument("--max-iterations must be between 1 and " + std::to_string(kMaxSolverIterations));
+  }
   // The estimate never leaves the search range, so the prior must lie in it.
   const auto [lo, hi] = searchRange(c);
   if (c.initial_time_offset_s && !(*c.initial_time_offset_s >= lo && *c.initial_time_offset_s <= hi)) {
@@ -90,6 +98,7 @@ CalibratorOptions toCalibratorOptions(const CalibrationSettings& c, GlobalSensor
   o.global_translation_noise_m = c.global_translation_noise;
   o.tolerances = c.tolerances;
   o.window_keyframes = static_cast<std::size_t>(c.window);
+  o.max_iterations = c.max_iterations;
   if (c.metric_odometry) o.odometry_scale = CalibratorOptions::OdometryScale::kKnown;
   return o;
 }

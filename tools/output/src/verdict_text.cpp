@@ -92,6 +92,11 @@ std::string parameterAdvice(const ParameterReport& p) {
     case Verdict::kObservable:
       break;
   }
+  // The motion determines the block, the solve did not finish: more iterations may, unless the data
+  // keep it from converging.
+  if (!p.solver_issue.empty()) {
+    return "allow the solver more iterations (--max-iterations), or check the data for jumps and gross outliers";
+  }
   return "";
 }
 

@@ -109,6 +109,7 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
   readPositive(nh, "translation_tolerance_m", c.calibration.tolerances.translation_m, known);
   readPositive(nh, "time_offset_tolerance_s", c.calibration.tolerances.time_s, known);
   read(nh, "window", c.calibration.window, known);
+  read(nh, "max_iterations", c.calibration.max_iterations, known);
   read(nh, "metric_odometry", c.calibration.metric_odometry, known);
 
   read(nh, "json", c.json, known);
@@ -166,6 +167,7 @@ NodeParameters readParameters(const ros::NodeHandle& nh, std::vector<std::string
     throw InvalidArgument("parameter ~initial_extrinsic needs [x, y, z, qx, qy, qz, qw]");
   }
   if (c.calibration.window < 4) throw InvalidArgument("parameter ~window must be >= 4");
+  if (c.calibration.max_iterations < 1) throw InvalidArgument("parameter ~max_iterations must be >= 1");
   if (c.body_frame.empty() || c.sensor_frame.empty() || c.body_frame == c.sensor_frame) {
     throw InvalidArgument("parameters ~body_frame and ~sensor_frame must be two different, non-empty frame names");
   }

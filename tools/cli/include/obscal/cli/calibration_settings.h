@@ -5,7 +5,7 @@
 // Contract
 //   A default-constructed CalibrationSettings holds the engine's defaults (CalibratorOptions): no
 //   number is restated here. addCalibrationOptions registers the shared options of
-//   shared_options.h and --no-initialisation, --window on it. validate checks what CLI11 cannot
+//   shared_options.h and --no-initialisation, --window, --max-iterations on it. validate checks what CLI11 cannot
 //   (and what the node's parameters bypass) and throws InvalidArgument naming the option.
 //   toCalibratorOptions: the noise levels are estimated from the data unless one is given
 //   (noise_given); then all four are fixed, the ones not given at the engine's defaults.
@@ -37,6 +37,7 @@ struct CalibrationSettings {
   bool noise_given = false;
   ParameterTolerances tolerances = CalibratorOptions().tolerances;
   int window = static_cast<int>(CalibratorOptions().window_keyframes);
+  int max_iterations = CalibratorOptions().max_iterations;  // of each window solve
   bool metric_odometry = false;  // the odometry's scale is known (CalibratorOptions::OdometryScale::kKnown)
 };
 

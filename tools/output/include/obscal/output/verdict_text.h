@@ -15,8 +15,9 @@
 //       weakly observable: "posterior standard deviation S exceeds the tolerance T along axis a" for
 //         the worst axis (rotations in deg, translations in m, the time offset in s);
 //       observable: "determined by the motion to within tolerance".
-//   parameterAdvice(p): the motion or check that would help; empty for an observable block that the
-//     split-half check did not reject.
+//   parameterAdvice(p): the motion or check that would help; for an observable block whose solve
+//     did not converge, more iterations; empty for an observable block that the split-half check did
+//     not reject and whose solve converged.
 #pragma once
 
 #include <string>
