@@ -42,6 +42,7 @@ struct RmsNorm {
 
 struct CaseResult {
   std::array<RmsNorm, 3> obscal;       // per group
+  int walk_about_a_point = 0;          // runs whose levels turn the walk about a fixed point (D117)
   Vector7d mean_error = Vector7d::Zero();
   std::array<double, 3> crb{};         // sqrt(trace) of the bound's group block
   std::array<double, 3> reported{};    // mean over runs of sqrt(trace) of the reported covariance
@@ -81,6 +82,7 @@ CaseResult runCase(const test::DriftCase& d, int runs, int pairs) {
       out.noise.local_translation_m_per_sqrt_s += e.noise.local_translation_m_per_sqrt_s;
       out.noise.global_rotation_rad += e.noise.global_rotation_rad;
       out.noise.global_translation_m += e.noise.global_translation_m;
+      if (e.noise.world_drift_centre_a) ++out.walk_about_a_point;
       nees.push_back(error.dot(e.covariance.ldlt().solve(error)));
       for (std::size_t g = 0; g < kGroups.size(); ++g) {
         const Group& k = kGroups[g];
@@ -144,9 +146,10 @@ void printCase(const test::DriftCase& d, const CaseResult& r, double seconds) {
   std::printf("  mean NEES (7 dof) %.2f, 95 %% band of the mean over %.0f runs [%.2f, %.2f]: %s\n", r.mean_nees, runs,
               lo, hi, inside ? "inside" : "OUTSIDE");
   std::printf("  noise levels from the data (mean): odometry walk %.3g rad/sqrt(s), %.3g m/sqrt(s); global white\n"
-              "  %.3g rad, %.3g m\n",
+              "  %.3g rad, %.3g m; the walk about a fixed point of the global world in %d of %d valid runs, about\n"
+              "  the body in the others\n",
               r.noise.local_rotation_rad_per_sqrt_s, r.noise.local_translation_m_per_sqrt_s, r.noise.global_rotation_rad,
-              r.noise.global_translation_m);
+              r.noise.global_translation_m, r.walk_about_a_point, r.runs - r.invalid);
   std::printf("  RMS |error|         %14s %14s\n", "rot [mrad]", "trans [mm]");
   std::printf("  obscal              %14.4f %14.4f\n", 1e3 * r.obscal[0].value(), 1e3 * r.obscal[1].value());
   std::printf("  relative-motion fit %14.4f %14.4f\n", 1e3 * r.baseline[0].value(), 1e3 * r.baseline[1].value());

@@ -16,6 +16,7 @@ obscal_engine_library(calib
   src/pose_sensor_model.cpp
   src/position_sensor_model.cpp
   src/sliding_window.cpp
+  src/odometry_walk.cpp
   src/calibration_gate.cpp
   src/calibration_pin.cpp
   src/cost_functions.cpp

@@ -15,7 +15,7 @@ obscal_add_test(imu_real_data_test
   LIBS obscal_test_support obscal::io obscal::io_streams obscal::output)
 target_compile_definitions(imu_real_data_test PRIVATE OBSCAL_SHARED_DATA_DIR="${OBSCAL_SHARED_DATA_DIR}")
 
-# Marginalisation and the translation-frame test are internal to the calibrator (its src/ detail
+# Marginalisation, the translation frame and the odometry walk's covariance are internal to the calibrator (its src/ detail
 # headers), tested on their own here.
 obscal_add_test(marginalization_test
   SOURCES marginalization_test.cpp
@@ -25,6 +25,10 @@ obscal_add_test(translation_frame_test
   SOURCES translation_frame_test.cpp
   LIBS obscal::calib)
 target_include_directories(translation_frame_test PRIVATE ${PROJECT_SOURCE_DIR}/calib/calibrator/src)
+obscal_add_test(odometry_walk_test
+  SOURCES odometry_walk_test.cpp
+  LIBS obscal::calib)
+target_include_directories(odometry_walk_test PRIVATE ${PROJECT_SOURCE_DIR}/calib/calibrator/src)
 
 # The drift cases of issue 10 against their Cramer-Rao bound (a few Monte Carlo runs; calib_bench
 # runs 100), and the translation frame's decision on them.

@@ -47,6 +47,7 @@ struct MonteCarlo {
   Matrix7d bound;
   std::vector<Eigen::Matrix<double, 7, 1>> errors;
   double mean_nees = 0.0;
+  int walk_about_a_point = 0;  // runs whose levels turn the walk about a fixed point (D117)
 };
 
 MonteCarlo runMonteCarlo(const DriftCase& d) {
@@ -64,6 +65,7 @@ MonteCarlo runMonteCarlo(const DriftCase& d) {
     error << (e.T_bc.rotation() * d.base.T_bc.rotation().inverse()).Log(), e.T_bc.translation() - d.base.T_bc.translation(),
         e.tau_bc_s - d.base.tau_bc_s;
     mc.errors.push_back(error);
+    if (e.noise.world_drift_centre_a) ++mc.walk_about_a_point;
     mc.mean_nees += error.dot(e.covariance.ldlt().solve(error)) / kRuns;
   }
   return mc;
@@ -85,19 +87,24 @@ void expectHonestCovariance(const DriftCase& d, const MonteCarlo& mc) {
   EXPECT_LE(mc.mean_nees, chiSquareQuantile(dof, kZ995) / kRuns) << d.name;
 }
 
-void expectTheFullAim(const DriftCase& d) {
+MonteCarlo expectTheFullAim(const DriftCase& d) {
   const MonteCarlo mc = runMonteCarlo(d);
   for (const Group& g : {kRotation, kTranslation, kTimeOffset}) expectAtTheBound(d, mc, g);
   expectHonestCovariance(d, mc);
+  return mc;
 }
 
-// 100 runs of calib_bench (session 10): 1.05 / 1.23 / 1.08, NEES 7.41 in its band [6.29, 7.75]
-// (1.80 / 1.41 / 1.23 in 20 runs before): a translation frame that kAuto frees on the first seconds
-// (D45; 2 of 40 runs, neither among these 8 seeds, TranslationFrameDecisionTest) is tied again when
-// the whole recording does not confirm it. The translation's 1.23x is what remains: the drift's
-// translation in the body frame is correlated with its rotation and grows with the distance from
-// the world origin, which the isotropic, independent odometry walk cannot represent.
-TEST(DriftMonteCarloTest, WorldAlignmentRandomWalkAtTheBound) { expectTheFullAim(driftCases(kDurationS)[0]); }
+// 100 runs of calib_bench (session 13): 0.99 / 1.13 / 1.05, NEES 7.58 in its band [6.29, 7.75]
+// (1.80 / 1.41 / 1.23 in 20 runs before session 10): a translation frame that kAuto frees on the
+// first seconds (D45; 2 of 40 runs, neither among these 8 seeds, TranslationFrameDecisionTest) is
+// tied again when the whole recording does not confirm it, and the walk turns about a fixed point
+// of the global world (D117; 99 of the 100 runs), where the drift turns the world. About the body
+// (session 12) the translation was 1.23x: the drift's translation in the body frame is correlated
+// with its rotation and grows with the distance from the point, which an isotropic, independent
+// odometry walk cannot represent.
+TEST(DriftMonteCarloTest, WorldAlignmentRandomWalkAtTheBound) {
+  EXPECT_GE(expectTheFullAim(driftCases(kDurationS)[0]).walk_about_a_point, kRuns - 1);
+}
 
 // Metric odometry whose scale drifts by 1 %/min: the scale and its drift are estimated (D33).
 // Before, without a scale state, 1.20 / 2.99 / 1.60, NEES 4.92 (20 runs): the lever arm absorbed the
@@ -105,8 +112,11 @@ TEST(DriftMonteCarloTest, WorldAlignmentRandomWalkAtTheBound) { expectTheFullAim
 TEST(DriftMonteCarloTest, OdometryScaleDriftAtTheBound) { expectTheFullAim(driftCases(kDurationS)[1]); }
 
 // No walk at all in the data: the whole-recording variogram resolves it (session 7; before, the
-// 10 s initialisation buffer's scatter gave a walk the data do not have: 1.23 / 1.40 / 1.18, NEES 3.55).
-TEST(DriftMonteCarloTest, WhitePoseNoiseOnBothStreamsAtTheBound) { expectTheFullAim(driftCases(kDurationS)[2]); }
+// 10 s initialisation buffer's scatter gave a walk the data do not have: 1.23 / 1.40 / 1.18, NEES 3.55),
+// and no fixed point either (none in calib_bench's 100 runs).
+TEST(DriftMonteCarloTest, WhitePoseNoiseOnBothStreamsAtTheBound) {
+  EXPECT_EQ(expectTheFullAim(driftCases(kDurationS)[2]).walk_about_a_point, 0);
+}
 
 // A world drift near what 60 s resolve (0.15 deg and 0.6 cm per sqrt(min), D100): the variogram
 // may take its walk for scatter, and a walk dropped there makes the covariance optimistic. 100 runs

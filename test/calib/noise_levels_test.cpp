@@ -178,7 +178,7 @@ class NoiseLevelsRecoveryTest : public ::testing::TestWithParam<TrueLevels> {};
 TEST_P(NoiseLevelsRecoveryTest, RecoversTheSimulatedLevels) {
   const TrueLevels truth = GetParam();
   const SE3 T_bc(SO3::Exp(Eigen::Vector3d(0.1, -0.2, 0.3)), Eigen::Vector3d(0.05, -0.02, 0.1));
-  const NoiseLevels levels = estimatePoseNoiseLevels(simulate(truth, T_bc, 42), T_bc);
+  const NoiseLevels levels = estimatePoseNoiseLevels(simulate(truth, T_bc, 42), T_bc, SE3());
   // 1200 samples: each level within 25 % (the variogram's robust variances scatter by ~5-10 %).
   EXPECT_NEAR(levels.local_rotation_rad_per_sqrt_s, truth.walk_rotation, 0.25 * truth.walk_rotation);
   EXPECT_NEAR(levels.global_rotation_rad, truth.white_rotation, 0.25 * truth.white_rotation);
@@ -203,7 +203,7 @@ INSTANTIATE_TEST_SUITE_P(Levels, NoiseLevelsRecoveryTest,
 TEST(NoiseLevelsTest, WhiteNoiseAloneGivesNoWalk) {
   const TrueLevels truth{0.0, 0.0, 0.002, 0.005};
   const SE3 T_bc(SO3::Exp(Eigen::Vector3d(0.1, -0.2, 0.3)), Eigen::Vector3d(0.05, -0.02, 0.1));
-  const NoiseLevels levels = estimatePoseNoiseLevels(simulate(truth, T_bc, 42), T_bc);
+  const NoiseLevels levels = estimatePoseNoiseLevels(simulate(truth, T_bc, 42), T_bc, SE3());
   EXPECT_LT(levels.local_rotation_rad_per_sqrt_s, 0.5e-3);
   EXPECT_LT(levels.local_translation_m_per_sqrt_s, 1.0e-3);
   EXPECT_NEAR(levels.global_rotation_rad, truth.white_rotation, 0.1 * truth.white_rotation);
@@ -217,9 +217,70 @@ TEST(NoiseLevelsTest, OutliersDoNotInflateTheLevels) {
     samples[k].T_ac = SE3(SO3::Exp(Eigen::Vector3d(0.35, 0.0, 0.0)) * samples[k].T_ac.rotation(),
                           samples[k].T_ac.translation() + Eigen::Vector3d(1.0, 0.0, 0.0));
   }
-  const NoiseLevels levels = estimatePoseNoiseLevels(samples, SE3());
+  const NoiseLevels levels = estimatePoseNoiseLevels(samples, SE3(), SE3());
   EXPECT_LT(levels.global_rotation_rad, 1.5 * truth.white_rotation);
   EXPECT_LT(levels.local_rotation_rad_per_sqrt_s, 1.5 * truth.walk_rotation);
+}
+
+// The same body seen by exact odometry (T_ao = I) and by a global sensor whose world turns and
+// shifts as a random walk about the fixed point `centre`: x -> R_k (x - c) + c + w_k (D117).
+std::vector<NoiseSample> simulateWorldDrift(const TrueLevels& truth, const Eigen::Vector3d& centre, const SE3& T_bc,
+                                            std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  const double dt = 0.1;
+  std::vector<NoiseSample> samples;
+  SO3 R;
+  Eigen::Vector3d w = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 1200; ++k) {
+    const double t = k * dt;
+    const Eigen::Vector3d phi(0.3 * std::sin(0.5 * t), 0.2 * std::cos(0.3 * t), 0.8 * t);
+    const SE3 T_ab(SO3::Exp(phi), Eigen::Vector3d(3.0 * std::cos(0.2 * t), 2.0 * std::sin(0.3 * t), 0.5 * std::sin(t)));
+    if (k > 0) {
+      R = SO3::Exp(gaussian(rng, truth.walk_rotation * std::sqrt(dt))) * R;
+      w += gaussian(rng, truth.walk_translation * std::sqrt(dt));
+    }
+    const SE3 T_ac = SE3(R, centre - R.act(centre) + w) * T_ab * T_bc;
+    SE3::Tangent white;
+    white << gaussian(rng, truth.white_rotation), gaussian(rng, truth.white_translation);
+    const SE3 measured(SO3::Exp(white.head<3>()) * T_ac.rotation(), T_ac.translation() + white.tail<3>());
+    samples.push_back({static_cast<Timestamp>(k) * 100'000'000, T_ab, measured, measured.translation()});
+  }
+  return samples;
+}
+
+// A drifting world alignment: the walk turns about its fixed point, which the fit places, and the
+// translation walk is the world's own shift, without the turn's dphi x (r - c).
+TEST(NoiseLevelsTest, WorldAlignmentDriftIsFoundAboutItsPoint) {
+  const TrueLevels truth{0.002, 0.002, 0.002, 0.005};
+  const SE3 T_bc(SO3::Exp(Eigen::Vector3d(0.1, -0.2, 0.3)), Eigen::Vector3d(0.05, -0.02, 0.1));
+  const Eigen::Vector3d centre(1.5, 1.0, 0.0);  // 1.8 m from the path's centroid
+  for (std::uint32_t seed : {1u, 2u, 3u}) {
+    const NoiseLevels levels = estimatePoseNoiseLevels(simulateWorldDrift(truth, centre, T_bc, seed), T_bc, SE3());
+    ASSERT_TRUE(levels.world_drift_centre_a.has_value()) << "seed " << seed;
+    const DriftCentre& found = *levels.world_drift_centre_a;
+    EXPECT_LT((found.position - centre).norm(), 0.4) << "seed " << seed << ": " << found.position.transpose();
+    // Its reported covariance covers the error (chi-square(3) 99.9 %).
+    EXPECT_LT((found.position - centre).dot(found.covariance.ldlt().solve(found.position - centre)), 16.27)
+        << "seed " << seed;
+    EXPECT_NEAR(levels.local_rotation_rad_per_sqrt_s, truth.walk_rotation, 0.25 * truth.walk_rotation);
+    // High by the smoothed rotation walk's error turning the lever (about 1 mrad x 3 m, slowly
+    // varying): 2.6-2.7 mm/sqrt(s) here, never the 4-6 of the turn itself.
+    EXPECT_GT(levels.local_translation_m_per_sqrt_s, 0.8 * truth.walk_translation);
+    EXPECT_LT(levels.local_translation_m_per_sqrt_s, 1.5 * truth.walk_translation);
+    EXPECT_NEAR(levels.global_translation_m, truth.white_translation, 0.15 * truth.white_translation);
+  }
+}
+
+// An odometry that drifts (VIO-like: each increment's noise in its own frame) stays about the body.
+TEST(NoiseLevelsTest, OdometryDriftStaysAboutTheBody) {
+  const TrueLevels truth{0.01, 0.02, 0.002, 0.005};
+  const SE3 T_bc(SO3::Exp(Eigen::Vector3d(0.1, -0.2, 0.3)), Eigen::Vector3d(0.05, -0.02, 0.1));
+  int about_body = 0;
+  for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+    const NoiseLevels levels = estimatePoseNoiseLevels(simulate(truth, T_bc, seed), T_bc, SE3());
+    if (!levels.world_drift_centre_a) ++about_body;
+  }
+  EXPECT_GE(about_body, 19);
 }
 
 // A position sensor (GPS): the world-frame discrepancy of the measured positions (D116). The
@@ -244,7 +305,7 @@ TEST(NoiseLevelsTest, PositionSensorLevelsAreRecovered) {
 TEST(NoiseLevelsTest, TooFewSamplesAreRefused) {
   std::vector<NoiseSample> samples(kMinimumNoiseSamples - 1);
   for (std::size_t k = 0; k < samples.size(); ++k) samples[k].t_ns = static_cast<Timestamp>(k);
-  EXPECT_THROW(estimatePoseNoiseLevels(samples, SE3()), InvalidArgument);
+  EXPECT_THROW(estimatePoseNoiseLevels(samples, SE3(), SE3()), InvalidArgument);
 }
 
 }  // namespace

@@ -61,6 +61,20 @@ TEST(ResultDocumentTest, AbsolutePosesKeepTheGlobalSensorDocument) {
   EXPECT_EQ(output::calibrationDocument(position, CalibratorOptions())["sensor"], "global_position");
 }
 
+// A walk about a fixed point of the global world is reported with the point; about the body, the
+// default, nothing is added (D117).
+TEST(ResultDocumentTest, AWalkAboutAFixedPointIsReportedWithThePoint) {
+  CalibrationEstimate e = poseEstimate();
+  EXPECT_FALSE(output::calibrationDocument(e, CalibratorOptions())["noise_levels"].contains("local_walk_about"));
+  e.noise.world_drift_centre_a = DriftCentre{Eigen::Vector3d(0.5, -1.0, 2.0), Eigen::Matrix3d::Identity() * 0.04};
+  const output::Document doc = output::calibrationDocument(e, CalibratorOptions());
+  EXPECT_NE(doc["noise_levels"]["local_walk_about"].get<std::string>().find("fixed point"), std::string::npos);
+  const auto& point = doc["noise_levels"]["local_walk_point_from_first_global_position_m"];
+  ASSERT_EQ(point.size(), 3u);
+  EXPECT_EQ(point[1].get<double>(), -1.0);
+  EXPECT_NEAR(doc["noise_levels"]["local_walk_point_stddev_m"][2].get<double>(), 0.2, 1e-15);
+}
+
 // An estimated odometry translation frame is reported in degrees, in the body frame (D45).
 TEST(ResultDocumentTest, AnEstimatedTranslationFrameIsReportedInDegrees) {
   CalibrationEstimate e = poseEstimate();

@@ -43,6 +43,7 @@ struct Calibrator::Impl {
         gated(options, *model, window) {
     noise = {o.local_rotation_noise_rad_per_sqrt_s, o.local_translation_noise_m_per_sqrt_s, o.global_rotation_noise_rad,
              o.global_translation_noise_m};
+    noise.world_drift_centre_a = o.world_drift_centre_m;  // moved with the world's origin (addGlobal)
     if (imuBody()) {
       // The body's levels are the IMU's: the attitude and velocity random walks of its white noise.
       noise.local_rotation_rad_per_sqrt_s = o.imu_noise.gyroscope_noise_density;

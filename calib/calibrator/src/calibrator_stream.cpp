@@ -136,7 +136,12 @@ MeasurementStatus Calibrator::Impl::addGlobal(GlobalMeasurement m) {
   }
   last_global_ns = m.t_c_ns;
   // A target camera's world is the target's frame, which its corners fix (world_origin.h).
-  if (options.pose_residuals != PoseResiduals::kTargetCorners) detail::moveToWorldOrigin(m, model->kind(), world_origin);
+  if (options.pose_residuals != PoseResiduals::kTargetCorners) {
+    const bool first = !world_origin;
+    detail::moveToWorldOrigin(m, model->kind(), world_origin);
+    // A configured centre is in the world as measured; the levels in use are in the moved world.
+    if (first && noise.world_drift_centre_a) noise.world_drift_centre_a->position -= *world_origin;
+  }
   if (options.consistency_check) log.global.push_back(m);
   pending.push_back(std::move(m));
   ++counts.global_accepted;

@@ -18,6 +18,9 @@ inline CalibratorOptions withFixedNoise(CalibratorOptions o, const NoiseLevels& 
   o.local_translation_noise_m_per_sqrt_s = noise.local_translation_m_per_sqrt_s;
   o.global_rotation_noise_rad = noise.global_rotation_rad;
   o.global_translation_noise_m = noise.global_translation_m;
+  // The log holds the measurements in the moved world (frame a), which is the world the run on it
+  // measures.
+  o.world_drift_centre_m = noise.world_drift_centre_a;
   if (o.target_camera) {
     auto camera = std::make_shared<TargetCamera>(*o.target_camera);
     camera->pixel_sigma_px = noise.pixel_sigma_px;

@@ -106,7 +106,7 @@ class GlobalSensorModel {
   virtual WorldAlignment initialise(const Trajectory& local, const GlobalMeasurements& globals, double tau_bc_s,
                                     std::ostream& notes) = 0;
   virtual NoiseLevels estimateNoise(const std::vector<NoiseSample>& samples, const SE3& T_ao,
-                                    const NoiseLevels& given) const = 0;
+                                    const NoiseLevels& given, const NoiseFitOptions& fit) const = 0;
   // With an IMU body: the levels of this sensor's own noise that its measurements show by
   // themselves (a camera's pixel noise from its images' target poses), the others as given; a
   // sensor that shows none returns `given`. `note` says what was estimated.

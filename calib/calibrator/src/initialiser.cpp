@@ -145,13 +145,14 @@ std::string Initialiser::estimateNoise(const LocalStream& local, const GlobalMea
   if (samples.size() < kMinimumNoiseSamples) {
     return "noise levels: as configured (" + std::to_string(samples.size()) + " samples are too few to estimate them)";
   }
-  state.noise = model_.estimateNoise(samples, state.T_ao, state.noise);
+  // The buffer's seconds cannot place a fixed point of the global world (D117): on fr1/xyz's first
+  // 10 s the fit took one 0.75 m from the start, and the rotation moved by 0.4 deg; the whole
+  // recording decides that.
+  NoiseFitOptions fit;
+  fit.fixed_point = false;
+  state.noise = model_.estimateNoise(samples, state.T_ao, state.noise, fit);
   state.noise_estimated = true;
-  std::ostringstream note;
-  note << "noise levels from the data: local " << state.noise.local_rotation_rad_per_sqrt_s << " rad/sqrt(s), "
-       << state.noise.local_translation_m_per_sqrt_s << " m/sqrt(s); global " << state.noise.global_rotation_rad
-       << " rad, " << state.noise.global_translation_m << " m";
-  return note.str();
+  return "noise levels from the data: " + noiseLevelsText(state.noise);
 }
 
 }  // namespace obscal::detail

@@ -15,6 +15,12 @@ void validateOptions(const CalibratorOptions& o) {
   positive(o.local_translation_noise_m_per_sqrt_s, "local_translation_noise_m_per_sqrt_s");
   positive(o.global_rotation_noise_rad, "global_rotation_noise_rad");
   positive(o.global_translation_noise_m, "global_translation_noise_m");
+  if (o.world_drift_centre_m &&
+      (!o.world_drift_centre_m->position.allFinite() || !o.world_drift_centre_m->covariance.allFinite() ||
+       !o.world_drift_centre_m->covariance.isApprox(o.world_drift_centre_m->covariance.transpose()) ||
+       o.world_drift_centre_m->covariance.diagonal().minCoeff() < 0.0)) {
+    throw InvalidArgument("CalibratorOptions.world_drift_centre_m must be finite with a symmetric covariance");
+  }
   positive(o.robust_loss_scale, "robust_loss_scale");
   positive(o.tolerances.rotation_rad, "tolerances.rotation_rad");
   positive(o.tolerances.translation_m, "tolerances.translation_m");

@@ -133,8 +133,9 @@ class PoseSensorModel final : public GlobalSensorModel {
     return out;
   }
 
-  NoiseLevels estimateNoise(const std::vector<NoiseSample>& samples, const SE3&, const NoiseLevels&) const override {
-    return estimatePoseNoiseLevels(samples, extrinsic());
+  NoiseLevels estimateNoise(const std::vector<NoiseSample>& samples, const SE3& T_ao, const NoiseLevels&,
+                            const NoiseFitOptions& fit) const override {
+    return estimatePoseNoiseLevels(samples, extrinsic(), T_ao, fit);
   }
 
   // The pixel noise of target images from their own camera poses (the least-squares fit of 6

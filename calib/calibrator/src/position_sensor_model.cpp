@@ -82,9 +82,9 @@ class PositionSensorModel final : public GlobalSensorModel {
     return {alignment.ok, alignment.reason, alignment.T_ao, false};
   }
 
-  NoiseLevels estimateNoise(const std::vector<NoiseSample>& samples, const SE3& T_ao,
-                            const NoiseLevels& given) const override {
-    return estimatePositionNoiseLevels(samples, T_ao, lever_, given);
+  NoiseLevels estimateNoise(const std::vector<NoiseSample>& samples, const SE3& T_ao, const NoiseLevels& given,
+                            const NoiseFitOptions& fit) const override {
+    return estimatePositionNoiseLevels(samples, T_ao, lever_, given, fit);
   }
 
  private:

@@ -8,6 +8,7 @@
 #include <ceres/ceres.h>
 
 #include "marginalization.h"
+#include "odometry_walk.h"
 #include "window_priors.h"
 #include "obscal/calib/cost_functions.h"
 #include "obscal/calib/target_corners_cost.h"
@@ -30,15 +31,6 @@ constexpr double kGaugeSigma = 1e-5;
 
 // The scale's time tau (D33) is in minutes.
 constexpr double kSecondsPerMinute = 60.0;
-
-// The covariance of an odometry increment over dt seconds, a random walk of q per sqrt(s) per axis
-// (D32), with a floor that keeps it positive definite for coincident stamps.
-Matrix6d randomWalkCovariance(double q_rotation, double q_translation, double dt) {
-  Vector6d variances;
-  variances << Eigen::Vector3d::Constant(q_rotation * q_rotation * dt + 1e-12),
-      Eigen::Vector3d::Constant(q_translation * q_translation * dt + 1e-12);
-  return variances.asDiagonal();
-}
 
 // At the iteration limit, a solve whose last step changed the cost by less than this fraction is
 // creeping along a flat valley, not still descending: its estimate is usable (EuRoC V1_02's final
@@ -73,8 +65,7 @@ void SlidingWindow::add(const GlobalMeasurement& m, Timestamp t_k, const SE3& T_
     const SE3 increment = prev.T_ob.inverse() * kf->T_ob;
     toParameters(se3FromParameters(prev.pose.data()) * increment, kf->pose.data());
     const double dt = toSeconds(t_k - prev.t_k_ns);
-    const Matrix6d covariance =
-        randomWalkCovariance(noise.local_rotation_rad_per_sqrt_s, noise.local_translation_m_per_sqrt_s, dt);
+    const Matrix6d covariance = odometryWalkCovariance(noise, se3FromParameters(prev.pose.data()), dt);
     kf->odometry.blocks = {poseBlock(prev.pose), poseBlock(kf->pose)};
     if (translation_frame_free_ || scaleFree()) {
       RelativePoseNuisanceCost::Nuisances nuisances;

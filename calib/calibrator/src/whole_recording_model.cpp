@@ -16,7 +16,15 @@ namespace {
 
 bool materiallyDifferent(double a, double b) { return std::max(a, b) > kMaterialNoiseChange * std::min(a, b); }
 
+// A walk about another point differs materially when the point moves by more than this (m).
+constexpr double kMaterialCentreChange = 0.25;
+
 bool materiallyDifferent(const NoiseLevels& a, const NoiseLevels& b, GlobalSensorKind kind) {
+  if (a.world_drift_centre_a.has_value() != b.world_drift_centre_a.has_value()) return true;
+  if (a.world_drift_centre_a &&
+      (a.world_drift_centre_a->position - b.world_drift_centre_a->position).norm() > kMaterialCentreChange) {
+    return true;
+  }
   const bool translation = materiallyDifferent(a.local_translation_m_per_sqrt_s, b.local_translation_m_per_sqrt_s) ||
                            materiallyDifferent(a.global_translation_m, b.global_translation_m);
   if (kind == GlobalSensorKind::kPosition) return translation;  // its rotation levels are not estimated
@@ -76,7 +84,8 @@ std::optional<CalibrationEstimate> recalibrateWithModelOfAllData(const Measureme
                                                                  const CalibratorOptions& options,
                                                                  const DataDecisions& decisions,
                                                                  const CalibrationEstimate& estimate, const SE3& T_ao,
-                                                                 Timestamp keyframe_spacing, std::string& note) {
+                                                                 Timestamp keyframe_spacing, const NoiseFitOptions& fit,
+                                                                 std::string& note) {
   if (log.body != BodySensorKind::kOdometry || log.local.size() < 2) return std::nullopt;
   std::vector<std::string> notes;
   bool changed = false;
@@ -101,15 +110,11 @@ std::optional<CalibrationEstimate> recalibrateWithModelOfAllData(const Measureme
     if (samples.size() >= kMinimumNoiseSamples) {
       const std::unique_ptr<GlobalSensorModel> model = GlobalSensorModel::make(options);
       model->setExtrinsic(estimate.T_bc);
-      const NoiseLevels levels = model->estimateNoise(samples, T_ao, estimate.noise);
+      const NoiseLevels levels = model->estimateNoise(samples, T_ao, estimate.noise, fit);
       if (materiallyDifferent(levels, estimate.noise, log.sensor)) {
         all = levels;
         changed = true;
-        std::ostringstream text;
-        text << "noise levels of all " << samples.size() << " keyframes: local " << all.local_rotation_rad_per_sqrt_s
-             << " rad/sqrt(s), " << all.local_translation_m_per_sqrt_s << " m/sqrt(s); global "
-             << all.global_rotation_rad << " rad, " << all.global_translation_m << " m";
-        notes.push_back(text.str());
+        notes.push_back("noise levels of all " + std::to_string(samples.size()) + " keyframes: " + noiseLevelsText(all));
       }
     }
   }
@@ -132,19 +137,31 @@ std::optional<CalibrationEstimate> recalibrateWithModelOfAllData(const Measureme
   return out;
 }
 
+bool halvesDisagree(const CalibrationEstimate& e) {
+  return std::any_of(e.parameters.begin(), e.parameters.end(),
+                     [](const ParameterReport& p) { return p.halves_disagreement.has_value(); });
+}
+
 }  // namespace
 
 bool adoptModelOfAllData(const MeasurementLog& log, const CalibratorOptions& options, const DataDecisions& decisions,
                          const SE3& T_ao, Timestamp keyframe_spacing, CalibrationEstimate& estimate) {
   std::string model;
+  NoiseFitOptions fit;
   std::optional<CalibrationEstimate> again =
-      recalibrateWithModelOfAllData(log, options, decisions, estimate, T_ao, keyframe_spacing, model);
+      recalibrateWithModelOfAllData(log, options, decisions, estimate, T_ao, keyframe_spacing, fit, model);
   if (!again) return false;
-  for (const ParameterReport& p : again->parameters) {
-    if (p.halves_disagreement) {
-      estimate.status += "; not used, as the halves disagree under them: " + model;
-      return false;
-    }
+  if (halvesDisagree(*again) && again->noise.world_drift_centre_a) {
+    // Three more parameters fit a drifting odometry too; the halves refuse what they do not
+    // describe, and the walk about the body is the other candidate (D117; EuRoC V1_02's VIO).
+    estimate.status += "; not used, as the halves disagree under them: " + model;
+    fit.fixed_point = false;
+    again = recalibrateWithModelOfAllData(log, options, decisions, estimate, T_ao, keyframe_spacing, fit, model);
+    if (!again) return false;
+  }
+  if (halvesDisagree(*again)) {
+    estimate.status += "; not used, as the halves disagree under them: " + model;
+    return false;
   }
   again->status = estimate.status + "; " + model;
   estimate = std::move(*again);

@@ -25,6 +25,9 @@
 //   calibrated again with the new levels fixed and the frame tied, and split-half checked under
 //   that model. That estimate, with its check, replaces `estimate` (true) only when the halves
 //   agree on every block: the check is the engine's test of whether a model describes the data.
+//   The whole log's levels may turn the walk about a fixed point of the global world (D117); when
+//   the halves refuse those, the levels with the walk about the body are the second candidate,
+//   checked the same way (EuRoC V1_02's VIO drifts about the body, and its halves say so).
 //   The variogram fits a walk plus white noise; V1_02's and fr1/xyz's discrepancies are neither,
 //   their whole recordings give smaller levels than their first 10 s, and their halves disagree
 //   under them: `estimate` then stands, its status naming the refused model (false). Also false,

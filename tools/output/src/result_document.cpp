@@ -144,6 +144,16 @@ Document calibrationDocument(const CalibrationEstimate& e, const CalibratorOptio
                          {"local_translation_m_per_sqrt_s", e.noise.local_translation_m_per_sqrt_s},
                          {"global_rotation_rad", e.noise.global_rotation_rad},
                          {"global_translation_m", e.noise.global_translation_m}};
+  // The odometry's walk turns about the body unless the global world's alignment drifts about a
+  // fixed point (docs/derivations.md (D117)), given in the global world moved to its first measured
+  // position, in which the estimate works.
+  if (e.noise.world_drift_centre_a) {
+    const Eigen::Vector3d& c = e.noise.world_drift_centre_a->position;
+    const Eigen::Vector3d sd = e.noise.world_drift_centre_a->covariance.diagonal().cwiseSqrt();
+    doc["noise_levels"]["local_walk_about"] = "a fixed point of the global world (its alignment drifts)";
+    doc["noise_levels"]["local_walk_point_from_first_global_position_m"] = {c.x(), c.y(), c.z()};
+    doc["noise_levels"]["local_walk_point_stddev_m"] = {sd.x(), sd.y(), sd.z()};
+  }
   if (odometry_sensor) {
     doc["noise_levels"]["note"] = "local_*: the random walk of the sensor odometry's increments (the IMU's noise is "
                                   "its densities)";

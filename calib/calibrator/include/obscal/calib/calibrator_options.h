@@ -3,7 +3,9 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 
+#include "obscal/calib/noise_levels.h"  // DriftCentre
 #include "obscal/core/se3.h"
 #include "obscal/models/calibration_target.h"
 #include "obscal/models/pinhole_camera.h"
@@ -65,6 +67,11 @@ struct CalibratorOptions {
   // Default global noise, used when a measurement comes without a covariance.
   double global_rotation_noise_rad = 2e-3;
   double global_translation_noise_m = 5e-3;
+  // Where the local walk above turns: unset, about the body (the odometry drifts); set, about this
+  // point of the global sensor's world as its measurements give it, m (the global world's alignment
+  // drifts; NoiseLevels::world_drift_centre_a, docs/derivations.md (D117)). Estimated with the
+  // levels when estimate_noise_from_data is true.
+  std::optional<DriftCentre> world_drift_centre_m;
   // When true, the four levels above are only starting values: at initialisation they are
   // replaced by the levels estimated from the buffered data (noise_levels.h), and for a final
   // estimate of an odometry body by those of the whole recording when the split-half check agrees

@@ -17,19 +17,29 @@
 //   - Translation of a position sensor: e_k = r_ca_k - T_ao (T_ob_k r_cb_b), in the world frame,
 //     likewise by fitLocalLevel; only the translation levels are estimated (rotation levels are
 //     returned as given).
-//   - Translation of a pose sensor: a variogram, the structure function of the body-frame split
-//     difference of the increments (T_ob,i^-1 T_ob,j) [-] (T_ab,i^-1 T_ab,j), T_ab = T_ac T_bc^-1,
+//   - Translation of a pose sensor: where the walk turns decides (D117). The sensor's measured
+//     position against the odometry's prediction of it under the alignment T_ao, with the rotation
+//     walk's turn of it at the predicted position taken out (the walk smoothed from the world-frame
+//     rotation series), is the local-level model about a fixed point c of the global world, or,
+//     with the smoothed walk's steps turning the path at each keyframe instead, about the body. The
+//     fixed point (generalised least squares under that model, beside a prior at the path's
+//     centroid) is taken when its likelihood is larger by more than the 3 parameters it costs
+//     (AIC) and options.fixed_point allows it: the global world's alignment drifts, and the
+//     translation levels are that fit's. Otherwise the odometry drifts and they come from a variogram, the
+//     structure function of the body-frame split difference of the increments
+//     (T_ob,i^-1 T_ob,j) [-] (T_ab,i^-1 T_ab,j), T_ab = T_ac T_bc^-1,
 //     S(h) = E|d_ij|^2 / 3 = 2 sigma^2 + q^2 h over horizons h of 1, 2, 4, ... keyframe spacings
 //     (up to max_horizon_s and a quarter of the data), each robustly (median of |d|^2 over the
 //     chi-square median), the line fitted with non-negative intercept and slope in relative
 //     error. The white rotation error turns d about the increment's displacement, a known
-//     variance beside the line (D101). A world-frame series would read the rotation walk about
-//     the world origin as translation walk, which the window's body-frame walk does not have (D116).
+//     variance beside the line (D101).
 //   Before session 12 the rotation came from a variogram too; its slope could not say "no walk" (D100).
 // Errors: throws InvalidArgument when fewer than kMinimumSamples samples are given or the
 //   stamps do not increase.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -39,14 +49,30 @@
 
 namespace obscal {
 
+// A fixed point of the global world about which the odometry's walk turns (D117): its position
+// (m) and the covariance of that estimate (m^2), which the window adds to each increment.
+struct DriftCentre {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+};
+
 struct NoiseLevels {
+  // The odometry's random walk, per axis. Unset world_drift_centre_a: about the body (the odometry
+  // drifts; each increment's noise is isotropic in its own frame). Set: about that fixed point of
+  // the global world (frame a, m): the global world's alignment drifts, and a rotation walk dphi
+  // also moves a body at r by dphi x (r - c) (D117).
   double local_rotation_rad_per_sqrt_s = 0.0;
   double local_translation_m_per_sqrt_s = 0.0;
   double global_rotation_rad = 0.0;
   double global_translation_m = 0.0;
   // A camera against a target (PoseResiduals::kTargetCorners): the corner noise per image axis, px.
   double pixel_sigma_px = 0.0;
+  std::optional<DriftCentre> world_drift_centre_a;  // see local_rotation_rad_per_sqrt_s
 };
+
+// "local Q_r rad/sqrt(s), Q_t m/sqrt(s); global S_r rad, S_t m", and where the walk turns when
+// about a fixed point: the calibrator's status notes.
+std::string noiseLevelsText(const NoiseLevels& levels);
 
 // One keyframe: the odometry pose at the body time of a global sample, and that sample.
 struct NoiseSample {
@@ -58,6 +84,9 @@ struct NoiseSample {
 
 struct NoiseFitOptions {
   double max_horizon_s = 10.0;  // the pose sensor's translation variogram
+  // A pose sensor: whether the walk may turn about a fixed point of the global world (D117); off,
+  // always about the body.
+  bool fixed_point = true;
   // Lower bounds of the returned levels: the calibrator's factors need positive variances.
   double min_rotation_rad = 1e-6;
   double min_translation_m = 1e-6;
@@ -85,7 +114,8 @@ LocalLevelFit fitLocalLevel(const std::vector<double>& t_s, const std::vector<Ei
 // Intercept a >= 0 and slope b >= 0 of S(h) = a + b h, least squares in relative error.
 Eigen::Vector2d fitStructureLine(const std::vector<double>& horizons_s, const std::vector<double>& variances);
 
-NoiseLevels estimatePoseNoiseLevels(const std::vector<NoiseSample>& samples, const SE3& T_bc,
+// T_ao: the odometry's alignment with the global world, to which the fixed point refers.
+NoiseLevels estimatePoseNoiseLevels(const std::vector<NoiseSample>& samples, const SE3& T_bc, const SE3& T_ao,
                                     const NoiseFitOptions& options = {});
 
 // Translation levels only; the rotation levels of `given` are passed through.
