@@ -340,6 +340,7 @@ WalkFit walkCentre(const std::vector<double>& t_s, const std::vector<Eigen::Vect
   Eigen::Vector3d c = centroid;
   Eigen::Matrix3d c_covariance = Eigen::Matrix3d::Zero();
   LocalLevelSolution fixed = body;
+  std::vector<Eigen::Vector3d> about_centre(n);
   for (int pass = 0; pass < 2; ++pass) {
     const LocalLevelInnovations of_s = localLevelInnovations(t_s, s, fixed.flagged, fixed.lambda);
     std::array<LocalLevelInnovations, 3> of_axes;
@@ -357,12 +358,9 @@ WalkFit walkCentre(const std::vector<double>& t_s, const std::vector<Eigen::Vect
     const Eigen::LDLT<Eigen::Matrix3d> solved(normal);
     c = solved.solve(rhs);
     c_covariance = solved.solve(Eigen::Matrix3d::Identity());
-    std::vector<Eigen::Vector3d> about_centre(n);
     for (std::size_t k = 0; k < n; ++k) about_centre[k] = s[k] + phi[k].cross(c);
     fixed = solveLocalLevel(t_s, about_centre);
   }
-  std::vector<Eigen::Vector3d> about_centre(n);
-  for (std::size_t k = 0; k < n; ++k) about_centre[k] = s[k] + phi[k].cross(c);
   // Both likelihoods over the samples neither left out.
   std::vector<bool> flagged(n);
   for (std::size_t k = 0; k < n; ++k) flagged[k] = body.flagged[k] || fixed.flagged[k];
@@ -475,13 +473,13 @@ NoiseLevels estimatePoseNoiseLevels(const std::vector<NoiseSample>& samples, con
   // D_k = T_ab_k T_ob_k^-1, against T_ao gives the rotation walk phi_k = Log(R_Dk R_ao^T); the
   // sensor's measured position against its prediction x_k = T_ao T_ob_k r_bc, less phi_k x x_k
   // (phi smoothed), is what the translation walk and the centre leave.
+  if (!options.fixed_point) return levels;
   const std::vector<double> t_s = secondsSinceFirst(samples, 0);
   std::vector<Eigen::Vector3d> phi_measured, x, s;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     phi_measured.push_back((T_ab[k].rotation() * samples[k].T_ob.rotation().inverse() * T_ao.rotation().inverse()).Log());
     x.push_back(T_ao.act(samples[k].T_ob.act(T_bc.translation())));
   }
-  if (!options.fixed_point) return levels;
   const std::vector<Eigen::Vector3d> phi = smoothLocalLevel(t_s, phi_measured, solveLocalLevel(t_s, phi_measured));
   for (std::size_t k = 0; k < samples.size(); ++k) s.push_back(samples[k].T_ac.translation() - x[k] - phi[k].cross(x[k]));
   const WalkFit centre = walkCentre(t_s, s, phi, x);
