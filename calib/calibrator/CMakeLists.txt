@@ -29,6 +29,8 @@ obscal_engine_library(calib
   src/marginalization.cpp
   src/measurement_log.cpp
   src/noise_levels.cpp
+  src/local_level.cpp
+  src/walk_centre.cpp
   src/options_validation.cpp
   src/translation_frame.cpp
   PUBLIC obscal::models obscal::stm obscal::initialization obscal::observability Ceres::ceres

@@ -1,26 +1,26 @@
 #include "obscal/calib/noise_levels.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <functional>
-#include <optional>
 #include <sstream>
 
+#include "local_level.h"
 #include "obscal/core/errors.h"
+#include "walk_centre.h"
 
 namespace obscal {
 namespace {
 
+using detail::medianOf;
+using detail::smoothLocalLevel;
+using detail::solveLocalLevel;
+using detail::walkCentre;
+using detail::WalkFit;
+
 // Median of chi-square with 3 degrees of freedom: median(|x|^2) / this is the per-axis variance of
 // a 3-vector x of independent zero-mean Gaussian axes, unaffected by a minority of outliers.
 constexpr double kChiSquare3Median = 2.365974;
-
-double medianOf(std::vector<double> values) {
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
 
 // The per-axis variance s of 3-vectors x_k whose axes have variance s + extra_k, extra_k >= 0 known
 // (docs/derivations.md (D101)): the s at which median_k |x_k|^2 / (s + extra_k) is the chi-square
@@ -109,276 +109,7 @@ double whiteLevel(double white_variance, double walk_per_sqrt_s, double spacing_
   return std::max({floor, std::sqrt(white_variance), kMinWhiteShare * walk_per_sqrt_s * std::sqrt(spacing_s)});
 }
 
-// The local-level model's Kalman filter at a walk-to-white ratio lambda = q^2 / sigma^2 (per
-// second), in units of sigma^2 = 1 (docs/derivations.md (D116)). The level starts at the per-axis
-// median of the first few kept samples with the variance of one sample: a robust stand-in for the
-// diffuse start that an outlier in the first sample cannot capture. Flagged samples only move the
-// prediction on. Returns the profiled log-likelihood; innovations' |v|^2 / F go to `standardised`.
-struct LocalLevelPass {
-  double log_likelihood = 0.0;
-  double white_variance = 0.0;  // sigma^2 at its maximum for this lambda
-};
-
-// The filter's start: the per-axis median of the first five kept samples.
-Eigen::Vector3d robustStart(const std::vector<Eigen::Vector3d>& e, const std::vector<bool>& flagged) {
-  std::vector<Eigen::Vector3d> first;
-  for (std::size_t k = 0; k < e.size() && first.size() < 5; ++k) {
-    if (!flagged[k]) first.push_back(e[k]);
-  }
-  Eigen::Vector3d level;
-  for (int axis = 0; axis < 3; ++axis) {
-    std::vector<double> values;
-    for (const Eigen::Vector3d& x : first) values.push_back(x[axis]);
-    level[axis] = medianOf(std::move(values));
-  }
-  return level;
-}
-
-// One step of the filter, for the caller to read: the innovation v (variance F, in units of
-// sigma^2) of a sample, whether it is left out, and the level and its variance after it.
-struct FilterStep {
-  Eigen::Vector3d v;
-  double F, P_predicted, P;
-  bool flagged;
-  const Eigen::Vector3d& level;
-};
-
-// The forward filter from `start` (variance 1): visit(k, step) at every sample.
-template <class Visit>
-void runLocalLevelFilter(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& e,
-                         const std::vector<bool>& flagged, double lambda, Eigen::Vector3d level, Visit&& visit) {
-  double P = 1.0;
-  for (std::size_t k = 0; k < e.size(); ++k) {
-    const double P_predicted = P + (k > 0 ? lambda * (t_s[k] - t_s[k - 1]) : 0.0);
-    const Eigen::Vector3d v = e[k] - level;
-    const double F = P_predicted + 1.0;
-    if (flagged[k]) {
-      P = P_predicted;
-    } else {
-      level += (P_predicted / F) * v;
-      P = P_predicted / F;
-    }
-    visit(k, FilterStep{v, F, P_predicted, P, flagged[k], level});
-  }
-}
-
-LocalLevelPass localLevelPass(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& e,
-                              const std::vector<bool>& flagged, double lambda,
-                              std::vector<double>* standardised = nullptr) {
-  double sum_q = 0.0, sum_log_F = 0.0;
-  std::size_t n = 0;
-  if (standardised) standardised->assign(e.size(), 0.0);
-  runLocalLevelFilter(t_s, e, flagged, lambda, robustStart(e, flagged), [&](std::size_t k, const FilterStep& step) {
-    if (standardised) (*standardised)[k] = step.v.squaredNorm() / step.F;
-    if (step.flagged) return;
-    sum_q += step.v.squaredNorm() / step.F;
-    sum_log_F += 3.0 * std::log(step.F);
-    n += 3;
-  });
-  LocalLevelPass out;
-  out.white_variance = sum_q / static_cast<double>(n);
-  out.log_likelihood = -0.5 * static_cast<double>(n) * std::log(std::max(out.white_variance, 1e-300)) - 0.5 * sum_log_F;
-  return out;
-}
-
-// The lambda >= 0 of largest likelihood: lambda = 0 and a log grid of per-step ratios 1e-6 ... 1e3,
-// the best interior point refined by golden section in log lambda.
-double bestWalkRatio(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& e,
-                     const std::vector<bool>& flagged) {
-  const double step_s = (t_s.back() - t_s.front()) / static_cast<double>(t_s.size() - 1);
-  auto log_likelihood = [&](double lambda) { return localLevelPass(t_s, e, flagged, lambda).log_likelihood; };
-  std::vector<double> grid;
-  for (int i = 0; i <= 36; ++i) grid.push_back(std::pow(10.0, -6.0 + 0.25 * i) / step_s);
-  std::size_t best = 0;
-  std::vector<double> values;
-  for (double lambda : grid) values.push_back(log_likelihood(lambda));
-  for (std::size_t i = 1; i < grid.size(); ++i) {
-    if (values[i] > values[best]) best = i;
-  }
-  double lambda = grid[best], value = values[best];
-  if (best > 0 && best + 1 < grid.size()) {
-    constexpr double kGolden = 0.6180339887498949;
-    double lo = std::log(grid[best - 1]), hi = std::log(grid[best + 1]);
-    double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
-    double f1 = log_likelihood(std::exp(x1)), f2 = log_likelihood(std::exp(x2));
-    for (int i = 0; i < 30; ++i) {
-      if (f1 > f2) {
-        hi = x2, x2 = x1, f2 = f1;
-        x1 = hi - kGolden * (hi - lo), f1 = log_likelihood(std::exp(x1));
-      } else {
-        lo = x1, x1 = x2, f1 = f2;
-        x2 = lo + kGolden * (hi - lo), f2 = log_likelihood(std::exp(x2));
-      }
-    }
-    if (std::max(f1, f2) > value) lambda = std::exp(f1 > f2 ? x1 : x2), value = std::max(f1, f2);
-  }
-  return log_likelihood(0.0) >= value ? 0.0 : lambda;
-}
-
-void checkSeries(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& series) {
-  if (t_s.size() != series.size() || t_s.size() < 2) {
-    throw InvalidArgument("fitLocalLevel: need as many stamps as samples, at least two");
-  }
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    if (!std::isfinite(t_s[k]) || !series[k].allFinite() || (k > 0 && !(t_s[k] > t_s[k - 1]))) {
-      throw InvalidArgument("fitLocalLevel: sample " + std::to_string(k) + " is not finite or its stamp does not increase");
-    }
-  }
-}
-
-// The fit with what produced it: the walk-to-white ratio and the samples left out.
-struct LocalLevelSolution {
-  LocalLevelFit fit;
-  double lambda = 0.0;
-  std::vector<bool> flagged;
-};
-
-LocalLevelSolution solveLocalLevel(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& series) {
-  checkSeries(t_s, series);
-  // chi-square(3) 99.9 % quantile: an innovation beyond it is an outlier under the fitted levels.
-  constexpr double kOutlierChiSquare3 = 16.266;
-  LocalLevelSolution out;
-  out.flagged.assign(series.size(), false);
-  for (int pass = 0; pass < 5; ++pass) {
-    out.lambda = bestWalkRatio(t_s, series, out.flagged);
-    std::vector<double> standardised;
-    const LocalLevelPass at_best = localLevelPass(t_s, series, out.flagged, out.lambda, &standardised);
-    out.fit.white_variance = at_best.white_variance;
-    out.fit.walk_variance_per_s = out.lambda * at_best.white_variance;
-    std::vector<bool> outliers(series.size(), false);
-    for (std::size_t k = 0; k < series.size(); ++k) {
-      outliers[k] = standardised[k] > kOutlierChiSquare3 * at_best.white_variance;
-    }
-    out.fit.outliers = static_cast<std::size_t>(std::count(out.flagged.begin(), out.flagged.end(), true));
-    if (outliers == out.flagged || std::count(outliers.begin(), outliers.end(), false) < 2) break;
-    out.flagged = outliers;
-  }
-  return out;
-}
-
-// The local-level filter's innovations v_k and their variances F_k (in units of sigma^2) at the
-// ratio lambda, started at the first kept sample with the variance of one sample so that they are
-// linear in the series; left-out samples get none (zero) and only move the prediction on.
-struct LocalLevelInnovations {
-  std::vector<Eigen::Vector3d> v;
-  std::vector<double> F;
-};
-
-LocalLevelInnovations localLevelInnovations(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& e,
-                                            const std::vector<bool>& flagged, double lambda) {
-  LocalLevelInnovations out;
-  out.v.assign(e.size(), Eigen::Vector3d::Zero());
-  out.F.assign(e.size(), 1.0);
-  const std::size_t first = static_cast<std::size_t>(std::find(flagged.begin(), flagged.end(), false) - flagged.begin());
-  runLocalLevelFilter(t_s, e, flagged, lambda, e[std::min(first, e.size() - 1)],
-                      [&](std::size_t k, const FilterStep& step) {
-                        if (step.flagged) return;
-                        out.v[k] = step.v;
-                        out.F[k] = step.F;
-                      });
-  return out;
-}
-
-// The level's smoothed estimate at every sample (Rauch-Tung-Striebel), under a solution's ratio
-// and left-out samples: the forward filter of localLevelPass, then x_k += P_k / P_{k+1|k} (x_{k+1} -
-// x_k) backwards (the level's prediction is the last estimate).
-std::vector<Eigen::Vector3d> smoothLocalLevel(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& e,
-                                              const LocalLevelSolution& solution) {
-  const std::size_t n = e.size();
-  std::vector<Eigen::Vector3d> level(n);
-  std::vector<double> P(n), P_predicted(n);
-  runLocalLevelFilter(t_s, e, solution.flagged, solution.lambda, robustStart(e, solution.flagged),
-                      [&](std::size_t k, const FilterStep& step) {
-                        level[k] = step.level;
-                        P[k] = step.P;
-                        P_predicted[k] = step.P_predicted;
-                      });
-  for (std::size_t k = n - 1; k-- > 0;) level[k] += (P[k] / P_predicted[k + 1]) * (level[k + 1] - level[k]);
-  return level;
-}
-
-// Where the odometry's walk turns, from the position discrepancy (D117). s_k: the sensor's measured
-// position against its prediction x_k, the smoothed rotation walk's turn at x_k taken out. About
-// the body the walk's steps turn the path from each keyframe on: s_k + sum_{i<=k} dphi_i x x_i is
-// the translation walk; about a fixed point c: s_k + phi_k x c.
-struct WalkFit {
-  std::optional<DriftCentre> centre_a;
-  LocalLevelFit translation;  // about the centre; unset centre: about the body
-};
-
-// Akaike's rule: the fixed point's three coordinates must raise the log-likelihood by more than 3.
-constexpr double kCentreLogLikelihoodGain = 3.0;
-
-WalkFit walkCentre(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& s,
-                      const std::vector<Eigen::Vector3d>& phi, const std::vector<Eigen::Vector3d>& x) {
-  const std::size_t n = s.size();
-  std::vector<Eigen::Vector3d> about_body(n);
-  Eigen::Vector3d turned = Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k < n; ++k) {
-    if (k > 0) turned += (phi[k] - phi[k - 1]).cross(x[k]);
-    about_body[k] = s[k] + turned;
-  }
-  WalkFit out;
-  const LocalLevelSolution body = solveLocalLevel(t_s, about_body);
-  out.translation = body.fit;
-  // The fixed point by generalised least squares under the local-level model: the filter is
-  // linear in its series at a given ratio, so the innovations of s + phi x c are those of s plus
-  // sum_j c_j times those of phi x e_j; c minimises their sum of |v|^2 / F, beside a prior at the
-  // path's centroid with the path's spread about it as its standard deviation. Where the rotation
-  // walk is too small to place the point, it stays near the centroid, which keeps the modelled
-  // lever r - c within the path's own extent (D117). Twice: the ratio and the left-out samples of
-  // the first point's fit serve the second.
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& r : x) centroid += r / static_cast<double>(n);
-  double spread_squared = 0.0;
-  for (const Eigen::Vector3d& r : x) spread_squared += (r - centroid).squaredNorm() / (3.0 * static_cast<double>(n));
-  if (!(spread_squared > 0.0)) return out;
-  std::array<std::vector<Eigen::Vector3d>, 3> turned_axes;
-  for (int j = 0; j < 3; ++j) {
-    for (std::size_t k = 0; k < n; ++k) turned_axes[j].push_back(phi[k].cross(Eigen::Vector3d::Unit(j)));
-  }
-  Eigen::Vector3d c = centroid;
-  Eigen::Matrix3d c_covariance = Eigen::Matrix3d::Zero();
-  LocalLevelSolution fixed = body;
-  std::vector<Eigen::Vector3d> about_centre(n);
-  for (int pass = 0; pass < 2; ++pass) {
-    const LocalLevelInnovations of_s = localLevelInnovations(t_s, s, fixed.flagged, fixed.lambda);
-    std::array<LocalLevelInnovations, 3> of_axes;
-    for (int j = 0; j < 3; ++j) of_axes[j] = localLevelInnovations(t_s, turned_axes[j], fixed.flagged, fixed.lambda);
-    const double white = std::max(fixed.fit.white_variance, 1e-300);
-    Eigen::Matrix3d normal = Eigen::Matrix3d::Identity() / spread_squared;
-    Eigen::Vector3d rhs = centroid / spread_squared;
-    for (std::size_t k = 0; k < n; ++k) {
-      if (fixed.flagged[k]) continue;
-      Eigen::Matrix3d V;
-      for (int j = 0; j < 3; ++j) V.col(j) = of_axes[j].v[k];
-      normal += V.transpose() * V / (white * of_s.F[k]);
-      rhs -= V.transpose() * of_s.v[k] / (white * of_s.F[k]);
-    }
-    const Eigen::LDLT<Eigen::Matrix3d> solved(normal);
-    c = solved.solve(rhs);
-    c_covariance = solved.solve(Eigen::Matrix3d::Identity());
-    for (std::size_t k = 0; k < n; ++k) about_centre[k] = s[k] + phi[k].cross(c);
-    fixed = solveLocalLevel(t_s, about_centre);
-  }
-  // Both likelihoods over the samples neither left out.
-  std::vector<bool> flagged(n);
-  for (std::size_t k = 0; k < n; ++k) flagged[k] = body.flagged[k] || fixed.flagged[k];
-  if (std::count(flagged.begin(), flagged.end(), false) < 2) return out;
-  const double gain = localLevelPass(t_s, about_centre, flagged, fixed.lambda).log_likelihood -
-                      localLevelPass(t_s, about_body, flagged, body.lambda).log_likelihood;
-  if (gain > kCentreLogLikelihoodGain) {
-    out.centre_a = DriftCentre{c, c_covariance};
-    out.translation = fixed.fit;
-  }
-  return out;
-}
-
 }  // namespace
-
-LocalLevelFit fitLocalLevel(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& series) {
-  return solveLocalLevel(t_s, series).fit;
-}
 
 std::string noiseLevelsText(const NoiseLevels& levels) {
   std::ostringstream text;
