@@ -51,22 +51,6 @@ std::vector<NoiseSample> simulate(const TrueLevels& truth, const SE3& T_bc, std:
   return samples;
 }
 
-TEST(NoiseLevelsTest, StructureLineRecoversInterceptAndSlope) {
-  const std::vector<double> h = {0.1, 0.2, 0.4, 0.8, 1.6};
-  std::vector<double> s;
-  for (double x : h) s.push_back(2e-6 + 3e-5 * x);
-  const Eigen::Vector2d ab = fitStructureLine(h, s);
-  EXPECT_NEAR(ab.x(), 2e-6, 1e-12);
-  EXPECT_NEAR(ab.y(), 3e-5, 1e-11);
-}
-
-TEST(NoiseLevelsTest, StructureLineNeverGoesNegative) {
-  // A falling variogram (no walk at all, noisy variances) gives a zero slope, not a negative one.
-  const Eigen::Vector2d ab = fitStructureLine({0.1, 0.2, 0.4, 0.8}, {4e-6, 3.9e-6, 3.7e-6, 3.5e-6});
-  EXPECT_GE(ab.x(), 0.0);
-  EXPECT_EQ(ab.y(), 0.0);
-}
-
 // A local-level series (docs/derivations.md (D116)): a random walk of q per sqrt(s) per axis seen
 // through white noise of sigma, at irregular stamps (10 Hz with a gap and jitter).
 struct LocalLevelSeries {
@@ -179,33 +163,31 @@ TEST_P(NoiseLevelsRecoveryTest, RecoversTheSimulatedLevels) {
   const TrueLevels truth = GetParam();
   const SE3 T_bc(SO3::Exp(Eigen::Vector3d(0.1, -0.2, 0.3)), Eigen::Vector3d(0.05, -0.02, 0.1));
   const NoiseLevels levels = estimatePoseNoiseLevels(simulate(truth, T_bc, 42), T_bc, SE3());
-  // 1200 samples: each level within 25 % (the variogram's robust variances scatter by ~5-10 %).
+  // 1200 samples: each level within 25 % (all four came out within 7 % here). The walk turns the
+  // path about the body (each increment's noise in its own frame): the translation series about
+  // the body takes the smoothed rotation walk's turn out (D117).
   EXPECT_NEAR(levels.local_rotation_rad_per_sqrt_s, truth.walk_rotation, 0.25 * truth.walk_rotation);
   EXPECT_NEAR(levels.global_rotation_rad, truth.white_rotation, 0.25 * truth.white_rotation);
-  // The global rotation noise also turns the body-frame translation increments (by the distance
-  // travelled over the horizon, and the lever arm), which the variogram reads as more walk and more
-  // white translation noise: both translation levels come out high (cautious), never low.
-  EXPECT_GT(levels.local_translation_m_per_sqrt_s, 0.8 * truth.walk_translation);
-  EXPECT_LT(levels.local_translation_m_per_sqrt_s, 1.5 * truth.walk_translation);
-  EXPECT_GT(levels.global_translation_m, 0.8 * truth.white_translation);
-  EXPECT_LT(levels.global_translation_m, 1.4 * truth.white_translation);
+  EXPECT_NEAR(levels.local_translation_m_per_sqrt_s, truth.walk_translation, 0.25 * truth.walk_translation);
+  EXPECT_NEAR(levels.global_translation_m, truth.white_translation, 0.25 * truth.white_translation);
+  EXPECT_FALSE(levels.world_drift_centre_a.has_value());
 }
 
 INSTANTIATE_TEST_SUITE_P(Levels, NoiseLevelsRecoveryTest,
                          ::testing::Values(TrueLevels{0.01, 0.02, 0.002, 0.005},   // VIO-like drift
                                            TrueLevels{0.002, 0.005, 0.004, 0.01}));  // mostly white
 
-// White noise on the global poses and no walk at all (docs/derivations.md (D100), (D101)): the global
-// rotation noise turns the longer body-frame translation increments by their displacement (up to
-// ~6 m here), which must not be read as odometry walk (the estimator without D101 reads 2.0 mm/sqrt(s)).
-// What remains is the variogram's scatter: over seeds 1-20, at most 0.27 mrad/sqrt(s) and 0.59
-// mm/sqrt(s) (half of them at the floor).
+// White noise on the global poses and no walk at all (docs/derivations.md (D100), (D116)): the global
+// rotation noise must not be read as a walk, nor turn the positions (up to 3 m from the world's
+// origin here) into one. Over seeds 1-20 the fits gave at most 0.017 mrad/sqrt(s) and 0.056
+// mm/sqrt(s), 13 and 9 of them at the floor (the variogram of sessions 9-13: up to 0.27 mrad/sqrt(s)
+// and 0.59 mm/sqrt(s)).
 TEST(NoiseLevelsTest, WhiteNoiseAloneGivesNoWalk) {
   const TrueLevels truth{0.0, 0.0, 0.002, 0.005};
   const SE3 T_bc(SO3::Exp(Eigen::Vector3d(0.1, -0.2, 0.3)), Eigen::Vector3d(0.05, -0.02, 0.1));
   const NoiseLevels levels = estimatePoseNoiseLevels(simulate(truth, T_bc, 42), T_bc, SE3());
-  EXPECT_LT(levels.local_rotation_rad_per_sqrt_s, 0.5e-3);
-  EXPECT_LT(levels.local_translation_m_per_sqrt_s, 1.0e-3);
+  EXPECT_LT(levels.local_rotation_rad_per_sqrt_s, 1e-4);
+  EXPECT_LT(levels.local_translation_m_per_sqrt_s, 1e-4);
   EXPECT_NEAR(levels.global_rotation_rad, truth.white_rotation, 0.1 * truth.white_rotation);
   EXPECT_NEAR(levels.global_translation_m, truth.white_translation, 0.1 * truth.white_translation);
 }

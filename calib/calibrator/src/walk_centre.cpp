@@ -17,7 +17,7 @@ constexpr double kCentreLogLikelihoodGain = 3.0;
 }  // namespace
 
 WalkFit walkCentre(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& s,
-                   const std::vector<Eigen::Vector3d>& phi, const std::vector<Eigen::Vector3d>& x) {
+                   const std::vector<Eigen::Vector3d>& phi, const std::vector<Eigen::Vector3d>& x, bool allow_point) {
   const std::size_t n = s.size();
   std::vector<Eigen::Vector3d> about_body(n);
   Eigen::Vector3d turned = Eigen::Vector3d::Zero();
@@ -28,6 +28,7 @@ WalkFit walkCentre(const std::vector<double>& t_s, const std::vector<Eigen::Vect
   WalkFit out;
   const LocalLevelSolution body = solveLocalLevel(t_s, about_body);
   out.translation = body.fit;
+  if (!allow_point) return out;
   // The fixed point by generalised least squares under the local-level model: the filter is
   // linear in its series at a given ratio, so the innovations of s + phi x c are those of s plus
   // sum_j c_j times those of phi x e_j; c minimises their sum of |v|^2 / F, beside a prior at the

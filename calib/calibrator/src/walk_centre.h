@@ -7,9 +7,9 @@
 //   turn the path from each keyframe on: s_k + sum_{i<=k} dphi_i x x_i is the translation walk;
 //   about a fixed point c: s_k + phi_k x c. The point is the generalised least-squares solution under
 //   the local-level model beside a prior at the path's centroid (its covariance the inverse normal
-//   matrix), taken when its series' likelihood is larger by more than 3 (Akaike's rule for its
-//   three coordinates). `translation` is the local-level fit of the chosen series. All four series
-//   have one sample per stamp.
+//   matrix), taken when allow_point and its series' likelihood is larger by more than 3 (Akaike's
+//   rule for its three coordinates). `translation` is the local-level fit of the chosen series: the
+//   pose sensor's translation levels either way. All four series have one sample per stamp.
 #pragma once
 
 #include <optional>
@@ -27,6 +27,6 @@ struct WalkFit {
 };
 
 WalkFit walkCentre(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& s,
-                   const std::vector<Eigen::Vector3d>& phi, const std::vector<Eigen::Vector3d>& x);
+                   const std::vector<Eigen::Vector3d>& phi, const std::vector<Eigen::Vector3d>& x, bool allow_point);
 
 }  // namespace obscal::detail

@@ -33,7 +33,7 @@ bool materiallyDifferent(const NoiseLevels& a, const NoiseLevels& b, GlobalSenso
 }
 
 // The odometry with the estimate's nuisances applied to its translation increments, each turned by
-// its translation frame and scaled, s Exp(eps) r_m in the body frame (D33): the variogram would read
+// its translation frame and scaled, s Exp(eps) r_m in the body frame (D33): the level fit would read
 // a scale error (it grows with the distance travelled) or a frame error (with the distance too,
 // perpendicular to the path) as a translation walk.
 std::vector<StampedPose> withOdometryNuisances(const std::vector<StampedPose>& poses,

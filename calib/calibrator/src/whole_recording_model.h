@@ -3,14 +3,13 @@
 // levels and its odometry translation frame, both decided at initialisation on the first seconds.
 //
 // Why: at initialisation the levels are estimated on the initialisation buffer alone
-// (initialisation_duration_s, 10 s by default; noise_levels.h), whose variogram reaches horizons of
-// a quarter of it. A random walk of the odometry is only resolved at longer horizons: on that
-// buffer its slope is the scatter of a few short lags, so a window over white data is given a walk
-// it does not have (information over long horizons discarded, a covariance too large). On the whole
-// recording the horizons reach max_horizon_s. The translation frame (D45) is freed at
-// initialisation when the odometry's translation directions disagree with the hand-eye rotation;
-// the test does not count that rotation's own error, and a frame freed on it costs the extrinsic
-// rotation the translations' information. On the whole recording it is measured against the
+// (initialisation_duration_s, 10 s by default; noise_levels.h). A random walk of the odometry is
+// resolved only over longer spans: on those seconds the fit mistakes scatter for a walk, or misses
+// one, so a window over white data can be given a walk it does not have (information over long
+// spans discarded, a covariance too large), and a drifting one none. The translation frame (D45)
+// is freed at initialisation when the odometry's translation directions disagree with the hand-eye
+// rotation; the test does not count that rotation's own error, and a frame freed on it costs the
+// extrinsic rotation the translations' information. On the whole recording it is measured against the
 // estimate.
 //
 // Contract
@@ -28,9 +27,9 @@
 //   The whole log's levels may turn the walk about a fixed point of the global world (D117); when
 //   the halves refuse those, the levels with the walk about the body are the second candidate,
 //   checked the same way (EuRoC V1_02's VIO drifts about the body, and its halves say so).
-//   The variogram fits a walk plus white noise; V1_02's and fr1/xyz's discrepancies are neither,
-//   their whole recordings give smaller levels than their first 10 s, and their halves disagree
-//   under them: `estimate` then stands, its status naming the refused model (false). Also false,
+//   The levels fit a walk plus white noise; fr1/xyz's discrepancy is neither, and its halves
+//   disagree under its whole recording's levels, both candidates: `estimate` then stands, its
+//   status naming the refused models (false). Also false,
 //   `estimate` unchanged, when the log gives too few samples, the model holds, or the second
 //   calibration fails. Only for an odometry body: an IMU's levels are its data sheet's. `estimate`
 //   has not been checked yet; when false the caller checks it.

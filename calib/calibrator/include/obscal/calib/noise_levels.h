@@ -1,5 +1,5 @@
 // Noise levels of the calibrator's model, estimated from the data (docs/derivations.md (D42)-(D43),
-// (D100)-(D101)).
+// (D100), (D116)-(D117)).
 //
 // Model (the one the calibrator's factors assume, docs/calibrator.md "Noise model"):
 //   the odometry increment between two keyframes carries random-walk noise of variance q^2 dt per
@@ -24,16 +24,10 @@
 //     with the smoothed walk's steps turning the path at each keyframe instead, about the body. The
 //     fixed point (generalised least squares under that model, beside a prior at the path's
 //     centroid) is taken when its likelihood is larger by more than the 3 parameters it costs
-//     (AIC) and options.fixed_point allows it: the global world's alignment drifts, and the
-//     translation levels are that fit's. Otherwise the odometry drifts and they come from a variogram, the
-//     structure function of the body-frame split difference of the increments
-//     (T_ob,i^-1 T_ob,j) [-] (T_ab,i^-1 T_ab,j), T_ab = T_ac T_bc^-1,
-//     S(h) = E|d_ij|^2 / 3 = 2 sigma^2 + q^2 h over horizons h of 1, 2, 4, ... keyframe spacings
-//     (up to max_horizon_s and a quarter of the data), each robustly (median of |d|^2 over the
-//     chi-square median), the line fitted with non-negative intercept and slope in relative
-//     error. The white rotation error turns d about the increment's displacement, a known
-//     variance beside the line (D101).
-//   Before session 12 the rotation came from a variogram too; its slope could not say "no walk" (D100).
+//     (AIC) and options.fixed_point allows it: the global world's alignment drifts. Otherwise the
+//     odometry drifts. The translation levels are the fit of the chosen series either way.
+//   Before session 12 the rotation came from a variogram, before session 14 a pose sensor's
+//   translation about the body too; its slope could not say "no walk" (D100).
 // Errors: throws InvalidArgument when fewer than kMinimumSamples samples are given or the
 //   stamps do not increase.
 #pragma once
@@ -83,7 +77,6 @@ struct NoiseSample {
 };
 
 struct NoiseFitOptions {
-  double max_horizon_s = 10.0;  // the pose sensor's translation variogram
   // A pose sensor: whether the walk may turn about a fixed point of the global world (D117); off,
   // always about the body.
   bool fixed_point = true;
@@ -110,9 +103,6 @@ struct LocalLevelFit {
   std::size_t outliers = 0;
 };
 LocalLevelFit fitLocalLevel(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& series);
-
-// Intercept a >= 0 and slope b >= 0 of S(h) = a + b h, least squares in relative error.
-Eigen::Vector2d fitStructureLine(const std::vector<double>& horizons_s, const std::vector<double>& variances);
 
 // T_ao: the odometry's alignment with the global world, to which the fixed point refers.
 NoiseLevels estimatePoseNoiseLevels(const std::vector<NoiseSample>& samples, const SE3& T_bc, const SE3& T_ao,
