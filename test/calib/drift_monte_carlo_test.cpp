@@ -111,18 +111,18 @@ TEST(DriftMonteCarloTest, WorldAlignmentRandomWalkAtTheBound) {
 // increments' 0.5 % average excess length.
 TEST(DriftMonteCarloTest, OdometryScaleDriftAtTheBound) { expectTheFullAim(driftCases(kDurationS)[1]); }
 
-// No walk at all in the data: the whole-recording variogram resolves it (session 7; before, the
+// No walk at all in the data: the whole recording's levels resolve it (session 7; before, the
 // 10 s initialisation buffer's scatter gave a walk the data do not have: 1.23 / 1.40 / 1.18, NEES 3.55),
 // and no fixed point either (none in calib_bench's 100 runs).
 TEST(DriftMonteCarloTest, WhitePoseNoiseOnBothStreamsAtTheBound) {
   EXPECT_EQ(expectTheFullAim(driftCases(kDurationS)[2]).walk_about_a_point, 0);
 }
 
-// A world drift near what 60 s resolve (0.15 deg and 0.6 cm per sqrt(min), D100): the variogram
+// A world drift near what 60 s resolve (0.15 deg and 0.6 cm per sqrt(min), D100): the level fit
 // may take its walk for scatter, and a walk dropped there makes the covariance optimistic. 100 runs
-// (session 10): 0.99 / 1.24 / 1.10, NEES 8.45, above its band [6.29, 7.75] (the translation's
-// reported sd 1.17 mm against an RMSE of 1.39 mm): already slightly optimistic, with or without the
-// translation frame's revision. A test that dropped walks within 3 standard errors of zero gave NEES
+// (session 14): 0.97 / 1.21 / 1.11, NEES 8.12, above its band [6.29, 7.75] (the translation's
+// reported sd 1.13 mm against an RMSE of 1.35 mm; session 10, with the variogram: NEES 8.45):
+// slightly optimistic. A test that dropped walks within 3 standard errors of zero gave NEES
 // 20.9 in 20 runs (and was reverted), while it brought the white case to the bound. Checked: the
 // covariance (in the 8 runs' 99 % band), rotation and time offset.
 TEST(DriftMonteCarloTest, SlowWorldDriftKeepsAnHonestCovariance) {

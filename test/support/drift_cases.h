@@ -8,7 +8,7 @@
 //            metric reference (motion capture, GPS) a calibration is run against;
 //   white    nothing more: white pose noise on both streams;
 //   slow     world's drift at 0.15 deg and 0.6 cm per sqrt(min), near what 60 s of these streams
-//            resolve (D100): a walk the whole-recording variogram may take for scatter.
+//            resolve (D100): a walk the whole recording's level fit may take for scatter.
 // The calibrator runs with the options a user gets (noise levels estimated from the data, the
 // odometry translation frame decided from the data), without the split-half check, which only
 // changes trust, not the estimate or its covariance.
