@@ -2,6 +2,7 @@
 // global sensor and a known random walk between the streams must give those levels back.
 #include "obscal/calib/noise_levels.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -85,25 +86,29 @@ TEST(LocalLevelTest, RecoversWalkAndWhiteVariances) {
   }
 }
 
-// White noise alone: the maximum of the likelihood is at q = 0 in about half of all series (the
-// local-level model's pile-up at the boundary) and tiny otherwise; a variogram's slope is never 0
-// (it scatters by about 0.3 mrad/sqrt(s) on 200 samples, D100).
-TEST(LocalLevelTest, WhiteNoiseAloneGivesNoWalkOftenAndATinyOneOtherwise) {
-  int zero = 0;
+// White noise alone: the walk's posterior mean is never 0 (the likelihood's maximum is, in about
+// half of all series), but small against the white level over a step, and it shrinks as the data
+// grow, about as 1 / n: 200 samples at 10 Hz of sigma 2 mrad gave 0.10-0.26 mrad/sqrt(s) over seeds
+// 1-20, 2000 samples 0.011-0.026. A variogram's slope scattered by about 0.3 mrad/sqrt(s) on 200
+// samples (D100).
+TEST(LocalLevelTest, WhiteNoiseAloneGivesAWalkThatShrinksWithTheData) {
   for (std::uint32_t seed = 1; seed <= 20; ++seed) {
-    const LocalLevelSeries s = localLevelSeries(0.0, 0.002, 200, seed);
-    const LocalLevelFit fit = fitLocalLevel(s.t_s, s.e);
-    if (fit.walk_variance_per_s == 0.0) ++zero;
-    EXPECT_LT(std::sqrt(fit.walk_variance_per_s), 1e-4) << "seed " << seed;
-    EXPECT_NEAR(std::sqrt(fit.white_variance), 0.002, 0.15 * 0.002) << "seed " << seed;
+    const LocalLevelSeries few = localLevelSeries(0.0, 0.002, 200, seed);
+    const LocalLevelSeries many = localLevelSeries(0.0, 0.002, 2000, seed);
+    const LocalLevelFit fit_few = fitLocalLevel(few.t_s, few.e);
+    const LocalLevelFit fit_many = fitLocalLevel(many.t_s, many.e);
+    EXPECT_LT(std::sqrt(fit_few.walk_variance_per_s * 0.1), 0.05 * 0.002) << "seed " << seed;
+    EXPECT_LT(std::sqrt(fit_many.walk_variance_per_s), 0.25 * std::sqrt(fit_few.walk_variance_per_s)) << "seed " << seed;
+    EXPECT_NEAR(std::sqrt(fit_few.white_variance), 0.002, 0.15 * 0.002) << "seed " << seed;
   }
-  EXPECT_GE(zero, 5);
 }
 
 // The filter's likelihood against the Gaussian density written out (docs/derivations.md (D116)):
 // per axis e ~ N(m 1, sigma^2 C), C_ij = 1 + lambda (t_min(i,j) - t_0) + delta_ij, m the filter's
-// start (the per-axis median of the first five samples). The fit's lambda must maximise the dense
-// profile likelihood, and its sigma^2 be the dense profile's at that lambda.
+// start (the per-axis median of the first five samples). The fit's sigma^2 must be the dense
+// profile's at the fit's lambda, and its lambda the posterior mean, under a flat prior, of the dense
+// profile likelihood, integrated here on its own grid (0.02 decades, over six decades about the fit,
+// and from 0 to the grid's first ratio).
 double denseProfileLogLikelihood(const LocalLevelSeries& s, double lambda, double* white_variance) {
   const std::size_t n = s.e.size();
   Eigen::MatrixXd C(n, n);
@@ -132,12 +137,29 @@ TEST(LocalLevelTest, FilterLikelihoodIsTheGaussianDensity) {
   ASSERT_GT(fit.walk_variance_per_s, 0.0);
   const double lambda = fit.walk_variance_per_s / fit.white_variance;
   double dense_white = 0.0;
-  const double at_fit = denseProfileLogLikelihood(s, lambda, &dense_white);
+  denseProfileLogLikelihood(s, lambda, &dense_white);
   EXPECT_NEAR(dense_white, fit.white_variance, 1e-9 * fit.white_variance);
-  for (double factor : {0.8, 0.95, 1.05, 1.25}) {
-    double unused = 0.0;
-    EXPECT_LT(denseProfileLogLikelihood(s, factor * lambda, &unused), at_fit) << "lambda x " << factor;
+  double unused = 0.0;
+  std::vector<double> ratios, log_likelihoods;
+  for (int i = -150; i <= 150; ++i) {
+    ratios.push_back(lambda * std::pow(10.0, 0.02 * i));
+    log_likelihoods.push_back(denseProfileLogLikelihood(s, ratios.back(), &unused));
   }
+  const double at_zero = denseProfileLogLikelihood(s, 0.0, &unused);
+  const double peak = std::max(at_zero, *std::max_element(log_likelihoods.begin(), log_likelihoods.end()));
+  double numerator = 0.0, denominator = 0.0;
+  for (std::size_t i = 1; i < ratios.size(); ++i) {  // trapezoids in lambda itself
+    const double d = ratios[i] - ratios[i - 1];
+    const double l1 = std::exp(log_likelihoods[i] - peak), l0 = std::exp(log_likelihoods[i - 1] - peak);
+    numerator += 0.5 * (ratios[i] * l1 + ratios[i - 1] * l0) * d;
+    denominator += 0.5 * (l1 + l0) * d;
+  }
+  const double l_zero = std::exp(at_zero - peak), l_first = std::exp(log_likelihoods.front() - peak);
+  numerator += 0.5 * ratios.front() * l_first * ratios.front();
+  denominator += 0.5 * (l_zero + l_first) * ratios.front();
+  // The likelihood is negligible at the grid's far end (the sum's last terms).
+  EXPECT_LT(log_likelihoods.back(), peak - 20.0);
+  EXPECT_NEAR(lambda, numerator / denominator, 1e-3 * lambda);  // two quadratures: 6 digits agree here
 }
 
 TEST(LocalLevelTest, OutliersAreLeftOut) {
@@ -179,15 +201,15 @@ INSTANTIATE_TEST_SUITE_P(Levels, NoiseLevelsRecoveryTest,
 
 // White noise on the global poses and no walk at all (docs/derivations.md (D100), (D116)): the global
 // rotation noise must not be read as a walk, nor turn the positions (up to 3 m from the world's
-// origin here) into one. Over seeds 1-20 the fits gave at most 0.017 mrad/sqrt(s) and 0.056
-// mm/sqrt(s), 13 and 9 of them at the floor (the variogram of sessions 9-13: up to 0.27 mrad/sqrt(s)
-// and 0.59 mm/sqrt(s)).
+// origin here) into one. Over seeds 1-20 the fits (posterior means, never 0) gave 0.019-0.038
+// mrad/sqrt(s) and 0.048-0.15 mm/sqrt(s), 0.5-1 % of the white levels over a step (the variogram of
+// sessions 9-13: up to 0.27 mrad/sqrt(s) and 0.59 mm/sqrt(s)).
 TEST(NoiseLevelsTest, WhiteNoiseAloneGivesNoWalk) {
   const TrueLevels truth{0.0, 0.0, 0.002, 0.005};
   const SE3 T_bc(SO3::Exp(Eigen::Vector3d(0.1, -0.2, 0.3)), Eigen::Vector3d(0.05, -0.02, 0.1));
   const NoiseLevels levels = estimatePoseNoiseLevels(simulate(truth, T_bc, 42), T_bc, SE3());
   EXPECT_LT(levels.local_rotation_rad_per_sqrt_s, 1e-4);
-  EXPECT_LT(levels.local_translation_m_per_sqrt_s, 1e-4);
+  EXPECT_LT(levels.local_translation_m_per_sqrt_s, 3e-4);
   EXPECT_NEAR(levels.global_rotation_rad, truth.white_rotation, 0.1 * truth.white_rotation);
   EXPECT_NEAR(levels.global_translation_m, truth.white_translation, 0.1 * truth.white_translation);
 }
@@ -278,8 +300,9 @@ TEST(NoiseLevelsTest, PositionSensorLevelsAreRecovered) {
     if (truth.walk_translation > 0.0) {
       EXPECT_NEAR(levels.local_translation_m_per_sqrt_s, truth.walk_translation, 0.2 * truth.walk_translation);
     } else {
-      // 10 mm of white noise at 10 Hz: the likelihood says "no walk" (the variogram read 0.23 mm/sqrt(s)).
-      EXPECT_LT(levels.local_translation_m_per_sqrt_s, 1e-4);
+      // 10 mm of white noise at 10 Hz for 120 s: a walk of 0.12 mm/sqrt(s), 1 % of the white level
+      // over a step (the variogram read 0.23 mm/sqrt(s)).
+      EXPECT_LT(levels.local_translation_m_per_sqrt_s, 2e-4);
     }
   }
 }

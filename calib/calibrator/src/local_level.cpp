@@ -89,38 +89,54 @@ LocalLevelPass localLevelPass(const std::vector<double>& t_s, const std::vector<
   return out;
 }
 
-// The lambda >= 0 of largest likelihood: lambda = 0 and a log grid of per-step ratios 1e-6 ... 1e3,
-// the best interior point refined by golden section in log lambda.
-double bestWalkRatio(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& e,
-                     const std::vector<bool>& flagged) {
+// The walk-to-white ratio lambda >= 0: its posterior mean under a flat prior, the profile
+// likelihood (sigma^2 at its maximum) as its likelihood (docs/derivations.md (D116)). The
+// likelihood's maximum piles up at lambda = 0 for walks the data resolve only in part, and a walk
+// read low makes the window's covariance optimistic; the mean counts every ratio the data allow.
+// The likelihood is evaluated at lambda = 0 and on a log grid of per-step ratios 1e-6 ... 1e3
+// (0.25 decades apart), then on a grid five times finer across the span within e^-20 of its
+// largest value, and integrated by the trapezoidal rule (in log lambda; from 0 to the grid's first
+// ratio the likelihood as the mean of its two ends).
+double walkRatio(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& e,
+                 const std::vector<bool>& flagged) {
   const double step_s = (t_s.back() - t_s.front()) / static_cast<double>(t_s.size() - 1);
   auto log_likelihood = [&](double lambda) { return localLevelPass(t_s, e, flagged, lambda).log_likelihood; };
-  std::vector<double> grid;
-  for (int i = 0; i <= 36; ++i) grid.push_back(std::pow(10.0, -6.0 + 0.25 * i) / step_s);
-  std::size_t best = 0;
-  std::vector<double> values;
-  for (double lambda : grid) values.push_back(log_likelihood(lambda));
-  for (std::size_t i = 1; i < grid.size(); ++i) {
-    if (values[i] > values[best]) best = i;
+  constexpr int kCoarsePoints = 37;
+  constexpr double kFirstDecade = -6.0, kCoarseDecades = 0.25;
+  constexpr int kFinePerCoarse = 5;
+  constexpr double kNegligible = 20.0;  // log-likelihood below the largest: weight e^-20
+  auto ratio_at = [&](double decade) { return std::pow(10.0, decade) / step_s; };
+  const double at_zero = log_likelihood(0.0);
+  std::vector<double> coarse(kCoarsePoints);
+  for (int i = 0; i < kCoarsePoints; ++i) coarse[i] = log_likelihood(ratio_at(kFirstDecade + kCoarseDecades * i));
+  const double coarse_peak = std::max(at_zero, *std::max_element(coarse.begin(), coarse.end()));
+  int first = kCoarsePoints, last = 0;
+  for (int i = 0; i < kCoarsePoints; ++i) {
+    if (coarse[i] > coarse_peak - kNegligible) first = std::min(first, i), last = i;
   }
-  double lambda = grid[best], value = values[best];
-  if (best > 0 && best + 1 < grid.size()) {
-    constexpr double kGolden = 0.6180339887498949;
-    double lo = std::log(grid[best - 1]), hi = std::log(grid[best + 1]);
-    double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
-    double f1 = log_likelihood(std::exp(x1)), f2 = log_likelihood(std::exp(x2));
-    for (int i = 0; i < 30; ++i) {
-      if (f1 > f2) {
-        hi = x2, x2 = x1, f2 = f1;
-        x1 = hi - kGolden * (hi - lo), f1 = log_likelihood(std::exp(x1));
-      } else {
-        lo = x1, x1 = x2, f1 = f2;
-        x2 = lo + kGolden * (hi - lo), f2 = log_likelihood(std::exp(x2));
-      }
-    }
-    if (std::max(f1, f2) > value) lambda = std::exp(f1 > f2 ? x1 : x2), value = std::max(f1, f2);
+  if (first > last) first = last = 0;  // only lambda = 0 counts: the span next to it
+  const int from = std::max(first - 1, 0), to = std::min(last + 1, kCoarsePoints - 1);
+  std::vector<double> lambdas, values;
+  for (int j = 0; j <= (to - from) * kFinePerCoarse; ++j) {
+    lambdas.push_back(ratio_at(kFirstDecade + kCoarseDecades * (from + static_cast<double>(j) / kFinePerCoarse)));
+    values.push_back(log_likelihood(lambdas.back()));
   }
-  return log_likelihood(0.0) >= value ? 0.0 : lambda;
+  const double peak = std::max(at_zero, *std::max_element(values.begin(), values.end()));
+  // In log lambda, d lambda = lambda d(ln lambda): the weights carry lambda once (density) and the
+  // mean's numerator once more.
+  double numerator = 0.0, denominator = 0.0;
+  const double d_ln = std::log(10.0) * kCoarseDecades / kFinePerCoarse;
+  for (std::size_t j = 0; j < lambdas.size(); ++j) {
+    const double w = std::exp(values[j] - peak) * lambdas[j] * ((j == 0 || j + 1 == lambdas.size()) ? 0.5 : 1.0) * d_ln;
+    numerator += w * lambdas[j];
+    denominator += w;
+  }
+  if (from == 0) {
+    const double likelihood = 0.5 * (std::exp(at_zero - peak) + std::exp(values.front() - peak));
+    numerator += likelihood * lambdas.front() * lambdas.front() / 2.0;
+    denominator += likelihood * lambdas.front();
+  }
+  return numerator / denominator;
 }
 
 void checkSeries(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& series) {
@@ -143,7 +159,7 @@ LocalLevelSolution solveLocalLevel(const std::vector<double>& t_s, const std::ve
   LocalLevelSolution out;
   out.flagged.assign(series.size(), false);
   for (int pass = 0; pass < 5; ++pass) {
-    out.lambda = bestWalkRatio(t_s, series, out.flagged);
+    out.lambda = walkRatio(t_s, series, out.flagged);
     std::vector<double> standardised;
     const LocalLevelPass at_best = localLevelPass(t_s, series, out.flagged, out.lambda, &standardised);
     out.fit.white_variance = at_best.white_variance;

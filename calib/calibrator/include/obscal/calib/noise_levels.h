@@ -89,12 +89,13 @@ constexpr std::size_t kMinimumNoiseSamples = 16;
 
 // A random walk seen through white noise (the local-level model, docs/derivations.md (D116)):
 //   e_k = mu_k + n_k,   mu_k = mu_{k-1} + w_k,   w_k ~ N(0, q^2 dt_k I_3),   n_k ~ N(0, sigma^2 I_3),
-// the initial level unknown (started at the median of the first samples, D116). The maximum-
-// likelihood (q^2, sigma^2), sigma^2 profiled out and q^2 / sigma^2 searched on a log grid then
-// refined; q^2 = 0 whenever the likelihood is largest there, which white noise alone gives in a
-// large share of records (LocalLevelTest: at least 5 of 20): unlike a variogram's slope,
-// the estimate can say "no walk". Samples whose innovation is a chi-square(3) 99.9 % outlier under
-// the fitted levels are left out of the filter and the fit repeated (at most 5 times).
+// the initial level unknown (started at the median of the first samples, D116). The ratio
+// lambda = q^2 / sigma^2 is the posterior mean under a flat prior of the profile likelihood
+// (sigma^2 at its maximum for each lambda), integrated on a log grid; sigma^2 is the profile's at
+// that lambda. Never 0: without a walk small, shrinking about as 1 / n (LocalLevelTest), where the
+// likelihood's maximum piles up at 0 and reads partly resolved walks low (D116). Samples whose
+// innovation is a chi-square(3) 99.9 % outlier under the fitted levels are left out of the filter
+// and the fit repeated (at most 5 times).
 // Errors: InvalidArgument for mismatched sizes, fewer than two samples, a non-finite value or
 // stamps that do not increase.
 struct LocalLevelFit {
