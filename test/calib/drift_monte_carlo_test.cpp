@@ -120,9 +120,9 @@ TEST(DriftMonteCarloTest, WhitePoseNoiseOnBothStreamsAtTheBound) {
 
 // A world drift near what 60 s resolve (0.15 deg and 0.6 cm per sqrt(min), D100): the level fit
 // may take its walk for scatter, and a walk dropped there makes the covariance optimistic. 100 runs
-// (session 14): 0.97 / 1.21 / 1.11, NEES 8.12, above its band [6.29, 7.75] (the translation's
-// reported sd 1.13 mm against an RMSE of 1.35 mm; session 10, with the variogram: NEES 8.45):
-// slightly optimistic. A test that dropped walks within 3 standard errors of zero gave NEES
+// (session 14, the walk ratio's posterior mean, D116): 0.97 / 1.21 / 1.11, NEES 7.70, inside its
+// band [6.29, 7.75]; with the likelihood's maximum 8.12 (the translation's reported sd 1.13 mm
+// against an RMSE of 1.35 mm), with session 10's variogram 8.45: slightly optimistic. A test that dropped walks within 3 standard errors of zero gave NEES
 // 20.9 in 20 runs (and was reverted), while it brought the white case to the bound. Checked: the
 // covariance (in the 8 runs' 99 % band), rotation and time offset.
 TEST(DriftMonteCarloTest, SlowWorldDriftKeepsAnHonestCovariance) {

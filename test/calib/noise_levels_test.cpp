@@ -202,9 +202,9 @@ INSTANTIATE_TEST_SUITE_P(Levels, NoiseLevelsRecoveryTest,
 // White noise on the global poses and no walk at all (docs/derivations.md (D100), (D116)): the global
 // rotation noise must not be read as a walk, nor turn the positions (up to 3 m from the world's
 // origin here) into one. Over seeds 1-20 the fits (posterior means, never 0) gave 0.019-0.038
-// mrad/sqrt(s) and 0.048-0.15 mm/sqrt(s), 0.5-1 % of the white levels over a step (the variogram of
+// mrad/sqrt(s) and 0.048-0.15 mm/sqrt(s), 0.3-1 % of the white levels over a step (the variogram of
 // sessions 9-13: up to 0.27 mrad/sqrt(s) and 0.59 mm/sqrt(s)).
-TEST(NoiseLevelsTest, WhiteNoiseAloneGivesNoWalk) {
+TEST(NoiseLevelsTest, WhiteNoiseAloneGivesATinyWalk) {
   const TrueLevels truth{0.0, 0.0, 0.002, 0.005};
   const SE3 T_bc(SO3::Exp(Eigen::Vector3d(0.1, -0.2, 0.3)), Eigen::Vector3d(0.05, -0.02, 0.1));
   const NoiseLevels levels = estimatePoseNoiseLevels(simulate(truth, T_bc, 42), T_bc, SE3());
@@ -300,8 +300,8 @@ TEST(NoiseLevelsTest, PositionSensorLevelsAreRecovered) {
     if (truth.walk_translation > 0.0) {
       EXPECT_NEAR(levels.local_translation_m_per_sqrt_s, truth.walk_translation, 0.2 * truth.walk_translation);
     } else {
-      // 10 mm of white noise at 10 Hz for 120 s: a walk of 0.12 mm/sqrt(s), 1 % of the white level
-      // over a step (the variogram read 0.23 mm/sqrt(s)).
+      // 10 mm of white noise at 10 Hz for 120 s: a walk of 0.12 mm/sqrt(s), 0.4 % of the white
+      // level over a step (the variogram read 0.23 mm/sqrt(s)).
       EXPECT_LT(levels.local_translation_m_per_sqrt_s, 2e-4);
     }
   }
