@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   double latency_duration_s = 120.0;
   double throughput_duration_s = 600.0;
   int drift_runs = 100;
+  int drift_first_seed = 1;
   int imu_runs = 100;
   double imu_speed_duration_s = 600.0;
   double drift_duration_s = 60.0;
@@ -45,6 +46,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(30.0, 1e5));
   app.add_option("--drift-runs", drift_runs, "Monte Carlo runs per case of the drift section")
       ->check(CLI::PositiveNumber);
+  app.add_option("--drift-first-seed", drift_first_seed,
+                 "first noise and drift seed of the drift section's runs (a second set shows a table's scatter)")
+      ->check(CLI::Range(1, 1000000));
   app.add_option("--drift-duration", drift_duration_s, "seconds of data per drift run")->check(CLI::Range(20.0, 1e4));
   app.add_option("--drift-case", drift_case, "only this drift case")
       ->check(CLI::IsMember({"all", "world", "scale", "white", "slow"}));
@@ -71,7 +75,7 @@ int main(int argc, char** argv) {
   if (section == "all" || section == "accuracy") obscal::bench::runAccuracyBench(runs);
   if (section == "all" || section == "handeye") obscal::bench::runHandEyeBench(hand_eye_runs, pairs);
   if (section == "all" || section == "drift") {
-    obscal::bench::runDriftBench(drift_runs, drift_duration_s, pairs, drift_case);
+    obscal::bench::runDriftBench(drift_runs, drift_first_seed, drift_duration_s, pairs, drift_case);
     obscal::bench::runV102Comparison(data_dir);
   }
   if (section == "all" || section == "imu") obscal::bench::runImuBench(imu_runs, imu_speed_duration_s);

@@ -62,7 +62,7 @@ SE3 extrinsicFromPoses(const std::vector<StampedPose>& local_T_ab, const SE3& T_
   return test::relativeMotionFit(Trajectory(std::move(local)), Trajectory(std::move(world)), tau_s);
 }
 
-CaseResult runCase(const test::DriftCase& d, int runs, int pairs) {
+CaseResult runCase(const test::DriftCase& d, int runs, int first_seed, int pairs) {
   const test::CalibrationCase& c = d.base;
   const simulation::SimulatedData first = test::simulateDriftRun(d, 1);
   const Matrix7d bound = test::driftCramerRaoBound(d, first.motion, first.global_poses);
@@ -71,7 +71,7 @@ CaseResult runCase(const test::DriftCase& d, int runs, int pairs) {
   std::vector<Vector7d> errors;
   std::vector<double> nees;
   for (int r = 0; r < runs; ++r) {
-    const simulation::SimulatedData data = test::simulateDriftRun(d, static_cast<std::uint32_t>(1 + r));
+    const simulation::SimulatedData data = test::simulateDriftRun(d, static_cast<std::uint32_t>(first_seed + r));
     const CalibrationEstimate e = runCalibrator(c, test::driftRunOptions(), data);
     if (!e.valid || e.covariance.rows() != 7 || !e.covariance.allFinite()) {
       ++out.invalid;
@@ -175,16 +175,16 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-void runDriftBench(int runs, double duration_s, int pairs, const std::string& only) {
-  std::printf("\n=== Drift robustness: %d Monte Carlo runs per case (noise and drift seeds 1..%d) on one general\n"
+void runDriftBench(int runs, int first_seed, double duration_s, int pairs, const std::string& only) {
+  std::printf("\n=== Drift robustness: %d Monte Carlo runs per case (noise and drift seeds %d..%d) on one general\n"
               "    motion (seed 1), tau 30 ms, odometry 100 Hz (white 0.2 mrad / 0.5 mm), global 20 Hz (white 2 mrad /\n"
               "    5 mm); the calibrator's defaults (noise levels from the data); CRB of the true noise and drift;\n"
               "    baselines given the true time offset (%d pose pairs for OpenCV)\n",
-              runs, runs, pairs);
+              runs, first_seed, first_seed + runs - 1, pairs);
   for (const test::DriftCase& d : test::driftCases(duration_s)) {
     if (only != "all" && d.name.compare(0, only.size(), only) != 0) continue;
     const auto start = std::chrono::steady_clock::now();
-    const CaseResult r = runCase(d, runs, pairs);
+    const CaseResult r = runCase(d, runs, first_seed, pairs);
     printCase(d, r, secondsSince(start));
   }
 }

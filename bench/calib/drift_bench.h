@@ -10,8 +10,10 @@
 
 namespace obscal::bench {
 
-// `only`: "all", or the case whose name starts with it ("world", "scale", "white").
-void runDriftBench(int runs, double duration_s, int pairs, const std::string& only = "all");
+// Noise and drift seeds first_seed .. first_seed + runs - 1 (a second set of seeds shows a 100-run
+// table's own scatter). `only`: "all", or the case whose name starts with it ("world", "scale",
+// "white", "slow").
+void runDriftBench(int runs, int first_seed, double duration_s, int pairs, const std::string& only = "all");
 
 // EuRoC V1_02 and TUM fr1/xyz from `data_dir` (the shared data directory), obscal against the
 // relative-motion fit; says so and goes on when a recording is missing.
