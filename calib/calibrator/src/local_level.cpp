@@ -119,7 +119,8 @@ double walkRatio(const std::vector<double>& t_s, const std::vector<Eigen::Vector
   std::vector<double> lambdas, values;
   for (int j = 0; j <= (to - from) * kFinePerCoarse; ++j) {
     lambdas.push_back(ratio_at(kFirstDecade + kCoarseDecades * (from + static_cast<double>(j) / kFinePerCoarse)));
-    values.push_back(log_likelihood(lambdas.back()));
+    // Every fifth point is a coarse one, already evaluated (the same decade to the bit).
+    values.push_back(j % kFinePerCoarse == 0 ? coarse[from + j / kFinePerCoarse] : log_likelihood(lambdas.back()));
   }
   const double peak = std::max(at_zero, *std::max_element(values.begin(), values.end()));
   // In log lambda, d lambda = lambda d(ln lambda): the weights carry lambda once (density) and the
